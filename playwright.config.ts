@@ -1,0 +1,25 @@
+// Playwright: browser tests in Debian's Chromium (software WebGL through SwiftShader).
+import { defineConfig } from '@playwright/test';
+
+export default defineConfig({
+  testDir: 'tests/browser',
+  timeout: 90000,
+  workers: 1,
+  reporter: 'list',
+  webServer: {
+    command: 'node_modules/.bin/vite preview --port 4174 --strictPort',
+    url: 'http://127.0.0.1:4174/',
+    reuseExistingServer: false,
+    timeout: 60000,
+  },
+  use: {
+    baseURL: 'http://127.0.0.1:4174/',
+    viewport: { width: 960, height: 600 },
+    launchOptions: {
+      executablePath: '/usr/bin/chromium',
+      args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+        '--disable-background-networking', '--disable-component-update', '--disable-sync',
+        '--enable-unsafe-swiftshader', '--use-angle=swiftshader'],
+    },
+  },
+});

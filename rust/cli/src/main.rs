@@ -1,0 +1,4 @@
+//! `eigengait`: the command-line tool over `eigengait-core`.
+fn main() {
+    println!("eigengait");
+}

@@ -1,0 +1,1 @@
+//! WebAssembly facade over `eigengait-core`: one long-lived handle, batched calls, typed arrays.
