@@ -1,4 +1,117 @@
-//! `eigengait`: the command-line tool over `eigengait-core`.
+//! `eigengait`: the command-line tool over `eigengait-core`. One file per command family;
+//! this file only parses arguments and reports errors.
+
+mod commands;
+
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+
+/// The committed model's path, relative to the project root.
+pub const DEFAULT_MODEL: &str = "public/models/gait.egm";
+/// The raw CMU data, relative to the project root.
+pub const DEFAULT_DATA: &str = "../shared/data/cmu";
+
+#[derive(Parser)]
+#[command(name = "eigengait", version, about = "Real gait cycles -> PCA model -> fuzzy evaluation -> genetic algorithm -> crowds of distinct gaits")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Build or inspect the PCA gait model.
+    Model {
+        #[command(subcommand)]
+        command: ModelCommand,
+    },
+    /// Rebuild sample J of the model from its first K components and write it as BVH.
+    Reconstruct {
+        #[arg(long)]
+        model: Option<PathBuf>,
+        #[arg(long)]
+        sample: usize,
+        /// Number of components (default: all).
+        #[arg(long)]
+        components: Option<usize>,
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Read score vectors (one JSON array per line) from standard input; print Y and the winning sample.
+    Evaluate {
+        #[arg(long)]
+        model: Option<PathBuf>,
+        #[arg(long, default_value_t = 2.0)]
+        alpha: f64,
+        #[arg(long, default_value_t = 20)]
+        dims: usize,
+    },
+    /// Generate a set of distinct natural individuals.
+    Generate(commands::generate::GenerateArgs),
+    /// Write one individual of a generated set as BVH.
+    Export {
+        #[arg(long)]
+        model: Option<PathBuf>,
+        #[arg(long)]
+        set: PathBuf,
+        #[arg(long)]
+        index: usize,
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Print the naturalness table (foot skating, penetration, joint range, loop jump).
+    Metrics(commands::metrics::MetricsArgs),
+}
+
+#[derive(Subcommand)]
+enum ModelCommand {
+    /// Build the model from the raw motion files, deterministically.
+    Build {
+        #[arg(long, default_value = DEFAULT_DATA)]
+        data: PathBuf,
+        #[arg(long, default_value = DEFAULT_MODEL)]
+        out: PathBuf,
+        /// Take every complete gait cycle of each trial instead of one.
+        #[arg(long)]
+        all_cycles: bool,
+    },
+    /// Print the model's summary.
+    Info {
+        #[arg(long)]
+        model: Option<PathBuf>,
+        /// One JSON object on standard output.
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+fn model_path(p: Option<PathBuf>) -> PathBuf {
+    p.unwrap_or_else(|| PathBuf::from(DEFAULT_MODEL))
+}
+
 fn main() {
-    println!("eigengait");
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Model { command: ModelCommand::Build { data, out, all_cycles } } => {
+            commands::model::build(&data, &out, all_cycles)
+        }
+        Command::Model { command: ModelCommand::Info { model, json } } => {
+            commands::model::info(&model_path(model), json)
+        }
+        Command::Reconstruct { model, sample, components, out } => {
+            commands::model::reconstruct(&model_path(model), sample, components, &out)
+        }
+        Command::Evaluate { model, alpha, dims } => {
+            commands::evaluate::run(&model_path(model), alpha, dims)
+        }
+        Command::Generate(args) => commands::generate::run(args),
+        Command::Export { model, set, index, out } => {
+            commands::export::run(&model_path(model), &set, index, &out)
+        }
+        Command::Metrics(args) => commands::metrics::run(args),
+    };
+    if let Err(e) = result {
+        eprintln!("eigengait: {e}");
+        std::process::exit(1);
+    }
 }

@@ -1,0 +1,9 @@
+//! One module per command family.
+pub mod evaluate;
+pub mod export;
+pub mod generate;
+pub mod metrics;
+pub mod model;
+
+/// Every command returns this: a message for the user, printed once by `main`.
+pub type CmdResult = Result<(), Box<dyn std::error::Error>>;
