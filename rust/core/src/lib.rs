@@ -2,12 +2,31 @@
 //! genetic algorithm that fills it. Pure Rust; nothing here knows about JavaScript.
 //!
 //! The flow is one-way, one module a step:
-//! motion files (`bvh`, `asf`) -> `motion` (one source representation) -> `skeleton`
-//! (canonical skeleton, retargeting, forward kinematics) -> `cycles` (gait cycles, 64 frames)
-//! -> `features` -> `pca` -> `model` (the file in `public/models/`) -> `fuzzy` -> `ga` / `direct`
-//! / `sampler` -> `reconstruct` -> `metrics`.
+//! motion files (`bvh`, `asf`, found by `dataset`) -> `motion` (one source representation) ->
+//! `skeleton` (canonical skeleton, retargeting, forward kinematics) -> `cycles` (gait cycles,
+//! 64 frames) -> `features` -> `pca` -> `model` (the file in `public/models/`) -> `fuzzy` ->
+//! `ga` / `direct` / `sampler` -> `reconstruct` -> `metrics`.
 
 pub mod error;
 pub mod motion;
+
+pub mod asf;
+pub mod bvh;
+pub mod dataset;
+
+pub mod cycles;
+pub mod features;
+pub mod skeleton;
+
+pub mod model;
+pub mod pca;
+
+pub mod direct;
+pub mod fuzzy;
+pub mod ga;
+pub mod sampler;
+
+pub mod metrics;
+pub mod reconstruct;
 
 pub use error::{Error, Result};

@@ -1,0 +1,1 @@
+//! Naturalness measured: foot skating, ground penetration, joint range, loop jump.

@@ -1,0 +1,1 @@
+//! The gait model and its file format (public/models/gait.egm).

@@ -1,0 +1,1 @@
+//! PCA (the paper's KL transform) through nalgebra: mean, components, eigenvalues, scores.

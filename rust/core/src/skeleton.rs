@@ -1,0 +1,1 @@
+//! The canonical skeleton, retargeting a SourceMotion onto it, and forward kinematics.
