@@ -1,0 +1,91 @@
+// URL state: parsing, clamping and refusing with messages that name the parameter and range.
+import { describe, expect, it } from 'vitest';
+import { DEFAULTS, PARAM_NAMES, SPECS, crossCheck, generatorParams, parseQuery, toQuery, type Params } from '../../web/src/params';
+
+describe('parseQuery', () => {
+  it('gives the defaults for an empty query, without messages', () => {
+    const r = parseQuery('');
+    expect(r.params).toEqual(DEFAULTS);
+    expect(r.messages).toEqual([]);
+  });
+
+  it('reads every kind of parameter', () => {
+    const r = parseQuery('?alpha=1.5&seed=42&crowd=20&method=sigma&k=4&comps=0-2,5&gait=blend&mix=0.25&color=y');
+    expect(r.messages).toEqual([]);
+    expect(r.params).toMatchObject({ alpha: 1.5, seed: 42, crowd: 20, method: 'sigma', k: 4, comps: [0, 1, 2, 5], gait: 'blend', mix: 0.25, color: 'y' });
+  });
+
+  it('clamps out-of-range numbers and says so, naming the parameter and its range', () => {
+    const r = parseQuery('alpha=99&k=-1&crowd=2.6');
+    expect(r.params.alpha).toBe(SPECS.alpha.kind === 'number' ? SPECS.alpha.max : NaN);
+    expect(r.params.k).toBe(0);
+    expect(r.params.crowd).toBe(3);
+    expect(r.messages.find((m) => m.startsWith('alpha=99'))).toMatch(/0\.1\.\.6/);
+    expect(r.messages.find((m) => m.startsWith('k=-1'))).toMatch(/0\.\.5/);
+    expect(r.messages.some((m) => m.startsWith('crowd=2.6'))).toBe(true);
+  });
+
+  it('refuses non-numbers, unknown choices, bad lists and unknown names, keeping the defaults', () => {
+    const r = parseQuery('alpha=abc&seed=&method=magic&comps=1,x&bogus=1');
+    expect(r.params.alpha).toBe(DEFAULTS.alpha);
+    expect(r.params.seed).toBe(DEFAULTS.seed);
+    expect(r.params.method).toBe(DEFAULTS.method);
+    expect(r.params.comps).toEqual(DEFAULTS.comps);
+    const text = r.messages.join('\n');
+    expect(text).toMatch(/alpha="abc" is not a number \(allowed 0\.1\.\.6\)/);
+    expect(text).toMatch(/seed="" is not a number/);
+    expect(text).toMatch(/method="magic" is not allowed \(one of ga, direct, sigma\)/);
+    expect(text).toMatch(/comps="1,x"/);
+    expect(text).toMatch(/unknown parameter "bogus"/);
+  });
+
+  it('refuses reversed and out-of-range component ranges', () => {
+    expect(parseQuery('comps=3-1').messages[0]).toMatch(/comps="3-1"/);
+    expect(parseQuery('comps=0,99').messages[0]).toMatch(/outside 0\.\.39/);
+  });
+
+  it('drops sigma components that are not below dims', () => {
+    const r = parseQuery('dims=3&comps=1,2,7');
+    expect(r.params.comps).toEqual([1, 2]);
+    expect(r.messages.join()).toMatch(/comps 7 are not below dims=3/);
+  });
+});
+
+describe('toQuery', () => {
+  it('leaves defaults out', () => {
+    expect(toQuery(DEFAULTS)).toBe('');
+  });
+
+  it('round-trips random valid parameter sets exactly', () => {
+    let s = 12345;
+    const rnd = () => ((s = (s * 1103515245 + 12345) % 2147483648) / 2147483648);
+    for (let trial = 0; trial < 200; trial++) {
+      const p: Params = { ...DEFAULTS, comps: [] };
+      for (const name of PARAM_NAMES) {
+        const spec = SPECS[name];
+        const rec = p as unknown as Record<string, unknown>;
+        if (spec.kind === 'number') {
+          const x = spec.min + rnd() * (spec.max - spec.min);
+          rec[name] = spec.integer ? Math.round(x) : x;
+        } else if (spec.kind === 'choice') {
+          rec[name] = spec.values[Math.floor(rnd() * spec.values.length)];
+        }
+      }
+      p.comps = [0, Math.floor(rnd() * p.dims)].filter((c, i, a) => a.indexOf(c) === i).sort((a, b) => a - b);
+      expect(crossCheck(p)).toEqual([]);
+      const back = parseQuery(toQuery(p));
+      expect(back.messages).toEqual([]);
+      expect(back.params).toEqual(p);
+    }
+  });
+});
+
+describe('generatorParams', () => {
+  it('maps the gait choice to the blend field of the contract', () => {
+    expect(generatorParams({ ...DEFAULTS, gait: 'any' }).blend).toBeNull();
+    expect(generatorParams({ ...DEFAULTS, gait: 'walk' }).blend).toBe(0);
+    expect(generatorParams({ ...DEFAULTS, gait: 'run' }).blend).toBe(1);
+    expect(generatorParams({ ...DEFAULTS, gait: 'blend', mix: 0.3 }).blend).toBe(0.3);
+    expect(generatorParams({ ...DEFAULTS, method: 'sigma', k: 4, comps: [1] })).toMatchObject({ method: 'sigma', sigma_k: 4, sigma_components: [1] });
+  });
+});
