@@ -1,0 +1,90 @@
+// The worker's run loop against a scripted stand-in Generator: progress carries each accepted
+// point once, cancel stops it between batches, quality is measured on a spread sample.
+import { describe, expect, it } from 'vitest';
+import { runGeneration, type GeneratorLike } from '../../web/src/generation';
+import type { FromWorker } from '../../web/src/protocol';
+import { meanFigures, spreadIndices } from '../../web/src/quality';
+
+/** Accepts `perStep` individuals of `dims` scores per step until `target`; score (i, c) = i + c / 10. */
+function fakeGenerator(target: number, dims: number, perStep: number): GeneratorLike {
+  let accepted = 0;
+  let steps = 0;
+  const rows = (n: number) => Float64Array.from({ length: n * dims }, (_, k) => Math.floor(k / dims) + (k % dims) / 10);
+  return {
+    step() { steps++; accepted = Math.min(target, accepted + perStep); return accepted >= target; },
+    get accepted() { return accepted; },
+    get generations() { return steps; },
+    get evaluations() { return steps * 1000; },
+    scores: () => rows(accepted),
+    y: () => Float64Array.from({ length: accepted }, (_, i) => 0.5 + (i % 5) / 10),
+    sample: () => Int32Array.from({ length: accepted }, (_, i) => (i % 3) - 1),
+    reportJson: () => JSON.stringify({ accepted, generations: steps }),
+  };
+}
+
+const model = {
+  calls: [] as Array<[number[], number, string]>,
+  metricsJson(scores: Float64Array, sample: number, mode: string) {
+    this.calls.push([[...scores], sample, mode]);
+    return JSON.stringify({ foot_skating: { mean_m: scores[0] }, penetration_m: 1, label: 'x' });
+  },
+};
+
+async function run(target: number, cancelAfter = Infinity) {
+  const msgs: FromWorker[] = [];
+  let pauses = 0;
+  model.calls = [];
+  await runGeneration(model, fakeGenerator(target, 3, 7), { type: 'run', id: 4, params: { dims: 3, target }, qualitySample: 5 }, {
+    post: (m) => msgs.push(m),
+    cancelled: () => pauses >= cancelAfter,
+    pause: async () => { pauses++; },
+  });
+  return msgs;
+}
+
+describe('runGeneration', () => {
+  it('reports every accepted PC1-PC2 point exactly once and ends with the full result', async () => {
+    const msgs = await run(40);
+    const points = msgs.flatMap((m) => (m.type === 'progress' ? [...m.newPoints] : []));
+    expect(points).toHaveLength(80);
+    for (let i = 0; i < 40; i++) expect([points[2 * i], points[2 * i + 1]]).toEqual([i, i + 0.1]);
+    const done = msgs.at(-1);
+    if (done?.type !== 'done') throw new Error('no result');
+    expect(done.scores).toHaveLength(120);
+    expect(done.y).toHaveLength(40);
+    expect(done.report).toEqual({ accepted: 40, generations: 6 });
+  });
+
+  it('measures quality on a spread sample with the right mode per winning sample', async () => {
+    const msgs = await run(40);
+    const done = msgs.at(-1);
+    if (done?.type !== 'done') throw new Error('no result');
+    const idx = spreadIndices(40, 5);
+    expect(done.qualityPer.map((q) => q.index)).toEqual(idx);
+    expect(model.calls.map((c) => c[0][0])).toEqual(idx);
+    expect(model.calls.map((c) => c[2])).toEqual(idx.map((i) => ((i % 3) - 1 >= 0 ? 'sample' : 'mean')));
+    expect(done.quality).toEqual({ 'foot_skating.mean_m': idx.reduce((a, b) => a + b, 0) / 5, penetration_m: 1 });
+    expect(done.qualityCount).toBe(5);
+  });
+
+  it('stops on cancel between batches without a result', async () => {
+    const msgs = await run(1000, 2);
+    expect(msgs.at(-1)).toEqual({ type: 'cancelled', id: 4 });
+    expect(msgs.some((m) => m.type === 'done')).toBe(false);
+  });
+});
+
+describe('quality helpers', () => {
+  it('spreads indices evenly and keeps all when few', () => {
+    expect(spreadIndices(3, 32)).toEqual([0, 1, 2]);
+    const s = spreadIndices(1000, 32);
+    expect(s).toHaveLength(32);
+    expect(new Set(s).size).toBe(32);
+    expect(s[0]).toBeGreaterThanOrEqual(0);
+    expect(s[31]).toBeLessThan(1000);
+  });
+  it('averages only the figures every set has', () => {
+    expect(meanFigures([{ a: 1, b: { c: 2 } }, { a: 3, b: { c: 4 }, d: 9 }])).toEqual({ a: 2, 'b.c': 3 });
+    expect(meanFigures([])).toEqual({});
+  });
+});

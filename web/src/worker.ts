@@ -1,0 +1,44 @@
+//! The generation worker: owns its own GaitModel and runs one Generator at a time, so the page
+//! keeps animating while the GA works. Protocol in web/src/protocol.ts.
+
+import init, { GaitModel, Generator } from '../pkg/eigengait_wasm.js';
+import wasmUrl from '../pkg/eigengait_wasm_bg.wasm?url';
+import { runGeneration } from './generation';
+import type { FromWorker, ToWorker } from './protocol';
+
+let model: GaitModel | null = null;
+let cancelledId = -1;
+let running: Promise<void> = Promise.resolve();
+
+const post = (msg: FromWorker, transfer: Transferable[] = []) => (self as unknown as Worker).postMessage(msg, transfer);
+const message = (e: unknown) => (e instanceof Error ? e.message : String(e));
+// A macrotask, so that a queued 'cancel' message is handled between two batches.
+const pause = () => new Promise<void>((resolve) => setTimeout(resolve, 0));
+
+self.onmessage = async (ev: MessageEvent<ToWorker>) => {
+  const msg = ev.data;
+  if (msg.type === 'cancel') { cancelledId = msg.id; return; }
+  if (msg.type === 'init') {
+    try {
+      await init({ module_or_path: wasmUrl });
+      model = new GaitModel(new Uint8Array(msg.model));
+      post({ type: 'ready', componentCount: model.componentCount, sampleCount: model.sampleCount });
+    } catch (e) {
+      post({ type: 'error', id: null, message: `the worker could not load the model: ${message(e)}` });
+    }
+    return;
+  }
+  // Runs are serialised: a new one starts when the previous one has stopped.
+  running = running.then(async () => {
+    if (!model) { post({ type: 'error', id: msg.id, message: 'the worker has no model loaded' }); return; }
+    let gen: Generator | null = null;
+    try {
+      gen = new Generator(model, JSON.stringify(msg.params));
+      await runGeneration(model, gen, msg, { post, cancelled: () => cancelledId >= msg.id, pause });
+    } catch (e) {
+      post({ type: 'error', id: msg.id, message: message(e) });
+    } finally {
+      gen?.free();
+    }
+  });
+};
