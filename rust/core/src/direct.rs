@@ -1,1 +1,130 @@
 //! An exact uniform sampler of the acceptance region (Y >= threshold), a union of boxes around the samples.
+//!
+//! Y >= t holds exactly when some rule j has |x_i - a_ij| <= (1 - t) alpha sigma_i in every
+//! dimension: the region is the union of m boxes of equal volume. A uniform point of the union:
+//! pick a box uniformly, draw a uniform point in it, and keep it with probability 1 / c where c
+//! is the number of boxes holding the point (a point in c boxes is proposed c times as often).
+//! The box half-widths are shrunk by one part in 10^12 so that rounding never yields Y just
+//! under t; every kept point is evaluated by the rules and kept only if Y >= t (checked in tests).
+//!
+//! The walk-run blend (the paper's future work 1) is the same sampler with other centres: each
+//! proposal picks a walk sample W and a run sample R uniformly and centres the box at
+//! (1 - b) a_W + b a_R; the point is kept if the unchanged evaluation gives Y >= t. At b = 0 or
+//! 1 it is the direct sampler restricted to walks or runs; in between, acceptance falls as the
+//! box centre leaves every sample's support (measured in docs/figures-ga.md). Blended
+//! proposals skip the 1 / c correction: their centres are a continuum, not m boxes.
+
+use crate::fuzzy::Rules;
+use crate::ga::{check_target, check_threshold, index, Accepted};
+use crate::{Error, Result};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+/// Walk and run sample indices for the blend, with the blend factor b in [0, 1].
+#[derive(Debug, Clone)]
+pub struct Blend {
+    pub b: f64,
+    pub walks: Vec<usize>,
+    pub runs: Vec<usize>,
+}
+
+impl Blend {
+    /// `is_run[j]` says whether sample j is a run.
+    pub fn new(b: f64, is_run: &[bool]) -> Result<Blend> {
+        if !(b.is_finite() && (0.0..=1.0).contains(&b)) {
+            return Err(Error::param("blend", format!("must be in [0, 1] (got {b})")));
+        }
+        let walks: Vec<usize> = (0..is_run.len()).filter(|&j| !is_run[j]).collect();
+        let runs: Vec<usize> = (0..is_run.len()).filter(|&j| is_run[j]).collect();
+        if walks.is_empty() || runs.is_empty() {
+            return Err(Error::param("blend", format!("needs walk and run samples (the model has {} walks, {} runs)", walks.len(), runs.len())));
+        }
+        Ok(Blend { b, walks, runs })
+    }
+}
+
+/// One run of the direct (or blend) sampler, advanced in batches of proposals.
+pub struct Direct {
+    rules: Rules,
+    target: usize,
+    threshold: f64,
+    blend: Option<Blend>,
+    /// Box half-widths (1 - t) alpha sigma_i, shrunk slightly (score units).
+    half: Vec<f64>,
+    rng: ChaCha8Rng,
+    pub accepted: Accepted,
+    pub evaluations: usize,
+}
+
+impl Direct {
+    pub fn new(rules: Rules, target: usize, seed: u64, threshold: f64, blend: Option<Blend>) -> Result<Direct> {
+        check_target(target)?;
+        check_threshold(threshold)?;
+        if let Some(b) = &blend {
+            if let Some(&j) = b.walks.iter().chain(&b.runs).find(|&&j| j >= rules.sample_count()) {
+                return Err(Error::param("blend", format!("sample {j} is out of range 0..{}", rules.sample_count())));
+            }
+        }
+        let half = rules.width().iter().map(|w| (1.0 - threshold) * w * (1.0 - 1e-12)).collect();
+        let mut accepted = Accepted::new(rules.dims());
+        for j in 0..rules.sample_count() {
+            accepted.ban(rules.centre(j));
+        }
+        let rng = ChaCha8Rng::seed_from_u64(seed);
+        Ok(Direct { rules, target, threshold, blend, half, rng, accepted, evaluations: 0 })
+    }
+
+    pub fn rules(&self) -> &Rules {
+        &self.rules
+    }
+    pub fn done(&self) -> bool {
+        self.accepted.len() >= self.target
+    }
+
+    /// Judges up to `max_evaluations` proposals (at least one); returns whether the run is finished.
+    pub fn step(&mut self, max_evaluations: usize) -> bool {
+        let dims = self.rules.dims();
+        let (mut x, mut centre, mut u) = (vec![0.0; dims], vec![0.0; dims], vec![0.0; dims]);
+        for _ in 0..max_evaluations.max(1) {
+            if self.done() {
+                break;
+            }
+            let hint = self.propose_centre(&mut centre);
+            for i in 0..dims {
+                x[i] = centre[i] + self.rng.gen_range(-self.half[i]..=self.half[i]);
+            }
+            self.evaluations += 1;
+            if self.blend.is_none() {
+                // The tolerance matches the shrink above: every box that could hold x counts.
+                let c = self.rules.count_within(&x, &mut u, 1.0 - self.threshold);
+                if c > 1 && index(&mut self.rng, c) != 0 {
+                    continue;
+                }
+            }
+            if let Some(e) = self.rules.judge(&x, &mut u, hint, self.threshold) {
+                self.accepted.insert(&x, e);
+            }
+        }
+        self.done()
+    }
+
+    /// Writes the next box centre into `centre`; returns the sample it belongs to, if one.
+    fn propose_centre(&mut self, centre: &mut [f64]) -> Option<usize> {
+        match &self.blend {
+            None => {
+                let j = index(&mut self.rng, self.rules.sample_count());
+                centre.copy_from_slice(self.rules.centre(j));
+                Some(j)
+            }
+            Some(bl) => {
+                let w = bl.walks[index(&mut self.rng, bl.walks.len())];
+                let r = bl.runs[index(&mut self.rng, bl.runs.len())];
+                let (aw, ar) = (self.rules.centre(w), self.rules.centre(r));
+                for i in 0..centre.len() {
+                    centre[i] = (1.0 - bl.b) * aw[i] + bl.b * ar[i];
+                }
+                Some(if bl.b < 0.5 { w } else { r })
+            }
+        }
+    }
+}

@@ -1,1 +1,263 @@
 //! The paper's fuzzy evaluation function (equations 6-9): triangular memberships, max-min inference.
+//!
+//! One rule per sample j, one triangular membership per dimension i (the first `dims` principal
+//! components), centred on the sample's score a_ij with half-width w_i = alpha * sigma_i
+//! (scores and sigma in the model's score units):
+//!
+//! * M_ij(x_i) = max(0, 1 - |x_i - a_ij| / w_i)          (6)
+//! * mu_j = min_i M_ij(x_i)                              (8)
+//! * Y = max_j mu_j, the winner is the j reaching Y      (9); no winner when Y = 0.
+//!
+//! Because 1 - t is decreasing in t, mu_j = max(0, 1 - d_j) with d_j = max_i |x_i - a_ij| / w_i,
+//! the Chebyshev distance in score space normalised by w. Y is therefore 1 minus the distance to
+//! the nearest sample, and the evaluation is a nearest-neighbour search that stops early:
+//! a sample is dropped as soon as one dimension's distance exceeds the best found so far, and
+//! samples are kept sorted on dimension 0 so that only those whose dimension-0 centre lies within
+//! the current best distance are touched at all. Nothing is approximated: the result equals the
+//! literal equations (tests compare with a naive implementation). Ties go to the lowest j.
+//!
+//! Layout: `centres` holds a_ij / w_i, one row of `dims` values per sample in the order of their
+//! dimension-0 centre (row r is sample `order[r]`), so the inner loop is a contiguous
+//! subtract-abs-max that compilers vectorise.
+
+use crate::{Error, Result};
+
+/// The paper's default number of dimensions (components) the rules cover.
+pub const DEFAULT_DIMS: usize = 20;
+/// The paper's provisional membership width factor.
+pub const DEFAULT_ALPHA: f64 = 2.0;
+
+/// The result of equations 6-9 for one score vector.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Evaluation {
+    /// Inference result Y in [0, 1].
+    pub y: f64,
+    /// The winning sample (largest mu_j, lowest j on ties); `None` when Y = 0.
+    pub sample: Option<usize>,
+}
+
+/// The rule base generated from the samples' scores.
+#[derive(Debug, Clone)]
+pub struct Rules {
+    m: usize,
+    dims: usize,
+    alpha: f64,
+    /// Half-widths alpha * sigma_i (score units), `dims` values.
+    width: Vec<f64>,
+    /// 1 / width, `dims` values.
+    inv_width: Vec<f64>,
+    /// Normalised centres a_ij / w_i, m rows of `dims`, sorted on column 0.
+    centres: Vec<f64>,
+    /// Row r of `centres` is sample `order[r]`; sample j is row `rank[j]`.
+    order: Vec<usize>,
+    rank: Vec<usize>,
+    /// Raw scores a_ij, m rows of `dims`, in sample order (for the teaching view and samplers).
+    scores: Vec<f64>,
+}
+
+/// Checks that `x` is finite and > 0, naming the parameter.
+pub(crate) fn check_positive(name: &str, x: f64) -> Result<()> {
+    if x.is_finite() && x > 0.0 {
+        Ok(())
+    } else {
+        Err(Error::param(name, format!("must be finite and > 0 (got {x})")))
+    }
+}
+
+impl Rules {
+    /// Builds the rules from `scores` (m x k row-major, score units) and `sigma` (k values, the
+    /// standard deviation of each component's scores), over the first `dims` components.
+    pub fn new(scores: &[f64], m: usize, k: usize, sigma: &[f64], dims: usize, alpha: f64) -> Result<Rules> {
+        check_positive("alpha", alpha)?;
+        if m < 2 {
+            return Err(Error::param("samples", format!("the rules need at least 2 samples (got {m})")));
+        }
+        if dims < 1 || dims > m - 1 || dims > k {
+            return Err(Error::param(
+                "dims",
+                format!("must be in 1..={} (got {dims})", (m - 1).min(k)),
+            ));
+        }
+        if scores.len() != m * k {
+            return Err(Error::param("scores", format!("must hold m x k = {m} x {k} = {} values (got {})", m * k, scores.len())));
+        }
+        if sigma.len() != k {
+            return Err(Error::param("sigma", format!("must hold k = {k} values (got {})", sigma.len())));
+        }
+        if let Some(p) = scores.iter().position(|v| !v.is_finite()) {
+            return Err(Error::param("scores", format!("value {} (sample {}, component {}) is not finite", scores[p], p / k, p % k)));
+        }
+        for (i, &s) in sigma[..dims].iter().enumerate() {
+            check_positive(&format!("sigma[{i}]"), s)?;
+        }
+        let width: Vec<f64> = sigma[..dims].iter().map(|s| alpha * s).collect();
+        let inv_width: Vec<f64> = width.iter().map(|w| 1.0 / w).collect();
+        let raw: Vec<f64> = (0..m).flat_map(|j| scores[j * k..j * k + dims].iter().copied()).collect();
+        let mut order: Vec<usize> = (0..m).collect();
+        order.sort_by(|&a, &b| raw[a * dims].total_cmp(&raw[b * dims]).then(a.cmp(&b)));
+        let centres = order
+            .iter()
+            .flat_map(|&j| raw[j * dims..(j + 1) * dims].iter().zip(&inv_width).map(|(a, iw)| a * iw))
+            .collect();
+        let mut rank = vec![0; m];
+        for (r, &j) in order.iter().enumerate() {
+            rank[j] = r;
+        }
+        Ok(Rules { m, dims, alpha, width, inv_width, centres, order, rank, scores: raw })
+    }
+
+    pub fn sample_count(&self) -> usize {
+        self.m
+    }
+    pub fn dims(&self) -> usize {
+        self.dims
+    }
+    pub fn alpha(&self) -> f64 {
+        self.alpha
+    }
+    /// Half-widths alpha * sigma_i of the memberships (score units).
+    pub fn width(&self) -> &[f64] {
+        &self.width
+    }
+    /// Sample j's first `dims` scores a_ij.
+    pub fn centre(&self, j: usize) -> &[f64] {
+        &self.scores[j * self.dims..(j + 1) * self.dims]
+    }
+
+    /// Refuses a score vector of the wrong length or with a NaN.
+    pub fn check(&self, x: &[f64]) -> Result<()> {
+        if x.len() != self.dims {
+            return Err(Error::param("scores", format!("must hold dims = {} values (got {})", self.dims, x.len())));
+        }
+        if let Some(i) = x.iter().position(|v| v.is_nan()) {
+            return Err(Error::param("scores", format!("value {i} is NaN")));
+        }
+        Ok(())
+    }
+
+    /// Equations 6-9 on one score vector (`dims` values, score units).
+    pub fn evaluate(&self, x: &[f64]) -> Result<Evaluation> {
+        self.check(x)?;
+        let mut u = vec![0.0; self.dims];
+        Ok(self.judge(x, &mut u, None, 0.0).unwrap_or(Evaluation { y: 0.0, sample: None }))
+    }
+
+    /// Membership M_ij(x_i) of equation 6.
+    pub fn membership(&self, i: usize, j: usize, x_i: f64) -> f64 {
+        (1.0 - (x_i - self.scores[j * self.dims + i]).abs() * self.inv_width[i]).max(0.0)
+    }
+
+    /// mu_j of equation 8 for every rule, in sample order (for the teaching view).
+    pub fn fitness_all(&self, x: &[f64]) -> Result<Vec<f64>> {
+        self.check(x)?;
+        Ok((0..self.m).map(|j| (0..self.dims).map(|i| self.membership(i, j, x[i])).fold(1.0, f64::min)).collect())
+    }
+
+    /// Fast path for the samplers, on an already checked vector: `None` when Y < `threshold`
+    /// (then Y is not computed exactly); otherwise the exact evaluation. `u` is scratch space of
+    /// `dims` values; `hint` is a sample likely to be near (the parent's winner), tried first.
+    pub(crate) fn judge(&self, x: &[f64], u: &mut [f64], hint: Option<usize>, threshold: f64) -> Option<Evaluation> {
+        for ((ui, xi), iw) in u.iter_mut().zip(x).zip(&self.inv_width) {
+            *ui = xi * iw;
+        }
+        // Distances strictly below 1 give Y > 0; a margin of a few ulps keeps the pruning from
+        // dropping a sample whose Y rounds to exactly the threshold.
+        let limit = if threshold > 0.0 { (1.0 - threshold) * (1.0 + 1e-12) } else { 1.0 };
+        let mut best = limit;
+        let mut best_j = usize::MAX;
+        if let Some(h) = hint.filter(|&h| h < self.m) {
+            let d = self.distance(u, self.rank[h], best);
+            if d <= best {
+                best = d;
+                best_j = h;
+            }
+        }
+        let u0 = u[0];
+        let lo = self.first_row_at_least(u0 - best);
+        for r in lo..self.m {
+            let c0 = self.centres[r * self.dims];
+            if c0 - u0 > best {
+                break;
+            }
+            let j = self.order[r];
+            if j == best_j {
+                continue;
+            }
+            let d = self.distance(u, r, best);
+            if d < best || (d == best && j < best_j) {
+                best = d;
+                best_j = j;
+            }
+        }
+        if best_j == usize::MAX {
+            return None;
+        }
+        let y = 1.0 - best;
+        if y <= 0.0 || y < threshold {
+            return None;
+        }
+        Some(Evaluation { y, sample: Some(best_j) })
+    }
+
+    /// How many rules' boxes d_j <= `bound` contain the normalised point `u` (for the direct sampler).
+    pub(crate) fn count_within(&self, x: &[f64], u: &mut [f64], bound: f64) -> usize {
+        for ((ui, xi), iw) in u.iter_mut().zip(x).zip(&self.inv_width) {
+            *ui = xi * iw;
+        }
+        let lo = self.first_row_at_least(u[0] - bound);
+        (lo..self.m)
+            .take_while(|&r| self.centres[r * self.dims] - u[0] <= bound)
+            .filter(|&r| self.distance(u, r, bound) <= bound)
+            .count()
+    }
+
+    /// Marks in `covered` (sample order) every rule whose support holds `x` (mu_j > 0).
+    pub fn supports_holding(&self, x: &[f64], covered: &mut [bool]) {
+        let u: Vec<f64> = x.iter().zip(&self.inv_width).map(|(a, b)| a * b).collect();
+        let lo = self.first_row_at_least(u[0] - 1.0);
+        for r in lo..self.m {
+            if self.centres[r * self.dims] - u[0] >= 1.0 {
+                break;
+            }
+            if self.distance(&u, r, 1.0) < 1.0 {
+                covered[self.order[r]] = true;
+            }
+        }
+    }
+
+    /// Chebyshev distance from `u` to row `r`, or any value > `stop` once it exceeds `stop`.
+    #[inline]
+    fn distance(&self, u: &[f64], r: usize, stop: f64) -> f64 {
+        let c = &self.centres[r * self.dims..(r + 1) * self.dims];
+        let mut d = 0.0f64;
+        // Chunks of 4 let the compiler vectorise while still exiting early.
+        let mut cu = u.chunks_exact(4);
+        let mut cc = c.chunks_exact(4);
+        for (a, b) in (&mut cu).zip(&mut cc) {
+            let m0 = (a[0] - b[0]).abs().max((a[1] - b[1]).abs());
+            let m1 = (a[2] - b[2]).abs().max((a[3] - b[3]).abs());
+            d = d.max(m0.max(m1));
+            if d > stop {
+                return d;
+            }
+        }
+        for (a, b) in cu.remainder().iter().zip(cc.remainder()) {
+            d = d.max((a - b).abs());
+        }
+        d
+    }
+
+    /// First sorted row whose dimension-0 centre is >= `v`.
+    fn first_row_at_least(&self, v: f64) -> usize {
+        let (mut lo, mut hi) = (0, self.m);
+        while lo < hi {
+            let mid = (lo + hi) / 2;
+            if self.centres[mid * self.dims] < v {
+                lo = mid + 1;
+            } else {
+                hi = mid;
+            }
+        }
+        lo
+    }
+}

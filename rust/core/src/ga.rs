@@ -1,1 +1,413 @@
 //! The paper's genetic algorithm (equations 10-13) with the choices the paper leaves open.
+//!
+//! An individual is a vector of `dims` principal-component scores (eq. 10, score units); a
+//! generation is N of them (eq. 11). What the paper states is kept: initial draws uniform in
+//! [min_j a_ij - alpha sigma_i, max_j a_ij + alpha sigma_i] (eq. 12), mutation rate rho = 0.1,
+//! one-point crossover of randomly paired individuals, culling of every individual with
+//! Y < threshold (eq. 13, default 0.01), distinct accepted individuals accumulated until the target.
+//!
+//! What the paper leaves open, and what is chosen here (figures in docs/figures-ga.md):
+//! * First survivors. A literal uniform draw per eq. 12 in 20 dimensions almost never lands
+//!   inside a rule's support (measured on the CMU model: see the figures), so generation 0 is
+//!   N such draws (their survivors count) plus the m samples' own score vectors, which have
+//!   Y = 1. The samples breed but are never counted as generated individuals. This departs
+//!   from the paper, which does not say how its first survivors appeared.
+//! * Population size N = 1024 by default (`population`).
+//! * Pairing: the population is shuffled and consecutive individuals are paired, reshuffling
+//!   until N children exist; each pair gives two children cut at one uniform point in 1..dims.
+//! * Mutation: each child, with probability rho, has one gene (uniform i) redrawn uniformly in
+//!   its eq. 12 range: the reading of "the number of mutations is rho relative to N".
+//! * Next generation: the children that pass eq. 13 and are new, topped up to N with parents
+//!   picked at random (all parents passed eq. 13), so the population never leaves the region.
+//! * Distinct means not bit-for-bit equal to an accepted individual or to a sample.
+//!
+//! Random numbers: ChaCha8 from the seed; every draw uses u32 or f64 so that the 32-bit
+//! WebAssembly build and the 64-bit native build make the same draws.
+
+use crate::direct::{Blend, Direct};
+use crate::fuzzy::{Evaluation, Rules};
+use crate::{Error, Result};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
+
+/// The paper's culling threshold (eq. 13).
+pub const DEFAULT_THRESHOLD: f64 = 0.01;
+/// The paper's mutation rate.
+pub const DEFAULT_RHO: f64 = 0.1;
+/// Population size N (not given by the paper; chosen by measurement, see docs/figures-ga.md).
+pub const DEFAULT_POPULATION: usize = 1024;
+
+/// With a blend, how many proposals per population slot the first survivors may take.
+const BLEND_TRIES: usize = 100;
+
+/// Checks the culling threshold: Y >= t must leave a region of positive volume.
+pub fn check_threshold(t: f64) -> Result<()> {
+    if t.is_finite() && t > 0.0 && t < 1.0 {
+        Ok(())
+    } else {
+        Err(Error::param("threshold", format!("must be in (0, 1) (got {t})")))
+    }
+}
+
+/// Checks a target count.
+pub fn check_target(n: usize) -> Result<()> {
+    if (1..=10_000_000).contains(&n) {
+        Ok(())
+    } else {
+        Err(Error::param("target", format!("must be in 1..=10000000 (got {n})")))
+    }
+}
+
+/// A u32-based index draw, identical on 32- and 64-bit targets.
+#[inline]
+pub(crate) fn index(rng: &mut ChaCha8Rng, n: usize) -> usize {
+    rng.gen_range(0..n as u32) as usize
+}
+
+/// Passes an already well-mixed u64 through.
+#[derive(Default)]
+pub(crate) struct PassHasher(u64);
+impl Hasher for PassHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, _: &[u8]) {
+        unreachable!("only u64 keys are hashed")
+    }
+    fn write_u64(&mut self, v: u64) {
+        self.0 = v;
+    }
+}
+
+fn key(x: &[f64]) -> u64 {
+    let mut h = 0x9E37_79B9_7F4A_7C15u64;
+    for v in x {
+        h = (h ^ v.to_bits()).wrapping_mul(0xFF51_AFD7_ED55_8CCD).rotate_left(29);
+    }
+    h
+}
+
+/// Accepted individuals, distinct bit for bit, in the order they were accepted.
+/// Layout: `scores` is accepted x dims row-major (score units); `y` and `sample` one per individual.
+#[derive(Debug, Clone, Default)]
+pub struct Accepted {
+    pub dims: usize,
+    pub scores: Vec<f64>,
+    pub y: Vec<f64>,
+    pub sample: Vec<Option<usize>>,
+    seen: HashMap<u64, u32, BuildHasherDefault<PassHasher>>,
+    /// Indices whose key collided with another vector's (practically never used).
+    spill: Vec<u32>,
+    /// Vectors that are never accepted (the samples' own scores), and their sorted keys.
+    banned: Vec<f64>,
+    banned_keys: Vec<u64>,
+}
+
+impl Accepted {
+    pub fn new(dims: usize) -> Accepted {
+        Accepted { dims, ..Default::default() }
+    }
+    pub fn len(&self) -> usize {
+        self.y.len()
+    }
+    pub fn is_empty(&self) -> bool {
+        self.y.is_empty()
+    }
+    pub fn row(&self, i: usize) -> &[f64] {
+        &self.scores[i * self.dims..(i + 1) * self.dims]
+    }
+    /// Marks the samples' own score vectors as not to be accepted.
+    pub fn ban(&mut self, x: &[f64]) {
+        self.banned.extend_from_slice(x);
+        let k = key(x);
+        let at = self.banned_keys.partition_point(|&b| b < k);
+        self.banned_keys.insert(at, k);
+    }
+    fn known(&self, x: &[f64], k: u64) -> bool {
+        let same = |i: u32| self.row(i as usize) == x;
+        (self.banned_keys.binary_search(&k).is_ok() && self.banned.chunks_exact(self.dims).any(|b| b == x))
+            || self.seen.get(&k).is_some_and(|&i| same(i))
+            || self.spill.iter().any(|&i| same(i))
+    }
+    /// Adds `x` if it is new; returns whether it was added.
+    pub fn insert(&mut self, x: &[f64], e: Evaluation) -> bool {
+        let k = key(x);
+        if self.known(x, k) {
+            return false;
+        }
+        let i = self.len() as u32;
+        if self.seen.contains_key(&k) {
+            self.spill.push(i);
+        } else {
+            self.seen.insert(k, i);
+        }
+        self.scores.extend_from_slice(x);
+        self.y.push(e.y);
+        self.sample.push(e.sample);
+        true
+    }
+}
+
+/// Parameters of one GA run (validated by [`Ga::new`]).
+#[derive(Debug, Clone, Copy)]
+pub struct GaParams {
+    pub target: usize,
+    pub seed: u64,
+    pub threshold: f64,
+    pub population: usize,
+    pub rho: f64,
+}
+
+impl GaParams {
+    pub fn new(target: usize, seed: u64) -> GaParams {
+        GaParams { target, seed, threshold: DEFAULT_THRESHOLD, population: DEFAULT_POPULATION, rho: DEFAULT_RHO }
+    }
+}
+
+/// One GA run, advanced a generation at a time.
+pub struct Ga {
+    p: GaParams,
+    rules: Rules,
+    lo: Vec<f64>,
+    hi: Vec<f64>,
+    rng: ChaCha8Rng,
+    /// The population: rows of `dims`, with each row's winning sample (the evaluation hint).
+    pop: Vec<f64>,
+    pop_sample: Vec<usize>,
+    /// True when the blend sampler provided the first survivors (generation 0 is then bred).
+    seeded: bool,
+    pub accepted: Accepted,
+    pub generations: usize,
+    pub evaluations: usize,
+    /// Survivors among generation 0's uniform draws (the literal reading's success count).
+    pub initial_survivors: usize,
+}
+
+impl Ga {
+    /// With `blend`, the first survivors come from the blend sampler (see `direct`) instead of
+    /// the samples, so the population starts between walks and runs.
+    pub fn new(rules: Rules, p: GaParams, blend: Option<Blend>) -> Result<Ga> {
+        check_target(p.target)?;
+        check_threshold(p.threshold)?;
+        if !(2..=1_000_000).contains(&p.population) {
+            return Err(Error::param("population", format!("must be in 2..=1000000 (got {})", p.population)));
+        }
+        if !(p.rho.is_finite() && (0.0..=1.0).contains(&p.rho)) {
+            return Err(Error::param("rho", format!("must be in [0, 1] (got {})", p.rho)));
+        }
+        let (lo, hi) = initial_range(&rules);
+        let mut accepted = Accepted::new(rules.dims());
+        for j in 0..rules.sample_count() {
+            accepted.ban(rules.centre(j));
+        }
+        let mut rng = ChaCha8Rng::seed_from_u64(p.seed);
+        let (mut pop, mut pop_sample, mut evaluations) = (vec![], vec![], 0);
+        if let Some(b) = blend {
+            let factor = b.b;
+            let mut seeds = Direct::new(rules.clone(), p.population, rng.gen(), p.threshold, Some(b))?;
+            seeds.step(BLEND_TRIES * p.population);
+            if seeds.accepted.is_empty() {
+                return Err(Error::param("blend", format!("b = {factor}: no individual with Y >= {} in {} proposals; choose b nearer 0 or 1", p.threshold, seeds.evaluations)));
+            }
+            pop = seeds.accepted.scores.clone();
+            pop_sample = seeds.accepted.sample.iter().map(|s| s.unwrap_or(0)).collect();
+            evaluations = seeds.evaluations;
+        }
+        Ok(Ga { p, rules, lo, hi, rng, pop, pop_sample, seeded: evaluations > 0, accepted, generations: 0, evaluations, initial_survivors: 0 })
+    }
+
+    pub fn rules(&self) -> &Rules {
+        &self.rules
+    }
+    pub fn done(&self) -> bool {
+        self.accepted.len() >= self.p.target
+    }
+
+    /// Runs whole generations until at least `max_evaluations` candidates were judged in this
+    /// call or the target is reached; returns whether the run is finished.
+    pub fn step(&mut self, max_evaluations: usize) -> bool {
+        let start = self.evaluations;
+        while !self.done() && (self.evaluations == start || self.evaluations - start < max_evaluations) {
+            self.generation();
+        }
+        self.done()
+    }
+
+    fn generation(&mut self) {
+        let dims = self.rules.dims();
+        let n = self.p.population;
+        let mut u = vec![0.0; dims];
+        let mut children = Vec::with_capacity(n * dims);
+        let mut hints = Vec::with_capacity(n);
+        if self.generations == 0 && !self.seeded {
+            for _ in 0..n {
+                for i in 0..dims {
+                    children.push(self.rng.gen_range(self.lo[i]..=self.hi[i]));
+                }
+                hints.push(usize::MAX);
+            }
+        } else {
+            self.breed(n, &mut children, &mut hints);
+        }
+        let mut next = Vec::with_capacity(n * dims);
+        let mut next_sample = Vec::with_capacity(n);
+        for (c, &h) in children.chunks_exact(dims).zip(&hints) {
+            if self.done() {
+                break;
+            }
+            self.evaluations += 1;
+            let Some(e) = self.rules.judge(c, &mut u, (h != usize::MAX).then_some(h), self.p.threshold) else {
+                continue;
+            };
+            if self.accepted.insert(c, e) {
+                if self.generations == 0 && !self.seeded {
+                    self.initial_survivors += 1;
+                }
+                next.extend_from_slice(c);
+                next_sample.push(e.sample.unwrap_or(0));
+            }
+        }
+        if self.generations == 0 && !self.seeded {
+            for j in 0..self.rules.sample_count() {
+                next.extend_from_slice(self.rules.centre(j));
+                next_sample.push(j);
+            }
+        }
+        // Top up with random parents so the population stays at N (or grows towards it).
+        let parents = self.pop_sample.len();
+        while next_sample.len() < n && parents > 0 {
+            let r = index(&mut self.rng, parents);
+            next.extend_from_slice(&self.pop[r * dims..(r + 1) * dims]);
+            next_sample.push(self.pop_sample[r]);
+        }
+        self.pop = next;
+        self.pop_sample = next_sample;
+        self.generations += 1;
+    }
+
+    /// N children from shuffled pairs of the population, one-point crossover, then mutation.
+    fn breed(&mut self, n: usize, children: &mut Vec<f64>, hints: &mut Vec<usize>) {
+        let dims = self.rules.dims();
+        let size = self.pop_sample.len();
+        let mut perm: Vec<usize> = (0..size).collect();
+        let mut at = size;
+        while hints.len() < n {
+            if at + 1 >= size {
+                shuffle(&mut self.rng, &mut perm);
+                at = 0;
+            }
+            let (a, b) = (perm[at], perm[(at + 1) % size]);
+            at += 2;
+            let cut = if dims > 1 { 1 + index(&mut self.rng, dims - 1) } else { 1 };
+            for (first, second) in [(a, b), (b, a)] {
+                if hints.len() == n {
+                    break;
+                }
+                let start = children.len();
+                children.extend_from_slice(&self.pop[first * dims..first * dims + cut]);
+                children.extend_from_slice(&self.pop[second * dims + cut..(second + 1) * dims]);
+                if self.rng.gen::<f64>() < self.p.rho {
+                    let i = index(&mut self.rng, dims);
+                    children[start + i] = self.rng.gen_range(self.lo[i]..=self.hi[i]);
+                }
+                hints.push(self.pop_sample[first]);
+            }
+        }
+    }
+}
+
+/// Fisher-Yates with u32 draws (the same on every target).
+pub(crate) fn shuffle(rng: &mut ChaCha8Rng, v: &mut [usize]) {
+    for i in (1..v.len()).rev() {
+        v.swap(i, index(rng, i + 1));
+    }
+}
+
+/// Eq. 12's range per dimension: [min_j a_ij - alpha sigma_i, max_j a_ij + alpha sigma_i].
+pub fn initial_range(rules: &Rules) -> (Vec<f64>, Vec<f64>) {
+    let dims = rules.dims();
+    let mut lo = vec![f64::INFINITY; dims];
+    let mut hi = vec![f64::NEG_INFINITY; dims];
+    for j in 0..rules.sample_count() {
+        for (i, &a) in rules.centre(j).iter().enumerate() {
+            lo[i] = lo[i].min(a - rules.width()[i]);
+            hi[i] = hi[i].max(a + rules.width()[i]);
+        }
+    }
+    (lo, hi)
+}
+
+/// What every run reports (the keys `eigengait generate` prints).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Report {
+    pub target: usize,
+    pub accepted: usize,
+    pub generations: usize,
+    pub evaluations: usize,
+    /// Accepted / evaluations.
+    pub acceptance_rate: f64,
+    /// Wall time of the generation alone (the spread figures below are not included).
+    pub seconds: f64,
+    /// Mean Euclidean distance between accepted individuals in score space divided by sigma_i
+    /// per component: over all pairs up to [`ALL_PAIRS_UP_TO`] individuals, else over
+    /// [`PAIR_SAMPLE`] pairs drawn with a fixed seed.
+    pub mean_pairwise_distance: f64,
+    /// How many samples' supports (mu_j > 0) hold at least one accepted individual.
+    pub supports_covered: usize,
+}
+
+/// Up to this many individuals every pair counts in `mean_pairwise_distance`.
+pub const ALL_PAIRS_UP_TO: usize = 2000;
+/// Otherwise this many random pairs.
+pub const PAIR_SAMPLE: usize = 200_000;
+
+impl Report {
+    pub fn new(rules: &Rules, set: &Accepted, target: usize, generations: usize, evaluations: usize, seconds: f64) -> Report {
+        let accepted = set.len();
+        Report {
+            target,
+            accepted,
+            generations,
+            evaluations,
+            acceptance_rate: if evaluations > 0 { accepted as f64 / evaluations as f64 } else { 0.0 },
+            seconds,
+            mean_pairwise_distance: mean_pairwise_distance(rules, set),
+            supports_covered: supports_covered(rules, set),
+        }
+    }
+}
+
+fn mean_pairwise_distance(rules: &Rules, set: &Accepted) -> f64 {
+    let n = set.len();
+    if n < 2 {
+        return 0.0;
+    }
+    // sigma_i = width_i / alpha.
+    let inv_sigma: Vec<f64> = rules.width().iter().map(|w| rules.alpha() / w).collect();
+    let dist = |a: usize, b: usize| {
+        let (x, y) = (set.row(a), set.row(b));
+        x.iter().zip(y).zip(&inv_sigma).map(|((p, q), s)| ((p - q) * s).powi(2)).sum::<f64>().sqrt()
+    };
+    if n <= ALL_PAIRS_UP_TO {
+        let total: f64 = (0..n).flat_map(|a| (a + 1..n).map(move |b| (a, b))).map(|(a, b)| dist(a, b)).sum();
+        return total / (n * (n - 1) / 2) as f64;
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(0x5EED);
+    let mut total = 0.0;
+    for _ in 0..PAIR_SAMPLE {
+        let a = index(&mut rng, n);
+        let b = (a + 1 + index(&mut rng, n - 1)) % n;
+        total += dist(a, b);
+    }
+    total / PAIR_SAMPLE as f64
+}
+
+fn supports_covered(rules: &Rules, set: &Accepted) -> usize {
+    let mut covered = vec![false; rules.sample_count()];
+    for i in 0..set.len() {
+        rules.supports_holding(set.row(i), &mut covered);
+    }
+    covered.iter().filter(|&&c| c).count()
+}

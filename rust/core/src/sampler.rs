@@ -1,1 +1,216 @@
-//! The sigma-multiplier sampler (paper section 3) and the walk-run blend.
+//! The sigma-multiplier sampler (paper section 3) and the walk-run blend, and [`Generator`],
+//! the one entry point the CLI and the WebAssembly facade use for every sampler.
+//!
+//! Sigma multiplier: from an origin (the mean, all scores 0, or each sample's scores a_j), one
+//! individual per chosen component i and sign s: x = origin + s k sigma_i e_i, k in [0, 5]
+//! (sigma units). Individuals are listed origin by origin, component by component, + before -,
+//! and each carries its Y, even Y = 0: the sampler shows where evaluation and motion break
+//! down (near 3 sigma in the paper), it does not select.
+
+use crate::direct::{Blend, Direct};
+use crate::fuzzy::{Evaluation, Rules, DEFAULT_ALPHA, DEFAULT_DIMS};
+use crate::ga::{check_target, Accepted, Ga, GaParams, Report, DEFAULT_POPULATION, DEFAULT_RHO, DEFAULT_THRESHOLD};
+use crate::{Error, Result};
+use serde::{Deserialize, Serialize};
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Method {
+    Ga,
+    Direct,
+    Sigma,
+}
+
+impl Method {
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Ga => "ga",
+            Method::Direct => "direct",
+            Method::Sigma => "sigma",
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum SigmaFrom {
+    Mean,
+    Samples,
+}
+
+/// Every sampler's parameters, as the WebAssembly `Generator` takes them in JSON.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Params {
+    pub method: Method,
+    pub target: usize,
+    pub seed: u64,
+    pub alpha: f64,
+    pub threshold: f64,
+    pub dims: usize,
+    /// Walk-run blend b in [0, 1] (ga and direct); `None` for the plain sampler.
+    pub blend: Option<f64>,
+    /// Sigma multiplier k in [0, 5].
+    pub sigma_k: f64,
+    /// Components moved by the sigma sampler; empty means all `dims`.
+    pub sigma_components: Vec<usize>,
+    pub sigma_from: SigmaFrom,
+    /// GA population size N.
+    pub population: usize,
+}
+
+impl Default for Params {
+    fn default() -> Params {
+        Params {
+            method: Method::Ga,
+            target: 1000,
+            seed: 1,
+            alpha: DEFAULT_ALPHA,
+            threshold: DEFAULT_THRESHOLD,
+            dims: DEFAULT_DIMS,
+            blend: None,
+            sigma_k: 1.0,
+            sigma_components: vec![],
+            sigma_from: SigmaFrom::Mean,
+            population: DEFAULT_POPULATION,
+        }
+    }
+}
+
+impl Params {
+    /// Parses the JSON form, naming the offending field.
+    pub fn from_json(json: &str) -> Result<Params> {
+        serde_json::from_str(json).map_err(|e| Error::param("params", format!("{e}")))
+    }
+}
+
+/// The sigma-multiplier individuals, all listed up front (they are few: origins x components x 2).
+fn sigma_set(rules: &Rules, sigma: &[f64], p: &Params) -> Result<Accepted> {
+    if !(p.sigma_k.is_finite() && (0.0..=5.0).contains(&p.sigma_k)) {
+        return Err(Error::param("sigma_k", format!("must be in [0, 5] (got {})", p.sigma_k)));
+    }
+    let dims = rules.dims();
+    let components: Vec<usize> = if p.sigma_components.is_empty() { (0..dims).collect() } else { p.sigma_components.clone() };
+    if let Some(&c) = components.iter().find(|&&c| c >= dims) {
+        return Err(Error::param("sigma_components", format!("each must be in 0..{dims} (got {c})")));
+    }
+    let origins: Vec<Vec<f64>> = match p.sigma_from {
+        SigmaFrom::Mean => vec![vec![0.0; dims]],
+        SigmaFrom::Samples => (0..rules.sample_count()).map(|j| rules.centre(j).to_vec()).collect(),
+    };
+    let mut set = Accepted::new(dims);
+    'all: for o in &origins {
+        for &c in &components {
+            for s in [1.0, -1.0] {
+                if set.len() >= p.target {
+                    break 'all;
+                }
+                let mut x = o.clone();
+                x[c] += s * p.sigma_k * sigma[c];
+                let e = rules.evaluate(&x)?;
+                set.push(&x, e);
+            }
+        }
+    }
+    Ok(set)
+}
+
+enum Inner {
+    Ga(Box<Ga>),
+    Direct(Box<Direct>),
+    Sigma { rules: Rules, set: Accepted },
+}
+
+/// One run of a sampler over a model's scores, advanced in steps (so a worker can report and cancel).
+pub struct Generator {
+    params: Params,
+    inner: Inner,
+}
+
+impl Generator {
+    /// `scores` m x k row-major and `sigma` k (score units), `is_run[j]` the label of sample j.
+    pub fn new(scores: &[f64], m: usize, k: usize, sigma: &[f64], is_run: &[bool], params: Params) -> Result<Generator> {
+        check_target(params.target)?;
+        let rules = Rules::new(scores, m, k, sigma, params.dims, params.alpha)?;
+        let blend = match params.blend {
+            Some(b) if params.method != Method::Sigma => Some(Blend::new(b, is_run)?),
+            Some(_) => return Err(Error::param("blend", "applies to the ga and direct methods, not sigma")),
+            None => None,
+        };
+        let inner = match params.method {
+            Method::Ga => {
+                let gp = GaParams { target: params.target, seed: params.seed, threshold: params.threshold, population: params.population, rho: DEFAULT_RHO };
+                Inner::Ga(Box::new(Ga::new(rules, gp, blend)?))
+            }
+            Method::Direct => Inner::Direct(Box::new(Direct::new(rules, params.target, params.seed, params.threshold, blend)?)),
+            Method::Sigma => {
+                let set = sigma_set(&rules, sigma, &params)?;
+                Inner::Sigma { rules, set }
+            }
+        };
+        Ok(Generator { params, inner })
+    }
+
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    /// Judges about `max_evaluations` candidates (whole GA generations); true when finished.
+    pub fn step(&mut self, max_evaluations: usize) -> bool {
+        match &mut self.inner {
+            Inner::Ga(g) => g.step(max_evaluations),
+            Inner::Direct(d) => d.step(max_evaluations),
+            Inner::Sigma { .. } => true,
+        }
+    }
+
+    /// Runs to the end.
+    pub fn run(&mut self) {
+        while !self.step(1 << 20) {}
+    }
+
+    pub fn rules(&self) -> &Rules {
+        match &self.inner {
+            Inner::Ga(g) => g.rules(),
+            Inner::Direct(d) => d.rules(),
+            Inner::Sigma { rules, .. } => rules,
+        }
+    }
+
+    pub fn set(&self) -> &Accepted {
+        match &self.inner {
+            Inner::Ga(g) => &g.accepted,
+            Inner::Direct(d) => &d.accepted,
+            Inner::Sigma { set, .. } => set,
+        }
+    }
+
+    pub fn generations(&self) -> usize {
+        match &self.inner {
+            Inner::Ga(g) => g.generations,
+            _ => 0,
+        }
+    }
+
+    pub fn evaluations(&self) -> usize {
+        match &self.inner {
+            Inner::Ga(g) => g.evaluations,
+            Inner::Direct(d) => d.evaluations,
+            Inner::Sigma { set, .. } => set.len(),
+        }
+    }
+
+    /// The run's figures; `seconds` is measured by the caller (there is no clock in bare wasm).
+    pub fn report(&self, seconds: f64) -> Report {
+        Report::new(self.rules(), self.set(), self.params.target, self.generations(), self.evaluations(), seconds)
+    }
+}
+
+impl Accepted {
+    /// Appends without the distinctness check (the sigma sampler lists what it is asked for).
+    pub fn push(&mut self, x: &[f64], e: Evaluation) {
+        self.scores.extend_from_slice(x);
+        self.y.push(e.y);
+        self.sample.push(e.sample);
+    }
+}
