@@ -1,0 +1,113 @@
+//! Entry point: loads the model and WebAssembly, builds the scene, panel and teaching views, and
+//! regenerates the crowd in a worker whenever a parameter changes (debounced, URL kept in step).
+
+import { fetchModel, loadModel, BootError } from './boot';
+import { explainedVariance, readModelTables } from './egm';
+import { EXPORT_CYCLES } from './export';
+import { modeOf } from './generation';
+import { errorText, notify, showFatal } from './errors';
+import { createPanel } from './panel';
+import { crossCheck, generatorParams, parseQuery, toQuery, type Params } from './params';
+import { createPicking } from './pickui';
+import type { Result } from './protocol';
+import { showQuality } from './qualityview';
+import { Runner } from './runner';
+import { createSetsView } from './setsview';
+import { setupTabs } from './tabs';
+import { createInference } from './teaching/inference';
+import { createMembership } from './teaching/membership';
+import { createScatter } from './teaching/scatter';
+import { createScree } from './teaching/scree';
+import { createView } from './view3d';
+
+/** Individuals whose quality figures are computed after each run. */
+const QUALITY_SAMPLE = 32;
+/** Wait after the last edit before regenerating, milliseconds. */
+const DEBOUNCE_MS = 350;
+
+async function start() {
+  const parsed = parseQuery(location.search);
+  const bytes = await fetchModel();
+  const model = await loadModel(bytes);
+  const k = model.componentCount;
+  const d = model.framesPerCycle * (6 + 3 * (model.jointCount - 1)) + 3;
+  const tables = readModelTables(bytes, model.sampleCount, k, d);
+  let params: Params = parsed.params;
+  const messages = [...parsed.messages, ...crossCheck(params, k)];
+  messages.forEach((m) => notify(m, 'warn'));
+  document.getElementById('loading')?.remove();
+
+  const stage = document.getElementById('stage') as HTMLElement;
+  const method = document.getElementById('tab-method') as HTMLElement;
+  const scree = createScree(method, explainedVariance(tables.eigenvalues), () => params.dims);
+  const scatter = createScatter(method, tables);
+  const membership = createMembership(method, tables, () => params.alpha, () => params.dims);
+  const inference = createInference(document.getElementById('tab-character') as HTMLElement, tables, () => params.alpha);
+  const showTab = setupTabs(() => { scree.draw(); scatter.draw(); membership.draw(); inference.draw(); });
+
+  let result: Result | null = null;
+  let resultParams: Params = params;
+  const view = createView(stage, model, (i) => picking.pick(i));
+  const sets = createSetsView(document.getElementById('tab-set') as HTMLElement, (m) => model.bvh(Float64Array.from(m.scores), m.sample, modeOf(m.sample), EXPORT_CYCLES));
+  const picking = createPicking({ model, tables, view, inference, membership, scatter, sets, current: () => (result ? { result, params: resultParams } : null), showTab });
+
+  const applyLook = () => {
+    view.crowd.setCount(params.crowd);
+    view.crowd.setColorMode(params.color);
+  };
+  const runner = new Runner(new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' }), bytes, {
+    onProgress: (p) => scatter.add(p.newPoints),
+    onResult: (r) => {
+      if (r.y.length === 0) {
+        notify('this run accepted no individuals (try a larger alpha or a lower threshold); the previous crowd stays', 'warn');
+        return;
+      }
+      try {
+        view.crowd.setIndividuals(r.scores, r.sample, r.y, r.dims);
+        applyLook();
+      } catch (e) {
+        notify(`the crowd could not show this result: ${errorText(e)}; the previous crowd stays`, 'error');
+        return;
+      }
+      if (!result) view.frameCrowd(params.crowd);
+      result = r;
+      resultParams = { ...params, comps: [...params.comps] };
+      showQuality(r, resultParams);
+      picking.pick(null);
+      generation.done++;
+    },
+    onError: (msg) => notify(`generation failed: ${msg}. The last good crowd stays.`, 'error'),
+    onCancelled: () => {},
+  });
+
+  const generation = { started: 0, done: 0 };
+  const regenerate = () => {
+    scatter.clear();
+    runner.run(generatorParams(params), QUALITY_SAMPLE);
+    generation.started++;
+  };
+  let timer: ReturnType<typeof setTimeout> | undefined;
+  const generatorKeys: (keyof Params)[] = ['alpha', 'threshold', 'dims', 'target', 'seed', 'gait', 'mix', 'method', 'k', 'comps', 'from'];
+  createPanel(document.getElementById('gui') as HTMLElement, params, k, (next) => {
+    const needsRun = generatorKeys.some((key) => JSON.stringify(next[key]) !== JSON.stringify(params[key]));
+    params = next;
+    history.replaceState(null, '', `${location.pathname}${toQuery(params)}${location.hash}`);
+    scree.draw(); membership.draw();
+    if (!needsRun) { if (result) applyLook(); view.frameCrowd(params.crowd); }
+    if (!needsRun) return;
+    clearTimeout(timer);
+    timer = setTimeout(regenerate, DEBOUNCE_MS);
+  });
+  view.frameCrowd(params.crowd);
+  // Handles for the browser tests and for people poking at the page from the console.
+  Object.assign(window, { eigengait: { view, generation, params: () => params, picking, runner } });
+  await runner.whenReady();
+  regenerate();
+}
+
+start().catch((e) => {
+  document.getElementById('loading')?.remove();
+  if (e instanceof BootError) showFatal(e.headline, e.message);
+  else showFatal('Eigengait could not start', errorText(e));
+  console.warn(e);
+});

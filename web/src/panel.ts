@@ -1,0 +1,78 @@
+//! The control panel (lil-gui): every parameter of params.ts, each edit checked against the same
+//! ranges as the URL (clamped or refused with a visible message) before it reaches the app.
+
+import GUI, { type Controller } from 'lil-gui';
+import { checkParam, crossCheck, SPECS, type Params } from './params';
+import { notify } from './errors';
+
+export interface Panel {
+  gui: GUI;
+  /** Shows new values (after a URL change or a model limit) without firing onChange. */
+  set(p: Params): void;
+}
+
+type Editable = Omit<Params, 'comps'> & { comps: string };
+
+function numberRange(c: Controller, name: keyof Params, step?: number): Controller {
+  const s = SPECS[name];
+  if (s.kind === 'number') c.min(s.min).max(s.max).step(step ?? (s.integer ? 1 : 0.01));
+  return c;
+}
+
+/** `onChange` gets a complete, valid parameter set whenever an edit is accepted. */
+export function createPanel(container: HTMLElement, initial: Params, componentCount: number, onChange: (p: Params) => void): Panel {
+  let current: Params = { ...initial, comps: [...initial.comps] };
+  const ui: Editable = { ...current, comps: current.comps.join(',') };
+  const gui = new GUI({ container, title: 'Eigengait controls' });
+  const gen = gui.addFolder('Generation');
+  const sigma = gui.addFolder('Sigma-multiplier sampler');
+  const crowd = gui.addFolder('Crowd');
+  const controllers: Partial<Record<keyof Params, Controller>> = {};
+  const showSigma = () => sigma.show(ui.method === 'sigma');
+
+  const accept = (name: keyof Params) => (value: unknown) => {
+    const r = checkParam(name, value, current[name]);
+    const next: Params = { ...current, comps: [...current.comps], [name]: r.value };
+    const messages = r.message ? [r.message] : [];
+    messages.push(...crossCheck(next, componentCount));
+    messages.forEach((m) => notify(m, 'warn'));
+    current = next;
+    panel.set(current);
+    showSigma();
+    onChange({ ...current, comps: [...current.comps] });
+  };
+  const add = (folder: GUI, name: keyof Params, label: string, options?: Record<string, string>, step?: number) => {
+    const c = options ? folder.add(ui, name, options) : numberRange(folder.add(ui, name), name, step);
+    c.name(label);
+    // Sliders and text boxes report every keystroke; act when the edit is finished.
+    c.onFinishChange(accept(name));
+    controllers[name] = c;
+  };
+
+  add(gen, 'method', 'generation mode', { 'fuzzy GA (paper)': 'ga', 'direct sampler': 'direct', 'raw sigma multiples': 'sigma' });
+  add(gen, 'alpha', 'alpha (rule width, sigmas)');
+  add(gen, 'threshold', 'selection threshold Y', undefined, 0.001);
+  add(gen, 'dims', 'dimensions varied');
+  add(gen, 'target', 'target count');
+  add(gen, 'seed', 'seed');
+  add(gen, 'gait', 'walk / run', { 'walk and run': 'any', walk: 'walk', run: 'run', 'blend walk-run': 'blend' });
+  add(gen, 'mix', 'blend (0 walk, 1 run)');
+  add(sigma, 'k', 'k (sigmas)', undefined, 0.1);
+  add(sigma, 'comps', 'components moved (0-based)');
+  add(sigma, 'from', 'start from', { 'the samples': 'samples', 'the mean': 'mean' });
+  add(crowd, 'crowd', 'crowd size');
+  add(crowd, 'color', 'colour by', { variety: 'variety', 'Y (natural → broken)': 'y' });
+  controllers.dims?.max(Math.min(componentCount, (SPECS.dims as { max: number }).max));
+  showSigma();
+
+  const panel: Panel = {
+    gui,
+    set(p: Params) {
+      current = { ...p, comps: [...p.comps] };
+      Object.assign(ui, current, { comps: current.comps.join(',') });
+      for (const c of Object.values(controllers)) c?.updateDisplay();
+      showSigma();
+    },
+  };
+  return panel;
+}

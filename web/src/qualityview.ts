@@ -1,0 +1,34 @@
+//! The crowd-quality box over the scene: the core's naturalness figures (foot skating,
+//! penetration, joint range...) averaged over a sample of the crowd, and the run's report.
+
+import type { Result } from './protocol';
+import type { Params } from './params';
+
+function fmt(v: number): string {
+  if (v === 0) return '0';
+  const a = Math.abs(v);
+  return a >= 1000 || a < 0.001 ? v.toExponential(2) : v.toPrecision(3);
+}
+
+/** "foot_skating.mean_m" -> "foot skating mean (m)": the core's unit suffixes made readable. */
+export function figureLabel(key: string): string {
+  const units: Record<string, string> = { m: 'm', cm: 'cm', mm: 'mm', deg: '°', rad: 'rad', s: 's', m_per_s: 'm/s', frac: 'fraction', pct: '%' };
+  const parts = key.replace(/\./g, ' ').split('_');
+  let unit = '';
+  for (const [suffix, u] of Object.entries(units).sort((a, b) => b[0].length - a[0].length)) {
+    const tail = suffix.split('_');
+    if (parts.length > tail.length && parts.slice(-tail.length).join('_') === suffix) { unit = ` (${u})`; parts.splice(-tail.length); break; }
+  }
+  return parts.join(' ') + unit;
+}
+
+export function showQuality(r: Result, p: Params): void {
+  const body = document.getElementById('quality-body') as HTMLElement;
+  const rows = Object.entries(r.quality).map(([k, v]) => `<tr><td>${figureLabel(k)}</td><td class="v">${fmt(v)}</td></tr>`);
+  const yMean = r.y.length ? r.y.reduce((s, v) => s + v, 0) / r.y.length : 0;
+  const yMin = r.y.length ? r.y.reduce((s, v) => Math.min(s, v), 1) : 0;
+  const method = p.method === 'sigma' ? `raw sigma multiples, k = ${p.k}` : p.method === 'ga' ? 'fuzzy GA' : 'direct sampler';
+  body.innerHTML = `<div>${method}: ${r.y.length} gaits, ${String(r.report.generations ?? '?')} generations, ${String(r.report.evaluations ?? '?')} evaluations</div>`
+    + `<div>Y mean ${yMean.toFixed(3)}, lowest ${yMin.toFixed(3)} (0 = nothing like a real gait)</div>`
+    + `<table id="quality-table">${rows.join('')}</table><div class="muted">figures: mean over ${r.qualityCount} gaits spread through the crowd</div>`;
+}

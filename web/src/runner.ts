@@ -1,0 +1,88 @@
+//! The page's side of the generation worker: starts a run per parameter change (cancelling the
+//! one before), shows its progress bar and cancel button, and hands back only complete results,
+//! so a failed or cancelled run leaves the last good crowd in place.
+
+import type { FromWorker, Progress, Result } from './protocol';
+
+export interface RunnerHooks {
+  onProgress(p: Progress): void;
+  onResult(r: Result): void;
+  /** A run (id) or the worker itself (id null) failed. */
+  onError(message: string, id: number | null): void;
+  onCancelled(id: number): void;
+}
+
+export class Runner {
+  private nextId = 1;
+  private active = 0;
+  private readonly ready: Promise<{ componentCount: number; sampleCount: number }>;
+  private readonly status = document.getElementById('status') as HTMLElement;
+  private readonly bar = document.getElementById('progress') as HTMLProgressElement;
+  private readonly text = document.getElementById('status-text') as HTMLElement;
+
+  constructor(private readonly worker: Worker, modelBytes: Uint8Array, private readonly hooks: RunnerHooks) {
+    let resolveReady: (v: { componentCount: number; sampleCount: number }) => void = () => {};
+    let rejectReady: (e: Error) => void = () => {};
+    this.ready = new Promise((res, rej) => { resolveReady = res; rejectReady = rej; });
+    worker.onmessage = (ev: MessageEvent<FromWorker>) => {
+      const m = ev.data;
+      if (m.type === 'ready') resolveReady(m);
+      else if (m.type === 'error' && m.id === null) { rejectReady(new Error(m.message)); this.fail(m.message, null); }
+      else this.handle(m);
+    };
+    worker.onerror = (ev) => {
+      ev.preventDefault();
+      const msg = `the generation worker crashed: ${ev.message || 'unknown error'}`;
+      rejectReady(new Error(msg));
+      this.fail(msg, this.active || null);
+    };
+    const copy = modelBytes.slice().buffer;
+    worker.postMessage({ type: 'init', model: copy }, [copy]);
+    (document.getElementById('cancel') as HTMLButtonElement).addEventListener('click', () => this.cancel());
+  }
+
+  /** Resolves once the worker has its model; rejects when it could not load it. */
+  whenReady() { return this.ready; }
+
+  get running(): boolean { return this.active !== 0; }
+
+  run(params: Record<string, unknown>, qualitySample: number): number {
+    this.cancel();
+    const id = this.nextId++;
+    this.active = id;
+    this.bar.value = 0;
+    this.text.textContent = 'generating…';
+    this.status.hidden = false;
+    this.worker.postMessage({ type: 'run', id, params, qualitySample });
+    return id;
+  }
+
+  cancel(): void {
+    if (this.active === 0) return;
+    this.worker.postMessage({ type: 'cancel', id: this.active });
+    this.hooks.onCancelled(this.active);
+    this.active = 0;
+    this.status.hidden = true;
+  }
+
+  private handle(m: FromWorker) {
+    if (!('id' in m) || m.id !== this.active) return; // a run that was replaced or cancelled
+    if (m.type === 'progress') {
+      this.bar.value = m.target > 0 ? m.accepted / m.target : 0;
+      this.text.textContent = `generating: ${m.accepted} of ${m.target} accepted, generation ${m.generations}`;
+      this.hooks.onProgress(m);
+    } else if (m.type === 'done') {
+      this.active = 0;
+      this.status.hidden = true;
+      this.hooks.onResult(m);
+    } else if (m.type === 'error') {
+      this.fail(m.message, m.id);
+    }
+  }
+
+  private fail(message: string, id: number | null) {
+    this.active = 0;
+    this.status.hidden = true;
+    this.hooks.onError(message, id);
+  }
+}

@@ -1,0 +1,65 @@
+//! Teaching view: the real samples and the generated individuals on the first two principal
+//! components, filling in live while the generator runs.
+
+import type { ModelTables } from '../egm';
+import { COLORS, frame, gaitColor, legend, section } from './chart';
+
+export function createScatter(parent: HTMLElement, t: ModelTables) {
+  const v = section(parent, 'Real gaits and new ones',
+    'Every dot is one whole gait cycle, placed by its scores on the first two principal components. Big dots are the real CMU walks and runs; small green dots are the new gaits, appearing as the generator accepts them. The fuzzy rules only accept points near a real sample in every direction, so the new gaits fill the space around the real ones instead of wandering off.',
+    'teaching-scatter');
+  let points = new Float64Array(1024);
+  let count = 0;
+  let picked: [number, number] | null = null;
+  const sx = (j: number) => t.scores[j * t.componentCount];
+  const sy = (j: number) => t.scores[j * t.componentCount + (t.componentCount > 1 ? 1 : 0)];
+
+  const draw = () => {
+    let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
+    const grow = (x: number, y: number) => { x0 = Math.min(x0, x); x1 = Math.max(x1, x); y0 = Math.min(y0, y); y1 = Math.max(y1, y); };
+    for (let j = 0; j < t.sampleCount; j++) grow(sx(j), sy(j));
+    for (let i = 0; i < count; i++) grow(points[2 * i], points[2 * i + 1]);
+    const mx = (x1 - x0) * 0.08 || 1, my = (y1 - y0) * 0.08 || 1;
+    const f = frame(v.canvas, x0 - mx, x1 + mx, y0 - my, y1 + my, 'PC1 score', 'PC2 score');
+    const { ctx } = f;
+    ctx.fillStyle = COLORS.generated;
+    for (let i = 0; i < count; i++) ctx.fillRect(f.px(points[2 * i]) - 1.5, f.py(points[2 * i + 1]) - 1.5, 3, 3);
+    for (let j = 0; j < t.sampleCount; j++) {
+      ctx.fillStyle = gaitColor(t.samples[j].gait);
+      ctx.beginPath(); ctx.arc(f.px(sx(j)), f.py(sy(j)), 5, 0, Math.PI * 2); ctx.fill();
+      ctx.strokeStyle = '#fff'; ctx.stroke();
+    }
+    if (picked) {
+      ctx.strokeStyle = COLORS.mark; ctx.lineWidth = 2.5;
+      ctx.beginPath(); ctx.arc(f.px(picked[0]), f.py(picked[1]), 8, 0, Math.PI * 2); ctx.stroke();
+    }
+    legend(f, [['walk', COLORS.walk], ['run', COLORS.run], [`generated (${count})`, COLORS.generated]]);
+  };
+
+  let queued = false;
+  const redrawSoon = () => {
+    if (queued) return;
+    queued = true;
+    requestAnimationFrame(() => { queued = false; draw(); });
+  };
+
+  return {
+    root: v.root,
+    draw,
+    clear() { count = 0; redrawSoon(); },
+    /** Appends interleaved (PC1, PC2) pairs. */
+    add(newPoints: Float64Array) {
+      const n = newPoints.length / 2;
+      if ((count + n) * 2 > points.length) {
+        const bigger = new Float64Array(Math.max(points.length * 2, (count + n) * 2));
+        bigger.set(points.subarray(0, count * 2));
+        points = bigger;
+      }
+      points.set(newPoints, count * 2);
+      count += n;
+      redrawSoon();
+    },
+    get count() { return count; },
+    pick(p: [number, number] | null) { picked = p; redrawSoon(); },
+  };
+}

@@ -1,0 +1,98 @@
+//! The 3D view around the crowd: renderer, default camera, orbit controls, resizing, the
+//! animation loop, click-to-pick (a click, not an orbit drag) and following one character.
+
+import * as THREE from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { createCrowd, type Crowd, type CrowdModel } from './crowd/index';
+
+export type { Crowd };
+
+export interface View3D {
+  renderer: THREE.WebGLRenderer;
+  camera: THREE.PerspectiveCamera;
+  crowd: Crowd;
+  frames: () => number;
+  /** Follows character i with the camera, or stops following (null). */
+  follow(i: number | null): void;
+  /** Pixel position (relative to the canvas) of character i's chest, for tests and labels. */
+  screenOf(i: number): [number, number] | null;
+  /** Makes the default camera frame a crowd of this many characters. */
+  frameCrowd(count: number): void;
+}
+
+export function createView(stage: HTMLElement, model: CrowdModel, onPick: (i: number | null) => void): View3D {
+  const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(Math.min(2, window.devicePixelRatio || 1));
+  renderer.domElement.className = 'scene';
+  stage.prepend(renderer.domElement);
+  const scene = new THREE.Scene();
+  scene.background = new THREE.Color(0xcfd8e3);
+  scene.fog = new THREE.Fog(0xcfd8e3, 60, 160);
+  const camera = new THREE.PerspectiveCamera(45, 1, 0.1, 400);
+  const controls = new OrbitControls(camera, renderer.domElement);
+  controls.enableDamping = true;
+  controls.maxPolarAngle = Math.PI * 0.49;
+  controls.target.set(0, 0.9, 0);
+  const crowd = createCrowd({ renderer, scene, model });
+
+  const resize = () => {
+    const w = stage.clientWidth || 640, h = stage.clientHeight || 480;
+    renderer.setSize(w, h, false);
+    camera.aspect = w / h;
+    camera.updateProjectionMatrix();
+  };
+  new ResizeObserver(resize).observe(stage);
+  resize();
+
+  let following: number | null = null;
+  let frames = 0;
+  let last = performance.now();
+  const chest = new THREE.Vector3();
+  const tick = () => {
+    const now = performance.now();
+    // Long pauses (a hidden tab) should not make everyone jump ahead.
+    const dt = Math.min(0.1, (now - last) / 1000);
+    last = now;
+    crowd.update(dt);
+    if (following !== null) {
+      crowd.worldPosition(following, chest);
+      chest.y += 0.3;
+      camera.position.add(chest.clone().sub(controls.target));
+      controls.target.copy(chest);
+    }
+    controls.update();
+    renderer.render(scene, camera);
+    frames++;
+    requestAnimationFrame(tick);
+  };
+  requestAnimationFrame(tick);
+
+  // A click picks; a drag (orbiting) does not.
+  let down: [number, number] | null = null;
+  renderer.domElement.addEventListener('pointerdown', (e) => { down = [e.clientX, e.clientY]; });
+  renderer.domElement.addEventListener('pointerup', (e) => {
+    if (!down || Math.hypot(e.clientX - down[0], e.clientY - down[1]) > 5) return;
+    const r = renderer.domElement.getBoundingClientRect();
+    const hit = crowd.pick(((e.clientX - r.left) / r.width) * 2 - 1, -((e.clientY - r.top) / r.height) * 2 + 1, camera);
+    onPick(hit < 0 ? null : hit);
+  });
+
+  return {
+    renderer, camera, crowd, frames: () => frames,
+    follow(i) { following = i; },
+    screenOf(i) {
+      if (i < 0 || i >= crowd.stats().characters) return null;
+      const v = crowd.worldPosition(i, new THREE.Vector3()).add(new THREE.Vector3(0, 0.25, 0)).project(camera);
+      if (v.z > 1) return null;
+      const r = renderer.domElement.getBoundingClientRect();
+      return [((v.x + 1) / 2) * r.width, ((1 - v.y) / 2) * r.height];
+    },
+    frameCrowd(count) {
+      // The plaza grows with the square root of the crowd; stand back far enough to see most of it.
+      const radius = Math.max(6, Math.min(crowd.extent() || Infinity, Math.sqrt(count) * 1.2));
+      camera.position.set(radius * 0.9, radius * 0.55 + 2, radius * 1.1);
+      controls.target.set(0, 0.9, 0);
+      controls.update();
+    },
+  };
+}
