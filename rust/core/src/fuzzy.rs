@@ -16,9 +16,12 @@
 //! the current best distance are touched at all. Nothing is approximated: the result equals the
 //! literal equations (tests compare with a naive implementation). Ties go to the lowest j.
 //!
-//! Layout: `centres` holds a_ij / w_i, one row of `dims` values per sample in the order of their
-//! dimension-0 centre (row r is sample `order[r]`), so the inner loop is a contiguous
-//! subtract-abs-max that compilers vectorise.
+//! Layout: samples sorted on their dimension-0 centre (sorted row r is sample `order[r]`) are
+//! grouped in tiles of LANES = 8; `tiles` holds, per tile and per dimension i, the 8 normalised
+//! centres a_ij / w_i side by side (index (tile * dims + i) * 8 + lane; padding lanes hold 1e300).
+//! The inner loop is then one subtract-abs-max over 8 lanes per dimension, which compilers
+//! vectorise (SSE2/AVX natively, simd128 in WebAssembly), and a whole tile is dropped when all its
+//! lanes exceed the best distance so far.
 
 use crate::{Error, Result};
 
@@ -26,6 +29,22 @@ use crate::{Error, Result};
 pub const DEFAULT_DIMS: usize = 20;
 /// The paper's provisional membership width factor.
 pub const DEFAULT_ALPHA: f64 = 2.0;
+
+/// Samples per tile: one vector of LANES lanes per dimension.
+const LANES: usize = 8;
+/// Centre value of the padding lanes of the last tile: never within reach of any point.
+const PAD: f64 = 1e300;
+
+/// Lane-wise max(d, |u - c|), written with comparisons (not f64::max) so that it compiles to
+/// vector subtract, and-not (abs) and max instructions.
+#[inline(always)]
+fn lane_max(mut d: [f64; LANES], c: &[f64; LANES], u: f64) -> [f64; LANES] {
+    for l in 0..LANES {
+        let v = (u - c[l]).abs();
+        d[l] = if v > d[l] { v } else { d[l] };
+    }
+    d
+}
 
 /// The result of equations 6-9 for one score vector.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -46,9 +65,11 @@ pub struct Rules {
     width: Vec<f64>,
     /// 1 / width, `dims` values.
     inv_width: Vec<f64>,
-    /// Normalised centres a_ij / w_i, m rows of `dims`, sorted on column 0.
-    centres: Vec<f64>,
-    /// Row r of `centres` is sample `order[r]`; sample j is row `rank[j]`.
+    /// Normalised centres a_ij / w_i in tiles of LANES samples (see the module doc).
+    tiles: Vec<f64>,
+    /// Each tile's smallest and largest normalised dimension-0 centre.
+    tile_c0: Vec<(f64, f64)>,
+    /// Sorted row r is sample `order[r]`; sample j is row `rank[j]`.
     order: Vec<usize>,
     rank: Vec<usize>,
     /// Raw scores a_ij, m rows of `dims`, in sample order (for the teaching view and samplers).
@@ -95,15 +116,22 @@ impl Rules {
         let raw: Vec<f64> = (0..m).flat_map(|j| scores[j * k..j * k + dims].iter().copied()).collect();
         let mut order: Vec<usize> = (0..m).collect();
         order.sort_by(|&a, &b| raw[a * dims].total_cmp(&raw[b * dims]).then(a.cmp(&b)));
-        let centres = order
-            .iter()
-            .flat_map(|&j| raw[j * dims..(j + 1) * dims].iter().zip(&inv_width).map(|(a, iw)| a * iw))
-            .collect();
+        let n_tiles = m.div_ceil(LANES);
+        let mut tiles = vec![PAD; n_tiles * dims * LANES];
+        let mut tile_c0 = vec![(f64::INFINITY, f64::NEG_INFINITY); n_tiles];
+        for (r, &j) in order.iter().enumerate() {
+            let (t, l) = (r / LANES, r % LANES);
+            for i in 0..dims {
+                tiles[(t * dims + i) * LANES + l] = raw[j * dims + i] * inv_width[i];
+            }
+            let c0 = raw[j * dims] * inv_width[0];
+            tile_c0[t] = (tile_c0[t].0.min(c0), tile_c0[t].1.max(c0));
+        }
         let mut rank = vec![0; m];
         for (r, &j) in order.iter().enumerate() {
             rank[j] = r;
         }
-        Ok(Rules { m, dims, alpha, width, inv_width, centres, order, rank, scores: raw })
+        Ok(Rules { m, dims, alpha, width, inv_width, tiles, tile_c0, order, rank, scores: raw })
     }
 
     pub fn sample_count(&self) -> usize {
@@ -155,38 +183,35 @@ impl Rules {
 
     /// Fast path for the samplers, on an already checked vector: `None` when Y < `threshold`
     /// (then Y is not computed exactly); otherwise the exact evaluation. `u` is scratch space of
-    /// `dims` values; `hint` is a sample likely to be near (the parent's winner), tried first.
+    /// `dims` values; `hint` is a sample likely to be near (the parent's winner), tried first so
+    /// that the tiles after it can be dropped early.
     pub(crate) fn judge(&self, x: &[f64], u: &mut [f64], hint: Option<usize>, threshold: f64) -> Option<Evaluation> {
-        for ((ui, xi), iw) in u.iter_mut().zip(x).zip(&self.inv_width) {
-            *ui = xi * iw;
-        }
+        self.normalise(x, u);
         // Distances strictly below 1 give Y > 0; a margin of a few ulps keeps the pruning from
         // dropping a sample whose Y rounds to exactly the threshold.
         let limit = if threshold > 0.0 { (1.0 - threshold) * (1.0 + 1e-12) } else { 1.0 };
         let mut best = limit;
         let mut best_j = usize::MAX;
         if let Some(h) = hint.filter(|&h| h < self.m) {
-            let d = self.distance(u, self.rank[h], best);
+            let d = self.distance(u, self.rank[h]);
             if d <= best {
                 best = d;
                 best_j = h;
             }
         }
-        let u0 = u[0];
-        let lo = self.first_row_at_least(u0 - best);
-        for r in lo..self.m {
-            let c0 = self.centres[r * self.dims];
-            if c0 - u0 > best {
-                break;
-            }
-            let j = self.order[r];
-            if j == best_j {
+        for t in 0..self.tile_c0.len() {
+            let Some(d) = self.tile_distances(u, t, best) else {
+                if self.tile_c0[t].0 - u[0] > best {
+                    break; // tiles are sorted on dimension 0: the rest are farther still
+                }
                 continue;
-            }
-            let d = self.distance(u, r, best);
-            if d < best || (d == best && j < best_j) {
-                best = d;
-                best_j = j;
+            };
+            for (l, &dl) in d.iter().enumerate() {
+                let Some(&j) = self.order.get(t * LANES + l) else { break };
+                if j != best_j && (dl < best || (dl == best && j < best_j)) {
+                    best = dl;
+                    best_j = j;
+                }
             }
         }
         if best_j == usize::MAX {
@@ -199,65 +224,62 @@ impl Rules {
         Some(Evaluation { y, sample: Some(best_j) })
     }
 
-    /// How many rules' boxes d_j <= `bound` contain the normalised point `u` (for the direct sampler).
+    /// How many rules' boxes d_j <= `bound` hold `x` (for the direct sampler).
     pub(crate) fn count_within(&self, x: &[f64], u: &mut [f64], bound: f64) -> usize {
-        for ((ui, xi), iw) in u.iter_mut().zip(x).zip(&self.inv_width) {
-            *ui = xi * iw;
-        }
-        let lo = self.first_row_at_least(u[0] - bound);
-        (lo..self.m)
-            .take_while(|&r| self.centres[r * self.dims] - u[0] <= bound)
-            .filter(|&r| self.distance(u, r, bound) <= bound)
-            .count()
+        self.normalise(x, u);
+        (0..self.tile_c0.len())
+            .filter_map(|t| self.tile_distances(u, t, bound).map(|d| (t, d)))
+            .map(|(t, d)| (0..LANES).filter(|&l| t * LANES + l < self.m && d[l] <= bound).count())
+            .sum()
     }
 
     /// Marks in `covered` (sample order) every rule whose support holds `x` (mu_j > 0).
     pub fn supports_holding(&self, x: &[f64], covered: &mut [bool]) {
-        let u: Vec<f64> = x.iter().zip(&self.inv_width).map(|(a, b)| a * b).collect();
-        let lo = self.first_row_at_least(u[0] - 1.0);
-        for r in lo..self.m {
-            if self.centres[r * self.dims] - u[0] >= 1.0 {
-                break;
-            }
-            if self.distance(&u, r, 1.0) < 1.0 {
-                covered[self.order[r]] = true;
+        let mut u = vec![0.0; self.dims];
+        self.normalise(x, &mut u);
+        for t in 0..self.tile_c0.len() {
+            if let Some(d) = self.tile_distances(&u, t, 1.0) {
+                for (l, &dl) in d.iter().enumerate() {
+                    if dl < 1.0 && t * LANES + l < self.m {
+                        covered[self.order[t * LANES + l]] = true;
+                    }
+                }
             }
         }
     }
 
-    /// Chebyshev distance from `u` to row `r`, or any value > `stop` once it exceeds `stop`.
+    fn normalise(&self, x: &[f64], u: &mut [f64]) {
+        for ((ui, xi), iw) in u.iter_mut().zip(x).zip(&self.inv_width) {
+            *ui = xi * iw;
+        }
+    }
+
+    /// The Chebyshev distances from `u` to the LANES samples of tile `t`, or `None` once every
+    /// lane exceeds `stop` (checked every 4 dimensions) or the tile's dimension-0 range does.
     #[inline]
-    fn distance(&self, u: &[f64], r: usize, stop: f64) -> f64 {
-        let c = &self.centres[r * self.dims..(r + 1) * self.dims];
-        let mut d = 0.0f64;
-        // Chunks of 4 let the compiler vectorise while still exiting early.
-        let mut cu = u.chunks_exact(4);
-        let mut cc = c.chunks_exact(4);
-        for (a, b) in (&mut cu).zip(&mut cc) {
-            let m0 = (a[0] - b[0]).abs().max((a[1] - b[1]).abs());
-            let m1 = (a[2] - b[2]).abs().max((a[3] - b[3]).abs());
-            d = d.max(m0.max(m1));
-            if d > stop {
-                return d;
+    fn tile_distances(&self, u: &[f64], t: usize, stop: f64) -> Option<[f64; LANES]> {
+        let (c0min, c0max) = self.tile_c0[t];
+        if c0min - u[0] > stop || u[0] - c0max > stop {
+            return None;
+        }
+        let tile = &self.tiles[t * self.dims * LANES..(t + 1) * self.dims * LANES];
+        let mut d = [0.0f64; LANES];
+        for (block, ub) in tile.chunks(4 * LANES).zip(u.chunks(4)) {
+            for (c, &ui) in block.chunks_exact(LANES).zip(ub) {
+                let c: &[f64; LANES] = c.try_into().expect("tile rows hold LANES values");
+                d = lane_max(d, c, ui);
+            }
+            if d.iter().fold(f64::INFINITY, |a, &b| if b < a { b } else { a }) > stop {
+                return None;
             }
         }
-        for (a, b) in cu.remainder().iter().zip(cc.remainder()) {
-            d = d.max((a - b).abs());
-        }
-        d
+        Some(d)
     }
 
-    /// First sorted row whose dimension-0 centre is >= `v`.
-    fn first_row_at_least(&self, v: f64) -> usize {
-        let (mut lo, mut hi) = (0, self.m);
-        while lo < hi {
-            let mid = (lo + hi) / 2;
-            if self.centres[mid * self.dims] < v {
-                lo = mid + 1;
-            } else {
-                hi = mid;
-            }
-        }
-        lo
+    /// The full Chebyshev distance from `u` to sorted row `r`.
+    fn distance(&self, u: &[f64], r: usize) -> f64 {
+        let (t, l) = (r / LANES, r % LANES);
+        let base = t * self.dims * LANES + l;
+        u.iter().enumerate().map(|(i, ui)| (ui - self.tiles[base + i * LANES]).abs()).fold(0.0, f64::max)
     }
 }

@@ -1,0 +1,84 @@
+//! The sigma-multiplier sampler (each individual a known move from its origin, with its own
+//! rule's membership falling as 1 - k / alpha) and the walk-run blend (acceptance measured
+//! per b, every kept individual judged by the unchanged evaluation).
+
+#[path = "sampler_support/mod.rs"]
+mod support;
+
+use eigengait_core::sampler::{Generator, Method, Params, SigmaFrom};
+
+fn generate(p: Params) -> Generator {
+    let s = support::cmu_sized(7);
+    let mut g = Generator::new(&s.scores, s.m, s.k, &s.sigma, &s.is_run, p).unwrap();
+    g.run();
+    g
+}
+
+#[test]
+fn sigma_moves_one_component_by_k_sigma() {
+    let s = support::cmu_sized(7);
+    for k in [0.0, 1.0, 2.5, 5.0] {
+        let p = Params { method: Method::Sigma, sigma_k: k, sigma_from: SigmaFrom::Samples, sigma_components: vec![0, 3], target: 1_000_000, ..Default::default() };
+        let g = generate(p);
+        let set = g.set();
+        assert_eq!(set.len(), s.m * 2 * 2);
+        for i in 0..set.len() {
+            let (j, c, sign) = (i / 4, [0, 3][(i / 2) % 2], if i % 2 == 0 { 1.0 } else { -1.0 });
+            let x = set.row(i);
+            for (d, &v) in x.iter().enumerate() {
+                let a = s.scores[j * s.k + d];
+                let want = if d == c { a + sign * k * s.sigma[c] } else { a };
+                assert!((v - want).abs() < 1e-9, "individual {i} component {d}");
+            }
+            // The origin's own rule gives max(0, 1 - k / alpha); Y is at least that.
+            let own = g.rules().fitness_all(x).unwrap()[j];
+            assert!((own - (1.0f64 - k / 2.0).max(0.0)).abs() < 1e-9, "k {k}: mu_own {own}");
+            assert!(set.y[i] >= own - 1e-12);
+        }
+    }
+    let mean = generate(Params { method: Method::Sigma, sigma_k: 3.0, ..Default::default() });
+    assert_eq!(mean.set().len(), 40);
+    let capped = generate(Params { method: Method::Sigma, sigma_k: 3.0, target: 7, ..Default::default() });
+    assert_eq!(capped.set().len(), 7);
+}
+
+#[test]
+fn sigma_refuses_bad_parameters() {
+    let s = support::cmu_sized(7);
+    for (p, word) in [
+        (Params { method: Method::Sigma, sigma_k: 5.5, ..Default::default() }, "[0, 5]"),
+        (Params { method: Method::Sigma, sigma_components: vec![20], ..Default::default() }, "0..20"),
+        (Params { method: Method::Sigma, blend: Some(0.5), ..Default::default() }, "blend"),
+        (Params { method: Method::Direct, blend: Some(1.5), ..Default::default() }, "[0, 1]"),
+    ] {
+        let e = Generator::new(&s.scores, s.m, s.k, &s.sigma, &s.is_run, p).err().expect("refused").to_string();
+        assert!(e.contains(word), "{e}");
+    }
+}
+
+#[test]
+fn blend_keeps_only_natural_individuals_and_reports_acceptance() {
+    let s = support::cmu_sized(7);
+    let mut rates = vec![];
+    for b in [0.0, 0.25, 0.5, 0.75, 1.0] {
+        let g = generate(Params { method: Method::Direct, blend: Some(b), target: 500, ..Default::default() });
+        for i in 0..g.set().len() {
+            assert!(g.rules().evaluate(g.set().row(i)).unwrap().y >= 0.01);
+        }
+        let r = g.report(0.0);
+        println!("blend b {b}: acceptance {:.4} ({} of {})", r.acceptance_rate, r.accepted, r.evaluations);
+        rates.push(r.acceptance_rate);
+        let runs = (0..g.set().len()).filter(|&i| s.is_run[g.set().sample[i].unwrap()]).count();
+        // At the ends the winners are of the blend's own kind.
+        if b == 0.0 {
+            assert!(runs * 10 < g.set().len(), "b 0: {runs} runs");
+        }
+        if b == 1.0 {
+            assert!(runs * 10 > 9 * g.set().len(), "b 1: {runs} runs");
+        }
+    }
+    // The middle is the hardest place to be natural.
+    assert!(rates[2] < rates[0] && rates[2] < rates[4], "{rates:?}");
+    let ga = generate(Params { method: Method::Ga, blend: Some(0.25), target: 2000, ..Default::default() });
+    assert_eq!(ga.set().len(), 2000);
+}
