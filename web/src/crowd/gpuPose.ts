@@ -1,0 +1,119 @@
+//! The two render-to-texture passes (pose from the PCA basis, then forward kinematics) and the
+//! float textures they read and write. Per frame the CPU sets two uniforms and draws two quads.
+
+import * as THREE from 'three';
+import { MAX_WIDTH, SLOTS, texelGrid, type TexelGrid } from './packing';
+import { BONE_TEXELS, bonesFragment, passVertex, poseFragment } from './shaders';
+import type { Skeleton } from './skeleton';
+
+export function floatTexture(data: Float32Array, width: number, height: number): THREE.DataTexture {
+  const t = new THREE.DataTexture(data, width, height, THREE.RGBAFormat, THREE.FloatType);
+  t.minFilter = THREE.NearestFilter;
+  t.magFilter = THREE.NearestFilter;
+  t.generateMipmaps = false;
+  t.needsUpdate = true;
+  return t;
+}
+
+function floatTarget(g: TexelGrid): THREE.WebGLRenderTarget {
+  return new THREE.WebGLRenderTarget(g.width, g.height, {
+    type: THREE.FloatType, format: THREE.RGBAFormat, depthBuffer: false, stencilBuffer: false,
+    minFilter: THREE.NearestFilter, magFilter: THREE.NearestFilter, generateMipmaps: false,
+  });
+}
+
+function passMaterial(fragmentShader: string, uniforms: Record<string, THREE.IUniform>): THREE.ShaderMaterial {
+  return new THREE.ShaderMaterial({
+    vertexShader: passVertex, fragmentShader, uniforms,
+    depthTest: false, depthWrite: false, blending: THREE.NoBlending,
+  });
+}
+
+export class PosePasses {
+  readonly poseUniforms: Record<string, THREE.IUniform>;
+  readonly boneUniforms: Record<string, THREE.IUniform>;
+  private readonly scene = new THREE.Scene();
+  private readonly camera = new THREE.OrthographicCamera(-1, 1, 1, -1, 0, 1);
+  private readonly quad: THREE.Mesh;
+  private readonly poseMaterial: THREE.ShaderMaterial;
+  private readonly bonesMaterial: THREE.ShaderMaterial;
+  private poseTarget: THREE.WebGLRenderTarget | null = null;
+  private boneTarget: THREE.WebGLRenderTarget | null = null;
+  boneGrid: TexelGrid = texelGrid(1, BONE_TEXELS);
+
+  constructor(skeleton: Skeleton) {
+    const common = { uInstances: { value: null }, uInstPerRow: { value: 1 }, uInstTexels: { value: 1 },
+      uCount: { value: 0 }, uTime: { value: 0 } };
+    this.poseUniforms = { ...structuredCloneUniforms(common), uBasis: { value: null }, uOutPerRow: { value: 1 },
+      uDims: { value: 0 }, uMeanRow: { value: 0 } };
+    this.boneUniforms = { ...structuredCloneUniforms(common), uPose: { value: null }, uPosePerRow: { value: 1 },
+      uOutPerRow: { value: 1 }, uOmega: { value: 0 },
+      uParent: { value: Array.from(skeleton.parents) },
+      uOffset: { value: Array.from({ length: skeleton.parents.length },
+        (_, j) => new THREE.Vector3().fromArray(skeleton.offsets, j * 3)) } };
+    this.poseMaterial = passMaterial(poseFragment, this.poseUniforms);
+    this.bonesMaterial = passMaterial(bonesFragment, this.boneUniforms);
+    this.quad = new THREE.Mesh(new THREE.PlaneGeometry(2, 2), this.poseMaterial);
+    this.quad.frustumCulled = false;
+    this.scene.add(this.quad);
+  }
+
+  /** Sizes the targets for `count` characters; returns the bone texture (stable until the next resize). */
+  resize(count: number): THREE.Texture {
+    const poseGrid = texelGrid(count, SLOTS);
+    this.boneGrid = texelGrid(count, BONE_TEXELS);
+    if (poseGrid.height > MAX_WIDTH * 4) throw new Error(`crowd: ${count} characters do not fit the pose texture`);
+    const same = this.poseTarget && this.poseTarget.height >= poseGrid.height;
+    if (!same) {
+      this.poseTarget?.dispose();
+      this.boneTarget?.dispose();
+      // Rounded up so that small changes of the crowd size reuse the targets.
+      const rows = Math.ceil(poseGrid.height / 16) * 16;
+      this.poseTarget = floatTarget({ ...poseGrid, height: rows });
+      this.boneTarget = floatTarget({ ...this.boneGrid, height: Math.ceil(this.boneGrid.height / 16) * 16 });
+    }
+    this.poseUniforms.uOutPerRow.value = poseGrid.perRow;
+    this.boneUniforms.uPosePerRow.value = poseGrid.perRow;
+    this.boneUniforms.uOutPerRow.value = this.boneGrid.perRow;
+    this.boneUniforms.uPose.value = this.poseTarget!.texture;
+    for (const u of [this.poseUniforms, this.boneUniforms]) u.uCount.value = count;
+    return this.boneTarget!.texture;
+  }
+
+  setInstances(texture: THREE.Texture, grid: TexelGrid): void {
+    for (const u of [this.poseUniforms, this.boneUniforms]) {
+      u.uInstances.value = texture;
+      u.uInstPerRow.value = grid.perRow;
+      u.uInstTexels.value = grid.perInstance;
+    }
+  }
+
+  /** Runs both passes for time t (seconds). */
+  run(renderer: THREE.WebGLRenderer, t: number): void {
+    if (!this.poseTarget || !this.boneTarget || this.poseUniforms.uCount.value === 0) return;
+    this.poseUniforms.uTime.value = t;
+    this.boneUniforms.uTime.value = t;
+    const previous = renderer.getRenderTarget();
+    const shadowAuto = renderer.shadowMap.autoUpdate;
+    renderer.shadowMap.autoUpdate = false;
+    for (const [material, target] of [[this.poseMaterial, this.poseTarget], [this.bonesMaterial, this.boneTarget]] as const) {
+      this.quad.material = material;
+      renderer.setRenderTarget(target);
+      renderer.render(this.scene, this.camera);
+    }
+    renderer.setRenderTarget(previous);
+    renderer.shadowMap.autoUpdate = shadowAuto;
+  }
+
+  dispose(): void {
+    this.poseTarget?.dispose();
+    this.boneTarget?.dispose();
+    this.poseMaterial.dispose();
+    this.bonesMaterial.dispose();
+    this.quad.geometry.dispose();
+  }
+}
+
+function structuredCloneUniforms(u: Record<string, THREE.IUniform>): Record<string, THREE.IUniform> {
+  return Object.fromEntries(Object.entries(u).map(([k, v]) => [k, { value: v.value }]));
+}

@@ -1,0 +1,254 @@
+//! The crowd: thousands of skinned mannequins, each playing its own generated gait, in a
+//! handful of draw calls. Poses are rebuilt on the GPU from the PCA basis (gpuPose.ts), so a
+//! frame costs the CPU two uniforms and three draws whatever the crowd size.
+//!
+//! API (all units metres, seconds, radians):
+//!   const crowd = createCrowd({ renderer, scene, model, seed?, stage? });
+//!     model: { skeletonJson(), poseBasis(dims), scalarBasis(dims), framesPerCycle, jointCount,
+//!              sampleCount } — a GaitModel (docs/CONTRACTS.md) or a stand-in with the same layouts.
+//!     stage (default true): also add a ground plane, lights and shadows sized to the plaza.
+//!   crowd.setIndividuals(scores, sample, y, dims)  scores: Float64Array count x dims row-major,
+//!     sample: Int32Array (winning sample or -1), y: Float64Array (Y per individual, 0..1).
+//!   crowd.setCount(n)             characters (0..MAX_CHARACTERS); they reuse individuals cyclically.
+//!   crowd.setColorMode('variety' | 'y')   clothes by random look, or by Y (teal natural -> red broken).
+//!   crowd.update(dt)              advances time by dt seconds and runs the pose passes;
+//!                                 call it before renderer.render(scene, camera).
+//!   crowd.pick(ndcX, ndcY, camera) -> character index or -1 (CPU, no GPU read-back).
+//!   crowd.worldPosition(i, target?) -> THREE.Vector3 of character i's hips now.
+//!   crowd.individualOf(i)         individual that character i plays (index into setIndividuals).
+//!   crowd.highlight(i)            glow on one character (-1: none).
+//!   crowd.extent()                radius of the plaza in metres (for cameras).
+//!   crowd.stats() -> { drawCalls, cpuMs, characters, triangles, crowded }: draw calls the crowd adds
+//!     per frame (passes + mesh + shadow), CPU ms of the last update(), characters drawn,
+//!     triangles per character, characters that found no free place on the plaza.
+//!   crowd.dispose()
+//! Errors are thrown as Error('crowd: ...') naming the parameter and its allowed range.
+
+import * as THREE from 'three';
+import { buildCharacters, checkIndividuals, gaitScalars, type CharacterSet, type Individuals } from './characters';
+import { floatTexture, PosePasses } from './gpuPose';
+import { buildMannequin, type MannequinMesh } from './mannequin';
+import { crowdMaterials, type SkinUniforms } from './material';
+import { FRAMES, MAX_DIMS, packBasis, packInstances } from './packing';
+import { pickCharacter } from './picking';
+import { rootPlace } from './plaza';
+import { parseSkeleton, JOINT_COUNT, type Skeleton } from './skeleton';
+import { createStage, type Stage } from './stage';
+import { colourOfY } from './variety';
+
+export const MAX_CHARACTERS = 20000;
+
+export interface CrowdModel {
+  skeletonJson(): string;
+  poseBasis(dims: number): Float32Array;
+  scalarBasis(dims: number): Float32Array;
+  readonly framesPerCycle: number;
+  readonly jointCount: number;
+  readonly sampleCount: number;
+}
+
+export type ColorMode = 'variety' | 'y';
+
+export interface CrowdStats {
+  drawCalls: number;
+  cpuMs: number;
+  characters: number;
+  triangles: number;
+  crowded: number;
+}
+
+export interface Crowd {
+  setIndividuals(scores: Float64Array, sample: Int32Array, y: Float64Array, dims: number): void;
+  setCount(n: number): void;
+  setColorMode(mode: ColorMode): void;
+  update(dtSeconds: number): void;
+  pick(ndcX: number, ndcY: number, camera: THREE.Camera): number;
+  worldPosition(i: number, target?: THREE.Vector3): THREE.Vector3;
+  individualOf(i: number): number;
+  highlight(i: number): void;
+  extent(): number;
+  stats(): CrowdStats;
+  readonly mesh: THREE.Mesh;
+  readonly time: number;
+  dispose(): void;
+}
+
+export interface CrowdOptions {
+  renderer: THREE.WebGLRenderer;
+  scene: THREE.Scene;
+  model: CrowdModel;
+  seed?: number;
+  stage?: boolean;
+}
+
+export function createCrowd(opts: CrowdOptions): Crowd {
+  const { renderer, scene, model } = opts;
+  if (model.framesPerCycle !== FRAMES || model.jointCount !== JOINT_COUNT) {
+    throw new Error(`crowd: the model has ${model.framesPerCycle} frames and ${model.jointCount} joints; the crowd needs ${FRAMES} and ${JOINT_COUNT}`);
+  }
+  const seed = opts.seed ?? 1;
+  const skeleton = parseSkeleton(model.skeletonJson());
+  const sampleCount = model.sampleCount;
+  const passes = new PosePasses(skeleton);
+  const stage: Stage | null = opts.stage === false ? null : createStage(scene, renderer);
+  const body = buildMannequin(skeleton);
+  const uniforms: SkinUniforms = {
+    uBones: { value: null }, uBonePerRow: { value: 1 }, uHighlight: { value: -1 },
+    uRest: { value: Array.from({ length: JOINT_COUNT }, (_, j) => new THREE.Vector3().fromArray(skeleton.rest, j * 3)) },
+  };
+  const { material, depth } = crowdMaterials(uniforms);
+  const geometry = mannequinGeometry(body, 0);
+  const mesh = new THREE.Mesh(geometry, material);
+  mesh.name = 'crowd';
+  mesh.customDepthMaterial = depth;
+  mesh.castShadow = true;
+  mesh.receiveShadow = true;
+  mesh.frustumCulled = false; // the poses exist only on the GPU; three cannot bound them
+  scene.add(mesh);
+
+  let individuals: Individuals | null = null;
+  let gait: { forward: Float64Array; duration: Float64Array } | null = null;
+  let basisTexture: THREE.DataTexture | null = null;
+  let instanceTexture: THREE.DataTexture | null = null;
+  let characters: CharacterSet | null = null;
+  let basisDims = -1;
+  let wanted = 500;
+  let colorMode: ColorMode = 'variety';
+  let time = 0;
+  let cpuMs = 0;
+
+  function rebuild(): void {
+    if (!individuals || !gait) return;
+    const n = individuals.y.length === 0 ? 0 : wanted;
+    characters = buildCharacters(n, individuals, gait, sampleCount, seed);
+    const packed = packInstances(characters.params, n);
+    instanceTexture?.dispose();
+    instanceTexture = floatTexture(packed.data, packed.grid.width, packed.grid.height);
+    uniforms.uBones.value = passes.resize(n);
+    uniforms.uBonePerRow.value = passes.boneGrid.perRow;
+    passes.setInstances(instanceTexture, packed.grid);
+    passes.boneUniforms.uOmega.value = characters.layout.omega;
+    writeColours();
+    geometry.instanceCount = n;
+    stage?.fit(characters.layout.extent);
+  }
+
+  function writeColours(): void {
+    if (!characters || !individuals) return;
+    const n = characters.count;
+    const ensure = (name: string, size: number) => {
+      const a = geometry.getAttribute(name) as THREE.InstancedBufferAttribute | undefined;
+      if (a && a.count >= n) return a;
+      const created = new THREE.InstancedBufferAttribute(new Float32Array(Math.max(1, n) * size), size);
+      geometry.setAttribute(name, created);
+      return created;
+    };
+    const skin = ensure('aSkin', 3), shirt = ensure('aShirt', 3), trousers = ensure('aTrousers', 3), build = ensure('aBuild', 1);
+    for (let c = 0; c < n; c++) {
+      const look = characters.looks[c];
+      const yc = colourOfY(individuals.y[characters.individual[c]]);
+      skin.setXYZ(c, ...look.skin);
+      shirt.setXYZ(c, ...(colorMode === 'y' ? yc : look.shirt));
+      trousers.setXYZ(c, ...(colorMode === 'y' ? yc.map((v) => v * 0.6) as [number, number, number] : look.trousers));
+      build.setX(c, characters.params.build[c]);
+    }
+    for (const a of [skin, shirt, trousers, build]) a.needsUpdate = true;
+  }
+
+  const ray = new THREE.Raycaster();
+  return {
+    mesh,
+    get time() { return time; },
+    setIndividuals(scores, sample, y, dims) {
+      const ind = { scores, sample, y, dims };
+      checkIndividuals(ind, sampleCount, MAX_DIMS);
+      const scalar = model.scalarBasis(dims);
+      const g = gaitScalars(scalar, sampleCount, ind);
+      if (dims !== basisDims) {
+        const packed = packBasis(model.poseBasis(dims), sampleCount + 1 + dims);
+        basisTexture?.dispose();
+        basisTexture = floatTexture(packed.data, packed.width, packed.height);
+        passes.poseUniforms.uBasis.value = basisTexture;
+        passes.poseUniforms.uDims.value = dims;
+        passes.poseUniforms.uMeanRow.value = sampleCount;
+        basisDims = dims;
+      }
+      individuals = ind;
+      gait = g;
+      rebuild();
+    },
+    setCount(n) {
+      if (!Number.isInteger(n) || n < 0 || n > MAX_CHARACTERS) {
+        throw new Error(`crowd: count must be an integer in 0..${MAX_CHARACTERS}, got ${n}`);
+      }
+      wanted = n;
+      rebuild();
+    },
+    setColorMode(mode) {
+      if (mode !== 'variety' && mode !== 'y') throw new Error(`crowd: colour mode must be 'variety' or 'y', got ${String(mode)}`);
+      colorMode = mode;
+      writeColours();
+    },
+    update(dt) {
+      const start = performance.now();
+      if (Number.isFinite(dt) && dt > 0) time += Math.min(dt, 0.25); // a long stall does not jump the crowd
+      passes.run(renderer, time);
+      cpuMs = performance.now() - start;
+    },
+    pick(ndcX, ndcY, camera) {
+      if (!characters) return -1;
+      ray.setFromCamera(new THREE.Vector2(ndcX, ndcY), camera);
+      const o = ray.ray.origin, d = ray.ray.direction;
+      const p = characters.params;
+      return pickCharacter({ origin: [o.x, o.y, o.z], direction: [d.x, d.y, d.z] }, characters.count,
+        p.theta0, p.radius, p.scale, characters.layout.omega, time);
+    },
+    worldPosition(i, target = new THREE.Vector3()) {
+      if (!characters || i < 0 || i >= characters.count) return target.set(0, 0, 0);
+      const p = characters.params;
+      const place = rootPlace(p.theta0[i], p.radius[i], characters.layout.omega, time);
+      return target.set(place.x, hipsHeight(skeleton) * p.scale[i], place.z);
+    },
+    individualOf(i) {
+      return characters && i >= 0 && i < characters.count ? characters.individual[i] : -1;
+    },
+    highlight(i) { uniforms.uHighlight.value = Number.isInteger(i) ? i : -1; },
+    extent() { return characters?.layout.extent ?? 0; },
+    stats() {
+      const n = characters?.count ?? 0;
+      const meshCalls = n > 0 ? (mesh.castShadow && renderer.shadowMap.enabled ? 2 : 1) : 0;
+      return { drawCalls: (n > 0 ? 2 : 0) + meshCalls, cpuMs, characters: n, triangles: body.index.length / 3,
+        crowded: characters?.layout.crowded ?? 0 };
+    },
+    dispose() {
+      scene.remove(mesh);
+      geometry.dispose();
+      material.dispose();
+      depth.dispose();
+      basisTexture?.dispose();
+      instanceTexture?.dispose();
+      passes.dispose();
+      stage?.dispose();
+    },
+  };
+}
+
+/** Hips height of the rest skeleton above the feet's lowest end, metres. */
+function hipsHeight(s: Skeleton): number {
+  let low = 0;
+  for (let j = 0; j < s.parents.length; j++) low = Math.min(low, s.rest[j * 3 + 1]);
+  return -low;
+}
+
+function mannequinGeometry(body: MannequinMesh, count: number): THREE.InstancedBufferGeometry {
+  const g = new THREE.InstancedBufferGeometry();
+  g.setAttribute('position', new THREE.BufferAttribute(body.positions, 3));
+  g.setAttribute('normal', new THREE.BufferAttribute(body.normals, 3));
+  g.setAttribute('aRadial', new THREE.BufferAttribute(body.radial, 3));
+  g.setAttribute('aZone', new THREE.BufferAttribute(body.zone, 1));
+  g.setAttribute('skinIndex', new THREE.BufferAttribute(body.skinIndex, 4));
+  g.setAttribute('skinWeight', new THREE.BufferAttribute(body.skinWeight, 4));
+  g.setIndex(new THREE.BufferAttribute(body.index, 1));
+  g.instanceCount = count;
+  return g;
+}
