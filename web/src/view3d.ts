@@ -4,6 +4,7 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { createCrowd, type Crowd, type CrowdModel } from './crowd/index';
+import { createFollower } from './crowd/follow';
 
 export type { Crowd };
 
@@ -44,22 +45,16 @@ export function createView(stage: HTMLElement, model: CrowdModel, onPick: (i: nu
   new ResizeObserver(resize).observe(stage);
   resize();
 
-  let following: number | null = null;
+  const follower = createFollower(crowd, camera, controls);
   let frames = 0;
   let last = performance.now();
-  const chest = new THREE.Vector3();
   const tick = () => {
     const now = performance.now();
     // Long pauses (a hidden tab) should not make everyone jump ahead.
     const dt = Math.min(0.1, (now - last) / 1000);
     last = now;
     crowd.update(dt);
-    if (following !== null) {
-      crowd.worldPosition(following, chest);
-      chest.y += 0.3;
-      camera.position.add(chest.clone().sub(controls.target));
-      controls.target.copy(chest);
-    }
+    follower.update();
     controls.update();
     renderer.render(scene, camera);
     frames++;
@@ -79,7 +74,7 @@ export function createView(stage: HTMLElement, model: CrowdModel, onPick: (i: nu
 
   return {
     renderer, camera, crowd, frames: () => frames,
-    follow(i) { following = i; },
+    follow(i) { follower.follow(i ?? -1); },
     screenOf(i) {
       if (i < 0 || i >= crowd.stats().characters) return null;
       const v = crowd.worldPosition(i, new THREE.Vector3()).add(new THREE.Vector3(0, 0.25, 0)).project(camera);

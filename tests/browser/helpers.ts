@@ -1,0 +1,59 @@
+// Shared steps of the browser tests: open the app with a small crowd, wait for generations and
+// frames (never for a frame rate), read the canvas, collect console errors.
+import { expect, type Page } from '@playwright/test';
+
+/** A small scene for software WebGL: 20 characters from 40 generated gaits. */
+export const SMALL = 'crowd=20&target=40';
+
+export function collectErrors(page: Page): string[] {
+  const errors: string[] = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(String(e)));
+  return errors;
+}
+
+export async function openApp(page: Page, query = SMALL): Promise<void> {
+  await page.goto(`./?${query}`);
+  await waitForGenerations(page, 1);
+}
+
+export async function waitForGenerations(page: Page, n: number): Promise<void> {
+  await page.waitForFunction((k) => (window as any).eigengait?.generation.done >= k, n, { timeout: 60000 });
+}
+
+export async function waitFrames(page: Page, n: number): Promise<void> {
+  const start = await page.evaluate(() => (window as any).eigengait.view.frames());
+  await page.waitForFunction((s) => (window as any).eigengait.view.frames() >= s, start + n, { timeout: 60000 });
+}
+
+/** The scene canvas's pixels, downscaled to 160 x 100, as RGBA bytes. */
+export async function canvasPixels(page: Page): Promise<number[]> {
+  return page.evaluate(() => {
+    const src = document.querySelector('canvas.scene') as HTMLCanvasElement;
+    const c = document.createElement('canvas');
+    c.width = 160; c.height = 100;
+    const ctx = c.getContext('2d') as CanvasRenderingContext2D;
+    ctx.drawImage(src, 0, 0, 160, 100);
+    return Array.from(ctx.getImageData(0, 0, 160, 100).data);
+  });
+}
+
+export function distinctColours(px: number[]): number {
+  const seen = new Set<number>();
+  for (let i = 0; i < px.length; i += 4) seen.add(((px[i] >> 3) << 10) | ((px[i + 1] >> 3) << 5) | (px[i + 2] >> 3));
+  return seen.size;
+}
+
+export function meanAbsDiff(a: number[], b: number[]): number {
+  let s = 0;
+  for (let i = 0; i < a.length; i++) s += Math.abs(a[i] - b[i]);
+  return s / a.length;
+}
+
+/** Clicks character i where it stands on screen now. */
+export async function pickCharacter(page: Page, i: number): Promise<void> {
+  const at = await page.evaluate((k) => (window as any).eigengait.view.screenOf(k), i);
+  expect(at, `character ${i} is on screen`).not.toBeNull();
+  const box = await page.locator('canvas.scene').boundingBox();
+  await page.mouse.click(box!.x + at[0], box!.y + at[1]);
+}

@@ -1,0 +1,34 @@
+// Not a test: takes the README's screenshots from the running app when SCREENSHOTS=1
+// (SCREENSHOTS=1 node_modules/.bin/playwright test screenshots). Skipped otherwise.
+import { test } from '@playwright/test';
+import { openApp, pickCharacter, waitFrames } from './helpers';
+
+const OUT = 'docs/screenshots';
+test.skip(!process.env.SCREENSHOTS, 'set SCREENSHOTS=1 to write docs/screenshots/*.png');
+test.use({ viewport: { width: 1400, height: 860 } });
+test.setTimeout(240000);
+
+test('crowd and teaching views', async ({ page }) => {
+  await openApp(page, 'crowd=300&target=300');
+  await waitFrames(page, 40);
+  await page.screenshot({ path: `${OUT}/crowd.png` });
+  for (const id of ['teaching-scree', 'teaching-scatter', 'teaching-membership']) {
+    await page.locator(`#${id}`).screenshot({ path: `${OUT}/${id}.png` });
+  }
+  await page.evaluate(() => { (window as any).eigengait.view.camera.position.set(0, 16, 0.01); });
+  await waitFrames(page, 3);
+  for (let i = 0; i < 40; i++) {
+    await pickCharacter(page, i);
+    if (await page.evaluate(() => (window as any).eigengait.picking.picked() !== null)) break;
+  }
+  await page.locator('#teaching-inference').screenshot({ path: `${OUT}/teaching-inference.png` });
+});
+
+test('breaking beyond 3 sigma, then the fuzzy GA at the same settings', async ({ page }) => {
+  await openApp(page, 'crowd=200&target=200&method=sigma&k=4&comps=0-5&color=y');
+  await waitFrames(page, 40);
+  await page.screenshot({ path: `${OUT}/sigma-k4.png` });
+  await openApp(page, 'crowd=200&target=200&method=ga&k=4&comps=0-5&color=y');
+  await waitFrames(page, 40);
+  await page.screenshot({ path: `${OUT}/ga-same-settings.png` });
+});
