@@ -14,7 +14,7 @@ export interface Ray {
 
 /**
  * Distance along the ray to a vertical capsule (axis x, z; from y0 to y1; radius r), or Infinity.
- * Closest approach of the ray to the axis segment, checked against r.
+ * Closest approach of the ray to the axis segment, checked against r, then back to the entry point.
  */
 export function rayCapsule(ray: Ray, x: number, z: number, y0: number, y1: number, r: number): number {
   const [ox, oy, oz] = ray.origin;
@@ -32,7 +32,9 @@ export function rayCapsule(ray: Ray, x: number, z: number, y0: number, y1: numbe
   }
   const y = Math.min(y1, Math.max(y0, oy + dy * t));
   const cx = ox + dx * t - x, cy = oy + dy * t - y, cz = oz + dz * t - z;
-  return cx * cx + cy * cy + cz * cz <= r * r ? t : Infinity;
+  const miss2 = cx * cx + cy * cy + cz * cz;
+  // Step back from the closest approach to where the ray enters (exact for the capsule's sides).
+  return miss2 <= r * r ? Math.max(0, t - Math.sqrt(r * r - miss2)) : Infinity;
 }
 
 /** Index of the nearest character hit by the ray at time t, or -1. */

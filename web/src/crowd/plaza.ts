@@ -12,6 +12,9 @@ export const SPACING = 0.85;
 /** Radius of the slowest ring on the first try, metres (keeps a free space in the middle). */
 export const INNER_RADIUS = 5;
 
+/** Added to the plaza angle to face along the path (the gait travels along +Z; theta grows with time). */
+export const YAW_OFFSET = Math.PI / 2;
+
 /** Where a character is and which way it faces at time t (seconds). */
 export interface RootPlace {
   x: number;
@@ -23,7 +26,7 @@ export interface RootPlace {
 /** The formula the pose shader uses too (see poseShader.ts): angle, then a point on the circle. */
 export function rootPlace(theta0: number, radius: number, omega: number, t: number): RootPlace {
   const theta = theta0 + omega * t;
-  return { x: radius * Math.sin(theta), z: radius * Math.cos(theta), yaw: theta + Math.PI / 2 };
+  return { x: radius * Math.sin(theta), z: radius * Math.cos(theta), yaw: theta + YAW_OFFSET };
 }
 
 /** Gait phase in cycles, 0..1. */

@@ -4,6 +4,7 @@
 
 import { FRAMES, SLOTS, INSTANCE_HEADER_TEXELS, MAX_DIMS, HEADER } from './packing';
 import { JOINT_COUNT } from './skeleton';
+import { YAW_OFFSET } from './plaza';
 
 /** Texels per instance in the bone texture: world rotation quaternion, then translation + scale. */
 export const BONE_TEXELS = 2 * JOINT_COUNT;
@@ -126,7 +127,7 @@ void main() {
   float scale = ${header('scale')};
   float theta = ${header('theta0')} + uOmega * uTime;
   float radius = ${header('radius')};
-  float yaw = theta + 1.5707963267948966; // plaza.ts rootPlace: yaw = theta + pi / 2
+  float yaw = theta + ${YAW_OFFSET.toFixed(16)}; // plaza.ts rootPlace
   vec4 qy = vec4(0.0, sin(0.5 * yaw), 0.0, cos(0.5 * yaw));
   if (r - 2 * j == 0) {
     gl_FragColor = normalize(crowdQuatMul(qy, q));
