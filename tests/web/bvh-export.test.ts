@@ -5,7 +5,7 @@ import { existsSync, readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { Quaternion, Vector3 } from 'three';
 import { BVHLoader } from 'three/examples/jsm/loaders/BVHLoader.js';
-import { readModelTables } from '../../web/src/egm';
+import { tablesFromSummary } from '../../web/src/tables';
 
 const WASM = new URL('../../web/pkg/eigengait_wasm_bg.wasm', import.meta.url);
 const JS = new URL('../../web/pkg/eigengait_wasm.js', import.meta.url);
@@ -26,9 +26,9 @@ describe.skipIf(!ready)('BVH export round-trips through three.js BVHLoader', asy
   if (wasm) wasm.initSync({ module: readFileSync(WASM) });
   const bytes = new Uint8Array(readFileSync(MODEL));
   const model = wasm ? new wasm.GaitModel(bytes) : null;
-  const m = model?.sampleCount ?? 0, k = model?.componentCount ?? 0;
-  const J = model?.jointCount ?? 23, P = 6 + 3 * (J - 1), d = F * P + 3;
-  const tables = model ? readModelTables(bytes, m, k, d) : null;
+  const k = model?.componentCount ?? 0;
+  const J = model?.jointCount ?? 23, P = 6 + 3 * (J - 1);
+  const tables = model ? tablesFromSummary(model.summaryJson()) : null;
   const dims = Math.min(20, k);
   const names: string[] = model ? JSON.parse(model.skeletonJson()).joints.map((j: { name: string }) => j.name) : [];
 

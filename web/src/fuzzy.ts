@@ -2,7 +2,7 @@
 //! the triangles of one dimension and one individual's memberships against each rule. The crowd
 //! itself is judged by the core in WebAssembly; a test checks that both agree.
 
-import type { ModelTables } from './egm';
+import type { ModelTables } from './tables';
 
 /** M_ij(x): 1 at the sample's score a, falling linearly to 0 at a +- alpha * sigma (eq. 6). */
 export function membership(x: number, a: number, alpha: number, sigma: number): number {

@@ -2,7 +2,7 @@
 //! regenerates the crowd in a worker whenever a parameter changes (debounced, URL kept in step).
 
 import { fetchModel, loadModel, BootError } from './boot';
-import { explainedVariance, readModelTables } from './egm';
+import { tablesFromSummary } from './tables';
 import { EXPORT_CYCLES } from './export';
 import { modeOf } from './generation';
 import { errorText, notify, showFatal } from './errors';
@@ -30,8 +30,7 @@ async function start() {
   const bytes = await fetchModel();
   const model = await loadModel(bytes);
   const k = model.componentCount;
-  const d = model.framesPerCycle * (6 + 3 * (model.jointCount - 1)) + 3;
-  const tables = readModelTables(bytes, model.sampleCount, k, d);
+  const tables = tablesFromSummary(model.summaryJson());
   let params: Params = parsed.params;
   const messages = [...parsed.messages, ...crossCheck(params, k)];
   messages.forEach((m) => notify(m, 'warn'));
@@ -39,7 +38,7 @@ async function start() {
 
   const stage = document.getElementById('stage') as HTMLElement;
   const method = document.getElementById('tab-method') as HTMLElement;
-  const scree = createScree(method, explainedVariance(tables.eigenvalues), () => params.dims);
+  const scree = createScree(method, tables.explained, () => params.dims);
   const scatter = createScatter(method, tables);
   const membership = createMembership(method, tables, () => params.alpha, () => params.dims);
   const inference = createInference(document.getElementById('tab-character') as HTMLElement, tables, () => params.alpha);

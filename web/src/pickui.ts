@@ -2,7 +2,7 @@
 //! inference, and it can be followed, downloaded as BVH or added to the current set.
 
 import type { GaitModel } from '../pkg/eigengait_wasm.js';
-import type { ModelTables } from './egm';
+import type { ModelTables } from './tables';
 import { errorText, notify } from './errors';
 import { download, EXPORT_CYCLES } from './export';
 import { modeOf } from './generation';

@@ -1,7 +1,7 @@
 //! Teaching view: the inference for one picked character: its scores, its membership against the
 //! winning sample on each dimension, mu_j for the closest samples, Y, and the real trial behind it.
 
-import type { ModelTables } from '../egm';
+import type { ModelTables } from '../tables';
 import { infer } from '../fuzzy';
 import { COLORS, frame, gaitColor, section } from './chart';
 

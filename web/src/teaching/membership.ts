@@ -1,7 +1,7 @@
 //! Teaching view: the membership functions of one chosen dimension at the current alpha, one
 //! triangle per real sample, with the picked individual's score marked.
 
-import type { ModelTables } from '../egm';
+import type { ModelTables } from '../tables';
 import { membership } from '../fuzzy';
 import { COLORS, frame, gaitColor, legend, section } from './chart';
 

@@ -1,7 +1,7 @@
 //! Teaching view: the real samples and the generated individuals on the first two principal
 //! components, filling in live while the generator runs.
 
-import type { ModelTables } from '../egm';
+import type { ModelTables } from '../tables';
 import { COLORS, frame, gaitColor, legend, section } from './chart';
 
 export function createScatter(parent: HTMLElement, t: ModelTables) {
