@@ -1,1 +1,300 @@
 //! Foot contacts, one gait cycle from a left heel strike to the next, resampled to 64 frames.
+//!
+//! Works on a canonical motion in metres. The floor of a trial is estimated from the data
+//! (a low percentile of the feet's heights); a foot is in contact while its ankle or toe is
+//! near its own planted height and slow; a heel strike is the first frame of a contact.
+
+use crate::features::FRAMES;
+use crate::skeleton::{Motion, Pose, LEFT_ANKLE, LEFT_TOE, RIGHT_ANKLE, RIGHT_TOE};
+use crate::{Error, Result};
+use glam::{DQuat, DVec3};
+
+/// A joint counts as planted within this height (metres) above its lowest level in the trial.
+const CONTACT_HEIGHT: f64 = 0.05;
+/// ... and below this horizontal speed (m/s).
+const CONTACT_SPEED: f64 = 0.9;
+/// Contacts shorter than this (seconds) are noise; so are gaps shorter than MIN_SWING, which
+/// split one contact in two where the heel has lifted and the toe is not yet low enough.
+const MIN_CONTACT: f64 = 0.025;
+const MIN_SWING: f64 = 0.1;
+/// Which percentile of a joint's height stands for "on the ground" (robust to a few spikes).
+pub const LOW_PERCENTILE: f64 = 0.02;
+/// Some captures' floors are not level (08_05 rises 4 cm over 2.5 s), so the floor is
+/// estimated per frame from the lowest foot heights within this many seconds either side:
+/// long enough to hold a full cycle, so each foot is planted somewhere in the window.
+const FLOOR_WINDOW: f64 = 0.7;
+/// A clean cycle lasts between these (seconds) and moves the root at least `MIN_TRAVEL` m.
+const MIN_DURATION: f64 = 0.3;
+const MAX_DURATION: f64 = 2.0;
+const MIN_TRAVEL: f64 = 0.3;
+
+/// One gait cycle in the cycle's frame (docs/CONTRACTS.md): 64 poses, root at x = z = 0 at
+/// frame 0, travel along +Z, y = root height above the floor (metres).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Cycle {
+    pub frames: Vec<Pose>,
+    /// Metres along +Z from frame 0 to frame 64 (the next cycle's frame 0).
+    pub forward_displacement: f64,
+    /// Seconds.
+    pub duration: f64,
+    /// Change of the hips' facing over the cycle, radians about +Y.
+    pub heading_change: f64,
+}
+
+impl Cycle {
+    /// The same cycle for a skeleton `factor` times as large: root translation scales, angles
+    /// and timing do not.
+    pub fn scaled(mut self, factor: f64) -> Cycle {
+        for p in &mut self.frames {
+            p.root_position *= factor;
+        }
+        self.forward_displacement *= factor;
+        self
+    }
+}
+
+/// A cycle with where it came from in the source (motion frames, 0-based, after any T-pose).
+#[derive(Debug, Clone)]
+pub struct Found {
+    pub start_frame: usize,
+    /// May lie past the clip's end when `wrapped`.
+    pub end_frame: usize,
+    /// Completed from one cycle earlier (see `extract`).
+    pub wrapped: bool,
+    pub cycle: Cycle,
+}
+
+/// Per-frame contact flags of both feet and the floor height (metres) under each frame.
+#[derive(Debug, Clone)]
+pub struct Contacts {
+    pub floor: Vec<f64>,
+    pub left: Vec<bool>,
+    pub right: Vec<bool>,
+}
+
+pub fn contacts(motion: &Motion) -> Result<Contacts> {
+    let n = motion.frames.len();
+    if n < 8 {
+        return Err(Error::Data(format!("only {n} frames: too short for a gait cycle")));
+    }
+    let feet = [LEFT_ANKLE, LEFT_TOE, RIGHT_ANKLE, RIGHT_TOE];
+    let track: Vec<[DVec3; 4]> = motion
+        .frames
+        .iter()
+        .map(|p| {
+            let (pos, _) = motion.skeleton.world(p);
+            feet.map(|j| pos[j])
+        })
+        .collect();
+    let dt = motion.frame_time;
+    let w = (FLOOR_WINDOW / dt).round() as usize;
+    // planted[k][f]: joint k's lowest height near frame f.
+    let planted: Vec<Vec<f64>> = (0..4)
+        .map(|k| {
+            (0..n)
+                .map(|f| track[f.saturating_sub(w)..(f + w + 1).min(n)].iter().map(|t| t[k].y).fold(f64::INFINITY, f64::min))
+                .collect()
+        })
+        .collect();
+    let floor: Vec<f64> = (0..n).map(|f| (0..4).map(|k| planted[k][f]).fold(f64::INFINITY, f64::min)).collect();
+    let near = |f: usize, k: usize| {
+        let (a, b) = (f.saturating_sub(1), (f + 1).min(n - 1));
+        let d = track[b][k] - track[a][k];
+        let speed = (d.x * d.x + d.z * d.z).sqrt() / ((b - a) as f64 * dt);
+        track[f][k].y - planted[k][f] < CONTACT_HEIGHT && speed < CONTACT_SPEED
+    };
+    let foot = |ankle: usize, toe: usize| {
+        let raw: Vec<bool> = (0..n).map(|f| near(f, ankle) || near(f, toe)).collect();
+        let frames = |t: f64| (t / dt).ceil() as usize;
+        clean_runs(clean_runs(raw, false, frames(MIN_SWING)), true, frames(MIN_CONTACT))
+    };
+    Ok(Contacts { floor, left: foot(0, 1), right: foot(2, 3) })
+}
+
+/// Flips runs of `value` shorter than `min` frames that have both neighbours.
+fn clean_runs(mut flags: Vec<bool>, value: bool, min: usize) -> Vec<bool> {
+    let mut f = 0;
+    while f < flags.len() {
+        let start = f;
+        while f < flags.len() && flags[f] == flags[start] {
+            f += 1;
+        }
+        if flags[start] == value && start > 0 && f < flags.len() && f - start < min {
+            flags[start..f].iter_mut().for_each(|x| *x = !value);
+        }
+    }
+    flags
+}
+
+/// First frames of contacts with a known onset (a contact already under way at frame 0 is not a strike).
+pub fn strikes(contact: &[bool]) -> Vec<usize> {
+    (1..contact.len()).filter(|&f| contact[f] && !contact[f - 1]).collect()
+}
+
+/// Last frames of contacts that end inside the clip, plus one.
+pub fn lift_offs(contact: &[bool]) -> Vec<usize> {
+    (1..contact.len()).filter(|&f| !contact[f] && contact[f - 1]).collect()
+}
+
+/// Every complete clean cycle (`all`) or the one nearest the middle of the trial. `Err` says
+/// why a trial has none.
+///
+/// A clip too short for two left strikes (the CMU runs: 1.1-1.4 s, a run cycle is 0.7 s)
+/// still holds a period r0..r1 (right strike to right strike, or toe-off to toe-off) with a left strike L inside. Since a cycle
+/// repeats, L..r1 followed by r0..L moved on by one cycle (the rigid motion of the root from
+/// r0 to r1) is a left-to-left cycle; it is taken only when no direct one is clean, and its
+/// `Found::wrapped` says so.
+pub fn extract(motion: &Motion, all: bool) -> Result<Vec<Found>> {
+    let c = contacts(motion)?;
+    let left = strikes(&c.left);
+    let right = strikes(&c.right);
+    let mut reasons = Vec::new();
+    let direct: Vec<(usize, usize, Option<(usize, usize)>)> = left.windows(2).map(|w| (w[0], w[1], None)).collect();
+    let mut found = clean(motion, &c, &direct, &right, &mut reasons);
+    if found.is_empty() {
+        // One period between two like events (right strikes, or either foot's toe-offs).
+        let periods = [right.clone(), lift_offs(&c.left), lift_offs(&c.right)];
+        let wrapped: Vec<_> = periods
+            .iter()
+            .flat_map(|events| events.windows(2))
+            .filter_map(|w| {
+                let inside: Vec<&usize> = left.iter().filter(|&&l| l > w[0] && l < w[1]).collect();
+                (inside.len() == 1).then(|| (*inside[0], inside[0] + w[1] - w[0], Some((w[0], w[1]))))
+            })
+            .collect();
+        found = clean(motion, &c, &wrapped, &right, &mut reasons);
+    }
+    if found.is_empty() {
+        return Err(Error::Data(format!(
+            "no clean cycle ({} left and {} right heel strikes){}{}",
+            left.len(),
+            right.len(),
+            if reasons.is_empty() { "" } else { ": " },
+            reasons.join("; ")
+        )));
+    }
+    if !all {
+        let middle = motion.frames.len() as f64 / 2.0;
+        let off = |f: &Found| ((f.start_frame + f.end_frame) as f64 / 2.0 - middle).abs();
+        let best = (0..found.len()).min_by(|&a, &b| off(&found[a]).total_cmp(&off(&found[b])));
+        found = vec![found.swap_remove(best.unwrap_or(0))];
+    }
+    Ok(found)
+}
+
+/// The candidate windows (start, end, wrap) that make clean cycles; why the others do not.
+fn clean(
+    motion: &Motion,
+    c: &Contacts,
+    windows: &[(usize, usize, Option<(usize, usize)>)],
+    right: &[usize],
+    reasons: &mut Vec<String>,
+) -> Vec<Found> {
+    let mut found = Vec::new();
+    for &(s0, s1, wrap) in windows {
+        let duration = (s1 - s0) as f64 * motion.frame_time;
+        let rights = match wrap {
+            Some(_) => 1,
+            None => right.iter().filter(|&&r| r > s0 && r < s1).count(),
+        };
+        let timeline = Timeline::new(motion, &c.floor, wrap);
+        let cycle = resample(&timeline, s0, s1);
+        let problem = if !(MIN_DURATION..=MAX_DURATION).contains(&duration) {
+            Some(format!("lasts {duration:.2} s"))
+        } else if rights != 1 {
+            Some(format!("has {rights} right heel strikes"))
+        } else if cycle.forward_displacement < MIN_TRAVEL {
+            Some(format!("travels {:.2} m", cycle.forward_displacement))
+        } else {
+            None
+        };
+        match problem {
+            Some(p) => reasons.push(format!("frames {s0}-{s1} {p}")),
+            None => found.push(Found { start_frame: s0, end_frame: s1, wrapped: wrap.is_some(), cycle }),
+        }
+    }
+    found
+}
+
+/// The motion as a function of (fractional) frame time, continued past `b` by the cycle a..b
+/// moved on by one cycle when `wrap` is (a, b).
+struct Timeline<'a> {
+    motion: &'a Motion,
+    floor: &'a [f64],
+    wrap: Option<(usize, usize, DQuat, DVec3, DVec3)>,
+}
+
+impl<'a> Timeline<'a> {
+    fn new(motion: &'a Motion, floor: &'a [f64], wrap: Option<(usize, usize)>) -> Self {
+        let wrap = wrap.map(|(a, b)| {
+            let (fa, fb) = (&motion.frames[a], &motion.frames[b]);
+            let turn = DQuat::from_rotation_y(facing(fb.rotations[0]) - facing(fa.rotations[0]));
+            (a, b, turn, fa.root_position, fb.root_position)
+        });
+        Timeline { motion, floor, wrap }
+    }
+
+    /// The pose (world root) and the floor height at frame time `t`.
+    fn at(&self, t: f64) -> (Pose, f64) {
+        let (t, moved) = match self.wrap {
+            Some((a, b, turn, from, to)) if t > b as f64 => (t - (b - a) as f64, Some((turn, from, to))),
+            _ => (t, None),
+        };
+        let last = self.motion.frames.len() - 1;
+        let i = (t.floor() as usize).min(last);
+        let (j, u) = ((i + 1).min(last), t - i as f64);
+        let (a, b) = (&self.motion.frames[i], &self.motion.frames[j]);
+        let mut root = a.root_position.lerp(b.root_position, u);
+        let mut rotations: Vec<DQuat> = a.rotations.iter().zip(&b.rotations).map(|(x, y)| x.slerp(*y, u)).collect();
+        if let Some((turn, from, to)) = moved {
+            let shifted = to + turn * (root - from);
+            root = DVec3::new(shifted.x, root.y, shifted.z);
+            rotations[0] = turn * rotations[0];
+        }
+        let floor = self.floor[i] + u * (self.floor[j] - self.floor[i]);
+        (Pose { root_position: root, rotations }, floor)
+    }
+}
+
+/// Frame times s0..s1 resampled to FRAMES poses (slerp rotations, lerp root) and moved into
+/// the cycle's frame.
+fn resample(timeline: &Timeline, s0: usize, s1: usize) -> Cycle {
+    let (first, _) = timeline.at(s0 as f64);
+    let (last, _) = timeline.at(s1 as f64);
+    let start = first.root_position;
+    let travel = DVec3::new(last.root_position.x - start.x, 0.0, last.root_position.z - start.z);
+    let to_cycle = DQuat::from_rotation_y(-travel.x.atan2(travel.z));
+    let frames = (0..FRAMES)
+        .map(|f| {
+            let (mut pose, floor) = timeline.at(s0 as f64 + f as f64 * (s1 - s0) as f64 / FRAMES as f64);
+            let p = to_cycle * (pose.root_position - start);
+            pose.root_position = DVec3::new(p.x, pose.root_position.y - floor, p.z);
+            pose.rotations[0] = (to_cycle * pose.rotations[0]).normalize();
+            pose
+        })
+        .collect();
+    Cycle {
+        frames,
+        forward_displacement: travel.length(),
+        duration: (s1 - s0) as f64 * timeline.motion.frame_time,
+        heading_change: wrap_angle(facing(last.rotations[0]) - facing(first.rotations[0])),
+    }
+}
+
+/// Yaw (radians about +Y) of a rotation's +Z axis.
+pub fn facing(q: DQuat) -> f64 {
+    let z = q * DVec3::Z;
+    z.x.atan2(z.z)
+}
+
+/// The same angle in (-pi, pi].
+pub fn wrap_angle(a: f64) -> f64 {
+    let tau = std::f64::consts::TAU;
+    let w = a - tau * (a / tau).round();
+    if w <= -std::f64::consts::PI { w + tau } else { w }
+}
+
+pub fn percentile(mut v: Vec<f64>, q: f64) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[((v.len() - 1) as f64 * q).round() as usize]
+}

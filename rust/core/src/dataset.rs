@@ -1,1 +1,156 @@
 //! Finding the trials in a data folder, their labels, and which trial counts once across formats.
+//!
+//! Layout (the CMU copy in ../shared/data/cmu): `*.bvh` labelled by `INDEX.tsv`, and
+//! `asfamc/NN_MM.amc` labelled by `asfamc/INDEX.tsv` with one `asfamc/NN.asf` per subject.
+//! Both index files are tab-separated with a header naming at least `file`, `subject`,
+//! `trial` and `label` (`walk` or `run`). A trial in both formats is taken from the BVH.
+
+use crate::motion::SourceMotion;
+use crate::{bvh, Error, Result};
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Label {
+    Walk,
+    Run,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Format {
+    Bvh,
+    AsfAmc,
+}
+
+/// One motion-capture trial found in the data folder.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Trial {
+    /// File name, e.g. `07_01.bvh` or `35_01.amc`.
+    pub source: String,
+    /// CMU subject number as written, e.g. `07`.
+    pub subject: String,
+    /// Trial number within the subject, e.g. `01`.
+    pub trial: String,
+    pub label: Label,
+    pub format: Format,
+    /// The motion file.
+    pub path: PathBuf,
+    /// The subject's ASF skeleton (ASF/AMC trials only).
+    pub skeleton: Option<PathBuf>,
+}
+
+impl Trial {
+    /// Reads the trial's motion (a BVH's converter T-pose already dropped).
+    pub fn load(&self) -> Result<SourceMotion> {
+        let text = read_text(&self.path)?;
+        match (&self.format, &self.skeleton) {
+            (Format::Bvh, _) => bvh::read_cmu(&text, &self.source),
+            (Format::AsfAmc, Some(asf_path)) => {
+                let asf_text = read_text(asf_path)?;
+                read_asf_amc(&asf_text, &file_name(asf_path), &text, &self.source)
+            }
+            (Format::AsfAmc, None) => Err(Error::Data(format!("{}: no ASF skeleton", self.source))),
+        }
+    }
+}
+
+/// Every trial under `dir`, each once, sorted by subject then trial. A folder without either
+/// index is an error; a missing `asfamc/` is not.
+pub fn list(dir: &Path) -> Result<Vec<Trial>> {
+    let main_index = dir.join("INDEX.tsv");
+    let amc_dir = dir.join("asfamc");
+    let amc_index = amc_dir.join("INDEX.tsv");
+    if !main_index.is_file() && !amc_index.is_file() {
+        return Err(Error::Io {
+            path: dir.display().to_string(),
+            message: "no INDEX.tsv here nor in asfamc/: not a motion data folder".into(),
+        });
+    }
+    let mut trials = Vec::new();
+    if main_index.is_file() {
+        trials.extend(read_index(&main_index, dir, Format::Bvh)?);
+    }
+    if amc_index.is_file() {
+        for t in read_index(&amc_index, &amc_dir, Format::AsfAmc)? {
+            if !trials.iter().any(|b| b.subject == t.subject && b.trial == t.trial) {
+                trials.push(t);
+            }
+        }
+    }
+    trials.sort_by(|a, b| (&a.subject, &a.trial).cmp(&(&b.subject, &b.trial)));
+    Ok(trials)
+}
+
+fn read_index(index: &Path, dir: &Path, format: Format) -> Result<Vec<Trial>> {
+    let text = read_text(index)?;
+    let name = index.display().to_string();
+    let mut lines = text.lines().enumerate();
+    let header: Vec<&str> = lines.next().map(|(_, l)| l.split('\t').collect()).unwrap_or_default();
+    let column = |want: &str| {
+        header.iter().position(|h| h.trim() == want).ok_or_else(|| {
+            Error::parse(&name, 1, format!("header lacks the column `{want}` (has: {})", header.join(", ")))
+        })
+    };
+    let (c_file, c_subject, c_trial, c_label) =
+        (column("file")?, column("subject")?, column("trial")?, column("label")?);
+    let mut trials = Vec::new();
+    for (i, line) in lines {
+        if line.trim().is_empty() {
+            continue;
+        }
+        let cells: Vec<&str> = line.split('\t').map(str::trim).collect();
+        let cell = |c: usize, what: &str| {
+            cells.get(c).copied().filter(|s| !s.is_empty()).ok_or_else(|| {
+                Error::parse(&name, i + 1, format!("missing `{what}` (column {})", c + 1))
+            })
+        };
+        let file = cell(c_file, "file")?;
+        let subject = cell(c_subject, "subject")?.to_string();
+        let label = match cell(c_label, "label")? {
+            "walk" => Label::Walk,
+            "run" => Label::Run,
+            other => {
+                return Err(Error::parse(&name, i + 1, format!("label must be `walk` or `run` (got `{other}`)")))
+            }
+        };
+        let path = dir.join(file);
+        if !path.is_file() {
+            return Err(Error::parse(&name, i + 1, format!("{file} is listed but not in {}", dir.display())));
+        }
+        let skeleton = match format {
+            Format::Bvh => None,
+            Format::AsfAmc => {
+                let asf = dir.join(format!("{subject}.asf"));
+                if !asf.is_file() {
+                    return Err(Error::parse(&name, i + 1, format!("{file} needs {subject}.asf, which is missing")));
+                }
+                Some(asf)
+            }
+        };
+        trials.push(Trial {
+            source: file.to_string(),
+            subject,
+            trial: cell(c_trial, "trial")?.to_string(),
+            label,
+            format,
+            path,
+            skeleton,
+        });
+    }
+    Ok(trials)
+}
+
+fn read_text(path: &Path) -> Result<String> {
+    std::fs::read_to_string(path)
+        .map_err(|e| Error::Io { path: path.display().to_string(), message: e.to_string() })
+}
+
+fn file_name(path: &Path) -> String {
+    path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default()
+}
+
+// TEMPORARY until asf::read lands (another engineer's file): AMC trials are reported as unreadable.
+fn read_asf_amc(_asf: &str, _asf_file: &str, _amc: &str, amc_file: &str) -> Result<SourceMotion> {
+    Err(Error::Data(format!("{amc_file}: the ASF/AMC reader is not in this build yet")))
+}

@@ -1,1 +1,99 @@
 //! The feature vector of one gait cycle (layout in docs/CONTRACTS.md) and back.
+//!
+//! Rotations are rotation vectors (axis * angle, radians) of the shortest rotation, so a
+//! source Euler angle wrapping at +-180 degrees makes no jump unless the rotation itself
+//! nears a half turn, which no joint of a gait does.
+
+use crate::cycles::Cycle;
+use crate::skeleton::{Motion, Pose, Skeleton, JOINT_COUNT};
+use crate::{Error, Result};
+use glam::{DQuat, DVec3};
+
+/// Frames per cycle (the paper's 64).
+pub const FRAMES: usize = 64;
+/// Values per frame: root position, root rotation, one rotation per other joint.
+pub const PER_FRAME: usize = 6 + 3 * (JOINT_COUNT - 1);
+/// Where the three per-cycle scalars start.
+pub const SCALARS_AT: usize = FRAMES * PER_FRAME;
+/// Feature-vector length d.
+pub const LEN: usize = SCALARS_AT + 3;
+/// Offsets of the scalars after SCALARS_AT.
+pub const FORWARD: usize = 0;
+pub const DURATION: usize = 1;
+pub const HEADING: usize = 2;
+
+/// Rotation vector of the shortest rotation equal to `q` (|v| <= pi).
+pub fn rotation_vector(q: DQuat) -> DVec3 {
+    let q = if q.w < 0.0 { -q } else { q };
+    let v = DVec3::new(q.x, q.y, q.z);
+    let s = v.length();
+    if s < 1e-12 {
+        return 2.0 * v;
+    }
+    v * (2.0 * s.atan2(q.w) / s)
+}
+
+pub fn from_rotation_vector(v: DVec3) -> DQuat {
+    DQuat::from_scaled_axis(v)
+}
+
+/// The feature vector of a cycle (natural units: metres, radians, seconds).
+pub fn encode(cycle: &Cycle) -> Vec<f32> {
+    let mut x = Vec::with_capacity(LEN);
+    for (f, pose) in cycle.frames.iter().enumerate() {
+        let mut p = pose.root_position;
+        p.z -= cycle.forward_displacement * f as f64 / FRAMES as f64;
+        x.extend(p.to_array().map(|v| v as f32));
+        for q in &pose.rotations {
+            x.extend(rotation_vector(*q).to_array().map(|v| v as f32));
+        }
+    }
+    x.extend([cycle.forward_displacement, cycle.duration, cycle.heading_change].map(|v| v as f32));
+    x
+}
+
+/// The cycle a feature vector stands for. Errors on a wrong length or non-finite values.
+pub fn decode(x: &[f32]) -> Result<Cycle> {
+    if x.len() != LEN {
+        return Err(Error::param("features", format!("must hold {LEN} values (got {})", x.len())));
+    }
+    if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+        return Err(Error::param("features", format!("value {i} is not finite ({})", x[i])));
+    }
+    let v3 = |i: usize| DVec3::new(x[i] as f64, x[i + 1] as f64, x[i + 2] as f64);
+    let forward = x[SCALARS_AT + FORWARD] as f64;
+    let frames = (0..FRAMES)
+        .map(|f| {
+            let at = f * PER_FRAME;
+            let mut root_position = v3(at);
+            root_position.z += forward * f as f64 / FRAMES as f64;
+            let rotations = (0..JOINT_COUNT).map(|j| from_rotation_vector(v3(at + 3 + 3 * j))).collect();
+            Pose { root_position, rotations }
+        })
+        .collect();
+    Ok(Cycle {
+        frames,
+        forward_displacement: forward,
+        duration: x[SCALARS_AT + DURATION] as f64,
+        heading_change: x[SCALARS_AT + HEADING] as f64,
+    })
+}
+
+/// `cycles` loops of a cycle on `skeleton`, each starting where the last one ended and turned
+/// by the heading change, so a character walks by its own root motion. The first cycle is in
+/// the cycle's frame (starting at the origin, facing +Z).
+pub fn playback(cycle: &Cycle, skeleton: &Skeleton, cycles: usize) -> Motion {
+    let mut frames = Vec::with_capacity(cycles * FRAMES);
+    let mut origin = DVec3::ZERO;
+    let mut heading = DQuat::IDENTITY;
+    for _ in 0..cycles {
+        for pose in &cycle.frames {
+            let mut rotations = pose.rotations.clone();
+            rotations[0] = heading * rotations[0];
+            frames.push(Pose { root_position: origin + heading * pose.root_position, rotations });
+        }
+        origin += heading * DVec3::new(0.0, 0.0, cycle.forward_displacement);
+        heading = DQuat::from_rotation_y(cycle.heading_change) * heading;
+    }
+    Motion { skeleton: skeleton.clone(), frame_time: cycle.duration / FRAMES as f64, frames }
+}

@@ -1,1 +1,321 @@
 //! The gait model and its file format (public/models/gait.egm).
+//!
+//! File layout (docs/CONTRACTS.md), little-endian: `b"EGM1"`, u32 header length H, H bytes of
+//! UTF-8 JSON (`Header`), zero padding to a multiple of 4, then the f32 arrays in the order
+//! `Header::arrays` lists them: mean (d), components (k x d, row-major, natural units),
+//! eigenvalues (k), sigma (k), scores (m x k, row-major). The bytes depend only on the data:
+//! serde writes struct fields in declaration order and floats in their shortest form.
+
+use crate::dataset::Label;
+use crate::features::{FRAMES, LEN, PER_FRAME};
+use crate::skeleton::{Skeleton, JOINTS, JOINT_COUNT};
+use crate::{Error, Result};
+use serde::{Deserialize, Serialize};
+
+pub mod build;
+
+pub const MAGIC: &[u8; 4] = b"EGM1";
+
+/// One sample of the model: a gait cycle of a real trial.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Sample {
+    /// The trial's file, e.g. `07_01.bvh`.
+    pub source: String,
+    pub subject: String,
+    pub trial: String,
+    pub label: Label,
+    /// The cycle's first and last source motion frame (0-based, after any T-pose).
+    pub start_frame: usize,
+    pub end_frame: usize,
+    /// The clip was too short for two left strikes: the cycle runs from its left strike to
+    /// `end_frame` past the clip's end, completed from one cycle earlier (`cycles::extract`).
+    pub wrapped: bool,
+}
+
+/// The feature-vector layout this model was built with (must match this build's).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Layout {
+    pub frames_per_cycle: usize,
+    pub joint_count: usize,
+    pub values_per_frame: usize,
+    pub feature_len: usize,
+    pub scalars: Vec<String>,
+}
+
+impl Layout {
+    pub fn current() -> Layout {
+        Layout {
+            frames_per_cycle: FRAMES,
+            joint_count: JOINT_COUNT,
+            values_per_frame: PER_FRAME,
+            feature_len: LEN,
+            scalars: ["forward_displacement_m", "duration_s", "heading_change_rad"].map(String::from).to_vec(),
+        }
+    }
+}
+
+/// Per-block PCA weights (see `Weights::standard` for why these values).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Weights {
+    pub root_position: f64,
+    pub root_rotation: f64,
+    pub joint_rotation: f64,
+    /// forward displacement, duration, heading change.
+    pub scalars: [f64; 3],
+}
+
+impl Weights {
+    /// A metre of root translation counts as a radian of joint rotation (a radian turns a
+    /// limb of about a metre by about a metre). Each per-cycle scalar is weighted by
+    /// sqrt(64) = 8, so it counts as much as one channel present in all 64 frames; unweighted,
+    /// 3 values among 4611 would barely move the components.
+    pub fn standard() -> Weights {
+        let s = (FRAMES as f64).sqrt();
+        Weights { root_position: 1.0, root_rotation: 1.0, joint_rotation: 1.0, scalars: [s, s, s] }
+    }
+
+    /// One weight per feature (d values).
+    pub fn per_feature(&self) -> Vec<f64> {
+        let mut w = Vec::with_capacity(LEN);
+        for _ in 0..FRAMES {
+            w.extend([self.root_position; 3]);
+            w.extend([self.root_rotation; 3]);
+            w.extend(std::iter::repeat(self.joint_rotation).take(PER_FRAME - 6));
+        }
+        w.extend(self.scalars);
+        w
+    }
+}
+
+/// What the data itself says is normal, for `metrics`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Ranges {
+    /// Per joint (23) and axis: min and max of the rotation-vector components over every
+    /// sample's frames, radians; index 3 * joint + axis.
+    pub rotation_min: Vec<f64>,
+    pub rotation_max: Vec<f64>,
+    /// Height above the floor (metres) of a planted ankle and toe joint, on the model's skeleton.
+    pub planted_ankle: f64,
+    pub planted_toe: f64,
+}
+
+/// What `Model::summary` gives; `scores` has one row of k scores per sample.
+#[derive(Debug, Clone, Serialize)]
+pub struct Summary<'a> {
+    pub frames_per_cycle: usize,
+    pub joint_count: usize,
+    pub feature_len: usize,
+    pub sample_count: usize,
+    pub component_count: usize,
+    pub samples: &'a [Sample],
+    pub weights: &'a Weights,
+    pub eigenvalues: &'a [f64],
+    pub sigma: &'a [f64],
+    pub explained_variance_ratio: Vec<f64>,
+    pub scores: Vec<&'a [f64]>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ArrayShape {
+    pub name: String,
+    pub shape: Vec<usize>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+struct Header {
+    format: String,
+    layout: Layout,
+    skeleton: Skeleton,
+    samples: Vec<Sample>,
+    weights: Weights,
+    ranges: Ranges,
+    arrays: Vec<ArrayShape>,
+}
+
+/// The PCA gait model: m samples, k = m - 1 components of d = 4611 features.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Model {
+    pub skeleton: Skeleton,
+    pub samples: Vec<Sample>,
+    pub layout: Layout,
+    pub weights: Weights,
+    pub ranges: Ranges,
+    /// d, natural units.
+    pub mean: Vec<f32>,
+    /// k x d row-major, natural units.
+    pub components: Vec<f32>,
+    pub eigenvalues: Vec<f64>,
+    pub sigma: Vec<f64>,
+    /// m x k row-major.
+    pub scores: Vec<f64>,
+}
+
+impl Model {
+    pub fn sample_count(&self) -> usize {
+        self.samples.len()
+    }
+    pub fn component_count(&self) -> usize {
+        self.eigenvalues.len()
+    }
+    pub fn feature_len(&self) -> usize {
+        self.mean.len()
+    }
+    pub fn samples(&self) -> &[Sample] {
+        &self.samples
+    }
+    /// m x k row-major: sample j's score on component i at `j * k + i`.
+    pub fn scores(&self) -> &[f64] {
+        &self.scores
+    }
+    /// Sample j's scores on every component.
+    pub fn sample_scores(&self, j: usize) -> &[f64] {
+        let k = self.component_count();
+        &self.scores[j * k..(j + 1) * k]
+    }
+    /// k: standard deviation of the samples' scores on each component (m - 1 denominator).
+    pub fn sigma(&self) -> &[f64] {
+        &self.sigma
+    }
+    pub fn component(&self, i: usize) -> &[f32] {
+        let d = self.feature_len();
+        &self.components[i * d..(i + 1) * d]
+    }
+    pub fn explained_variance_ratio(&self) -> Vec<f64> {
+        let total: f64 = self.eigenvalues.iter().sum();
+        self.eigenvalues.iter().map(|l| l / total).collect()
+    }
+
+    /// The model's summary: `eigengait model info --json` and the WebAssembly `summaryJson()`.
+    pub fn summary(&self) -> Summary<'_> {
+        let k = self.component_count().max(1);
+        Summary {
+            frames_per_cycle: self.layout.frames_per_cycle,
+            joint_count: self.layout.joint_count,
+            feature_len: self.layout.feature_len,
+            sample_count: self.sample_count(),
+            component_count: self.component_count(),
+            samples: &self.samples,
+            weights: &self.weights,
+            eigenvalues: &self.eigenvalues,
+            sigma: &self.sigma,
+            explained_variance_ratio: self.explained_variance_ratio(),
+            scores: self.scores.chunks(k).collect(),
+        }
+    }
+
+    pub fn to_bytes(&self) -> Vec<u8> {
+        let (m, k, d) = (self.sample_count(), self.component_count(), self.feature_len());
+        let shape = |name: &str, shape: Vec<usize>| ArrayShape { name: name.into(), shape };
+        let header = Header {
+            format: "EGM1".into(),
+            layout: self.layout.clone(),
+            skeleton: self.skeleton.clone(),
+            samples: self.samples.clone(),
+            weights: self.weights.clone(),
+            ranges: self.ranges.clone(),
+            arrays: vec![
+                shape("mean", vec![d]),
+                shape("components", vec![k, d]),
+                shape("eigenvalues", vec![k]),
+                shape("sigma", vec![k]),
+                shape("scores", vec![m, k]),
+            ],
+        };
+        let json = serde_json::to_vec(&header).expect("the header is plain data");
+        let mut out = Vec::with_capacity(16 + json.len() + 4 * (d + k * d + 2 * k + m * k));
+        out.extend_from_slice(MAGIC);
+        out.extend_from_slice(&(json.len() as u32).to_le_bytes());
+        out.extend_from_slice(&json);
+        while out.len() % 4 != 0 {
+            out.push(0);
+        }
+        let mut put = |v: f32| out.extend_from_slice(&v.to_le_bytes());
+        self.mean.iter().for_each(|&v| put(v));
+        self.components.iter().for_each(|&v| put(v));
+        for v in self.eigenvalues.iter().chain(&self.sigma).chain(&self.scores) {
+            put(*v as f32);
+        }
+        out
+    }
+
+    /// Reads a model written by `to_bytes`, checking everything that later code relies on.
+    pub fn from_bytes(bytes: &[u8]) -> Result<Model> {
+        let bad = |m: String| Error::Model(m);
+        if bytes.len() < 8 || &bytes[..4] != MAGIC {
+            return Err(bad("not an Eigengait model (the file does not start with EGM1)".into()));
+        }
+        let h = u32::from_le_bytes([bytes[4], bytes[5], bytes[6], bytes[7]]) as usize;
+        if h > bytes.len() - 8 {
+            return Err(bad(format!("header length {h} runs past the end of the file ({} bytes)", bytes.len())));
+        }
+        let text = std::str::from_utf8(&bytes[8..8 + h]).map_err(|e| bad(format!("header is not UTF-8: {e}")))?;
+        let header: Header = serde_json::from_str(text).map_err(|e| bad(format!("header JSON: {e}")))?;
+        let layout = Layout::current();
+        if header.layout != layout {
+            return Err(bad(format!(
+                "layout {:?} differs from this build's {:?}: rebuild the model",
+                header.layout, layout
+            )));
+        }
+        check_skeleton(&header.skeleton)?;
+        let (m, d) = (header.samples.len(), layout.feature_len);
+        let k = header.arrays.iter().find(|a| a.name == "sigma").map_or(0, |a| a.shape[0]);
+        if m < 3 || k == 0 || k >= m {
+            return Err(bad(format!("{m} samples and {k} components: needs m >= 3 and 0 < k < m")));
+        }
+        let expected = [("mean", vec![d]), ("components", vec![k, d]), ("eigenvalues", vec![k]), ("sigma", vec![k]), ("scores", vec![m, k])];
+        let listed: Vec<(&str, &[usize])> = header.arrays.iter().map(|a| (a.name.as_str(), a.shape.as_slice())).collect();
+        if listed.len() != expected.len() || listed.iter().zip(&expected).any(|(a, e)| a.0 != e.0 || a.1 != e.1.as_slice()) {
+            return Err(bad(format!("arrays {listed:?} are not mean, components, eigenvalues, sigma, scores of {m} samples, {k} components, {d} features")));
+        }
+        let ranges_len = 3 * JOINT_COUNT;
+        if header.ranges.rotation_min.len() != ranges_len || header.ranges.rotation_max.len() != ranges_len {
+            return Err(bad(format!("joint ranges must hold {ranges_len} values each")));
+        }
+        let start = (8 + h).div_ceil(4) * 4;
+        let count = d + k * d + 2 * k + m * k;
+        if bytes.len() != start + 4 * count {
+            return Err(bad(format!("{} bytes, expected {} for these arrays", bytes.len(), start + 4 * count)));
+        }
+        let values: Vec<f32> = bytes[start..].chunks_exact(4).map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect();
+        if let Some(i) = values.iter().position(|v| !v.is_finite()) {
+            return Err(bad(format!("array value {i} is not finite ({})", values[i])));
+        }
+        let (mean, rest) = values.split_at(d);
+        let (components, rest) = rest.split_at(k * d);
+        let (eigenvalues, rest) = rest.split_at(k);
+        let (sigma, scores) = rest.split_at(k);
+        if let Some(i) = sigma.iter().position(|s| *s <= 0.0) {
+            return Err(bad(format!("sigma[{i}] = {} must be > 0", sigma[i])));
+        }
+        let wide = |v: &[f32]| v.iter().map(|&x| x as f64).collect::<Vec<f64>>();
+        Ok(Model {
+            skeleton: header.skeleton,
+            samples: header.samples,
+            layout,
+            weights: header.weights,
+            ranges: header.ranges,
+            mean: mean.to_vec(),
+            components: components.to_vec(),
+            eigenvalues: wide(eigenvalues),
+            sigma: wide(sigma),
+            scores: wide(scores),
+        })
+    }
+}
+
+fn check_skeleton(s: &Skeleton) -> Result<()> {
+    let names: Vec<&str> = s.joints.iter().map(|j| j.name.as_str()).collect();
+    let want: Vec<&str> = JOINTS.iter().map(|j| j.0).collect();
+    if names != want {
+        return Err(Error::Model(format!("skeleton joints {names:?} are not the canonical {want:?}")));
+    }
+    for (j, joint) in s.joints.iter().enumerate() {
+        let parent = JOINTS[j].1.map_or(-1, |p| p as i32);
+        let finite = joint.offset.iter().chain(joint.end_site.iter().flatten()).all(|v| v.is_finite());
+        if joint.parent != parent || !finite {
+            return Err(Error::Model(format!("skeleton joint {} has a wrong parent or a non-finite offset", joint.name)));
+        }
+    }
+    Ok(())
+}

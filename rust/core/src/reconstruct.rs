@@ -1,1 +1,99 @@
 //! Rebuilding a motion from scores: the paper's reconstruction with the winning sample's higher components, or from the mean.
+//!
+//! With n = scores.len() generated scores x_i, the mean m, components c_i and sample j's
+//! scores a_ij, the feature vector (natural units) is
+//!   Mode::Sample: m + sum_{i<n} x_i c_i + sum_{n<=i<k} a_ij c_i
+//!   Mode::Mean:   m + sum_{i<n} x_i c_i
+//! so Mode::Sample with all k of a sample's own scores gives that sample back, and the paper's
+//! generated individuals keep the detail (higher components) of the rule that accepted them.
+
+use crate::features;
+use crate::model::Model;
+use crate::motion::{SourceFrame, SourceJoint, SourceMotion};
+use crate::skeleton::Motion;
+use crate::{Error, Result};
+use glam::DVec3;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Mode {
+    /// Higher components from the winning sample.
+    Sample,
+    /// Higher components left at zero (the mean).
+    Mean,
+}
+
+/// The feature vector (d values, natural units) for `scores` on the first components. `sample`
+/// is required in `Mode::Sample` and ignored in `Mode::Mean`.
+pub fn features(model: &Model, scores: &[f64], sample: Option<usize>, mode: Mode) -> Result<Vec<f32>> {
+    let (m, k) = (model.sample_count(), model.component_count());
+    if scores.len() > k {
+        return Err(Error::param("scores", format!("at most {k} components (got {})", scores.len())));
+    }
+    if let Some(i) = scores.iter().position(|s| !s.is_finite()) {
+        return Err(Error::param("scores", format!("score {i} is not finite ({})", scores[i])));
+    }
+    let higher: &[f64] = match (mode, sample) {
+        (Mode::Mean, _) => &[],
+        (Mode::Sample, Some(j)) if j < m => &model.sample_scores(j)[scores.len()..],
+        (Mode::Sample, Some(j)) => {
+            return Err(Error::param("sample", format!("must be in 0..{m} (got {j})")))
+        }
+        (Mode::Sample, None) => {
+            return Err(Error::param("sample", "mode \"sample\" needs a sample (0..m)"))
+        }
+    };
+    let mut x: Vec<f64> = model.mean.iter().map(|&v| v as f64).collect();
+    for (i, &a) in scores.iter().chain(higher).enumerate() {
+        for (v, &c) in x.iter_mut().zip(model.component(i)) {
+            *v += a * c as f64;
+        }
+    }
+    Ok(x.into_iter().map(|v| v as f32).collect())
+}
+
+/// Sample j rebuilt from its first `components` scores and the mean (no higher components):
+/// the reconstruction that dropping components degrades.
+pub fn sample_from_mean(model: &Model, j: usize, components: usize) -> Result<Vec<f32>> {
+    if j >= model.sample_count() {
+        return Err(Error::param("sample", format!("must be in 0..{} (got {j})", model.sample_count())));
+    }
+    let k = model.component_count();
+    if components > k {
+        return Err(Error::param("components", format!("must be in 0..={k} (got {components})")));
+    }
+    features(model, &model.sample_scores(j)[..components], None, Mode::Mean)
+}
+
+/// A feature vector as `cycles` loops (64 frames each) on the model's skeleton, root motion included.
+pub fn motion(model: &Model, x: &[f32], cycles: usize) -> Result<Motion> {
+    if !(1..=1000).contains(&cycles) {
+        return Err(Error::param("cycles", format!("must be in 1..=1000 (got {cycles})")));
+    }
+    let cycle = features::decode(x)?;
+    if !(cycle.duration > 0.0) {
+        return Err(Error::Data(format!("the cycle's duration is {} s; it must be > 0", cycle.duration)));
+    }
+    Ok(features::playback(&cycle, &model.skeleton, cycles))
+}
+
+/// A canonical motion as a SourceMotion in metres (joint names and hierarchy of the canonical
+/// skeleton), for `bvh::write`.
+pub fn to_source(motion: &Motion, source: &str) -> SourceMotion {
+    let joints = motion
+        .skeleton
+        .joints
+        .iter()
+        .map(|j| SourceJoint {
+            name: j.name.clone(),
+            parent: usize::try_from(j.parent).ok(),
+            offset: DVec3::from_array(j.offset),
+            end_site: j.end_site.map(DVec3::from_array),
+        })
+        .collect();
+    let frames = motion
+        .frames
+        .iter()
+        .map(|p| SourceFrame { root_position: p.root_position, rotations: p.rotations.clone() })
+        .collect();
+    SourceMotion { source: source.to_string(), joints, frame_time: motion.frame_time, frames }
+}

@@ -1,0 +1,126 @@
+//! Building the model from a data folder: trials -> canonical motions -> cycles -> features -> PCA.
+//!
+//! Every subject has its own skeleton; the model has one, the trial-wise mean. Each cycle's
+//! root translation (and forward displacement) is scaled by mean leg length / the subject's,
+//! so that the model's skeleton keeps its feet on the floor when it replays the cycle.
+
+use super::{Layout, Model, Ranges, Sample, Weights};
+use crate::cycles::{self, Cycle};
+use crate::dataset::{self, Trial};
+use crate::features::{self, FRAMES, PER_FRAME};
+use crate::motion::CMU_UNITS_TO_METRES;
+use crate::skeleton::{self, Skeleton, JOINT_COUNT, LEFT_ANKLE, LEFT_TOE, RIGHT_ANKLE, RIGHT_TOE};
+use crate::{pca, Result};
+use std::path::Path;
+
+/// A trial that gave no sample, and why.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LeftOut {
+    pub source: String,
+    pub reason: String,
+}
+
+/// One cycle of a trial on its own subject's skeleton.
+#[derive(Debug, Clone)]
+pub struct SampleCycle {
+    pub sample: Sample,
+    pub skeleton: Skeleton,
+    pub cycle: Cycle,
+}
+
+#[derive(Debug, Clone)]
+pub struct Built {
+    pub model: Model,
+    pub trials: Vec<Trial>,
+    pub left_out: Vec<LeftOut>,
+}
+
+/// The cycles of every trial under `dir` (one per trial, or all with `all_cycles`). A file that
+/// cannot be read is an error; a trial without a clean cycle is left out with the reason.
+pub fn collect(dir: &Path, all_cycles: bool) -> Result<(Vec<Trial>, Vec<SampleCycle>, Vec<LeftOut>)> {
+    let trials = dataset::list(dir)?;
+    let mut cycles = Vec::new();
+    let mut left_out = Vec::new();
+    for t in &trials {
+        let motion = skeleton::retarget(&t.load()?, CMU_UNITS_TO_METRES)?;
+        match cycles::extract(&motion, all_cycles) {
+            Ok(found) => cycles.extend(found.into_iter().map(|f| SampleCycle {
+                sample: Sample {
+                    source: t.source.clone(),
+                    subject: t.subject.clone(),
+                    trial: t.trial.clone(),
+                    label: t.label,
+                    start_frame: f.start_frame,
+                    end_frame: f.end_frame,
+                    wrapped: f.wrapped,
+                },
+                skeleton: motion.skeleton.clone(),
+                cycle: f.cycle,
+            })),
+            Err(e) => left_out.push(LeftOut { source: t.source.clone(), reason: e.to_string() }),
+        }
+    }
+    Ok((trials, cycles, left_out))
+}
+
+pub fn build(dir: &Path, all_cycles: bool) -> Result<Built> {
+    let (trials, cycles, left_out) = collect(dir, all_cycles)?;
+    let model = fit(&cycles)?;
+    Ok(Built { model, trials, left_out })
+}
+
+/// The model of these cycles, with the standard weights.
+pub fn fit(cycles: &[SampleCycle]) -> Result<Model> {
+    let skeletons: Vec<Skeleton> = cycles.iter().map(|c| c.skeleton.clone()).collect();
+    let skeleton = Skeleton::mean(&skeletons)?;
+    let features: Vec<Vec<f64>> = cycles
+        .iter()
+        .map(|c| {
+            let scale = skeleton.leg_length() / c.skeleton.leg_length();
+            features::encode(&c.cycle.clone().scaled(scale)).iter().map(|&v| v as f64).collect()
+        })
+        .collect();
+    let weights = Weights::standard();
+    let p = pca::fit(&features, &weights.per_feature())?;
+    let ranges = ranges(&features, &skeleton)?;
+    let narrow = |v: &[f64]| v.iter().map(|&x| x as f32).collect::<Vec<f32>>();
+    Ok(Model {
+        skeleton,
+        samples: cycles.iter().map(|c| c.sample.clone()).collect(),
+        layout: Layout::current(),
+        weights,
+        ranges,
+        mean: narrow(&p.mean),
+        components: narrow(&p.components),
+        eigenvalues: p.eigenvalues,
+        sigma: p.sigma,
+        scores: p.scores,
+    })
+}
+
+/// Rotation ranges and planted foot heights over the samples, on the model's skeleton.
+fn ranges(features: &[Vec<f64>], skeleton: &Skeleton) -> Result<Ranges> {
+    let mut rotation_min = vec![f64::INFINITY; 3 * JOINT_COUNT];
+    let mut rotation_max = vec![f64::NEG_INFINITY; 3 * JOINT_COUNT];
+    let (mut ankles, mut toes) = (Vec::new(), Vec::new());
+    for x in features {
+        for f in 0..FRAMES {
+            for (a, v) in x[f * PER_FRAME + 3..(f + 1) * PER_FRAME].iter().enumerate() {
+                rotation_min[a] = rotation_min[a].min(*v);
+                rotation_max[a] = rotation_max[a].max(*v);
+            }
+        }
+        let narrow: Vec<f32> = x.iter().map(|&v| v as f32).collect();
+        for pose in &features::decode(&narrow)?.frames {
+            let (pos, _) = skeleton.world(pose);
+            ankles.extend([pos[LEFT_ANKLE].y, pos[RIGHT_ANKLE].y]);
+            toes.extend([pos[LEFT_TOE].y, pos[RIGHT_TOE].y]);
+        }
+    }
+    Ok(Ranges {
+        rotation_min,
+        rotation_max,
+        planted_ankle: cycles::percentile(ankles, cycles::LOW_PERCENTILE),
+        planted_toe: cycles::percentile(toes, cycles::LOW_PERCENTILE),
+    })
+}
