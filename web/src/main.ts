@@ -18,6 +18,7 @@ import { createInference } from './teaching/inference';
 import { createMembership } from './teaching/membership';
 import { createScatter } from './teaching/scatter';
 import { createScree } from './teaching/scree';
+import { createBreaking } from './teaching/breaking';
 import { createView } from './view3d';
 
 /** Individuals whose quality figures are computed after each run. */
@@ -87,16 +88,20 @@ async function start() {
   };
   let timer: ReturnType<typeof setTimeout> | undefined;
   const generatorKeys: (keyof Params)[] = ['alpha', 'threshold', 'dims', 'target', 'seed', 'gait', 'mix', 'method', 'k', 'comps', 'from'];
-  createPanel(document.getElementById('gui') as HTMLElement, params, k, (next) => {
+  const update = (next: Params) => {
     const needsRun = generatorKeys.some((key) => JSON.stringify(next[key]) !== JSON.stringify(params[key]));
+    const moreCharacters = next.crowd !== params.crowd;
     params = next;
     history.replaceState(null, '', `${location.pathname}${toQuery(params)}${location.hash}`);
     scree.draw(); membership.draw();
-    if (!needsRun) { if (result) applyLook(); view.frameCrowd(params.crowd); }
+    if (result) applyLook();
+    if (moreCharacters) view.frameCrowd(params.crowd);
     if (!needsRun) return;
     clearTimeout(timer);
     timer = setTimeout(regenerate, DEBOUNCE_MS);
-  });
+  };
+  const panel = createPanel(document.getElementById('gui') as HTMLElement, params, k, update);
+  createBreaking(method, (change) => { const next = { ...params, comps: [...params.comps], ...change }; crossCheck(next, k); panel.set(next); update(next); });
   view.frameCrowd(params.crowd);
   // Handles for the browser tests and for people poking at the page from the console.
   Object.assign(window, { eigengait: { view, generation, params: () => params, picking, runner } });

@@ -33,6 +33,8 @@ export function createPanel(container: HTMLElement, initial: Params, componentCo
   const accept = (name: keyof Params) => (value: unknown) => {
     const r = checkParam(name, value, current[name]);
     const next: Params = { ...current, comps: [...current.comps], [name]: r.value };
+    // Breaking beyond 3 sigma is shown by colour, so switching to the sigma sampler colours by Y.
+    if (name === 'method' && r.value === 'sigma' && current.method !== 'sigma') next.color = 'y';
     const messages = r.message ? [r.message] : [];
     messages.push(...crossCheck(next, componentCount));
     messages.forEach((m) => notify(m, 'warn'));
