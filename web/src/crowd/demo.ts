@@ -1,9 +1,11 @@
 //! The crowd demo page (web/crowd-demo.html): the crowd alone, on the synthetic stand-in or the
 //! real model, with an orbit camera, click to pick and follow. URL: ?n=500&model=synthetic|real
-//! &color=variety|y&dims=N. Also the page the crowd benchmark drives (window.crowdDemo).
+//! &color=variety|y&dims=N&distinct=1 (one individual per character) &mode=baseline (one SkinnedMesh
+//! per character, posed on the CPU). Also the page the crowd benchmark drives (window.crowdDemo).
 
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { createBaselineCrowd } from './baseline';
 import { createCrowd, type Crowd, type CrowdModel } from './index';
 import { createFollower } from './follow';
 import { syntheticModel } from './synthetic';
@@ -46,9 +48,13 @@ async function main(): Promise<void> {
   const { model, individuals, maxDims } = await loadModel(q.get('model') ?? 'synthetic');
   const dims = Math.min(maxDims, Math.max(1, Number(q.get('dims') ?? Math.min(20, maxDims)) | 0));
   const crowd: Crowd = createCrowd({ renderer, scene, model, seed: 1 });
-  const ind = individuals(Math.max(1, Math.min(n, 2000)), dims);
-  crowd.setIndividuals(ind.scores, ind.sample, ind.y, dims);
+  const ind = individuals(Math.max(1, q.get('distinct') === '1' ? n : Math.min(n, 2000)), dims);
+  const baseline = q.get('mode') === 'baseline' ? createBaselineCrowd(scene, model, 1) : null;
+  // The baseline keeps the instanced crowd's stage and layout but hides its mesh.
+  for (const c of [crowd, baseline]) c?.setIndividuals(ind.scores, ind.sample, ind.y, dims);
   crowd.setCount(n);
+  baseline?.setCount(n);
+  crowd.mesh.visible = baseline === null;
   crowd.setColorMode(q.get('color') === 'y' ? 'y' : 'variety');
   const r = crowd.extent();
   camera.position.set(r * 0.9 + 6, r * 0.45 + 3, r * 0.9 + 6);
@@ -64,12 +70,12 @@ async function main(): Promise<void> {
   });
   const clock = new THREE.Clock();
   const frame = (dt: number) => {
-    crowd.update(dt);
+    if (baseline) baseline.update(dt); else crowd.update(dt);
     follower.update();
     controls.update();
     renderer.render(scene, camera);
   };
-  (window as unknown as { crowdDemo: unknown }).crowdDemo = { crowd, renderer, scene, camera, frame, controls, follower };
+  (window as unknown as { crowdDemo: unknown }).crowdDemo = { crowd, baseline, dims, renderer, scene, camera, frame, controls, follower };
   if (q.get('manual') === '1') return; // the benchmark and screenshots step frames themselves
   renderer.setAnimationLoop(() => frame(clock.getDelta()));
 }

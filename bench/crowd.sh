@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# The crowd benchmark (called by `npm run bench`): instanced GPU crowd vs one SkinnedMesh per
+# character, 500 / 2,000 / 10,000 characters with distinct gaits. Uses the real model when
+# web/pkg and public/models/gait.egm exist, else the synthetic stand-in (it says which).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+model=synthetic
+if [ -f web/pkg/eigengait_wasm.js ] && [ -f public/models/gait.egm ]; then model=real; fi
+echo "== crowd benchmark ($model model)"
+node bench/crowd.mjs "model=$model" "$@"
