@@ -7,8 +7,10 @@
 
 mod parse;
 pub(crate) mod text;
+mod write;
 
 pub use parse::parse;
+pub use write::{write, zyx_degrees};
 
 use crate::error::{Error, Result};
 use crate::motion::{SourceFrame, SourceJoint, SourceMotion};
