@@ -1,5 +1,138 @@
-//! `eigengait generate` (to be written).
+//! `eigengait generate`: one sampler run (GA, direct, sigma multiplier; optional walk-run blend)
+//! over the model's scores; prints the run's figures as one JSON object and writes the set.
+//!
+//! The set file: `{"params": {"alpha", "threshold", "dims", "method", "blend"}, "seed",
+//! "individuals": [{"scores": [dims numbers, score units], "y", "sample": j | null}]}`.
+
+use super::evaluate::load_model;
 use super::CmdResult;
+use eigengait_core::dataset::Label;
+use eigengait_core::fuzzy::{DEFAULT_ALPHA, DEFAULT_DIMS};
+use eigengait_core::ga::{DEFAULT_POPULATION, DEFAULT_THRESHOLD};
+use eigengait_core::model::Model;
+use eigengait_core::sampler::{Generator, Method, Params, SigmaFrom};
+use serde::{Deserialize, Serialize};
+use std::path::PathBuf;
+use std::time::Instant;
+
 #[derive(clap::Args)]
-pub struct GenerateArgs {}
-pub fn run(_args: GenerateArgs) -> CmdResult { Err("generate: not built yet".into()) }
+pub struct GenerateArgs {
+    #[arg(long)]
+    pub model: Option<PathBuf>,
+    /// How many distinct accepted individuals.
+    #[arg(long)]
+    pub target: usize,
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Membership half-width factor (paper: 2).
+    #[arg(long, default_value_t = DEFAULT_ALPHA)]
+    pub alpha: f64,
+    /// Selection keeps Y >= threshold (paper: 0.01), in (0, 1).
+    #[arg(long, default_value_t = DEFAULT_THRESHOLD)]
+    pub threshold: f64,
+    /// Principal components the rules and individuals cover (paper: 20).
+    #[arg(long, default_value_t = DEFAULT_DIMS)]
+    pub dims: usize,
+    #[arg(long, value_enum, default_value_t = MethodArg::Ga)]
+    pub method: MethodArg,
+    /// Walk-run blend b in [0, 1] (ga and direct).
+    #[arg(long)]
+    pub blend: Option<f64>,
+    /// GA population size N.
+    #[arg(long, default_value_t = DEFAULT_POPULATION)]
+    pub population: usize,
+    /// Sigma sampler: multiplier k in [0, 5], from the mean or from every sample.
+    #[arg(long, default_value_t = 1.0)]
+    pub sigma_k: f64,
+    #[arg(long)]
+    pub sigma_from_samples: bool,
+    /// Write the set here.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+pub enum MethodArg {
+    Ga,
+    Direct,
+    Sigma,
+}
+
+/// One individual of a set file.
+#[derive(Serialize, Deserialize)]
+pub struct Individual {
+    pub scores: Vec<f64>,
+    pub y: f64,
+    pub sample: Option<usize>,
+}
+
+#[derive(Serialize, Deserialize)]
+pub struct SetParams {
+    pub alpha: f64,
+    pub threshold: f64,
+    pub dims: usize,
+    pub method: String,
+    #[serde(default)]
+    pub blend: Option<f64>,
+}
+
+#[derive(Serialize, Deserialize)]
+pub struct SetFile {
+    pub params: SetParams,
+    pub seed: u64,
+    pub individuals: Vec<Individual>,
+}
+
+impl GenerateArgs {
+    pub fn params(&self) -> Params {
+        let method = match self.method {
+            MethodArg::Ga => Method::Ga,
+            MethodArg::Direct => Method::Direct,
+            MethodArg::Sigma => Method::Sigma,
+        };
+        Params {
+            method,
+            target: self.target,
+            seed: self.seed,
+            alpha: self.alpha,
+            threshold: self.threshold,
+            dims: self.dims,
+            blend: self.blend,
+            sigma_k: self.sigma_k,
+            sigma_components: vec![],
+            sigma_from: if self.sigma_from_samples { SigmaFrom::Samples } else { SigmaFrom::Mean },
+            population: self.population,
+        }
+    }
+}
+
+/// A sampler over the model's scores, not yet run.
+pub fn generator(model: &Model, params: Params) -> eigengait_core::Result<Generator> {
+    let is_run: Vec<bool> = model.samples().iter().map(|s| s.label == Label::Run).collect();
+    Generator::new(model.scores(), model.sample_count(), model.component_count(), model.sigma(), &is_run, params)
+}
+
+/// The set file of a finished run.
+pub fn set_file(g: &Generator) -> SetFile {
+    let p = g.params();
+    let set = g.set();
+    SetFile {
+        params: SetParams { alpha: p.alpha, threshold: p.threshold, dims: p.dims, method: p.method.name().into(), blend: p.blend },
+        seed: p.seed,
+        individuals: (0..set.len()).map(|i| Individual { scores: set.row(i).to_vec(), y: set.y[i], sample: set.sample[i] }).collect(),
+    }
+}
+
+pub fn run(args: GenerateArgs) -> CmdResult {
+    let model = load_model(&crate::model_path(args.model.clone()))?;
+    let mut g = generator(&model, args.params())?;
+    let start = Instant::now();
+    g.run();
+    let report = g.report(start.elapsed().as_secs_f64());
+    if let Some(out) = &args.out {
+        let text = serde_json::to_string(&set_file(&g))?;
+        std::fs::write(out, text).map_err(|e| format!("{}: {e}", out.display()))?;
+    }
+    println!("{}", serde_json::to_string(&report)?);
+    Ok(())
+}

@@ -1,0 +1,79 @@
+//! `Generator`: one sampler run, advanced in steps so that a worker can report and cancel.
+
+use crate::error::{js, JsResult};
+use crate::model::GaitModel;
+use eigengait_core::sampler::{self, Params};
+use wasm_bindgen::prelude::*;
+
+#[wasm_bindgen]
+pub struct Generator {
+    inner: sampler::Generator,
+    /// Seconds spent inside `step`, the figure `reportJson` reports.
+    seconds: f64,
+}
+
+/// Wall clock in seconds (`performance.now()` where it exists, else `Date.now()`).
+fn now() -> f64 {
+    let performance = js_sys::Reflect::get(&js_sys::global(), &"performance".into()).ok();
+    if let Some(p) = performance.filter(|p| p.is_object()) {
+        if let Ok(f) = js_sys::Reflect::get(&p, &"now".into()).and_then(|f| f.dyn_into::<js_sys::Function>()) {
+            if let Some(ms) = f.call0(&p).ok().and_then(|v| v.as_f64()) {
+                return ms / 1000.0;
+            }
+        }
+    }
+    js_sys::Date::now() / 1000.0
+}
+
+#[wasm_bindgen]
+impl Generator {
+    /// `params_json`: see docs/CONTRACTS.md (`method`, `target`, `seed`, `alpha`, `threshold`,
+    /// `dims`, `blend`, `sigma_k`, `sigma_components`, `sigma_from`, optional `population`).
+    #[wasm_bindgen(constructor)]
+    pub fn new(model: &GaitModel, params_json: &str) -> JsResult<Generator> {
+        let params = Params::from_json(params_json).map_err(js)?;
+        let m = &model.model;
+        let inner = sampler::Generator::new(m.scores(), m.sample_count(), m.component_count(), m.sigma(), &model.is_run(), params)
+            .map_err(js)?;
+        Ok(Generator { inner, seconds: 0.0 })
+    }
+
+    /// Judges about `max_evaluations` candidates (GA: whole generations); true when finished.
+    pub fn step(&mut self, max_evaluations: usize) -> bool {
+        let start = now();
+        let done = self.inner.step(max_evaluations);
+        self.seconds += now() - start;
+        done
+    }
+
+    #[wasm_bindgen(getter)]
+    pub fn accepted(&self) -> usize {
+        self.inner.set().len()
+    }
+    #[wasm_bindgen(getter)]
+    pub fn generations(&self) -> usize {
+        self.inner.generations()
+    }
+    #[wasm_bindgen(getter)]
+    pub fn evaluations(&self) -> usize {
+        self.inner.evaluations()
+    }
+
+    /// accepted x dims, row-major, score units.
+    pub fn scores(&self) -> Vec<f64> {
+        self.inner.set().scores.clone()
+    }
+    pub fn y(&self) -> Vec<f64> {
+        self.inner.set().y.clone()
+    }
+    /// Winning sample per individual, -1 when none.
+    pub fn sample(&self) -> Vec<i32> {
+        self.inner.set().sample.iter().map(|s| s.map_or(-1, |j| j as i32)).collect()
+    }
+
+    /// The same keys as `eigengait generate` prints.
+    #[wasm_bindgen(js_name = reportJson)]
+    pub fn report_json(&self) -> JsResult<String> {
+        serde_json::to_string(&self.inner.report(self.seconds)).map_err(js)
+    }
+}

@@ -1,0 +1,81 @@
+//! `GaitModel`: the model file's bytes turned into one long-lived handle.
+
+use crate::basis;
+use crate::error::{js, JsResult};
+use eigengait_core::dataset::Label;
+use eigengait_core::model::Model;
+use eigengait_core::reconstruct;
+use wasm_bindgen::prelude::*;
+
+#[wasm_bindgen]
+pub struct GaitModel {
+    pub(crate) model: Model,
+}
+
+impl GaitModel {
+    /// Sample j is a run (for the walk-run blend).
+    pub(crate) fn is_run(&self) -> Vec<bool> {
+        self.model.samples().iter().map(|s| s.label == Label::Run).collect()
+    }
+}
+
+#[wasm_bindgen]
+impl GaitModel {
+    /// `bytes`: the .egm file.
+    #[wasm_bindgen(constructor)]
+    pub fn new(bytes: &[u8]) -> JsResult<GaitModel> {
+        Ok(GaitModel { model: Model::from_bytes(bytes).map_err(js)? })
+    }
+
+    /// The same object as `eigengait model info --json`.
+    #[wasm_bindgen(js_name = summaryJson)]
+    pub fn summary_json(&self) -> JsResult<String> {
+        serde_json::to_string(&self.model.summary()).map_err(js)
+    }
+
+    /// {"joints":[{"name","parent","offset","end_site"}]}, metres, parent -1 for the root.
+    #[wasm_bindgen(js_name = skeletonJson)]
+    pub fn skeleton_json(&self) -> JsResult<String> {
+        serde_json::to_string(&self.model.skeleton).map_err(js)
+    }
+
+    #[wasm_bindgen(getter, js_name = sampleCount)]
+    pub fn sample_count(&self) -> usize {
+        self.model.sample_count()
+    }
+    #[wasm_bindgen(getter, js_name = componentCount)]
+    pub fn component_count(&self) -> usize {
+        self.model.component_count()
+    }
+    #[wasm_bindgen(getter, js_name = framesPerCycle)]
+    pub fn frames_per_cycle(&self) -> usize {
+        self.model.layout.frames_per_cycle
+    }
+    #[wasm_bindgen(getter, js_name = jointCount)]
+    pub fn joint_count(&self) -> usize {
+        self.model.layout.joint_count
+    }
+
+    /// Feature vector (d values, natural units) of an individual; see `reconstruct::features`.
+    pub fn features(&self, scores: &[f64], sample: i32, mode: &str) -> JsResult<Vec<f32>> {
+        let (sample, mode) = basis::mode(&self.model, sample, mode).map_err(js)?;
+        reconstruct::features(&self.model, scores, sample, mode).map_err(js)
+    }
+
+    /// GPU pose basis; layout in the crate doc.
+    #[wasm_bindgen(js_name = poseBasis)]
+    pub fn pose_basis(&self, dims: usize) -> JsResult<Vec<f32>> {
+        basis::pose_basis(&self.model, dims).map_err(js)
+    }
+
+    /// The bases' trailing scalars; layout in the crate doc.
+    #[wasm_bindgen(js_name = scalarBasis)]
+    pub fn scalar_basis(&self, dims: usize) -> JsResult<Vec<f32>> {
+        basis::scalar_basis(&self.model, dims).map_err(js)
+    }
+
+    /// Paper eqs. 6-9 on count x dims scores: [y0, s0, y1, s1, ...], s = -1 when Y = 0.
+    pub fn evaluate(&self, scores: &[f64], alpha: f64, dims: usize) -> JsResult<Vec<f64>> {
+        basis::evaluate(&self.model, scores, alpha, dims).map_err(js)
+    }
+}
