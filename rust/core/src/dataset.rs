@@ -6,7 +6,7 @@
 //! `trial` and `label` (`walk` or `run`). A trial in both formats is taken from the BVH.
 
 use crate::motion::SourceMotion;
-use crate::{bvh, Error, Result};
+use crate::{asf, bvh, Error, Result};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
@@ -48,7 +48,7 @@ impl Trial {
             (Format::Bvh, _) => bvh::read_cmu(&text, &self.source),
             (Format::AsfAmc, Some(asf_path)) => {
                 let asf_text = read_text(asf_path)?;
-                read_asf_amc(&asf_text, &file_name(asf_path), &text, &self.source)
+                asf::read(&asf_text, &file_name(asf_path), &text, &self.source)
             }
             (Format::AsfAmc, None) => Err(Error::Data(format!("{}: no ASF skeleton", self.source))),
         }
@@ -150,7 +150,3 @@ fn file_name(path: &Path) -> String {
     path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default()
 }
 
-// TEMPORARY until asf::read lands (another engineer's file): AMC trials are reported as unreadable.
-fn read_asf_amc(_asf: &str, _asf_file: &str, _amc: &str, amc_file: &str) -> Result<SourceMotion> {
-    Err(Error::Data(format!("{amc_file}: the ASF/AMC reader is not in this build yet")))
-}

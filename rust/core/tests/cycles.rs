@@ -13,7 +13,7 @@ use model_support::data;
 fn nearly_every_walk_and_run_yields_a_normalised_cycle() {
     let Some(dir) = data() else { return };
     let (mut walks, mut walks_with_cycle, mut runs, mut runs_with_cycle) = (0, 0, 0, 0);
-    for t in dataset::list(dir).unwrap().iter().filter(|t| t.format == dataset::Format::Bvh) {
+    for t in dataset::list(dir).unwrap().iter() {
         let motion = retarget(&t.load().unwrap(), CMU_UNITS_TO_METRES).unwrap();
         walks += (t.label == Label::Walk) as usize;
         runs += (t.label == Label::Run) as usize;

@@ -1,6 +1,101 @@
-//! `eigengait model build|info` and `eigengait reconstruct` (to be written).
+//! `eigengait model build|info` and `eigengait reconstruct`.
+
 use super::CmdResult;
+use eigengait_core::dataset::Label;
+use eigengait_core::model::{build::build as build_model, Model};
+use eigengait_core::{bvh, reconstruct};
+use std::collections::BTreeMap;
 use std::path::Path;
-pub fn build(_data: &Path, _out: &Path, _all: bool) -> CmdResult { Err("model build: not built yet".into()) }
-pub fn info(_model: &Path, _json: bool) -> CmdResult { Err("model info: not built yet".into()) }
-pub fn reconstruct(_model: &Path, _sample: usize, _k: Option<usize>, _out: &Path) -> CmdResult { Err("reconstruct: not built yet".into()) }
+
+fn read_model(path: &Path) -> Result<Model, Box<dyn std::error::Error>> {
+    let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(Model::from_bytes(&bytes).map_err(|e| format!("{}: {e}", path.display()))?)
+}
+
+fn write_file(path: &Path, bytes: &[u8]) -> CmdResult {
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    }
+    std::fs::write(path, bytes).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(())
+}
+
+/// Samples per subject and label, e.g. `07 walk 11`.
+fn by_subject(model: &Model) -> BTreeMap<(String, Label), usize> {
+    let mut count = BTreeMap::new();
+    for s in model.samples() {
+        *count.entry((s.subject.clone(), s.label)).or_insert(0) += 1;
+    }
+    count
+}
+
+pub fn build(data: &Path, out: &Path, all: bool) -> CmdResult {
+    let built = build_model(data, all)?;
+    let model = &built.model;
+    for l in &built.left_out {
+        eprintln!("left out {}: {}", l.source, l.reason);
+    }
+    let bytes = model.to_bytes();
+    write_file(out, &bytes)?;
+    let walks = model.samples().iter().filter(|s| s.label == Label::Walk).count();
+    println!(
+        "data {}: {} trials, {} left out; {} samples ({walks} walk, {} run), {} per trial",
+        data.display(),
+        built.trials.len(),
+        built.left_out.len(),
+        model.sample_count(),
+        model.sample_count() - walks,
+        if all { "every clean cycle" } else { "one cycle" }
+    );
+    let wrapped: Vec<&str> = model.samples().iter().filter(|s| s.wrapped).map(|s| s.source.as_str()).collect();
+    if !wrapped.is_empty() {
+        println!("cycles completed from one cycle earlier (clip too short): {}", wrapped.join(" "));
+    }
+    let per: Vec<String> = by_subject(model).iter().map(|((s, l), n)| format!("{s} {l:?} {n}")).collect();
+    println!("by subject: {}", per.join(", "));
+    println!("{} components; wrote {} ({} bytes)", model.component_count(), out.display(), bytes.len());
+    Ok(())
+}
+
+pub fn info(path: &Path, json: bool) -> CmdResult {
+    let model = read_model(path)?;
+    if json {
+        println!("{}", serde_json::to_string(&model.summary())?);
+        return Ok(());
+    }
+    let ratio = model.explained_variance_ratio();
+    println!(
+        "{}: {} samples, {} components, {} features ({} frames x {} values + 3)",
+        path.display(),
+        model.sample_count(),
+        model.component_count(),
+        model.feature_len(),
+        model.layout.frames_per_cycle,
+        model.layout.values_per_frame
+    );
+    for ((s, l), n) in by_subject(&model) {
+        println!("  subject {s} {l:?}: {n}");
+    }
+    let mut cumulative = 0.0;
+    for (i, r) in ratio.iter().enumerate() {
+        cumulative += r;
+        if [1, 5, 10, 20, 40].contains(&(i + 1)) || i + 1 == ratio.len() {
+            println!("  first {:>2} components: {:5.1}% of the variance", i + 1, 100.0 * cumulative);
+        }
+    }
+    let sigma: Vec<String> = model.sigma().iter().take(5).map(|s| format!("{s:.3}")).collect();
+    println!("  sigma of components 1-5: {}", sigma.join(" "));
+    Ok(())
+}
+
+pub fn reconstruct(path: &Path, sample: usize, components: Option<usize>, out: &Path) -> CmdResult {
+    let model = read_model(path)?;
+    let k = components.unwrap_or(model.component_count());
+    let x = reconstruct::sample_from_mean(&model, sample, k)?;
+    let motion = reconstruct::motion(&model, &x, 1)?;
+    let s = &model.samples()[sample];
+    let source = reconstruct::to_source(&motion, &s.source);
+    write_file(out, bvh::write(&source).as_bytes())?;
+    println!("sample {sample} ({}, {:?}) from {k} of {} components: wrote {} (metres)", s.source, s.label, model.component_count(), out.display());
+    Ok(())
+}
