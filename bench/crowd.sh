@@ -7,4 +7,5 @@ cd "$(dirname "$0")/.."
 model=synthetic
 if [ -f web/pkg/eigengait_wasm.js ] && [ -f public/models/gait.egm ]; then model=real; fi
 echo "== crowd benchmark ($model model)"
+node bench/crowd-check.mjs "model=$model"
 node bench/crowd.mjs "model=$model" "$@"

@@ -46,8 +46,8 @@ describe('root motion', () => {
   });
 
   it('is the formula the bone pass is compiled with', () => {
-    expect(bonesFragment).toContain(`theta + ${YAW_OFFSET.toFixed(16)}`);
-    expect(bonesFragment).toMatch(/vec3 root = vec3\(radius \* sin\(theta\), 0\.0, radius \* cos\(theta\)\)/);
+    expect(bonesFragment).toContain(`cos(${(YAW_OFFSET / 2).toFixed(16)})`);
+    expect(bonesFragment).toMatch(/vec3 root = vec3\(radius \* sinTheta, 0\.0, radius \* cosTheta\)/);
   });
 
   it('keeps every pair of characters apart at all times', () => {

@@ -52,7 +52,8 @@ describe('instance texture', () => {
     };
     for (const i of [0, 1, 43, 44, 999]) {
       expect(read(i, HEADER.baseRow)).toBe(set.params.baseRow[i]);
-      expect(read(i, HEADER.theta0)).toBe(set.params.theta0[i]);
+      expect(read(i, HEADER.halfCos)).toBeCloseTo(Math.cos(set.params.theta0[i] / 2), 6);
+      expect(read(i, HEADER.halfSin)).toBeCloseTo(Math.sin(set.params.theta0[i] / 2), 6);
       expect(read(i, HEADER.radius)).toBe(set.params.radius[i]);
       expect(read(i, HEADER.scale)).toBe(set.params.scale[i]);
       expect(read(i, HEADER.cadence)).toBe(set.params.cadence[i]);

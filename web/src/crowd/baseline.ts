@@ -14,6 +14,8 @@ export interface BaselineCrowd {
   setIndividuals(scores: Float64Array, sample: Int32Array, y: Float64Array, dims: number): void;
   setCount(n: number): void;
   update(dt: number): void;
+  /** Character c's bones (for comparing with the GPU poses). */
+  bones(c: number): THREE.Bone[];
   dispose(): void;
 }
 
@@ -103,6 +105,7 @@ export function createBaselineCrowd(scene: THREE.Scene, model: CrowdModel, seed 
         mesh.scale.setScalar(p.scale[c]);
       }
     },
+    bones(c) { return meshes[c]?.bones ?? []; },
     dispose() {
       scene.remove(group);
       geometry.dispose();

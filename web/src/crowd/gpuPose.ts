@@ -47,7 +47,7 @@ export class PosePasses {
     this.poseUniforms = { ...structuredCloneUniforms(common), uBasis: { value: null }, uOutPerRow: { value: 1 },
       uDims: { value: 0 }, uMeanRow: { value: 0 } };
     this.boneUniforms = { ...structuredCloneUniforms(common), uPose: { value: null }, uPosePerRow: { value: 1 },
-      uOutPerRow: { value: 1 }, uOmega: { value: 0 },
+      uOutPerRow: { value: 1 }, uHalfTurn: { value: new THREE.Vector2(1, 0) },
       uParent: { value: Array.from(skeleton.parents) },
       uOffset: { value: Array.from({ length: skeleton.parents.length },
         (_, j) => new THREE.Vector3().fromArray(skeleton.offsets, j * 3)) } };
@@ -88,11 +88,16 @@ export class PosePasses {
     }
   }
 
+  /** Angular speed of the plaza, rad/s (plaza.ts). */
+  omega = 0;
+
   /** Runs both passes for time t (seconds). */
   run(renderer: THREE.WebGLRenderer, t: number): void {
     if (!this.poseTarget || !this.boneTarget || this.poseUniforms.uCount.value === 0) return;
     this.poseUniforms.uTime.value = t;
     this.boneUniforms.uTime.value = t;
+    const half = ((this.omega * t) % (4 * Math.PI)) / 2;
+    (this.boneUniforms.uHalfTurn.value as THREE.Vector2).set(Math.cos(half), Math.sin(half));
     const previous = renderer.getRenderTarget();
     const shadowAuto = renderer.shadowMap.autoUpdate;
     renderer.shadowMap.autoUpdate = false;
@@ -103,6 +108,15 @@ export class PosePasses {
     }
     renderer.setRenderTarget(previous);
     renderer.shadowMap.autoUpdate = shadowAuto;
+  }
+
+  /** Reads character i's bone texels back (2 x 23 RGBA floats). Slow: for checks, never per frame. */
+  readBones(renderer: THREE.WebGLRenderer, i: number): Float32Array {
+    const out = new Float32Array(BONE_TEXELS * 4);
+    if (!this.boneTarget) return out;
+    const g = this.boneGrid;
+    renderer.readRenderTargetPixels(this.boneTarget, (i % g.perRow) * BONE_TEXELS, Math.floor(i / g.perRow), BONE_TEXELS, 1, out);
+    return out;
   }
 
   dispose(): void {

@@ -21,6 +21,9 @@
 //!   crowd.stats() -> { drawCalls, cpuMs, characters, triangles, crowded }: draw calls the crowd adds
 //!     per frame (passes + mesh + shadow), CPU ms of the last update(), characters drawn,
 //!     triangles per character, characters that found no free place on the plaza.
+//!   crowd.readBones(i) -> Float32Array: character i's bone texels read back from the GPU (for checks
+//!     only, it stalls): per joint j, texel 2j = world rotation quaternion (x, y, z, w), texel 2j+1 =
+//!     (world position of joint j in metres, height scale).
 //!   crowd.dispose()
 //! Errors are thrown as Error('crowd: ...') naming the parameter and its allowed range.
 
@@ -66,6 +69,7 @@ export interface Crowd {
   worldPosition(i: number, target?: THREE.Vector3): THREE.Vector3;
   individualOf(i: number): number;
   highlight(i: number): void;
+  readBones(i: number): Float32Array;
   extent(): number;
   stats(): CrowdStats;
   readonly mesh: THREE.Mesh;
@@ -127,7 +131,7 @@ export function createCrowd(opts: CrowdOptions): Crowd {
     uniforms.uBones.value = passes.resize(n);
     uniforms.uBonePerRow.value = passes.boneGrid.perRow;
     passes.setInstances(instanceTexture, packed.grid);
-    passes.boneUniforms.uOmega.value = characters.layout.omega;
+    passes.omega = characters.layout.omega;
     writeColours();
     geometry.instanceCount = n;
     stage?.fit(characters.layout.extent);
@@ -212,6 +216,7 @@ export function createCrowd(opts: CrowdOptions): Crowd {
     individualOf(i) {
       return characters && i >= 0 && i < characters.count ? characters.individual[i] : -1;
     },
+    readBones(i) { return passes.readBones(renderer, i); },
     highlight(i) { uniforms.uHighlight.value = Number.isInteger(i) ? i : -1; },
     extent() { return characters?.layout.extent ?? 0; },
     stats() {

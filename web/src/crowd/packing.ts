@@ -8,8 +8,9 @@
 //!
 //! Instance texture (RGBA float): instance i owns INSTANCE_HEADER_TEXELS + ceil(dims / 4) texels,
 //! laid out by `instanceTexel`. Header texel 0 = (base row, phase at t = 0 in cycles, height scale,
-//! cadence in cycles per second); texel 1 = (angle on the plaza at t = 0 in radians, plaza radius in
-//! metres, build (girth factor), 0); then the scores, 4 per texel.
+//! cadence in cycles per second); texel 1 = (cos, sin of half the angle on the plaza at t = 0, plaza
+//! radius in metres, build (girth factor)); then the scores, 4 per texel. Half angles, so the GPU
+//! turns the plaza by angle addition instead of float32 sin/cos (SwiftShader's were 2e-4 rad off).
 
 export const FRAMES = 64;
 export const SLOTS = 24; // root position + 23 rotations
@@ -22,7 +23,7 @@ export const MAX_DIMS = 64;
 
 export const HEADER = {
   baseRow: 0, phase0: 1, scale: 2, cadence: 3,
-  theta0: 4, radius: 5, build: 6,
+  halfCos: 4, halfSin: 5, radius: 6, build: 7,
 } as const;
 
 export interface TexelGrid {
@@ -89,11 +90,12 @@ export interface InstanceParams {
 export function packInstances(p: InstanceParams, count: number): { data: Float32Array; grid: TexelGrid } {
   const grid = texelGrid(count, instanceTexels(p.dims));
   const data = new Float32Array(grid.width * grid.height * 4);
-  const header = [p.baseRow, p.phase0, p.scale, p.cadence, p.theta0, p.radius, p.build];
   for (let i = 0; i < count; i++) {
     const [x, y] = instanceTexel(grid, i, 0);
     const at = (y * grid.width + x) * 4;
-    for (let h = 0; h < header.length; h++) data[at + h] = header[h][i];
+    const header = [p.baseRow[i], p.phase0[i], p.scale[i], p.cadence[i],
+      Math.cos(p.theta0[i] / 2), Math.sin(p.theta0[i] / 2), p.radius[i], p.build[i]];
+    for (let h = 0; h < header.length; h++) data[at + h] = header[h];
     for (let k = 0; k < p.dims; k++) data[at + INSTANCE_HEADER_TEXELS * 4 + k] = p.scores[i * p.dims + k];
   }
   return { data, grid };

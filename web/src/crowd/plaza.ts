@@ -104,7 +104,7 @@ function tryPlace(speed: Float32Array, scale: Float32Array, omega: number, rando
         }
       }
       if (free) {
-        theta0[i] = th;
+        theta0[i] = th % (2 * Math.PI);
         placed = true;
         const k2 = key(cx, cz);
         const list = grid.get(k2);
@@ -113,7 +113,7 @@ function tryPlace(speed: Float32Array, scale: Float32Array, omega: number, rando
     }
     if (!placed) {
       if (mayFail) return null;
-      theta0[i] = start;
+      theta0[i] = start % (2 * Math.PI);
       crowded++;
     }
   }

@@ -98,7 +98,7 @@ uniform int uPosePerRow;
 uniform int uOutPerRow;
 uniform int uCount;
 uniform float uTime;
-uniform float uOmega;
+uniform vec2 uHalfTurn; // cos, sin of omega * t / 2, from the CPU in double precision
 uniform int uParent[${JOINT_COUNT}];
 uniform vec3 uOffset[${JOINT_COUNT}];
 ${instanceBase}
@@ -125,14 +125,18 @@ void main() {
   }
   ivec2 ib = crowdInstanceBase(i);
   float scale = ${header('scale')};
-  float theta = ${header('theta0')} + uOmega * uTime;
+  // plaza.ts rootPlace: theta = theta0 + omega t, yaw = theta + YAW_OFFSET; here by angle addition.
+  vec2 h0 = vec2(${header('halfCos')}, ${header('halfSin')});
+  vec2 h = vec2(h0.x * uHalfTurn.x - h0.y * uHalfTurn.y, h0.y * uHalfTurn.x + h0.x * uHalfTurn.y);
+  float sinTheta = 2.0 * h.y * h.x;
+  float cosTheta = h.x * h.x - h.y * h.y;
   float radius = ${header('radius')};
-  float yaw = theta + ${YAW_OFFSET.toFixed(16)}; // plaza.ts rootPlace
-  vec4 qy = vec4(0.0, sin(0.5 * yaw), 0.0, cos(0.5 * yaw));
+  vec2 hy = vec2(cos(${(YAW_OFFSET / 2).toFixed(16)}), sin(${(YAW_OFFSET / 2).toFixed(16)}));
+  vec4 qy = vec4(0.0, h.y * hy.x + h.x * hy.y, 0.0, h.x * hy.x - h.y * hy.y);
   if (r - 2 * j == 0) {
     gl_FragColor = normalize(crowdQuatMul(qy, q));
   } else {
-    vec3 root = vec3(radius * sin(theta), 0.0, radius * cos(theta));
+    vec3 root = vec3(radius * sinTheta, 0.0, radius * cosTheta);
     gl_FragColor = vec4(root + crowdQuatRotate(qy, scale * pos), scale);
   }
 }
