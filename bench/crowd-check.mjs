@@ -1,6 +1,7 @@
 // Checks the GPU crowd against the CPU: the joints' world positions that the GPU passes compute
 // (read back from the bone texture) must match three.js's own bones posed by the baseline from the
-// same basis, characters and time. Exits 1 when they differ by more than 1 mm.
+// same basis, characters and time. Exits 1 when they differ by more than 3 mm (float32 sums and
+// SwiftShader's sin/cos give about 1 mm at the hands; a wrong layout or formula is centimetres off).
 // Usage: node bench/crowd-check.mjs [model=synthetic|real]
 import { launch, openDemo, startVite } from './crowd-lib.mjs';
 
@@ -40,4 +41,4 @@ try {
 console.log(`crowd check (${model} model): GPU vs CPU joint positions, 40 characters x 23 joints at t = ${worst.time.toFixed(2)} s: ` +
   `largest difference relative to the root ${(worst.err * 1000).toFixed(3)} mm (${worst.at}); ` +
   `root position ${(worst.rootErr * 1000).toFixed(3)} mm`);
-if (!(worst.err < 1e-3)) { console.error('FAIL: the GPU poses differ from the CPU ones'); process.exit(1); }
+if (!(worst.err < 3e-3 && worst.rootErr < 3e-3)) { console.error('FAIL: the GPU poses differ from the CPU ones'); process.exit(1); }

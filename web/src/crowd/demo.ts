@@ -12,10 +12,9 @@ import { syntheticModel } from './synthetic';
 
 async function loadModel(kind: string): Promise<{ model: CrowdModel; individuals: (n: number, dims: number) => { scores: Float64Array; sample: Int32Array; y: Float64Array }; maxDims: number }> {
   if (kind === 'real') {
-    // Resolved at run time so the page still builds before web/pkg exists.
-    const pkg = new URL('../../pkg/', import.meta.url).href;
-    const wasm = await import(/* @vite-ignore */ `${pkg}eigengait_wasm.js`);
-    await wasm.default({ module_or_path: `${pkg}eigengait_wasm_bg.wasm` });
+    // Loaded only for model=real, so the synthetic page works without web/pkg being current.
+    const wasm = await import('../../pkg/eigengait_wasm.js');
+    await wasm.default({ module_or_path: (await import('../../pkg/eigengait_wasm_bg.wasm?url')).default });
     const bytes = new Uint8Array(await (await fetch('models/gait.egm')).arrayBuffer());
     const model = new wasm.GaitModel(bytes);
     return {
