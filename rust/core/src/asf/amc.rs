@@ -156,7 +156,7 @@ pub fn parse_amc(text: &str, file: &str, asf: &Asf) -> Result<Amc> {
     match frames.last() {
         None => Err(Error::parse(
             file,
-            last_line,
+            last_line.max(1),
             "no frames: expected a frame number line",
         )),
         Some(prev) => {

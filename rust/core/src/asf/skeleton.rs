@@ -44,10 +44,12 @@ fn sections<'a>(text: &'a str, file: &str) -> Result<Vec<Section<'a>>> {
 /// scale reads in the same units as the CMU BVH conversion.
 pub fn parse_asf(text: &str, file: &str) -> Result<Asf> {
     let sections = sections(text, file)?;
+    // Where a missing section is reported: the end of the file.
+    let last_line = text.lines().count().max(1);
     if sections.is_empty() {
         return Err(Error::parse(
             file,
-            0,
+            1,
             "empty file: expected ASF sections (`:root`, `:bonedata`, `:hierarchy`)",
         ));
     }
@@ -57,7 +59,7 @@ pub fn parse_asf(text: &str, file: &str) -> Result<Asf> {
             .filter(|s| s.name.eq_ignore_ascii_case(name));
         let s = it
             .next()
-            .ok_or_else(|| Error::parse(file, 0, format!("no `:{name}` section")))?;
+            .ok_or_else(|| Error::parse(file, last_line, format!("no `:{name}` section")))?;
         if let Some(again) = it.next() {
             return Err(Error::parse(
                 file,

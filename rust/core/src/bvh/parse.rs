@@ -11,7 +11,7 @@ pub fn parse(text: &str, file: &str) -> Result<Bvh> {
     let mut words = Words::new(text);
     let mut joints: Vec<BvhJoint> = Vec::new();
     match words.next() {
-        None => return Err(Error::parse(file, 0, "empty file: expected `HIERARCHY`")),
+        None => return Err(Error::parse(file, 1, "empty file: expected `HIERARCHY`")),
         Some((_, w)) if w.eq_ignore_ascii_case("HIERARCHY") => {}
         Some((l, w)) => {
             return Err(Error::parse(
