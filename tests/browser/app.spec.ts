@@ -3,7 +3,7 @@
 import { expect, test } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { BVHLoader } from 'three/examples/jsm/loaders/BVHLoader.js';
-import { canvasPixels, collectErrors, distinctColours, meanAbsDiff, openApp, pickCharacter, waitForGenerations, waitFrames } from './helpers';
+import { canvasPixels, collectErrors, distinctColours, meanAbsDiff, openApp, pickSomeone, waitForGenerations, waitFrames } from './helpers';
 
 test('loads with no console errors and shows a crowd that moves', async ({ page }) => {
   const errors = collectErrors(page);
@@ -25,7 +25,7 @@ test('loads with no console errors and shows a crowd that moves', async ({ page 
 test('changing alpha in the panel regenerates the crowd and updates the URL', async ({ page }) => {
   await openApp(page);
   const before = await page.evaluate(() => (window as any).eigengait.generation.done);
-  const alpha = page.locator('.lil-gui .controller', { hasText: 'alpha' }).locator('input').first();
+  const alpha = page.locator('.lil-controller', { hasText: 'alpha' }).locator('input').first();
   await alpha.fill('1.5');
   await alpha.press('Enter');
   await waitForGenerations(page, before + 1);
@@ -36,14 +36,7 @@ test('changing alpha in the panel regenerates the crowd and updates the URL', as
 test('picking a character shows its inference, and its BVH downloads and parses', async ({ page }) => {
   const errors = collectErrors(page);
   await openApp(page);
-  await page.evaluate(() => { const v = (window as any).eigengait.view; v.camera.position.set(0, 14, 0.01); });
-  await waitFrames(page, 3);
-  let picked = false;
-  for (let i = 0; i < 20 && !picked; i++) {
-    await pickCharacter(page, i);
-    picked = await page.evaluate(() => (window as any).eigengait.picking.picked() !== null);
-  }
-  expect(picked).toBe(true);
+  expect(await pickSomeone(page, 20)).toBe(true);
   const info = page.locator('#inference-info');
   await expect(info).toContainText('Y =');
   await expect(info).toContainText('Winning sample');

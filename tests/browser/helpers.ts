@@ -1,6 +1,6 @@
 // Shared steps of the browser tests: open the app with a small crowd, wait for generations and
 // frames (never for a frame rate), read the canvas, collect console errors.
-import { expect, type Page } from '@playwright/test';
+import type { Page } from '@playwright/test';
 
 /** A small scene for software WebGL: 20 characters from 40 generated gaits. */
 export const SMALL = 'crowd=20&target=40';
@@ -50,10 +50,14 @@ export function meanAbsDiff(a: number[], b: number[]): number {
   return s / a.length;
 }
 
-/** Clicks character i where it stands on screen now. */
-export async function pickCharacter(page: Page, i: number): Promise<void> {
-  const at = await page.evaluate((k) => (window as any).eigengait.view.screenOf(k), i);
-  expect(at, `character ${i} is on screen`).not.toBeNull();
+/** Clicks the characters that are on screen, one after another, until one is picked. */
+export async function pickSomeone(page: Page, count: number): Promise<boolean> {
   const box = await page.locator('canvas.scene').boundingBox();
-  await page.mouse.click(box!.x + at[0], box!.y + at[1]);
+  for (let i = 0; i < count; i++) {
+    const at = await page.evaluate((k) => (window as any).eigengait.view.screenOf(k), i);
+    if (!at) continue;
+    await page.mouse.click(box!.x + at[0], box!.y + at[1]);
+    if (await page.evaluate(() => (window as any).eigengait.picking.picked() !== null)) return true;
+  }
+  return false;
 }

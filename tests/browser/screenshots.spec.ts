@@ -1,7 +1,7 @@
 // Not a test: takes the README's screenshots from the running app when SCREENSHOTS=1
 // (SCREENSHOTS=1 node_modules/.bin/playwright test screenshots). Skipped otherwise.
 import { test } from '@playwright/test';
-import { openApp, pickCharacter, waitFrames } from './helpers';
+import { openApp, pickSomeone, waitFrames } from './helpers';
 
 const OUT = 'docs/screenshots';
 test.skip(!process.env.SCREENSHOTS, 'set SCREENSHOTS=1 to write docs/screenshots/*.png');
@@ -15,12 +15,7 @@ test('crowd and teaching views', async ({ page }) => {
   for (const id of ['teaching-scree', 'teaching-scatter', 'teaching-membership']) {
     await page.locator(`#${id}`).screenshot({ path: `${OUT}/${id}.png` });
   }
-  await page.evaluate(() => { (window as any).eigengait.view.camera.position.set(0, 16, 0.01); });
-  await waitFrames(page, 3);
-  for (let i = 0; i < 40; i++) {
-    await pickCharacter(page, i);
-    if (await page.evaluate(() => (window as any).eigengait.picking.picked() !== null)) break;
-  }
+  await pickSomeone(page, 300);
   await page.locator('#teaching-inference').screenshot({ path: `${OUT}/teaching-inference.png` });
 });
 

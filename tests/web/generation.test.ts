@@ -74,6 +74,21 @@ describe('runGeneration', () => {
   });
 });
 
+describe('runGeneration when the quality figures fail', () => {
+  it('still hands back the crowd, with the reason', async () => {
+    const msgs: FromWorker[] = [];
+    const broken = { metricsJson(): string { throw new Error('eigengait: no metrics'); } };
+    await runGeneration(broken, fakeGenerator(10, 3, 7), { type: 'run', id: 1, params: { dims: 3, target: 10 }, qualitySample: 4 }, {
+      post: (m) => msgs.push(m), cancelled: () => false, pause: async () => {},
+    });
+    const done = msgs.at(-1);
+    if (done?.type !== 'done') throw new Error('no result');
+    expect(done.y).toHaveLength(10);
+    expect(done.qualityError).toBe('eigengait: no metrics');
+    expect(done.qualityPer).toEqual([]);
+  });
+});
+
 describe('quality helpers', () => {
   it('spreads indices evenly and keeps all when few', () => {
     expect(spreadIndices(3, 32)).toEqual([0, 1, 2]);

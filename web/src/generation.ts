@@ -1,7 +1,7 @@
 //! One generation run inside the worker: steps the core's Generator in batches, reports progress
 //! with the newly accepted PC1-PC2 points, stops on cancel, then measures quality on a sample.
 
-import type { FromWorker, RunRequest } from './protocol';
+import type { FromWorker, Result, RunRequest } from './protocol';
 import { meanFigures, spreadIndices } from './quality';
 
 /** The parts of the wasm GaitModel and Generator that a run uses (docs/CONTRACTS.md). */
@@ -70,12 +70,20 @@ export async function runGeneration(model: ModelLike, gen: GeneratorLike, req: R
   const y = gen.y();
   const sample = gen.sample();
   const count = y.length;
-  const qualityPer = spreadIndices(count, req.qualitySample).map((index) => {
-    const row = scores.slice(index * dims, (index + 1) * dims);
-    return { index, figures: JSON.parse(model.metricsJson(row, sample[index], modeOf(sample[index]))) as Record<string, unknown> };
-  });
+  // A failure here loses only the figures, never the generated crowd.
+  let qualityPer: Result['qualityPer'] = [];
+  let qualityError: string | undefined;
+  try {
+    qualityPer = spreadIndices(count, req.qualitySample).map((index) => {
+      const row = scores.slice(index * dims, (index + 1) * dims);
+      return { index, figures: JSON.parse(model.metricsJson(row, sample[index], modeOf(sample[index]))) as Record<string, unknown> };
+    });
+  } catch (e) {
+    qualityPer = [];
+    qualityError = e instanceof Error ? e.message : String(e);
+  }
   hooks.post({
     type: 'done', id: req.id, dims, scores, y, sample, report: JSON.parse(gen.reportJson()) as Record<string, unknown>,
-    quality: meanFigures(qualityPer.map((q) => q.figures)), qualityCount: qualityPer.length, qualityPer,
+    quality: meanFigures(qualityPer.map((q) => q.figures)), qualityCount: qualityPer.length, qualityPer, qualityError,
   }, [scores.buffer, y.buffer, sample.buffer]);
 }

@@ -43,7 +43,10 @@ async function start() {
   const scatter = createScatter(method, tables);
   const membership = createMembership(method, tables, () => params.alpha, () => params.dims);
   const inference = createInference(document.getElementById('tab-character') as HTMLElement, tables, () => params.alpha);
-  const showTab = setupTabs(() => { scree.draw(); scatter.draw(); membership.draw(); inference.draw(); });
+  const drawViews = () => { scree.draw(); scatter.draw(); membership.draw(); inference.draw(); };
+  const showTab = setupTabs(drawViews);
+  requestAnimationFrame(drawViews);
+  window.addEventListener('resize', () => requestAnimationFrame(drawViews));
 
   let result: Result | null = null;
   let resultParams: Params = params;

@@ -44,7 +44,7 @@ type Spec = NumberSpec | ChoiceSpec | ListSpec;
 export const SPECS: Readonly<Record<keyof Params, Spec>> = {
   alpha: { kind: 'number', min: 0.1, max: 6, integer: false },
   threshold: { kind: 'number', min: 0.001, max: 1, integer: false },
-  dims: { kind: 'number', min: 1, max: 40, integer: true },
+  dims: { kind: 'number', min: 1, max: 64, integer: true },
   target: { kind: 'number', min: 1, max: 20000, integer: true },
   seed: { kind: 'number', min: 0, max: 4294967295, integer: true },
   crowd: { kind: 'number', min: 1, max: 10000, integer: true },
@@ -52,7 +52,7 @@ export const SPECS: Readonly<Record<keyof Params, Spec>> = {
   mix: { kind: 'number', min: 0, max: 1, integer: false },
   method: { kind: 'choice', values: ['ga', 'direct', 'sigma'] },
   k: { kind: 'number', min: 0, max: 5, integer: false },
-  comps: { kind: 'list', min: 0, max: 39, maxLength: 40 },
+  comps: { kind: 'list', min: 0, max: 63, maxLength: 64 },
   from: { kind: 'choice', values: ['mean', 'samples'] },
   color: { kind: 'choice', values: ['variety', 'y'] },
 };

@@ -39,6 +39,8 @@ export interface Result {
   qualityCount: number;
   /** The indices (into the result) whose quality figures were computed, and their figures. */
   qualityPer: Array<{ index: number; figures: Record<string, unknown> }>;
+  /** Why the quality figures are missing, when measuring them failed. */
+  qualityError?: string;
 }
 
 export type FromWorker =

@@ -3,6 +3,7 @@
 
 import type { Result } from './protocol';
 import type { Params } from './params';
+import { escapeHtml } from './teaching/inference';
 
 function fmt(v: number): string {
   if (v === 0) return '0';
@@ -30,5 +31,7 @@ export function showQuality(r: Result, p: Params): void {
   const method = p.method === 'sigma' ? `raw sigma multiples, k = ${p.k}` : p.method === 'ga' ? 'fuzzy GA' : 'direct sampler';
   body.innerHTML = `<div>${method}: ${r.y.length} gaits, ${String(r.report.generations ?? '?')} generations, ${String(r.report.evaluations ?? '?')} evaluations</div>`
     + `<div>Y mean ${yMean.toFixed(3)}, lowest ${yMin.toFixed(3)} (0 = nothing like a real gait)</div>`
-    + `<table id="quality-table">${rows.join('')}</table><div class="muted">figures: mean over ${r.qualityCount} gaits spread through the crowd</div>`;
+    + (r.qualityError
+      ? `<div class="bad">quality figures unavailable: ${escapeHtml(r.qualityError)}</div>`
+      : `<table id="quality-table">${rows.join('')}</table><div class="muted">figures: mean over ${r.qualityCount} gaits spread through the crowd</div>`);
 }

@@ -78,14 +78,16 @@ export function createView(stage: HTMLElement, model: CrowdModel, onPick: (i: nu
     screenOf(i) {
       if (i < 0 || i >= crowd.stats().characters) return null;
       const v = crowd.worldPosition(i, new THREE.Vector3()).add(new THREE.Vector3(0, 0.25, 0)).project(camera);
-      if (v.z > 1) return null;
+      if (v.z > 1 || Math.abs(v.x) > 0.95 || Math.abs(v.y) > 0.95) return null;
       const r = renderer.domElement.getBoundingClientRect();
       return [((v.x + 1) / 2) * r.width, ((1 - v.y) / 2) * r.height];
     },
     frameCrowd(count) {
-      // The plaza grows with the square root of the crowd; stand back far enough to see most of it.
-      const radius = Math.max(6, Math.min(crowd.extent() || Infinity, Math.sqrt(count) * 1.2));
-      camera.position.set(radius * 0.9, radius * 0.55 + 2, radius * 1.1);
+      // The plaza grows with the crowd (its extent is known once it has individuals); stand back
+      // far enough to see most of it, looking down at people rather than at the horizon.
+      const extent = crowd.extent() || Math.sqrt(count) * 1.2;
+      const d = Math.max(7, extent * 1.25);
+      camera.position.set(d * 0.55, d * 0.5 + 1, d * 0.8);
       controls.target.set(0, 0.9, 0);
       controls.update();
     },

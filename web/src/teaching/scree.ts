@@ -7,14 +7,15 @@ export function createScree(parent: HTMLElement, explained: number[], dims: () =
     'Each real gait cycle is 64 frames of joint angles, thousands of numbers. Principal component analysis finds the few directions in which the real cycles differ most. Each bar is the share of all the variation one direction explains; the line adds them up. The generator varies the first "dims" of them (darker bars) and borrows the rest from a real sample.',
     'teaching-scree');
   const draw = () => {
-    const n = explained.length;
+    // The tail of tiny components would squeeze the bars that matter; show a few past `dims`.
+    const n = Math.min(explained.length, Math.max(30, dims() + 10));
     const f = frame(v.canvas, 0.5, n + 0.5, 0, 1, 'principal component', 'share of variance');
     const bw = Math.max(1, (f.px(1) - f.px(0)) * 0.7);
     let cum = 0;
     f.ctx.strokeStyle = COLORS.mark;
     f.ctx.lineWidth = 2;
     f.ctx.beginPath();
-    explained.forEach((e, i) => {
+    explained.slice(0, n).forEach((e, i) => {
       f.ctx.fillStyle = i < dims() ? COLORS.walk : '#b9cbe3';
       f.ctx.fillRect(f.px(i + 1) - bw / 2, f.py(e), bw, f.py(0) - f.py(e));
       cum += e;
