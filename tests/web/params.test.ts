@@ -41,7 +41,7 @@ describe('parseQuery', () => {
 
   it('refuses reversed and out-of-range component ranges', () => {
     expect(parseQuery('comps=3-1').messages[0]).toMatch(/comps="3-1"/);
-    expect(parseQuery('comps=0,99').messages[0]).toMatch(/outside 0\.\.39/);
+    expect(parseQuery('comps=0,99').messages[0]).toMatch(/outside 0\.\.63/);
   });
 
   it('drops sigma components that are not below dims', () => {
