@@ -20,7 +20,10 @@ fn angle(a: DQuat, b: DQuat) -> f64 {
 fn assert_round_trip(what: &str, m: &SourceMotion) {
     let (deg, pos) = compare(m, &round_trip(m));
     println!("{what}: worst {deg:.2e} deg, {pos:.2e} units");
-    assert!(deg < TOLERANCE_DEG && pos < 1e-6, "{what}: {deg} deg, {pos}");
+    assert!(
+        deg < TOLERANCE_DEG && pos < 1e-6,
+        "{what}: {deg} deg, {pos}"
+    );
 }
 
 fn round_trip(m: &SourceMotion) -> SourceMotion {
@@ -104,7 +107,10 @@ fn random_motion(seed: u64, frames: usize, gimbal: bool) -> SourceMotion {
                 rng.gen_range(-1.0..1.0),
                 rng.gen_range(-1.0..1.0),
             );
-            DQuat::from_axis_angle(axis.normalize_or(DVec3::X), rng.gen_range(-3.14..3.14))
+            DQuat::from_axis_angle(
+                axis.normalize_or(DVec3::X),
+                rng.gen_range(-std::f64::consts::PI..std::f64::consts::PI),
+            )
         }
     };
     let frames = (0..frames)
