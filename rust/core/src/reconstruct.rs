@@ -97,3 +97,21 @@ pub fn to_source(motion: &Motion, source: &str) -> SourceMotion {
         .collect();
     SourceMotion { source: source.to_string(), joints, frame_time: motion.frame_time, frames }
 }
+
+/// Mean and worst joint-position error (metres) between two feature vectors, over every joint
+/// and frame of one cycle on the model's skeleton, root motion included.
+pub fn position_error(model: &Model, a: &[f32], b: &[f32]) -> Result<(f64, f64)> {
+    let (ma, mb) = (motion(model, a, 1)?, motion(model, b, 1)?);
+    let (mut sum, mut worst, mut count) = (0.0, 0.0f64, 0usize);
+    for (pa, pb) in ma.frames.iter().zip(&mb.frames) {
+        let (wa, _) = model.skeleton.world(pa);
+        let (wb, _) = model.skeleton.world(pb);
+        for (x, y) in wa.iter().zip(&wb) {
+            let e = (*x - *y).length();
+            sum += e;
+            worst = worst.max(e);
+            count += 1;
+        }
+    }
+    Ok((sum / count as f64, worst))
+}
