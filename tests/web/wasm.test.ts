@@ -1,0 +1,122 @@
+// The real WebAssembly module under Node, checked against the native CLI: the same individuals
+// for the same seed (bit for bit), the same evaluations, the documented buffer layouts, and
+// errors thrown as JavaScript Errors with the `eigengait: ` prefix.
+import { execFileSync } from 'node:child_process';
+import { existsSync, mkdtempSync, readFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { describe, expect, it } from 'vitest';
+
+const at = (p: string) => new URL(`../../${p}`, import.meta.url);
+const WASM = at('web/pkg/eigengait_wasm_bg.wasm');
+const JS = at('web/pkg/eigengait_wasm.js');
+const MODEL = at('public/models/gait.egm');
+const CLI = at('rust/target/release/eigengait');
+const ready = [WASM, JS, MODEL, CLI].every((u) => existsSync(u));
+if (!ready) console.log('SKIPPED wasm: needs web/pkg, public/models/gait.egm and the release CLI (cargo build --release)');
+
+function cli(args: string[], input?: string): string {
+  return execFileSync(CLI.pathname, [...args, '--model', MODEL.pathname], { encoding: 'utf8', input });
+}
+
+describe.skipIf(!ready)('WebAssembly facade against the native CLI', async () => {
+  const wasm = ready ? await import(/* @vite-ignore */ JS.href) : null;
+  if (wasm) wasm.initSync({ module: readFileSync(WASM) });
+  const model = wasm ? new wasm.GaitModel(new Uint8Array(readFileSync(MODEL))) : null;
+  const m: number = model?.sampleCount ?? 0, k: number = model?.componentCount ?? 0;
+  const FP = 64 * (6 + 3 * 22);
+
+  function run(params: object) {
+    const g = new wasm.Generator(model, JSON.stringify(params));
+    let steps = 0;
+    while (!g.step(500)) steps++;
+    return { g, steps };
+  }
+
+  for (const method of ['ga', 'direct'] as const) {
+    it(`${method}: the same individuals as eigengait generate on the same seed`, () => {
+      const dir = mkdtempSync(join(tmpdir(), 'eg-'));
+      const out = join(dir, 'set.json');
+      const report = JSON.parse(cli(['generate', '--method', method, '--target', '3000', '--seed', '42', '--out', out]));
+      const set = JSON.parse(readFileSync(out, 'utf8'));
+      const { g, steps } = run({ method, target: 3000, seed: 42 });
+      expect(steps).toBeGreaterThan(1); // stepped in batches, as a worker does
+      expect(g.accepted).toBe(3000);
+      const scores: Float64Array = g.scores(), y: Float64Array = g.y(), sample: Int32Array = g.sample();
+      expect(scores.length).toBe(3000 * 20);
+      set.individuals.forEach((ind: { scores: number[]; y: number; sample: number | null }, i: number) => {
+        for (let c = 0; c < 20; c++) expect(scores[i * 20 + c]).toBe(ind.scores[c]);
+        expect(y[i]).toBe(ind.y);
+        expect(sample[i]).toBe(ind.sample ?? -1);
+      });
+      const mine = JSON.parse(g.reportJson());
+      for (const key of ['target', 'accepted', 'generations', 'evaluations', 'supports_covered']) expect(mine[key]).toBe(report[key]);
+      expect(mine.mean_pairwise_distance).toBeCloseTo(report.mean_pairwise_distance, 12);
+      expect(mine.seconds).toBeGreaterThan(0);
+      g.free();
+    });
+  }
+
+  it('evaluate agrees with eigengait evaluate', () => {
+    const { g } = run({ method: 'direct', target: 50, seed: 3, threshold: 0.5 });
+    const scores: Float64Array = g.scores();
+    const far = Float64Array.from({ length: 20 }, () => 1e4);
+    const all = new Float64Array([...scores, ...far]);
+    const lines = [];
+    for (let i = 0; i < all.length / 20; i++) lines.push(JSON.stringify([...all.subarray(i * 20, i * 20 + 20)]));
+    const native = cli(['evaluate', '--alpha', '2', '--dims', '20'], lines.join('\n')).trim().split('\n').map((l) => JSON.parse(l));
+    const ys = model.evaluate(all, 2, 20);
+    expect(ys.length).toBe(2 * lines.length);
+    native.forEach((e: { y: number; sample: number | null }, i: number) => {
+      expect(ys[2 * i]).toBe(e.y);
+      expect(ys[2 * i + 1]).toBe(e.sample ?? -1);
+    });
+    expect(ys[2 * 50]).toBe(0);
+    expect(ys[2 * 50 + 1]).toBe(-1);
+    g.free();
+  });
+
+  it('poseBasis and scalarBasis follow the documented layout', () => {
+    const dims = 20;
+    const pose: Float32Array = model.poseBasis(dims), scal: Float32Array = model.scalarBasis(dims);
+    expect(pose.length).toBe((m + 1 + dims) * FP);
+    expect(scal.length).toBe((m + 1 + dims) * 3);
+    // Sample j rebuilt from its base row plus its first `dims` scores times the component rows
+    // equals features(a_j[:dims], j, "sample").
+    const summary = JSON.parse(model.summaryJson());
+    for (const j of [0, m - 1]) {
+      const a = Float64Array.from(summary.scores[j].slice(0, dims));
+      const want: Float32Array = model.features(a, j, 'sample');
+      for (const f of [0, 1234, FP - 1]) {
+        let v = pose[j * FP + f];
+        for (let i = 0; i < dims; i++) v += a[i] * pose[(m + 1 + i) * FP + f];
+        expect(Math.abs(v - want[f])).toBeLessThan(1e-4 * (1 + Math.abs(want[f])));
+      }
+      for (let s = 0; s < 3; s++) {
+        let v = scal[j * 3 + s];
+        for (let i = 0; i < dims; i++) v += a[i] * scal[(m + 1 + i) * 3 + s];
+        expect(Math.abs(v - want[FP + s])).toBeLessThan(1e-4 * (1 + Math.abs(want[FP + s])));
+      }
+    }
+    const mean: Float32Array = model.features(new Float64Array(dims), -1, 'mean');
+    for (const f of [0, 77, FP - 1]) expect(pose[m * FP + f]).toBeCloseTo(mean[f], 5);
+  });
+
+  it('throws Errors with the eigengait: prefix naming the parameter', () => {
+    const cases: Array<[() => unknown, RegExp]> = [
+      [() => model.evaluate(new Float64Array(20), 0, 20), /^eigengait: .*alpha.*> 0/],
+      [() => model.evaluate(new Float64Array(20), 2, m), new RegExp(`^eigengait: .*dims.*1..=${Math.min(m - 1, k)}`)],
+      [() => model.evaluate(new Float64Array(21), 2, 20), /^eigengait: .*multiple of dims/],
+      [() => new wasm.Generator(model, '{"target": 0}'), /^eigengait: .*target/],
+      [() => new wasm.Generator(model, '{"method": "annealing"}'), /^eigengait: .*params/],
+      [() => new wasm.Generator(model, '{"threshold": 2}'), /^eigengait: .*threshold.*\(0, 1\)/],
+      [() => model.poseBasis(k + 1), /^eigengait: .*dims/],
+      [() => model.features(new Float64Array(20), m, 'sample'), /^eigengait: .*sample/],
+      [() => new wasm.GaitModel(new Uint8Array([1, 2, 3])), /^eigengait: /],
+    ];
+    for (const [f, re] of cases) {
+      expect(f).toThrow(Error);
+      expect(f).toThrow(re);
+    }
+  });
+});
