@@ -115,3 +115,17 @@ pub fn position_error(model: &Model, a: &[f32], b: &[f32]) -> Result<(f64, f64)>
     }
     Ok((sum / count as f64, worst))
 }
+
+/// Joint-position error (metres) of every sample rebuilt from its first `components` scores
+/// and the mean, against the sample itself: (mean over samples of each one's mean, worst
+/// joint and frame of any sample).
+pub fn error_from_mean(model: &Model, components: usize) -> Result<(f64, f64)> {
+    let (mut sum, mut worst) = (0.0, 0.0f64);
+    for j in 0..model.sample_count() {
+        let full = features(model, &[], Some(j), Mode::Sample)?;
+        let (mean, max) = position_error(model, &full, &sample_from_mean(model, j, components)?)?;
+        sum += mean;
+        worst = worst.max(max);
+    }
+    Ok((sum / model.sample_count() as f64, worst))
+}

@@ -85,6 +85,12 @@ pub fn info(path: &Path, json: bool) -> CmdResult {
     }
     let sigma: Vec<String> = model.sigma().iter().take(5).map(|s| format!("{s:.3}")).collect();
     println!("  sigma of components 1-5: {}", sigma.join(" "));
+    println!("  joint-position error of the samples rebuilt from the mean and their first K components:");
+    let k = model.component_count();
+    for n in [5, 10, 20, 40, k].into_iter().filter(|&n| n <= k) {
+        let (mean, worst) = reconstruct::error_from_mean(&model, n)?;
+        println!("    K = {n:>2}: mean {:6.2} cm, worst {:6.2} cm", 100.0 * mean, 100.0 * worst);
+    }
     Ok(())
 }
 

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Benchmark of the model pipeline: `eigengait model build` over the whole data set (the bar is
+# under 10 s on the project's 2-core machine), beside a baseline that only reads the raw files,
+# and the native load time of the model (Model::from_bytes).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+data=${1:-../shared/data/cmu}
+if [ ! -d "$data" ]; then
+  echo "SKIPPED: $data is absent, nothing to build from"
+  exit 0
+fi
+cargo build --quiet --release --manifest-path rust/Cargo.toml --bin eigengait
+cargo build --quiet --release --manifest-path rust/Cargo.toml -p eigengait-core --example model_load
+bin=rust/target/release/eigengait
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+now() { date +%s.%N; }
+t0=$(now); cat "$data"/*.bvh "$data"/asfamc/*.amc "$data"/asfamc/*.asf > /dev/null; t1=$(now)
+"$bin" model build --data "$data" --out "$tmp/model.egm" > "$tmp/build.log" 2>&1; t2=$(now)
+"$bin" model build --data "$data" --out "$tmp/model2.egm" > /dev/null 2>&1; t3=$(now)
+echo "baseline, reading every raw file once: $(echo "$t1 - $t0" | bc) s"
+echo "eigengait model build (run 1): $(echo "$t2 - $t1" | bc) s"
+echo "eigengait model build (run 2): $(echo "$t3 - $t2" | bc) s"
+tail -n 2 "$tmp/build.log"
+cmp -s "$tmp/model.egm" "$tmp/model2.egm" && echo "both builds byte-identical" || echo "WARNING: the two builds differ"
+rust/target/release/examples/model_load "$tmp/model.egm"
