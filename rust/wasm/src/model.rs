@@ -4,7 +4,7 @@ use crate::basis;
 use crate::error::{js, JsResult};
 use eigengait_core::dataset::Label;
 use eigengait_core::model::Model;
-use eigengait_core::reconstruct;
+use eigengait_core::{bvh, metrics, reconstruct};
 use wasm_bindgen::prelude::*;
 
 #[wasm_bindgen]
@@ -60,6 +60,21 @@ impl GaitModel {
     pub fn features(&self, scores: &[f64], sample: i32, mode: &str) -> JsResult<Vec<f32>> {
         let (sample, mode) = basis::mode(&self.model, sample, mode).map_err(js)?;
         reconstruct::features(&self.model, scores, sample, mode).map_err(js)
+    }
+
+    /// The individual as BVH text: `cycles` loops (1..=1000), root motion included, metres.
+    pub fn bvh(&self, scores: &[f64], sample: i32, mode: &str, cycles: usize) -> JsResult<String> {
+        let x = self.features(scores, sample, mode)?;
+        let motion = reconstruct::motion(&self.model, &x, cycles).map_err(js)?;
+        Ok(bvh::write(&reconstruct::to_source(&motion, "eigengait")))
+    }
+
+    /// The individual's naturalness figures (`metrics::Metrics` as JSON; units in its field names).
+    #[wasm_bindgen(js_name = metricsJson)]
+    pub fn metrics_json(&self, scores: &[f64], sample: i32, mode: &str) -> JsResult<String> {
+        let x = self.features(scores, sample, mode)?;
+        let figures = metrics::measure(&self.model, &x).map_err(js)?;
+        serde_json::to_string(&figures).map_err(js)
     }
 
     /// GPU pose basis; layout in the crate doc.

@@ -1,4 +1,29 @@
-//! `eigengait export` (to be written).
+//! `eigengait export`: one individual of a set file (from `eigengait generate --out`) as BVH.
+//!
+//! Reconstruction: the individual's scores plus its winning sample's higher components
+//! (`reconstruct::Mode::Sample`); an individual without a winner (Y = 0, sigma sampler) is
+//! rebuilt from the mean. One cycle, which loops.
+
+use super::evaluate::load_model;
+use super::generate::SetFile;
 use super::CmdResult;
+use eigengait_core::reconstruct::{self, Mode};
 use std::path::Path;
-pub fn run(_model: &Path, _set: &Path, _index: usize, _out: &Path) -> CmdResult { Err("export: not built yet".into()) }
+
+pub fn run(model: &Path, set: &Path, index: usize, out: &Path) -> CmdResult {
+    let text = std::fs::read_to_string(set).map_err(|e| format!("{}: {e}", set.display()))?;
+    let set_file: SetFile = serde_json::from_str(&text).map_err(|e| format!("{}: not a set file: {e}", set.display()))?;
+    let n = set_file.individuals.len();
+    let ind = set_file
+        .individuals
+        .get(index)
+        .ok_or_else(|| format!("parameter index: must be in 0..{n} for {} (got {index})", set.display()))?;
+    let model = load_model(model)?;
+    let mode = if ind.sample.is_some() { Mode::Sample } else { Mode::Mean };
+    let x = reconstruct::features(&model, &ind.scores, ind.sample, mode)
+        .map_err(|e| format!("{} individual {index}: {e}", set.display()))?;
+    let motion = reconstruct::motion(&model, &x, 1)?;
+    let bvh = eigengait_core::bvh::write(&reconstruct::to_source(&motion, &format!("eigengait individual {index}")));
+    std::fs::write(out, bvh).map_err(|e| format!("{}: {e}", out.display()))?;
+    Ok(())
+}

@@ -1,5 +1,117 @@
-//! `eigengait metrics` (to be written).
+//! `eigengait metrics`: naturalness figures (`metrics::measure`) averaged over groups of
+//! motions: the data's own samples, GA output, direct-sampler output and the sigma-multiplier
+//! sampler at k = 1..5 (moved from every sample along each of the first `dims` components).
+//!
+//! Each generated group is `count` individuals picked evenly through a run of `pool`
+//! individuals (so early and late generations both count), reconstructed with their winning
+//! sample's higher components (the mean's when Y = 0). A table, or `--json`.
+
+use super::evaluate::load_model;
+use super::generate::generator;
 use super::CmdResult;
+use eigengait_core::fuzzy::{DEFAULT_ALPHA, DEFAULT_DIMS};
+use eigengait_core::ga::DEFAULT_THRESHOLD;
+use eigengait_core::model::Model;
+use eigengait_core::reconstruct::{self, Mode};
+use eigengait_core::sampler::{Method, Params, SigmaFrom};
+use serde_json::{Map, Value};
+use std::path::PathBuf;
+
 #[derive(clap::Args)]
-pub struct MetricsArgs {}
-pub fn run(_args: MetricsArgs) -> CmdResult { Err("metrics: not built yet".into()) }
+pub struct MetricsArgs {
+    #[arg(long)]
+    pub model: Option<PathBuf>,
+    /// Motions measured per generated group.
+    #[arg(long, default_value_t = 200)]
+    pub count: usize,
+    /// Size of the runs they are picked from.
+    #[arg(long, default_value_t = 10_000)]
+    pub pool: usize,
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    #[arg(long, default_value_t = DEFAULT_ALPHA)]
+    pub alpha: f64,
+    #[arg(long, default_value_t = DEFAULT_THRESHOLD)]
+    pub threshold: f64,
+    #[arg(long, default_value_t = DEFAULT_DIMS)]
+    pub dims: usize,
+    /// One JSON object instead of the table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// One group's motions: scores, winning sample, Y.
+type Group = Vec<(Vec<f64>, Option<usize>, f64)>;
+
+fn sampled(model: &Model, p: Params, count: usize) -> Result<Group, Box<dyn std::error::Error>> {
+    let mut g = generator(model, p)?;
+    g.run();
+    let set = g.set();
+    let n = set.len();
+    Ok((0..count.min(n)).map(|c| c * n / count.min(n)).map(|i| (set.row(i).to_vec(), set.sample[i], set.y[i])).collect())
+}
+
+/// Mean of every numeric field of the figures over a group (field names as `metrics` gives them).
+fn measure(model: &Model, group: &Group) -> Result<Map<String, Value>, Box<dyn std::error::Error>> {
+    let mut sums: Vec<(String, f64)> = vec![];
+    for (scores, sample, _) in group {
+        let mode = if sample.is_some() { Mode::Sample } else { Mode::Mean };
+        let x = reconstruct::features(model, scores, *sample, mode)?;
+        let Value::Object(fields) = serde_json::to_value(eigengait_core::metrics::measure(model, &x)?)? else {
+            return Err("metrics: figures are not an object".into());
+        };
+        for (name, v) in fields.iter().filter_map(|(k, v)| v.as_f64().map(|v| (k, v))) {
+            match sums.iter_mut().find(|(n, _)| n == name) {
+                Some(s) => s.1 += v,
+                None => sums.push((name.clone(), v)),
+            }
+        }
+    }
+    let n = group.len().max(1) as f64;
+    let mut out = Map::new();
+    out.insert("motions".into(), group.len().into());
+    out.insert("mean_y".into(), (group.iter().map(|g| g.2).sum::<f64>() / n).into());
+    for (name, s) in sums {
+        out.insert(name, (s / n).into());
+    }
+    Ok(out)
+}
+
+pub fn run(args: MetricsArgs) -> CmdResult {
+    let model = load_model(&crate::model_path(args.model.clone()))?;
+    let (m, k) = (model.sample_count(), model.component_count());
+    let base = Params { seed: args.seed, alpha: args.alpha, threshold: args.threshold, dims: args.dims, ..Params::default() };
+    let data: Group = (0..m).map(|j| (model.sample_scores(j)[..args.dims.min(k)].to_vec(), Some(j), 1.0)).collect();
+    let mut groups: Vec<(String, Group)> = vec![("data samples".into(), data)];
+    for method in [Method::Ga, Method::Direct] {
+        let p = Params { method, target: args.pool, ..base.clone() };
+        groups.push((format!("{} (Y >= {})", method.name(), args.threshold), sampled(&model, p, args.count)?));
+    }
+    for sk in 1..=5 {
+        // Every sample, every component, both signs: m x dims x 2 individuals, all listed.
+        let p = Params { method: Method::Sigma, sigma_k: sk as f64, sigma_from: SigmaFrom::Samples, target: 10_000_000, ..base.clone() };
+        groups.push((format!("sigma k = {sk}"), sampled(&model, p, args.count)?));
+    }
+    let mut rows = vec![];
+    for (name, g) in &groups {
+        rows.push((name.clone(), measure(&model, g)?));
+    }
+    if args.json {
+        let obj: Map<String, Value> = rows.into_iter().map(|(n, r)| (n, Value::Object(r))).collect();
+        println!("{}", Value::Object(obj));
+        return Ok(());
+    }
+    let cols: Vec<String> = rows[0].1.keys().cloned().collect();
+    print!("{:<18}", "group");
+    cols.iter().for_each(|c| print!(" {:>w$}", c, w = c.len().max(9)));
+    println!();
+    for (name, r) in &rows {
+        print!("{name:<18}");
+        for c in &cols {
+            let v = r.get(c).and_then(Value::as_f64).unwrap_or(f64::NAN);
+            print!(" {:>w$}", format!("{v:.3}"), w = c.len().max(9));
+        }
+        println!();
+    }
+    Ok(())
+}
