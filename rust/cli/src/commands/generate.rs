@@ -22,17 +22,8 @@ pub struct GenerateArgs {
     /// How many distinct accepted individuals.
     #[arg(long)]
     pub target: usize,
-    #[arg(long, default_value_t = 1)]
-    pub seed: u64,
-    /// Membership half-width factor (paper: 2).
-    #[arg(long, default_value_t = DEFAULT_ALPHA)]
-    pub alpha: f64,
-    /// Selection keeps Y >= threshold (paper: 0.01), in (0, 1).
-    #[arg(long, default_value_t = DEFAULT_THRESHOLD)]
-    pub threshold: f64,
-    /// Principal components the rules and individuals cover (paper: 20).
-    #[arg(long, default_value_t = DEFAULT_DIMS)]
-    pub dims: usize,
+    #[command(flatten)]
+    pub rules: RuleArgs,
     #[arg(long, value_enum, default_value_t = MethodArg::Ga)]
     pub method: MethodArg,
     /// Walk-run blend b in [0, 1] (ga and direct).
@@ -49,6 +40,29 @@ pub struct GenerateArgs {
     /// Write the set here.
     #[arg(long)]
     pub out: Option<PathBuf>,
+}
+
+/// The arguments every sampler shares (`generate` and `metrics`).
+#[derive(clap::Args, Clone)]
+pub struct RuleArgs {
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Membership half-width factor (paper: 2).
+    #[arg(long, default_value_t = DEFAULT_ALPHA)]
+    pub alpha: f64,
+    /// Selection keeps Y >= threshold (paper: 0.01), in (0, 1).
+    #[arg(long, default_value_t = DEFAULT_THRESHOLD)]
+    pub threshold: f64,
+    /// Principal components the rules and individuals cover (paper: 20).
+    #[arg(long, default_value_t = DEFAULT_DIMS)]
+    pub dims: usize,
+}
+
+impl RuleArgs {
+    /// Default parameters with these four set.
+    pub fn params(&self) -> Params {
+        Params { seed: self.seed, alpha: self.alpha, threshold: self.threshold, dims: self.dims, ..Params::default() }
+    }
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -93,15 +107,11 @@ impl GenerateArgs {
         Params {
             method,
             target: self.target,
-            seed: self.seed,
-            alpha: self.alpha,
-            threshold: self.threshold,
-            dims: self.dims,
             blend: self.blend,
             sigma_k: self.sigma_k,
-            sigma_components: vec![],
             sigma_from: if self.sigma_from_samples { SigmaFrom::Samples } else { SigmaFrom::Mean },
             population: self.population,
+            ..self.rules.params()
         }
     }
 }

@@ -7,10 +7,8 @@
 //! sample's higher components (the mean's when Y = 0). A table, or `--json`.
 
 use super::evaluate::load_model;
-use super::generate::generator;
+use super::generate::{generator, RuleArgs};
 use super::CmdResult;
-use eigengait_core::fuzzy::{DEFAULT_ALPHA, DEFAULT_DIMS};
-use eigengait_core::ga::DEFAULT_THRESHOLD;
 use eigengait_core::model::Model;
 use eigengait_core::reconstruct::{self, Mode};
 use eigengait_core::sampler::{Method, Params, SigmaFrom};
@@ -27,14 +25,8 @@ pub struct MetricsArgs {
     /// Size of the runs they are picked from.
     #[arg(long, default_value_t = 10_000)]
     pub pool: usize,
-    #[arg(long, default_value_t = 1)]
-    pub seed: u64,
-    #[arg(long, default_value_t = DEFAULT_ALPHA)]
-    pub alpha: f64,
-    #[arg(long, default_value_t = DEFAULT_THRESHOLD)]
-    pub threshold: f64,
-    #[arg(long, default_value_t = DEFAULT_DIMS)]
-    pub dims: usize,
+    #[command(flatten)]
+    pub rules: RuleArgs,
     /// One JSON object instead of the table.
     #[arg(long)]
     pub json: bool,
@@ -80,12 +72,13 @@ fn measure(model: &Model, group: &Group) -> Result<Map<String, Value>, Box<dyn s
 pub fn run(args: MetricsArgs) -> CmdResult {
     let model = load_model(&crate::model_path(args.model.clone()))?;
     let (m, k) = (model.sample_count(), model.component_count());
-    let base = Params { seed: args.seed, alpha: args.alpha, threshold: args.threshold, dims: args.dims, ..Params::default() };
-    let data: Group = (0..m).map(|j| (model.sample_scores(j)[..args.dims.min(k)].to_vec(), Some(j), 1.0)).collect();
+    let base = args.rules.params();
+    let dims = base.dims;
+    let data: Group = (0..m).map(|j| (model.sample_scores(j)[..dims.min(k)].to_vec(), Some(j), 1.0)).collect();
     let mut groups: Vec<(String, Group)> = vec![("data samples".into(), data)];
     for method in [Method::Ga, Method::Direct] {
         let p = Params { method, target: args.pool, ..base.clone() };
-        groups.push((format!("{} (Y >= {})", method.name(), args.threshold), sampled(&model, p, args.count)?));
+        groups.push((format!("{} (Y >= {})", method.name(), base.threshold), sampled(&model, p, args.count)?));
     }
     for sk in 1..=5 {
         // Every sample, every component, both signs: m x dims x 2 individuals, all listed.
