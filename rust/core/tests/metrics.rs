@@ -4,10 +4,10 @@ use eigengait_core::metrics::{measure, Metrics};
 use eigengait_core::model::Model;
 use eigengait_core::reconstruct::{features, Mode};
 
-const COMMITTED: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../public/models/gait.egm");
+mod model_support;
 
 fn model() -> Model {
-    Model::from_bytes(&std::fs::read(COMMITTED).expect("the committed model")).unwrap()
+    model_support::committed().1
 }
 
 fn mean_of(all: &[Metrics], get: impl Fn(&Metrics) -> f64) -> f64 {

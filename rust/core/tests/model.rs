@@ -5,15 +5,7 @@ use eigengait_core::model::{build, Model};
 use eigengait_core::Error;
 
 mod model_support;
-use model_support::data;
-
-const COMMITTED: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../public/models/gait.egm");
-
-fn committed() -> (Vec<u8>, Model) {
-    let bytes = std::fs::read(COMMITTED).expect("the committed model");
-    let model = Model::from_bytes(&bytes).unwrap();
-    (bytes, model)
-}
+use model_support::{committed, data};
 
 fn model_error(bytes: &[u8]) -> String {
     match Model::from_bytes(bytes) {

@@ -4,10 +4,10 @@ use eigengait_core::bvh;
 use eigengait_core::model::Model;
 use eigengait_core::reconstruct::{error_from_mean, features, motion, sample_from_mean, to_source, Mode};
 
-const COMMITTED: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../public/models/gait.egm");
+mod model_support;
 
 fn model() -> Model {
-    Model::from_bytes(&std::fs::read(COMMITTED).expect("the committed model")).unwrap()
+    model_support::committed().1
 }
 
 fn max_diff(a: &[f32], b: &[f32]) -> f32 {

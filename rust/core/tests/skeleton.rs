@@ -50,3 +50,43 @@ fn skeleton_lengths_are_in_metres_and_hands_keep_a_tip() {
         assert!(len > 0.01 && len < 0.3, "{name} tip {len} m");
     }
 }
+
+/// A small source hierarchy: the canonical joints with an LHipJoint between Hips and LeftUpLeg.
+fn source_with_hip_joint(hip_rotation_deg: f64) -> eigengait_core::motion::SourceMotion {
+    use eigengait_core::motion::{SourceFrame, SourceJoint, SourceMotion};
+    use glam::{DQuat, DVec3};
+    let mut joints: Vec<SourceJoint> = Vec::new();
+    let find = |joints: &[SourceJoint], name: &str| joints.iter().position(|j| j.name == name);
+    for (name, parent) in JOINTS {
+        let mut parent = parent.and_then(|p| find(&joints, JOINTS[p].0));
+        if name == "LeftUpLeg" {
+            joints.push(SourceJoint { name: "LHipJoint".into(), parent, offset: DVec3::ZERO, end_site: None });
+            parent = Some(joints.len() - 1);
+        }
+        joints.push(SourceJoint { name: name.into(), parent, offset: DVec3::new(0.0, -1.0, 0.5), end_site: None });
+    }
+    let hip = find(&joints, "LHipJoint").unwrap();
+    let frames = (0..3)
+        .map(|f| {
+            let mut rotations = vec![DQuat::IDENTITY; joints.len()];
+            if f == 1 {
+                rotations[hip] = DQuat::from_rotation_x(hip_rotation_deg.to_radians());
+            }
+            SourceFrame { root_position: DVec3::new(0.0, 10.0, 0.0), rotations }
+        })
+        .collect();
+    SourceMotion { source: "synthetic.bvh".into(), joints, frame_time: 1.0 / 120.0, frames }
+}
+
+#[test]
+fn a_rotating_hip_joint_cannot_be_folded_and_says_where() {
+    let ok = retarget(&source_with_hip_joint(0.0), 1.0).unwrap();
+    // LHipJoint's zero offset is folded into LeftUpLeg, whose parent is now Hips.
+    assert_eq!(ok.skeleton.joints[1].parent, 0);
+    assert_eq!(ok.skeleton.joints[1].offset, [0.0, -1.0, 0.5]);
+    let err = retarget(&source_with_hip_joint(2.0), 1.0).unwrap_err().to_string();
+    assert!(err.contains("synthetic.bvh: motion frame 2: LHipJoint rotates by 2.0000 degrees"), "{err}");
+    let mut missing = source_with_hip_joint(0.0);
+    missing.joints.iter_mut().find(|j| j.name == "Neck1").unwrap().name = "Neck2".into();
+    assert!(retarget(&missing, 1.0).unwrap_err().to_string().contains("joint Neck1 of the canonical skeleton is missing"));
+}
