@@ -41,7 +41,7 @@ test('picking a character shows its inference, and its BVH downloads and parses'
   await expect(info).toContainText('Y =');
   await expect(info).toContainText('Winning sample');
   await expect(page.locator('#tab-character')).toBeVisible();
-  const [download] = await Promise.all([page.waitForEvent('download'), page.locator('#download-bvh').click()]);
+  const [download] = await Promise.all([page.waitForEvent('download', { timeout: 20000 }), page.locator('#download-bvh').click()]);
   expect(download.suggestedFilename()).toMatch(/\.bvh$/);
   const text = readFileSync(await download.path(), 'utf8');
   const { clip, skeleton } = new BVHLoader().parse(text);

@@ -31,6 +31,7 @@ export function showQuality(r: Result, p: Params): void {
   const method = p.method === 'sigma' ? `raw sigma multiples, k = ${p.k}` : p.method === 'ga' ? 'fuzzy GA' : 'direct sampler';
   body.innerHTML = `<div>${method}: ${r.y.length} gaits, ${String(r.report.generations ?? '?')} generations, ${String(r.report.evaluations ?? '?')} evaluations</div>`
     + `<div>Y mean ${yMean.toFixed(3)}, lowest ${yMin.toFixed(3)} (0 = nothing like a real gait)</div>`
+    + (p.color === 'y' ? '<div class="y-legend">colour: <span class="swatch"></span> teal = natural (Y 1) … red = broken (Y 0)</div>' : '')
     + (r.qualityError
       ? `<div class="bad">quality figures unavailable: ${escapeHtml(r.qualityError)}</div>`
       : `<table id="quality-table">${rows.join('')}</table><div class="muted">figures: mean over ${r.qualityCount} gaits spread through the crowd</div>`);

@@ -83,10 +83,9 @@ export function createView(stage: HTMLElement, model: CrowdModel, onPick: (i: nu
       return [((v.x + 1) / 2) * r.width, ((1 - v.y) / 2) * r.height];
     },
     frameCrowd(count) {
-      // The plaza grows with the crowd (its extent is known once it has individuals); stand back
-      // far enough to see most of it, looking down at people rather than at the horizon.
-      const extent = crowd.extent() || Math.sqrt(count) * 1.2;
-      const d = Math.max(7, extent * 1.25);
+      // Close enough that people read as people: the plaza itself can be much larger (fast,
+      // broken gaits spread it to 100 m and more), and the user can orbit and zoom out.
+      const d = Math.min(35, Math.max(8, Math.sqrt(count) * 1.6));
       camera.position.set(d * 0.55, d * 0.5 + 1, d * 0.8);
       controls.target.set(0, 0.9, 0);
       controls.update();
