@@ -48,7 +48,7 @@ pub struct Params {
     pub alpha: f64,
     pub threshold: f64,
     pub dims: usize,
-    /// Walk-run blend b in [0, 1] (ga and direct); `None` for the plain sampler.
+    /// Walk-run blend b in [0, 1] (ga and direct; ignored by sigma); `None` for the plain sampler.
     pub blend: Option<f64>,
     /// Sigma multiplier k in [0, 5].
     pub sigma_k: f64,
@@ -132,11 +132,8 @@ impl Generator {
     pub fn new(scores: &[f64], m: usize, k: usize, sigma: &[f64], is_run: &[bool], params: Params) -> Result<Generator> {
         check_target(params.target)?;
         let rules = Rules::new(scores, m, k, sigma, params.dims, params.alpha)?;
-        let blend = match params.blend {
-            Some(b) if params.method != Method::Sigma => Some(Blend::new(b, is_run)?),
-            Some(_) => return Err(Error::param("blend", "applies to the ga and direct methods, not sigma")),
-            None => None,
-        };
+        // Checked for every method; the sigma sampler moves from fixed origins, so it ignores it.
+        let blend = params.blend.map(|b| Blend::new(b, is_run)).transpose()?.filter(|_| params.method != Method::Sigma);
         let inner = match params.method {
             Method::Ga => {
                 let gp = GaParams { target: params.target, seed: params.seed, threshold: params.threshold, population: params.population, rho: DEFAULT_RHO };

@@ -48,7 +48,6 @@ fn sigma_refuses_bad_parameters() {
     for (p, word) in [
         (Params { method: Method::Sigma, sigma_k: 5.5, ..Default::default() }, "[0, 5]"),
         (Params { method: Method::Sigma, sigma_components: vec![20], ..Default::default() }, "0..20"),
-        (Params { method: Method::Sigma, blend: Some(0.5), ..Default::default() }, "blend"),
         (Params { method: Method::Direct, blend: Some(1.5), ..Default::default() }, "[0, 1]"),
     ] {
         let e = Generator::new(&s.scores, s.m, s.k, &s.sigma, &s.is_run, p).err().expect("refused").to_string();
