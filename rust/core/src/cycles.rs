@@ -163,6 +163,9 @@ pub fn extract(motion: &Motion, all: bool) -> Result<Vec<Found>> {
             })
             .collect();
         found = clean(motion, &c, &wrapped, &right, &mut reasons);
+        // Several periods can wrap the same left strike: keep the first (right strikes first).
+        found.sort_by_key(|f| f.start_frame);
+        found.dedup_by_key(|f| f.start_frame);
     }
     if found.is_empty() {
         return Err(Error::Data(format!(

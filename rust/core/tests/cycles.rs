@@ -27,6 +27,7 @@ fn nearly_every_walk_and_run_yields_a_normalised_cycle() {
         };
         walks_with_cycle += (t.label == Label::Walk) as usize;
         runs_with_cycle += (t.label == Label::Run) as usize;
+        assert!(found.windows(2).all(|w| w[0].start_frame < w[1].start_frame), "{}: one cycle per left strike", t.source);
         for f in &found {
             let c = &f.cycle;
             let first = c.frames[0].root_position;
