@@ -56,6 +56,9 @@ export async function pickSomeone(page: Page, count: number): Promise<boolean> {
   for (let i = 0; i < count; i++) {
     const at = await page.evaluate((k) => (window as any).eigengait.view.screenOf(k), i);
     if (!at) continue;
+    // Skip characters hidden behind the panel, the quality box or a message.
+    const free = await page.evaluate(([x, y]) => document.elementFromPoint(x, y)?.classList.contains('scene') ?? false, [box!.x + at[0], box!.y + at[1]]);
+    if (!free) continue;
     await page.mouse.click(box!.x + at[0], box!.y + at[1]);
     if (await page.evaluate(() => (window as any).eigengait.picking.picked() !== null)) return true;
   }

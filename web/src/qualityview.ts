@@ -13,7 +13,7 @@ function fmt(v: number): string {
 
 /** "foot_skating.mean_m" -> "foot skating mean (m)": the core's unit suffixes made readable. */
 export function figureLabel(key: string): string {
-  const units: Record<string, string> = { m: 'm', cm: 'cm', mm: 'mm', deg: '°', rad: 'rad', s: 's', m_per_s: 'm/s', frac: 'fraction', pct: '%' };
+  const units: Record<string, string> = { m: 'm', cm: 'cm', mm: 'mm', deg: '°', rad: 'rad', s: 's', m_per_s: 'm/s', fraction: 'fraction', frac: 'fraction', pct: '%' };
   const parts = key.replace(/\./g, ' ').split('_');
   let unit = '';
   for (const [suffix, u] of Object.entries(units).sort((a, b) => b[0].length - a[0].length)) {
