@@ -107,7 +107,7 @@ async function start() {
   createBreaking(method, (change) => { const next = { ...params, comps: [...params.comps], ...change }; crossCheck(next, k); panel.set(next); update(next); });
   view.frameCrowd(params.crowd);
   // Handles for the browser tests and for people poking at the page from the console.
-  Object.assign(window, { eigengait: { view, generation, params: () => params, picking, runner } });
+  Object.assign(window, { eigengait: { view, generation, params: () => params, result: () => result, picking, runner } });
   await runner.whenReady();
   regenerate();
 }

@@ -5,3 +5,4 @@ declare module 'node:fs' {
   export function existsSync(path: string | URL): boolean;
 }
 declare const process: { env: Record<string, string | undefined> };
+declare const Buffer: { from(text: string): Uint8Array };
