@@ -4,7 +4,7 @@ use eigengait_core::cycles::{extract, Found};
 use eigengait_core::dataset::{self, Label};
 use eigengait_core::features::FRAMES;
 use eigengait_core::motion::CMU_UNITS_TO_METRES;
-use eigengait_core::skeleton::retarget;
+use eigengait_core::skeleton::{retarget, LEFT_TOE, RIGHT_TOE};
 
 mod model_support;
 use model_support::data;
@@ -13,6 +13,8 @@ use model_support::data;
 fn nearly_every_walk_and_run_yields_a_normalised_cycle() {
     let Some(dir) = data() else { return };
     let (mut walks, mut walks_with_cycle, mut runs, mut runs_with_cycle) = (0, 0, 0, 0);
+    // Largest joint turn in one frame, direct cycles and wrapped ones (degrees).
+    let mut worst_step = [0.0f64; 2];
     for t in dataset::list(dir).unwrap().iter() {
         let motion = retarget(&t.load().unwrap(), CMU_UNITS_TO_METRES).unwrap();
         walks += (t.label == Label::Walk) as usize;
@@ -38,6 +40,16 @@ fn nearly_every_walk_and_run_yields_a_normalised_cycle() {
                 c.heading_change.to_degrees(), first.y, last.x
             );
             assert_eq!(c.frames.len(), FRAMES);
+            // No frame-to-frame jump across the seam of a wrapped cycle beyond what real frames
+            // show. Toe rotations are left out: CMU's toes flick by up to ~40 degrees a frame.
+            let step = c.frames.windows(2)
+                .flat_map(|w| {
+                    let turns = w[0].rotations.iter().zip(&w[1].rotations).map(|(a, b)| a.angle_between(*b).to_degrees());
+                    turns.enumerate().filter(|(j, _)| *j != LEFT_TOE && *j != RIGHT_TOE).map(|(_, d)| d)
+                })
+                .fold(0.0, f64::max);
+            let worst = if f.wrapped { &mut worst_step[1] } else { &mut worst_step[0] };
+            *worst = worst.max(step);
             assert!(first.x.abs() < 1e-9 && first.z.abs() < 1e-9, "starts at the origin");
             // The last frame is 63/64 of the way along +Z, close to the travel line.
             assert!(last.z > 0.8 * c.forward_displacement && last.x.abs() < 0.1);
@@ -46,7 +58,8 @@ fn nearly_every_walk_and_run_yields_a_normalised_cycle() {
             assert!(first.y > 0.7 && first.y < 1.2, "root height {} m above the floor", first.y);
         }
     }
-    eprintln!("cycles from {walks_with_cycle} of {walks} walks, {runs_with_cycle} of {runs} runs");
+    eprintln!("cycles from {walks_with_cycle} of {walks} walks, {runs_with_cycle} of {runs} runs; largest joint turn in one frame {:.1} degrees in direct cycles, {:.1} in wrapped ones", worst_step[0], worst_step[1]);
+    assert!(worst_step[1] <= worst_step[0], "the seam of a wrapped cycle jumps more than any real frame step");
     assert!(walks_with_cycle * 10 >= walks * 9, "{walks_with_cycle} of {walks} walks gave a cycle");
     assert!(runs_with_cycle * 10 >= runs * 8, "{runs_with_cycle} of {runs} runs gave a cycle");
 }
