@@ -5,6 +5,7 @@ use eigengait_core::dataset::Label;
 use eigengait_core::model::{build::build as build_model, Model};
 use eigengait_core::{bvh, reconstruct};
 use std::collections::BTreeMap;
+use std::io::Write;
 use std::path::Path;
 
 fn read_model(path: &Path) -> Result<Model, Box<dyn std::error::Error>> {
@@ -52,7 +53,7 @@ pub fn build(data: &Path, out: &Path, all: bool) -> CmdResult {
         println!("cycles completed from one cycle earlier (clip too short): {}", wrapped.join(" "));
     }
     let per: Vec<String> = by_subject(model).iter().map(|((s, l), n)| format!("{s} {l:?} {n}")).collect();
-    println!("by subject: {}", per.join(", "));
+    println!("by subject: {} (the paper used 64 walk and 20 run CMU files)", per.join(", "));
     println!("{} components; wrote {} ({} bytes)", model.component_count(), out.display(), bytes.len());
     Ok(())
 }
@@ -60,8 +61,12 @@ pub fn build(data: &Path, out: &Path, all: bool) -> CmdResult {
 pub fn info(path: &Path, json: bool) -> CmdResult {
     let model = read_model(path)?;
     if json {
-        println!("{}", serde_json::to_string(&model.summary())?);
-        return Ok(());
+        let text = serde_json::to_string(&model.summary())?;
+        // A reader that stops early (`| head`) is not an error.
+        return match writeln!(std::io::stdout().lock(), "{text}") {
+            Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(e.into()),
+            _ => Ok(()),
+        };
     }
     let ratio = model.explained_variance_ratio();
     println!(
