@@ -8,16 +8,16 @@
 //!
 //! What the paper leaves open, and what is chosen here (figures in docs/figures-ga.md):
 //! * First survivors. A literal uniform draw per eq. 12 in 20 dimensions almost never lands
-//!   inside a rule's support: on the CMU model 1 draw in 10^6 reaches Y >= 0.01 (docs/
-//!   figures-ga.md), so a literal GA of N = 1024 would wait ~1000 generations for its first
-//!   survivor. Generation 0 is therefore N such draws (their survivors count) plus the m
-//!   samples' own score vectors, which have Y = 1. The samples breed but are never counted as
-//!   generated individuals. This departs from the paper, which does not say how its first
-//!   survivors appeared.
+//!   inside a rule's support: on the CMU model none of 10^6 draws reaches Y > 0 (docs/
+//!   figures-ga.md), so a literal GA would wait thousands of generations for a first survivor.
+//!   Generation 0 is therefore N such draws (their survivors count) plus the m samples' own
+//!   score vectors, which have Y = 1. The samples breed but are never counted as generated
+//!   individuals. This departs from the paper, which does not say how its first survivors
+//!   appeared.
 //! * Population size N = 1024 by default (`population`): measured from 64 to 16384, the
-//!   evaluations per accepted individual stay 1.06-1.10 up to N = 4096 and spread barely
-//!   moves; small N leaves supports uncovered at 1,000 individuals (75 of 86 at N = 64), large
-//!   N spends evaluations on generation 0. 1024 covers every support from the first 1,000.
+//!   evaluations per accepted individual stay 1.07-1.12 up to N = 4096 at 100,000 and spread
+//!   barely moves; small N leaves supports uncovered (75 of 86 at N = 64 after 1,000), large N
+//!   spends evaluations on generation 0 (17,666 for 1,000 at N = 16384).
 //! * Pairing: the population is shuffled and consecutive individuals are paired, reshuffling
 //!   until N children exist; each pair gives two children cut at one uniform point in 1..dims.
 //! * Mutation: each child, with probability rho, has one gene (uniform i) redrawn uniformly in

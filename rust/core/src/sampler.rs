@@ -57,6 +57,8 @@ pub struct Params {
     pub sigma_from: SigmaFrom,
     /// GA population size N.
     pub population: usize,
+    /// GA mutation rate rho (paper: 0.1).
+    pub rho: f64,
 }
 
 impl Default for Params {
@@ -73,6 +75,7 @@ impl Default for Params {
             sigma_components: vec![],
             sigma_from: SigmaFrom::Mean,
             population: DEFAULT_POPULATION,
+            rho: DEFAULT_RHO,
         }
     }
 }
@@ -136,7 +139,7 @@ impl Generator {
         let blend = params.blend.map(|b| Blend::new(b, is_run)).transpose()?.filter(|_| params.method != Method::Sigma);
         let inner = match params.method {
             Method::Ga => {
-                let gp = GaParams { target: params.target, seed: params.seed, threshold: params.threshold, population: params.population, rho: DEFAULT_RHO };
+                let gp = GaParams { target: params.target, seed: params.seed, threshold: params.threshold, population: params.population, rho: params.rho };
                 Inner::Ga(Box::new(Ga::new(rules, gp, blend)?))
             }
             Method::Direct => Inner::Direct(Box::new(Direct::new(rules, params.target, params.seed, params.threshold, blend)?)),

@@ -8,7 +8,7 @@ use super::evaluate::load_model;
 use super::CmdResult;
 use eigengait_core::dataset::Label;
 use eigengait_core::fuzzy::{DEFAULT_ALPHA, DEFAULT_DIMS};
-use eigengait_core::ga::{DEFAULT_POPULATION, DEFAULT_THRESHOLD};
+use eigengait_core::ga::{DEFAULT_POPULATION, DEFAULT_RHO, DEFAULT_THRESHOLD};
 use eigengait_core::model::Model;
 use eigengait_core::sampler::{Generator, Method, Params, SigmaFrom};
 use serde::{Deserialize, Serialize};
@@ -32,6 +32,9 @@ pub struct GenerateArgs {
     /// GA population size N.
     #[arg(long, default_value_t = DEFAULT_POPULATION)]
     pub population: usize,
+    /// GA mutation rate rho in [0, 1] (paper: 0.1).
+    #[arg(long, default_value_t = DEFAULT_RHO)]
+    pub rho: f64,
     /// Sigma sampler: multiplier k in [0, 5], from the mean or from every sample.
     #[arg(long, default_value_t = 1.0)]
     pub sigma_k: f64,
@@ -111,6 +114,7 @@ impl GenerateArgs {
             sigma_k: self.sigma_k,
             sigma_from: if self.sigma_from_samples { SigmaFrom::Samples } else { SigmaFrom::Mean },
             population: self.population,
+            rho: self.rho,
             ..self.rules.params()
         }
     }
