@@ -31,15 +31,18 @@ export async function startVite() {
 
 export async function launch(viewport = { width: 960, height: 600 }) {
   const browser = await chromium.launch({ executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium', args: CHROMIUM_ARGS });
-  const page = await browser.newPage({ viewport });
-  page.on('console', (m) => { if (m.type() === 'error') console.error('page:', m.text()); });
-  page.on('pageerror', (e) => console.error('page error:', e.message));
-  return { browser, page };
+  const newPage = async () => {
+    const page = await browser.newPage({ viewport });
+    page.on('console', (m) => { if (m.type() === 'error') console.error('page:', m.text()); });
+    page.on('pageerror', (e) => console.error('page error:', e.message));
+    return page;
+  };
+  return { browser, page: await newPage(), newPage };
 }
 
 /** Opens the demo page with manual frame stepping and waits until the crowd exists. */
 export async function openDemo(page, base, query) {
-  await page.goto(`${base}crowd-demo.html?manual=1&${query}`);
+  await page.goto(`${base}crowd-demo.html?manual=1&${query}`, { waitUntil: 'domcontentloaded', timeout: 120000 });
   await page.waitForFunction(() => window.crowdDemo !== undefined || document.getElementById('status')?.textContent, null, { timeout: 120000 });
   const err = await page.evaluate(() => (window.crowdDemo ? '' : document.getElementById('status').textContent));
   if (err) throw new Error(err);

@@ -1,6 +1,7 @@
 // Crowd benchmark: per-frame CPU ms (JS + wasm) and draw calls of the instanced GPU crowd beside
 // a baseline of one three.js SkinnedMesh per character posed on the CPU, in headless Chromium
 // (SwiftShader). Usage: node bench/crowd.mjs [model=synthetic|real] [sizes=500,2000,10000]
+//   [modes=instanced,baseline] [frames=20]
 import { launch, openDemo, startVite } from './crowd-lib.mjs';
 
 const args = Object.fromEntries(process.argv.slice(2).map((a) => a.split('=')));
@@ -33,16 +34,18 @@ function measure([count, warm, pixels]) {
 }
 
 const server = await startVite();
-const { browser, page } = await launch({ width: 640, height: 400 });
 const rows = [];
 try {
-  for (const mode of ['instanced', 'baseline']) {
+  for (const mode of (args.modes ?? 'instanced,baseline').split(',')) {
     for (const n of sizes) {
       const started = Date.now();
+      // A fresh browser each time: after a large crowd SwiftShader's GPU process can stall the next page.
+      const { browser, page } = await launch({ width: 640, height: 400 });
       await openDemo(page, server.url, `n=${n}&distinct=1&aa=0&model=${model}${mode === 'baseline' ? '&mode=baseline' : ''}`);
       const count = mode === 'instanced' ? frames.instanced : frames.baseline(n);
       const full = await page.evaluate(measure, [count, 3, null]);
       const tiny = await page.evaluate(measure, [count, 2, [1, 1]]);
+      await browser.close();
       rows.push({ mode, n, full, tiny, seconds: (Date.now() - started) / 1000 });
       const r = rows[rows.length - 1];
       console.log(`${mode.padEnd(9)} ${String(n).padStart(6)}  cpu ${r.full.total.toFixed(2).padStart(8)} ms ` +
@@ -51,7 +54,6 @@ try {
     }
   }
 } finally {
-  await browser.close();
   server.stop();
 }
 console.log(`\ncrowd benchmark (${model} model, headless Chromium + SwiftShader, 640x400 canvas; median of N frames after warm-up)`);
