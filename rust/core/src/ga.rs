@@ -143,10 +143,10 @@ impl Accepted {
             return false;
         }
         let i = self.len() as u32;
-        if self.seen.contains_key(&k) {
-            self.spill.push(i);
+        if let std::collections::hash_map::Entry::Vacant(slot) = self.seen.entry(k) {
+            slot.insert(i);
         } else {
-            self.seen.insert(k, i);
+            self.spill.push(i);
         }
         self.scores.extend_from_slice(x);
         self.y.push(e.y);

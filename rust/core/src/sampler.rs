@@ -121,7 +121,7 @@ fn sigma_set(rules: &Rules, sigma: &[f64], p: &Params) -> Result<Accepted> {
 enum Inner {
     Ga(Box<Ga>),
     Direct(Box<Direct>),
-    Sigma { rules: Rules, set: Accepted },
+    Sigma { rules: Box<Rules>, set: Accepted },
 }
 
 /// One run of a sampler over a model's scores, advanced in steps (so a worker can report and cancel).
@@ -145,7 +145,7 @@ impl Generator {
             Method::Direct => Inner::Direct(Box::new(Direct::new(rules, params.target, params.seed, params.threshold, blend)?)),
             Method::Sigma => {
                 let set = sigma_set(&rules, sigma, &params)?;
-                Inner::Sigma { rules, set }
+                Inner::Sigma { rules: Box::new(rules), set }
             }
         };
         Ok(Generator { params, inner })

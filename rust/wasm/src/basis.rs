@@ -28,9 +28,9 @@ fn rows(model: &Model, dims: usize) -> Result<Vec<Vec<f64>>> {
     for j in 0..m {
         let mut row = mean.clone();
         let a = model.sample_scores(j);
-        for i in dims..k {
+        for (i, &a_ij) in a.iter().enumerate().take(k).skip(dims) {
             for (v, &c) in row.iter_mut().zip(model.component(i)) {
-                *v += a[i] * c as f64;
+                *v += a_ij * c as f64;
             }
         }
         out.push(row);
@@ -56,7 +56,7 @@ pub fn rules(model: &Model, dims: usize, alpha: f64) -> Result<Rules> {
 /// Equations 6-9 on `scores` (count x dims): [y0, s0, y1, s1, ...], s = -1 without a winner.
 pub fn evaluate(model: &Model, scores: &[f64], alpha: f64, dims: usize) -> Result<Vec<f64>> {
     let rules = rules(model, dims, alpha)?;
-    if scores.len() % dims != 0 {
+    if !scores.len().is_multiple_of(dims) {
         return Err(Error::param("scores", format!("length {} is not a multiple of dims = {dims}", scores.len())));
     }
     let mut out = Vec::with_capacity(scores.len() / dims * 2);
