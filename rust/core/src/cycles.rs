@@ -297,7 +297,11 @@ pub fn wrap_angle(a: f64) -> f64 {
     if w <= -std::f64::consts::PI { w + tau } else { w }
 }
 
+/// The q-quantile (0..=1) of `v` by the nearest rank; 0 for no values.
 pub fn percentile(mut v: Vec<f64>, q: f64) -> f64 {
+    if v.is_empty() {
+        return 0.0;
+    }
     v.sort_by(f64::total_cmp);
     v[((v.len() - 1) as f64 * q).round() as usize]
 }

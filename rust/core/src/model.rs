@@ -259,7 +259,7 @@ impl Model {
         }
         check_skeleton(&header.skeleton)?;
         let (m, d) = (header.samples.len(), layout.feature_len);
-        let k = header.arrays.iter().find(|a| a.name == "sigma").map_or(0, |a| a.shape[0]);
+        let k = header.arrays.iter().find(|a| a.name == "sigma").and_then(|a| a.shape.first().copied()).unwrap_or(0);
         if m < 3 || k == 0 || k >= m {
             return Err(bad(format!("{m} samples and {k} components: needs m >= 3 and 0 < k < m")));
         }

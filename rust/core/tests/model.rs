@@ -74,4 +74,31 @@ fn damaged_files_are_refused_with_a_model_error() {
     assert!(swap("\"name\":\"LeftLeg\"", "\"name\":\"LeftKnee\"").contains("canonical"));
     assert!(swap("\"label\":\"walk\"", "\"label\":\"hop\"").contains("header JSON"));
     assert!(swap("{\"format\"", "[{\"format\"").contains("header JSON"));
+    assert!(swap("\"name\":\"sigma\",\"shape\":[", "\"name\":\"sigma\",\"shape\":[],\"was\":[").contains("components"));
+    assert!(swap("\"name\":\"scores\",\"shape\":[86", "\"name\":\"scores\",\"shape\":[87").contains("arrays"));
+}
+
+#[test]
+fn no_mutation_of_the_file_makes_loading_panic() {
+    use rand::{Rng, SeedableRng};
+    let (bytes, _) = committed();
+    let h = u32::from_le_bytes([bytes[4], bytes[5], bytes[6], bytes[7]]) as usize;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+    for _ in 0..300 {
+        let mut b = bytes.clone();
+        match rng.gen_range(0..3) {
+            // Flip bytes in the header, where the structure is.
+            0 => (0..rng.gen_range(1..4)).for_each(|_| {
+                let i = rng.gen_range(0..8 + h);
+                b[i] = rng.gen();
+            }),
+            1 => b.truncate(rng.gen_range(0..bytes.len())),
+            _ => {
+                let i = rng.gen_range(8 + h..b.len());
+                b[i] = rng.gen();
+            }
+        }
+        // Either loads or says why; a panic fails the test.
+        let _ = Model::from_bytes(&b);
+    }
 }
