@@ -29,7 +29,7 @@ export interface RunHooks {
 }
 
 /** Fitness evaluations per step: small enough to answer a cancel within a fraction of a second. */
-export const EVALUATIONS_PER_STEP = 20000;
+export const EVALUATIONS_PER_STEP = 4000;
 /** Progress messages are sent at most this often, milliseconds. */
 const PROGRESS_EVERY_MS = 100;
 

@@ -36,6 +36,9 @@ async function start() {
   const messages = [...parsed.messages, ...crossCheck(params, k)];
   messages.forEach((m) => notify(m, 'warn'));
   document.getElementById('loading')?.remove();
+  const walks = tables.samples.filter((x) => x.gait === 'walk').length;
+  const what = document.getElementById('what') as HTMLElement;
+  what.textContent = what.textContent!.replace('a few dozen real CMU walks and runs', `${walks} real CMU walks and ${tables.sampleCount - walks} runs`);
 
   const stage = document.getElementById('stage') as HTMLElement;
   const method = document.getElementById('tab-method') as HTMLElement;

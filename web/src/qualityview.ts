@@ -29,10 +29,10 @@ export function showQuality(r: Result, p: Params): void {
   const yMean = r.y.length ? r.y.reduce((s, v) => s + v, 0) / r.y.length : 0;
   const yMin = r.y.length ? r.y.reduce((s, v) => Math.min(s, v), 1) : 0;
   const method = p.method === 'sigma' ? `raw sigma multiples, k = ${p.k}` : p.method === 'ga' ? 'fuzzy GA' : 'direct sampler';
-  body.innerHTML = `<div>${method}: ${r.y.length} gaits, ${String(r.report.generations ?? '?')} generations, ${String(r.report.evaluations ?? '?')} evaluations</div>`
-    + `<div>Y mean ${yMean.toFixed(3)}, lowest ${yMin.toFixed(3)} (0 = nothing like a real gait)</div>`
-    + (p.color === 'y' ? '<div class="y-legend">colour: <span class="swatch"></span> teal = natural (Y 1) … red = broken (Y 0)</div>' : '')
+  body.innerHTML = `<div>${method}: ${r.y.length} gaits, ${String(r.report.generations ?? '?')} generations</div>`
+    + `<div>Y mean ${yMean.toFixed(2)}, lowest ${yMin.toFixed(2)} (0: unlike any real gait)</div>`
+    + (p.color === 'y' ? '<div class="y-legend">colour: red Y 0 <span class="swatch"></span> teal Y 1</div>' : '')
     + (r.qualityError
       ? `<div class="bad">quality figures unavailable: ${escapeHtml(r.qualityError)}</div>`
-      : `<table id="quality-table">${rows.join('')}</table><div class="muted">figures: mean over ${r.qualityCount} gaits spread through the crowd</div>`);
+      : `<table id="quality-table">${rows.join('')}</table><div class="muted">mean over ${r.qualityCount} gaits of the crowd</div>`);
 }

@@ -6,7 +6,7 @@ import { COLORS, frame, gaitColor, legend, section } from './chart';
 
 export function createScatter(parent: HTMLElement, t: ModelTables) {
   const v = section(parent, 'Real gaits and new ones',
-    'Every dot is one whole gait cycle, placed by its scores on the first two principal components. Big dots are the real CMU walks and runs; small green dots are the new gaits, appearing as the generator accepts them. The fuzzy rules only accept points near a real sample in every direction, so the new gaits fill the space around the real ones instead of wandering off.',
+    'Every dot is one whole gait cycle, placed by its scores on the first two principal components. Rings are the real CMU walks and runs; small green dots are the new gaits, appearing as the generator accepts them. The fuzzy rules only accept points near a real sample in every direction, so the new gaits fill the space around the real ones instead of wandering off.',
     'teaching-scatter');
   let points = new Float64Array(1024);
   let count = 0;
@@ -22,13 +22,14 @@ export function createScatter(parent: HTMLElement, t: ModelTables) {
     const mx = (x1 - x0) * 0.08 || 1, my = (y1 - y0) * 0.08 || 1;
     const f = frame(v.canvas, x0 - mx, x1 + mx, y0 - my, y1 + my, 'PC1 score', 'PC2 score');
     const { ctx } = f;
+    // Samples as rings, new gaits on top: many new gaits share a sample's first two scores.
+    ctx.lineWidth = 2;
+    for (let j = 0; j < t.sampleCount; j++) {
+      ctx.strokeStyle = gaitColor(t.samples[j].gait);
+      ctx.beginPath(); ctx.arc(f.px(sx(j)), f.py(sy(j)), 5, 0, Math.PI * 2); ctx.stroke();
+    }
     ctx.fillStyle = COLORS.generated;
     for (let i = 0; i < count; i++) ctx.fillRect(f.px(points[2 * i]) - 1.5, f.py(points[2 * i + 1]) - 1.5, 3, 3);
-    for (let j = 0; j < t.sampleCount; j++) {
-      ctx.fillStyle = gaitColor(t.samples[j].gait);
-      ctx.beginPath(); ctx.arc(f.px(sx(j)), f.py(sy(j)), 5, 0, Math.PI * 2); ctx.fill();
-      ctx.strokeStyle = '#fff'; ctx.stroke();
-    }
     if (picked) {
       ctx.strokeStyle = COLORS.mark; ctx.lineWidth = 2.5;
       ctx.beginPath(); ctx.arc(f.px(picked[0]), f.py(picked[1]), 8, 0, Math.PI * 2); ctx.stroke();
