@@ -1,28 +1,16 @@
 // The real WebAssembly module under Node, checked against the native CLI: the same individuals
 // for the same seed (bit for bit), the same evaluations, the documented buffer layouts, and
 // errors thrown as JavaScript Errors with the `eigengait: ` prefix.
-import { execFileSync } from 'node:child_process';
-import { existsSync, mkdtempSync, readFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
+import { cli, load, ready, skipNote } from './wasm-native';
 
-const at = (p: string) => new URL(`../../${p}`, import.meta.url);
-const WASM = at('web/pkg/eigengait_wasm_bg.wasm');
-const JS = at('web/pkg/eigengait_wasm.js');
-const MODEL = at('public/models/gait.egm');
-const CLI = at('rust/target/release/eigengait');
-const ready = [WASM, JS, MODEL, CLI].every((u) => existsSync(u));
-if (!ready) console.log('SKIPPED wasm: needs web/pkg, public/models/gait.egm and the release CLI (cargo build --release)');
-
-function cli(args: string[], input?: string): string {
-  return execFileSync(CLI.pathname, [...args, '--model', MODEL.pathname], { encoding: 'utf8', input });
-}
+skipNote('wasm');
 
 describe.skipIf(!ready)('WebAssembly facade against the native CLI', async () => {
-  const wasm = ready ? await import(/* @vite-ignore */ JS.href) : null;
-  if (wasm) wasm.initSync({ module: readFileSync(WASM) });
-  const model = wasm ? new wasm.GaitModel(new Uint8Array(readFileSync(MODEL))) : null;
+  const { wasm, model } = await load();
   const m: number = model?.sampleCount ?? 0, k: number = model?.componentCount ?? 0;
   const FP = 64 * (6 + 3 * 22);
 
