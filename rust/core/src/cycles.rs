@@ -149,7 +149,7 @@ pub fn extract(motion: &Motion, all: bool) -> Result<Vec<Found>> {
     let left = strikes(&c.left);
     let right = strikes(&c.right);
     let mut reasons = Vec::new();
-    let direct: Vec<(usize, usize, Option<(usize, usize)>)> = left.windows(2).map(|w| (w[0], w[1], None)).collect();
+    let direct: Vec<Window> = left.windows(2).map(|w| (w[0], w[1], None)).collect();
     let mut found = clean(motion, &c, &direct, &right, &mut reasons);
     if found.is_empty() {
         // One period between two like events (right strikes, or either foot's toe-offs).
@@ -185,11 +185,14 @@ pub fn extract(motion: &Motion, all: bool) -> Result<Vec<Found>> {
     Ok(found)
 }
 
-/// The candidate windows (start, end, wrap) that make clean cycles; why the others do not.
+/// A candidate cycle: start and end frame times, and the period (a, b) it wraps around, if any.
+type Window = (usize, usize, Option<(usize, usize)>);
+
+/// The candidate windows that make clean cycles; why the others do not.
 fn clean(
     motion: &Motion,
     c: &Contacts,
-    windows: &[(usize, usize, Option<(usize, usize)>)],
+    windows: &[Window],
     right: &[usize],
     reasons: &mut Vec<String>,
 ) -> Vec<Found> {

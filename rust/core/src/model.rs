@@ -80,7 +80,7 @@ impl Weights {
         for _ in 0..FRAMES {
             w.extend([self.root_position; 3]);
             w.extend([self.root_rotation; 3]);
-            w.extend(std::iter::repeat(self.joint_rotation).take(PER_FRAME - 6));
+            w.extend(std::iter::repeat_n(self.joint_rotation, PER_FRAME - 6));
         }
         w.extend(self.scalars);
         w

@@ -70,7 +70,7 @@ pub fn fit(samples: &[Vec<f64>], weights: &[f64]) -> Result<Pca> {
     let mut eigenvalues = Vec::with_capacity(k);
     for &o in &order[..k] {
         let g = eigen.eigenvalues[o];
-        if !(g > largest * 1e-12) {
+        if g.is_nan() || g <= largest * 1e-12 {
             return Err(Error::Data(format!(
                 "the {m} samples span only {} directions: some are (nearly) identical",
                 eigenvalues.len()

@@ -70,7 +70,7 @@ pub fn motion(model: &Model, x: &[f32], cycles: usize) -> Result<Motion> {
         return Err(Error::param("cycles", format!("must be in 1..=1000 (got {cycles})")));
     }
     let cycle = features::decode(x)?;
-    if !(cycle.duration > 0.0) {
+    if cycle.duration <= 0.0 {
         return Err(Error::Data(format!("the cycle's duration is {} s; it must be > 0", cycle.duration)));
     }
     Ok(features::playback(&cycle, &model.skeleton, cycles))

@@ -64,7 +64,7 @@ fn damaged_files_are_refused_with_a_model_error() {
         let mut b = b"EGM1".to_vec();
         b.extend((t.len() as u32).to_le_bytes());
         b.extend(t.as_bytes());
-        while b.len() % 4 != 0 {
+        while !b.len().is_multiple_of(4) {
             b.push(0);
         }
         b.extend(&bytes[(8 + h).div_ceil(4) * 4..]);

@@ -49,9 +49,9 @@ fn both_formats_give_the_same_canonical_rotations() {
         for f in 0..n {
             let (pa, pb) = (&a.frames[f], &b.frames[f + off]);
             assert!((pa.root_position - pb.root_position).length() < 1e-3, "{} frame {f}: roots differ", t.source);
-            for j in 0..JOINT_COUNT {
-                let d = pa.rotations[j].angle_between(pb.rotations[j]).to_degrees();
-                per_joint[j] = per_joint[j].max(d);
+            for (worst, (qa, qb)) in per_joint.iter_mut().zip(pa.rotations.iter().zip(&pb.rotations)) {
+                let d = qa.angle_between(*qb).to_degrees();
+                *worst = worst.max(d);
                 trial_worst = trial_worst.max(d);
             }
         }
