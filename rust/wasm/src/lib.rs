@@ -17,7 +17,7 @@
 //!
 //! Errors become JavaScript `Error`s whose message starts with `eigengait: ` (module `error`).
 
-mod basis;
+pub mod basis;
 mod error;
 mod generator;
 mod model;
