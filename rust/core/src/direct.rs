@@ -14,7 +14,7 @@
 //! box centre leaves every sample's support (measured in docs/figures-ga.md). Blended
 //! proposals skip the 1 / c correction: their centres are a continuum, not m boxes.
 
-use crate::fuzzy::Rules;
+use crate::fuzzy::{Evaluation, Rules};
 use crate::ga::{check_target, check_threshold, index, Accepted};
 use crate::{Error, Result};
 use rand::{Rng, SeedableRng};
@@ -89,32 +89,29 @@ impl Direct {
             if self.done() {
                 break;
             }
-            let hint = self.propose_centre(&mut centre);
+            self.propose_centre(&mut centre);
             for i in 0..dims {
                 x[i] = centre[i] + self.rng.gen_range(-self.half[i]..=self.half[i]);
             }
             self.evaluations += 1;
-            if self.blend.is_none() {
-                // The tolerance matches the shrink above: every box that could hold x counts.
-                let c = self.rules.count_within(&x, &mut u, 1.0 - self.threshold);
-                if c > 1 && index(&mut self.rng, c) != 0 {
-                    continue;
-                }
+            // The tolerance matches the shrink above: every box that could hold x counts.
+            let (c, nearest) = self.rules.boxes_holding(&x, &mut u, 1.0 - self.threshold);
+            if self.blend.is_none() && c > 1 && index(&mut self.rng, c) != 0 {
+                continue;
             }
-            if let Some(e) = self.rules.judge(&x, &mut u, hint, self.threshold) {
-                self.accepted.insert(&x, e);
+            if let Some((d, j)) = nearest.filter(|&(d, _)| 1.0 - d >= self.threshold) {
+                self.accepted.insert(&x, Evaluation { y: 1.0 - d, sample: Some(j) });
             }
         }
         self.done()
     }
 
-    /// Writes the next box centre into `centre`; returns the sample it belongs to, if one.
-    fn propose_centre(&mut self, centre: &mut [f64]) -> Option<usize> {
+    /// Writes the next box centre into `centre`.
+    fn propose_centre(&mut self, centre: &mut [f64]) {
         match &self.blend {
             None => {
                 let j = index(&mut self.rng, self.rules.sample_count());
                 centre.copy_from_slice(self.rules.centre(j));
-                Some(j)
             }
             Some(bl) => {
                 let w = bl.walks[index(&mut self.rng, bl.walks.len())];
@@ -123,7 +120,6 @@ impl Direct {
                 for i in 0..centre.len() {
                     centre[i] = (1.0 - bl.b) * aw[i] + bl.b * ar[i];
                 }
-                Some(if bl.b < 0.5 { w } else { r })
             }
         }
     }

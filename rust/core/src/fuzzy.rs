@@ -224,13 +224,25 @@ impl Rules {
         Some(Evaluation { y, sample: Some(best_j) })
     }
 
-    /// How many rules' boxes d_j <= `bound` hold `x` (for the direct sampler).
-    pub(crate) fn count_within(&self, x: &[f64], u: &mut [f64], bound: f64) -> usize {
+    /// The rules whose boxes d_j <= `bound` hold `x` (for the direct sampler): how many, and
+    /// the nearest (lowest j on ties) with its distance. When Y >= 1 - `bound`, that nearest
+    /// box is the winner of equation 9, so one pass gives both the count and the evaluation.
+    pub(crate) fn boxes_holding(&self, x: &[f64], u: &mut [f64], bound: f64) -> (usize, Option<(f64, usize)>) {
         self.normalise(x, u);
-        (0..self.tile_c0.len())
-            .filter_map(|t| self.tile_distances(u, t, bound).map(|d| (t, d)))
-            .map(|(t, d)| (0..LANES).filter(|&l| t * LANES + l < self.m && d[l] <= bound).count())
-            .sum()
+        let (mut count, mut nearest) = (0, None::<(f64, usize)>);
+        for t in 0..self.tile_c0.len() {
+            let Some(d) = self.tile_distances(u, t, bound) else { continue };
+            for (l, &dl) in d.iter().enumerate() {
+                let Some(&j) = self.order.get(t * LANES + l) else { break };
+                if dl <= bound {
+                    count += 1;
+                    if nearest.is_none_or(|(bd, bj)| dl < bd || (dl == bd && j < bj)) {
+                        nearest = Some((dl, j));
+                    }
+                }
+            }
+        }
+        (count, nearest)
     }
 
     /// Marks in `covered` (sample order) every rule whose support holds `x` (mu_j > 0).

@@ -32,6 +32,7 @@ fn every_point_passes_the_threshold() {
         for i in 0..g.set().len() {
             let e = g.rules().evaluate(g.set().row(i)).unwrap();
             assert!(e.y >= t, "point {i}: Y {} < {t}", e.y);
+            assert_eq!((e.y, e.sample), (g.set().y[i], g.set().sample[i]), "stored evaluation of {i}");
         }
         assert_eq!(g.set().len(), 20_000);
     }
