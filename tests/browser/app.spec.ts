@@ -72,3 +72,13 @@ test('a model that fails to load says so on the page', async ({ page }) => {
   await expect(page.locator('#fatal')).toContainText('The gait model could not be loaded');
   await expect(page.locator('#fatal')).toContainText('404');
 });
+
+test('a malformed value typed into the panel is refused with a message and not used', async ({ page }) => {
+  await openApp(page, 'crowd=20&target=40&method=sigma');
+  const comps = page.locator('.lil-controller', { hasText: 'components moved' }).locator('input');
+  await comps.fill('1,x');
+  await comps.press('Enter');
+  await expect(page.locator('.message', { hasText: 'comps="1,x"' })).toBeVisible();
+  expect(await page.evaluate(() => (window as any).eigengait.params().comps)).toEqual([0, 1, 2]);
+  await expect(comps).toHaveValue('0,1,2');
+});

@@ -12,11 +12,14 @@ test('crowd and teaching views', async ({ page }) => {
   await openApp(page, 'crowd=300&target=300');
   await waitFrames(page, 40);
   await page.screenshot({ path: `${OUT}/crowd.png` });
+  await pickSomeone(page, 300);
+  await page.locator('#teaching-inference').screenshot({ path: `${OUT}/teaching-inference.png` });
+  // Back to the method views, which now mark the picked individual.
+  await page.locator('#tabs [data-tab="method"]').click();
+  await waitFrames(page, 3);
   for (const id of ['teaching-scree', 'teaching-scatter', 'teaching-membership']) {
     await page.locator(`#${id}`).screenshot({ path: `${OUT}/${id}.png` });
   }
-  await pickSomeone(page, 300);
-  await page.locator('#teaching-inference').screenshot({ path: `${OUT}/teaching-inference.png` });
 });
 
 test('breaking beyond 3 sigma, then the fuzzy GA at the same settings', async ({ page }) => {
