@@ -56,12 +56,16 @@ pub fn check_threshold(t: f64) -> Result<()> {
     }
 }
 
+/// The largest target: 10^6 individuals of 20 scores are 160 MB, about what a browser tab's
+/// WebAssembly memory can hold beside the model.
+pub const MAX_TARGET: usize = 1_000_000;
+
 /// Checks a target count.
 pub fn check_target(n: usize) -> Result<()> {
-    if (1..=10_000_000).contains(&n) {
+    if (1..=MAX_TARGET).contains(&n) {
         Ok(())
     } else {
-        Err(Error::param("target", format!("must be in 1..=10000000 (got {n})")))
+        Err(Error::param("target", format!("must be in 1..={MAX_TARGET} (got {n})")))
     }
 }
 

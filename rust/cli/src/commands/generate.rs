@@ -13,6 +13,7 @@ use eigengait_core::model::Model;
 use eigengait_core::sampler::{Generator, Method, Params, SigmaFrom};
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
+use std::io::Write;
 use std::time::Instant;
 
 #[derive(clap::Args)]
@@ -147,6 +148,7 @@ pub fn run(args: GenerateArgs) -> CmdResult {
         let text = serde_json::to_string(&set_file(&g))?;
         std::fs::write(out, text).map_err(|e| format!("{}: {e}", out.display()))?;
     }
-    println!("{}", serde_json::to_string(&report)?);
+    // A closed pipe is then an error message, not a panic.
+    writeln!(std::io::stdout(), "{}", serde_json::to_string(&report)?)?;
     Ok(())
 }

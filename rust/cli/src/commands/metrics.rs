@@ -9,10 +9,13 @@
 use super::evaluate::load_model;
 use super::generate::{generator, RuleArgs};
 use super::CmdResult;
+use eigengait_core::ga::MAX_TARGET;
 use eigengait_core::model::Model;
 use eigengait_core::reconstruct::{self, Mode};
 use eigengait_core::sampler::{Method, Params, SigmaFrom};
 use serde_json::{Map, Value};
+use std::fmt::Write as _;
+use std::io::Write as _;
 use std::path::PathBuf;
 
 #[derive(clap::Args)]
@@ -82,29 +85,34 @@ pub fn run(args: MetricsArgs) -> CmdResult {
     }
     for sk in 1..=5 {
         // Every sample, every component, both signs: m x dims x 2 individuals, all listed.
-        let p = Params { method: Method::Sigma, sigma_k: sk as f64, sigma_from: SigmaFrom::Samples, target: 10_000_000, ..base.clone() };
+        let p = Params { method: Method::Sigma, sigma_k: sk as f64, sigma_from: SigmaFrom::Samples, target: MAX_TARGET, ..base.clone() };
         groups.push((format!("sigma k = {sk}"), sampled(&model, p, args.count)?));
     }
     let mut rows = vec![];
     for (name, g) in &groups {
         rows.push((name.clone(), measure(&model, g)?));
     }
+    // Written in one piece: a closed pipe is then an error message, not a panic.
+    let mut text = String::new();
     if args.json {
         let obj: Map<String, Value> = rows.into_iter().map(|(n, r)| (n, Value::Object(r))).collect();
-        println!("{}", Value::Object(obj));
-        return Ok(());
-    }
-    let cols: Vec<String> = rows[0].1.keys().cloned().collect();
-    print!("{:<18}", "group");
-    cols.iter().for_each(|c| print!(" {:>w$}", c, w = c.len().max(9)));
-    println!();
-    for (name, r) in &rows {
-        print!("{name:<18}");
+        writeln!(text, "{}", Value::Object(obj))?;
+    } else {
+        let cols: Vec<String> = rows[0].1.keys().cloned().collect();
+        write!(text, "{:<18}", "group")?;
         for c in &cols {
-            let v = r.get(c).and_then(Value::as_f64).unwrap_or(f64::NAN);
-            print!(" {:>w$}", format!("{v:.3}"), w = c.len().max(9));
+            write!(text, " {:>w$}", c, w = c.len().max(9))?;
         }
-        println!();
+        writeln!(text)?;
+        for (name, r) in &rows {
+            write!(text, "{name:<18}")?;
+            for c in &cols {
+                let v = r.get(c).and_then(Value::as_f64).unwrap_or(f64::NAN);
+                write!(text, " {:>w$}", format!("{v:.3}"), w = c.len().max(9))?;
+            }
+            writeln!(text)?;
+        }
     }
+    std::io::stdout().write_all(text.as_bytes())?;
     Ok(())
 }
