@@ -145,6 +145,29 @@ pub fn lift_offs(contact: &[bool]) -> Vec<usize> {
 /// r0 to r1) is a left-to-left cycle; it is taken only when no direct one is clean, and its
 /// `Found::wrapped` says so.
 pub fn extract(motion: &Motion, all: bool) -> Result<Vec<Found>> {
+    // Some captures start with blank frames (every channel 0: 07_12 has one, 09_10 four),
+    // which would put the floor a metre low; they are not part of the motion.
+    let blank: Vec<bool> = motion.frames.iter().map(is_blank).collect();
+    let first = blank.iter().position(|b| !b).ok_or_else(|| Error::Data("every frame is blank (all channels 0)".into()))?;
+    let last = blank.iter().rposition(|b| !b).unwrap_or(first);
+    if let Some(f) = (first..=last).find(|&f| blank[f]) {
+        return Err(Error::Data(format!("motion frame {} is blank (all channels 0): a gap in the capture", f + 1)));
+    }
+    let trimmed = Motion { skeleton: motion.skeleton.clone(), frame_time: motion.frame_time, frames: motion.frames[first..=last].to_vec() };
+    let mut found = extract_from(&trimmed, all)?;
+    for f in &mut found {
+        f.start_frame += first;
+        f.end_frame += first;
+    }
+    Ok(found)
+}
+
+/// A frame with the root at the origin and every rotation the identity: no data.
+fn is_blank(pose: &Pose) -> bool {
+    pose.root_position == DVec3::ZERO && pose.rotations.iter().all(|q| *q == DQuat::IDENTITY)
+}
+
+fn extract_from(motion: &Motion, all: bool) -> Result<Vec<Found>> {
     let c = contacts(motion)?;
     let left = strikes(&c.left);
     let right = strikes(&c.right);

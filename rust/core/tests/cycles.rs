@@ -10,7 +10,7 @@ mod model_support;
 use model_support::data;
 
 #[test]
-fn nearly_every_walk_and_run_yields_a_normalised_cycle() {
+fn every_run_and_nearly_every_walk_yields_a_normalised_cycle() {
     let Some(dir) = data() else { return };
     let (mut walks, mut walks_with_cycle, mut runs, mut runs_with_cycle) = (0, 0, 0, 0);
     // Largest joint turn in one frame, direct cycles and wrapped ones (degrees).
@@ -61,5 +61,27 @@ fn nearly_every_walk_and_run_yields_a_normalised_cycle() {
     eprintln!("cycles from {walks_with_cycle} of {walks} walks, {runs_with_cycle} of {runs} runs; largest joint turn in one frame {:.1} degrees in direct cycles, {:.1} in wrapped ones", worst_step[0], worst_step[1]);
     assert!(worst_step[1] <= worst_step[0], "the seam of a wrapped cycle jumps more than any real frame step");
     assert!(walks_with_cycle * 10 >= walks * 9, "{walks_with_cycle} of {walks} walks gave a cycle");
-    assert!(runs_with_cycle * 10 >= runs * 8, "{runs_with_cycle} of {runs} runs gave a cycle");
+    assert_eq!(runs_with_cycle, runs, "every run clip, short as they are, gives a cycle");
+}
+
+#[test]
+fn blank_frames_at_the_start_are_skipped_and_counted_in_the_frame_numbers() {
+    let Some(dir) = data() else { return };
+    let t = dataset::list(dir).unwrap().into_iter().find(|t| t.source == "07_01.bvh").unwrap();
+    let motion = retarget(&t.load().unwrap(), CMU_UNITS_TO_METRES).unwrap();
+    let plain = extract(&motion, true).unwrap();
+    let mut padded = motion.clone();
+    let mut blank = motion.frames[0].clone();
+    blank.root_position = glam::DVec3::ZERO;
+    blank.rotations.iter_mut().for_each(|q| *q = glam::DQuat::IDENTITY);
+    padded.frames.splice(0..0, std::iter::repeat_n(blank.clone(), 4));
+    let shifted = extract(&padded, true).unwrap();
+    assert_eq!(plain.len(), shifted.len());
+    for (a, b) in plain.iter().zip(&shifted) {
+        assert_eq!((a.start_frame + 4, a.end_frame + 4), (b.start_frame, b.end_frame));
+        assert!((a.cycle.forward_displacement - b.cycle.forward_displacement).abs() < 1e-12);
+    }
+    padded.frames.insert(100, blank);
+    let err = extract(&padded, false).unwrap_err().to_string();
+    assert!(err.contains("motion frame 101 is blank"), "{err}");
 }

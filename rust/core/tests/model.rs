@@ -75,7 +75,9 @@ fn damaged_files_are_refused_with_a_model_error() {
     assert!(swap("\"label\":\"walk\"", "\"label\":\"hop\"").contains("header JSON"));
     assert!(swap("{\"format\"", "[{\"format\"").contains("header JSON"));
     assert!(swap("\"name\":\"sigma\",\"shape\":[", "\"name\":\"sigma\",\"shape\":[],\"was\":[").contains("components"));
-    assert!(swap("\"name\":\"scores\",\"shape\":[86", "\"name\":\"scores\",\"shape\":[87").contains("arrays"));
+    let m = committed().1.sample_count();
+    let rows = |n: usize| format!("\"name\":\"scores\",\"shape\":[{n}");
+    assert!(swap(&rows(m), &rows(m + 1)).contains("arrays"));
 }
 
 #[test]
