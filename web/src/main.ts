@@ -35,6 +35,8 @@ async function start() {
   let params: Params = parsed.params;
   const messages = [...parsed.messages, ...crossCheck(params, k)];
   messages.forEach((m) => notify(m, 'warn'));
+  // A shared link that needed fixing is replaced by the one that rebuilds what is shown.
+  if (messages.length > 0) history.replaceState(null, '', `${location.pathname}${toQuery(params)}${location.hash}`);
   document.getElementById('loading')?.remove();
   const walks = tables.samples.filter((x) => x.gait === 'walk').length;
   const what = document.getElementById('what') as HTMLElement;

@@ -28,7 +28,8 @@ export function createPanel(container: HTMLElement, initial: Params, componentCo
   const sigma = gui.addFolder('Sigma-multiplier sampler');
   const crowd = gui.addFolder('Crowd');
   const controllers: Partial<Record<keyof Params, Controller>> = {};
-  const showSigma = () => sigma.show(ui.method === 'sigma');
+  // Only the controls that the chosen mode uses are shown.
+  const showUsed = () => { sigma.show(ui.method === 'sigma'); controllers.mix?.show(ui.gait === 'blend'); };
 
   const accept = (name: keyof Params) => (value: unknown) => {
     const r = checkParam(name, value, current[name]);
@@ -40,7 +41,7 @@ export function createPanel(container: HTMLElement, initial: Params, componentCo
     messages.forEach((m) => notify(m, 'warn'));
     current = next;
     panel.set(current);
-    showSigma();
+    showUsed();
     onChange({ ...current, comps: [...current.comps] });
   };
   const add = (folder: GUI, name: keyof Params, label: string, options?: Record<string, string>, step?: number) => {
@@ -65,7 +66,7 @@ export function createPanel(container: HTMLElement, initial: Params, componentCo
   add(crowd, 'crowd', 'crowd size');
   add(crowd, 'color', 'colour by', { variety: 'variety', 'Y (natural → broken)': 'y' });
   controllers.dims?.max(Math.min(componentCount, (SPECS.dims as { max: number }).max));
-  showSigma();
+  showUsed();
 
   const panel: Panel = {
     gui,
@@ -73,7 +74,7 @@ export function createPanel(container: HTMLElement, initial: Params, componentCo
       current = { ...p, comps: [...p.comps] };
       Object.assign(ui, current, { comps: current.comps.join(',') });
       for (const c of Object.values(controllers)) c?.updateDisplay();
-      showSigma();
+      showUsed();
     },
   };
   return panel;
