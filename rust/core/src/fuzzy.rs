@@ -10,18 +10,19 @@
 //!
 //! Because 1 - t is decreasing in t, mu_j = max(0, 1 - d_j) with d_j = max_i |x_i - a_ij| / w_i,
 //! the Chebyshev distance in score space normalised by w. Y is therefore 1 minus the distance to
-//! the nearest sample, and the evaluation is a nearest-neighbour search that stops early:
-//! a sample is dropped as soon as one dimension's distance exceeds the best found so far, and
-//! samples are kept sorted on dimension 0 so that only those whose dimension-0 centre lies within
-//! the current best distance are touched at all. Nothing is approximated: the result equals the
-//! literal equations (tests compare with a naive implementation). Ties go to the lowest j.
+//! the nearest sample, and the evaluation is a nearest-neighbour search that stops early: the
+//! samplers measure the parent's winner first, a tile of 8 samples is dropped as soon as every
+//! one of its lanes exceeds the best distance so far (checked every 4 dimensions), and tiles
+//! whose dimension-0 centres all lie farther than that are not touched at all (tiles are sorted
+//! on dimension 0). Nothing is approximated: the result equals the literal equations up to
+//! rounding, 1e-12 (tests compare with a naive implementation). Ties go to the lowest j.
+//! Tried and dropped: an f32 pre-filter with an exact f64 recheck (slower in WebAssembly).
 //!
 //! Layout: samples sorted on their dimension-0 centre (sorted row r is sample `order[r]`) are
 //! grouped in tiles of LANES = 8; `tiles` holds, per tile and per dimension i, the 8 normalised
 //! centres a_ij / w_i side by side (index (tile * dims + i) * 8 + lane; padding lanes hold 1e300).
 //! The inner loop is then one subtract-abs-max over 8 lanes per dimension, which compilers
-//! vectorise (SSE2/AVX natively, simd128 in WebAssembly), and a whole tile is dropped when all its
-//! lanes exceed the best distance so far.
+//! vectorise (SSE2 natively, simd128 in WebAssembly).
 
 use crate::{Error, Result};
 
