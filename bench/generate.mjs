@@ -63,3 +63,41 @@ for (const m of ['ga', 'direct']) {
   console.log(`${pad(m, 7)} | ${pad(n.evaluations, 11)} ${pad(n.acceptance_rate.toFixed(3), 7)} | ${pad(secs(n.seconds), 10)} ${pad(secs(w.seconds), 10)} | ${pad(n.mean_pairwise_distance.toFixed(2), 7)} ${pad(`${n.supports_covered}/${model.sampleCount}`, 9)}`);
 }
 console.log('(native seconds: generation only, as the CLI reports; wasm seconds: wall time of constructor + steps)');
+
+// Baseline in the same run: the literal equations 6-9 (every rule, every dimension) in plain
+// JavaScript against GaitModel.evaluate (the tiled search, no hint, no threshold) on the same
+// 100,000 GA individuals; both must give the same Y.
+{
+  const g = new wasm.Generator(model, JSON.stringify({ target: 100000, seed: 1 }));
+  while (!g.step(1 << 20));
+  const xs = g.scores();
+  g.free();
+  const summary = JSON.parse(model.summaryJson());
+  const m = model.sampleCount, n = 20, alpha = 2;
+  const a = summary.scores.map((row) => row.slice(0, n));
+  const w = summary.sigma.slice(0, n).map((s) => alpha * s);
+  const literal = (off) => {
+    let y = 0;
+    for (let j = 0; j < m; j++) {
+      let mu = 1;
+      for (let i = 0; i < n; i++) {
+        const d = Math.abs(xs[off + i] - a[j][i]);
+        mu = Math.min(mu, d >= w[i] ? 0 : 1 - d / w[i]);
+      }
+      y = Math.max(y, mu);
+    }
+    return y;
+  };
+  const count = xs.length / n;
+  let t0 = performance.now();
+  const lit = new Float64Array(count);
+  for (let v = 0; v < count; v++) lit[v] = literal(v * n);
+  const tLit = (performance.now() - t0) / 1000;
+  t0 = performance.now();
+  const fast = model.evaluate(xs, alpha, n);
+  const tFast = (performance.now() - t0) / 1000;
+  let worst = 0;
+  for (let v = 0; v < count; v++) worst = Math.max(worst, Math.abs(fast[2 * v] - lit[v]));
+  console.log(`\nEvaluation baseline (${count.toLocaleString('en')} GA individuals, n 20, ${m} rules): literal eqs. 6-9 in JS ${secs(tLit)} ` +
+    `(${(count / tLit / 1e6).toFixed(2)} M/s); GaitModel.evaluate ${secs(tFast)} (${(count / tFast / 1e6).toFixed(2)} M/s); largest |Y difference| ${worst.toExponential(1)}`);
+}
