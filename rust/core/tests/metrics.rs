@@ -47,8 +47,9 @@ fn the_data_own_samples_measure_clean() {
     let model = model();
     let own = measured(&model, 0, |_, a, _| a);
     report("samples", &own);
-    // The baseline is not zero: the ankle joint stands for the heel, so the heel rocker after a
-    // strike (the ankle swinging over a still heel) reads as a few frames of slow skating.
+    // The baseline is not zero: in the last frames of a swing and the first after the strike
+    // the foot is already (or still) within 5 cm of the floor while moving faster than
+    // 0.5 m/s, so the literal measure counts a few frames around each landing.
     assert!(mean_of(&own, |m| m.skating_fraction) < 0.15);
     assert!(worst_of(&own, |m| m.penetration_cm) < 3.0);
     assert!(own.iter().all(|m| m.out_of_range_frames == 0), "the ranges come from these samples");
