@@ -64,6 +64,10 @@ test('a worker failure shows an error and keeps the last good crowd', async ({ p
   await page.evaluate(() => (window as any).eigengait.runner.run({ method: 'no-such-method', target: 10 }, 4));
   await expect(page.locator('.message.error', { hasText: 'generation failed' })).toBeVisible();
   expect(await page.evaluate(() => (window as any).eigengait.view.crowd.stats().characters)).toBe(20);
+  expect(await page.evaluate(() => (window as any).eigengait.result().y.length)).toBe(40);
+  // The next good run still works.
+  await page.evaluate(() => (window as any).eigengait.regenerate());
+  await waitForGenerations(page, 2);
 });
 
 test('a model that fails to load says so on the page', async ({ page }) => {

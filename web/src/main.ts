@@ -63,7 +63,7 @@ async function start() {
     view.crowd.setCount(params.crowd);
     view.crowd.setColorMode(params.color);
   };
-  const runner = new Runner(new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' }), bytes, {
+  const runner = new Runner(() => new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' }), bytes, {
     onProgress: (p) => scatter.add(p.newPoints),
     onResult: (r) => {
       if (r.y.length === 0) {
@@ -112,7 +112,7 @@ async function start() {
   createBreaking(method, (change) => { const next = { ...params, comps: [...params.comps], ...change }; crossCheck(next, k); panel.set(next); update(next); });
   view.frameCrowd(params.crowd);
   // Handles for the browser tests and for people poking at the page from the console.
-  Object.assign(window, { eigengait: { view, generation, params: () => params, result: () => result, picking, runner } });
+  Object.assign(window, { eigengait: { view, generation, params: () => params, result: () => result, picking, runner, regenerate } });
   await runner.whenReady();
   regenerate();
 }

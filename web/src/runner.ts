@@ -20,25 +20,41 @@ export class Runner {
   private readonly bar = document.getElementById('progress') as HTMLProgressElement;
   private readonly text = document.getElementById('status-text') as HTMLElement;
 
-  constructor(private readonly worker: Worker, modelBytes: Uint8Array, private readonly hooks: RunnerHooks) {
+  private worker!: Worker;
+
+  constructor(private readonly makeWorker: () => Worker, private readonly modelBytes: Uint8Array, private readonly hooks: RunnerHooks) {
     let resolveReady: (v: { componentCount: number; sampleCount: number }) => void = () => {};
     let rejectReady: (e: Error) => void = () => {};
     this.ready = new Promise((res, rej) => { resolveReady = res; rejectReady = rej; });
+    this.start(resolveReady, rejectReady);
+    (document.getElementById('cancel') as HTMLButtonElement).addEventListener('click', () => this.cancel());
+  }
+
+  /** A fresh worker with its own copy of the model; messages sent meanwhile wait in its queue. */
+  private start(onReady: (v: { componentCount: number; sampleCount: number }) => void, onFail: (e: Error) => void) {
+    const worker = this.makeWorker();
+    this.worker = worker;
     worker.onmessage = (ev: MessageEvent<FromWorker>) => {
       const m = ev.data;
-      if (m.type === 'ready') resolveReady(m);
-      else if (m.type === 'error' && m.id === null) { rejectReady(new Error(m.message)); this.fail(m.message, null); }
+      if (m.type === 'ready') onReady(m);
+      else if (m.type === 'error' && m.id === null) { onFail(new Error(m.message)); this.fail(m.message, null); }
       else this.handle(m);
     };
     worker.onerror = (ev) => {
       ev.preventDefault();
       const msg = `the generation worker crashed: ${ev.message || 'unknown error'}`;
-      rejectReady(new Error(msg));
+      onFail(new Error(msg));
       this.fail(msg, this.active || null);
+      this.restart();
     };
-    const copy = modelBytes.slice().buffer;
+    const copy = this.modelBytes.slice().buffer;
     worker.postMessage({ type: 'init', model: copy }, [copy]);
-    (document.getElementById('cancel') as HTMLButtonElement).addEventListener('click', () => this.cancel());
+  }
+
+  /** After a crash or a WebAssembly trap the module may be in a bad state: start over. */
+  private restart() {
+    this.worker.terminate();
+    this.start(() => {}, () => {});
   }
 
   /** Resolves once the worker has its model; rejects when it could not load it. */
@@ -77,6 +93,8 @@ export class Runner {
       this.hooks.onResult(m);
     } else if (m.type === 'error') {
       this.fail(m.message, m.id);
+      // The core's own refusals start with "eigengait: "; anything else (a trap) poisons the module.
+      if (!m.message.startsWith('eigengait: ')) this.restart();
     }
   }
 

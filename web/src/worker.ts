@@ -4,7 +4,7 @@
 import init, { GaitModel, Generator } from '../pkg/eigengait_wasm.js';
 import wasmUrl from '../pkg/eigengait_wasm_bg.wasm?url';
 import { runGeneration } from './generation';
-import type { FromWorker, ToWorker } from './protocol';
+import type { FromWorker, RunRequest, ToWorker } from './protocol';
 
 let model: GaitModel | null = null;
 let cancelledId = -1;
@@ -15,30 +15,33 @@ const message = (e: unknown) => (e instanceof Error ? e.message : String(e));
 // A macrotask, so that a queued 'cancel' message is handled between two batches.
 const pause = () => new Promise<void>((resolve) => setTimeout(resolve, 0));
 
-self.onmessage = async (ev: MessageEvent<ToWorker>) => {
+self.onmessage = (ev: MessageEvent<ToWorker>) => {
   const msg = ev.data;
   if (msg.type === 'cancel') { cancelledId = msg.id; return; }
-  if (msg.type === 'init') {
-    try {
-      await init({ module_or_path: wasmUrl });
-      model = new GaitModel(new Uint8Array(msg.model));
-      post({ type: 'ready', componentCount: model.componentCount, sampleCount: model.sampleCount });
-    } catch (e) {
-      post({ type: 'error', id: null, message: `the worker could not load the model: ${message(e)}` });
-    }
-    return;
-  }
-  // Runs are serialised: a new one starts when the previous one has stopped.
-  running = running.then(async () => {
-    if (!model) { post({ type: 'error', id: msg.id, message: 'the worker has no model loaded' }); return; }
-    let gen: Generator | null = null;
-    try {
-      gen = new Generator(model, JSON.stringify(msg.params));
-      await runGeneration(model, gen, msg, { post, cancelled: () => cancelledId >= msg.id, pause });
-    } catch (e) {
-      post({ type: 'error', id: msg.id, message: message(e) });
-    } finally {
-      gen?.free();
-    }
-  });
+  // Init and runs are serialised: a run waits for the model and for the run before it.
+  running = running.then(() => (msg.type === 'init' ? load(msg.model) : generate(msg)));
 };
+
+async function load(bytes: ArrayBuffer) {
+  try {
+    await init({ module_or_path: wasmUrl });
+    model = new GaitModel(new Uint8Array(bytes));
+    post({ type: 'ready', componentCount: model.componentCount, sampleCount: model.sampleCount });
+  } catch (e) {
+    post({ type: 'error', id: null, message: `the worker could not load the model: ${message(e)}` });
+  }
+}
+
+async function generate(req: RunRequest) {
+  if (!model) { post({ type: 'error', id: req.id, message: 'the worker has no model loaded' }); return; }
+  let gen: Generator | null = null;
+  try {
+    gen = new Generator(model, JSON.stringify(req.params));
+    await runGeneration(model, gen, req, { post, cancelled: () => cancelledId >= req.id, pause });
+  } catch (e) {
+    post({ type: 'error', id: req.id, message: message(e) });
+  } finally {
+    // After a trap even freeing may throw; the page restarts this worker then.
+    try { gen?.free(); } catch { /* nothing more to release */ }
+  }
+}
