@@ -15,6 +15,8 @@ type Editable = Omit<Params, 'comps'> & { comps: string };
 
 function numberRange(c: Controller, name: keyof Params, step?: number): Controller {
   const s = SPECS[name];
+  // A seed is a label, not a quantity: a number box without a slider (still checked on entry).
+  if (name === 'seed') return c.step(1);
   if (s.kind === 'number') c.min(s.min).max(s.max).step(step ?? (s.integer ? 1 : 0.01));
   return c;
 }
@@ -65,6 +67,8 @@ export function createPanel(container: HTMLElement, initial: Params, componentCo
   add(sigma, 'from', 'start from', { 'the samples': 'samples', 'the mean': 'mean' });
   add(crowd, 'crowd', 'crowd size');
   add(crowd, 'color', 'colour by', { variety: 'variety', 'Y (natural → broken)': 'y' });
+  // On a small screen the panel starts folded so that the crowd stays visible.
+  if (container.parentElement && container.parentElement.clientWidth < 560) gui.close();
   controllers.dims?.max(Math.min(componentCount, (SPECS.dims as { max: number }).max));
   showUsed();
 
