@@ -85,4 +85,12 @@ test('a malformed value typed into the panel is refused with a message and not u
   await expect(page.locator('.message', { hasText: 'comps="1,x"' })).toBeVisible();
   expect(await page.evaluate(() => (window as any).eigengait.params().comps)).toEqual([0, 1, 2]);
   await expect(comps).toHaveValue('0,1,2');
+  const k = page.locator('.lil-controller', { hasText: 'k (sigmas)' }).locator('input');
+  await k.fill('abc');
+  await k.press('Enter');
+  await expect(page.locator('.message', { hasText: 'k="abc" is not a number (allowed 0..5)' })).toBeVisible();
+  await k.fill('7');
+  await k.press('Enter');
+  await expect(page.locator('.message', { hasText: 'k=7 is outside 0..5; using 5' })).toBeVisible();
+  await expect.poll(() => page.evaluate(() => (window as any).eigengait.params().k)).toBe(5);
 });

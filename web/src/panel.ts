@@ -51,6 +51,14 @@ export function createPanel(container: HTMLElement, initial: Params, componentCo
     c.name(label);
     // Sliders and text boxes report every keystroke; act when the edit is finished.
     c.onFinishChange(accept(name));
+    // lil-gui quietly clamps typed numbers and ignores non-numbers; say so, with the range.
+    const input = (c as unknown as { $input?: HTMLInputElement }).$input;
+    if (SPECS[name].kind === 'number' && input) {
+      input.addEventListener('change', () => {
+        const r = checkParam(name, input.value, current[name]);
+        if (r.message) notify(r.message, 'warn');
+      });
+    }
     controllers[name] = c;
   };
 
