@@ -3,11 +3,15 @@
 //! Works on a canonical motion in metres. The floor of a trial is estimated from the data
 //! (a low percentile of the feet's heights); a foot is in contact while its ankle or toe is
 //! near its own planted height and slow; a heel strike is the first frame of a contact.
+//! Each cycle is closed into a seamless loop (`seam`).
 
 use crate::features::FRAMES;
 use crate::skeleton::{Motion, Pose, LEFT_ANKLE, LEFT_TOE, RIGHT_ANKLE, RIGHT_TOE};
 use crate::{Error, Result};
 use glam::{DQuat, DVec3};
+use seam::Seam;
+
+mod seam;
 
 /// A joint counts as planted within this height (metres) above its lowest level in the trial.
 const CONTACT_HEIGHT: f64 = 0.05;
@@ -226,7 +230,7 @@ fn clean(
             Some(_) => 1,
             None => right.iter().filter(|&&r| r > s0 && r < s1).count(),
         };
-        let timeline = Timeline::new(motion, &c.floor, wrap);
+        let timeline = Timeline::new(motion, &c.floor, wrap.unwrap_or((s0, s1)), wrap.is_some());
         let cycle = resample(&timeline, s0, s1);
         let problem = if !(MIN_DURATION..=MAX_DURATION).contains(&duration) {
             Some(format!("lasts {duration:.2} s"))
@@ -245,48 +249,56 @@ fn clean(
     found
 }
 
-/// The motion as a function of (fractional) frame time, continued past `b` by the cycle a..b
-/// moved on by one cycle when `wrap` is (a, b).
+/// The motion as a function of (fractional) frame time, looping over the source period a..b:
+/// every pose has its share of the period's seam taken off (`seam::Seam`), and when
+/// `wrapped`, the motion past `b` is the period's start moved on by one period.
 struct Timeline<'a> {
     motion: &'a Motion,
     floor: &'a [f64],
-    wrap: Option<(usize, usize, DQuat, DVec3, DVec3)>,
+    period: (usize, usize),
+    wrapped: bool,
+    /// The rigid motion of the root over the period: a turn about +Y, from a's root to b's.
+    turn: DQuat,
+    from: DVec3,
+    to: DVec3,
+    seam: Seam,
 }
 
 impl<'a> Timeline<'a> {
-    fn new(motion: &'a Motion, floor: &'a [f64], wrap: Option<(usize, usize)>) -> Self {
-        let wrap = wrap.map(|(a, b)| {
-            let (fa, fb) = (&motion.frames[a], &motion.frames[b]);
-            let turn = DQuat::from_rotation_y(facing(fb.rotations[0]) - facing(fa.rotations[0]));
-            (a, b, turn, fa.root_position, fb.root_position)
-        });
-        Timeline { motion, floor, wrap }
+    fn new(motion: &'a Motion, floor: &'a [f64], (a, b): (usize, usize), wrapped: bool) -> Self {
+        let (fa, fb) = (&motion.frames[a], &motion.frames[b]);
+        let turn = DQuat::from_rotation_y(facing(fb.rotations[0]) - facing(fa.rotations[0]));
+        // The start as the next loop plays it: turned with the root's heading.
+        let mut start = fa.clone();
+        start.rotations[0] = turn * start.rotations[0];
+        let seam = Seam::between(fb, fb.root_position.y - floor[b], &start, fa.root_position.y - floor[a]);
+        Timeline { motion, floor, period: (a, b), wrapped, turn, from: fa.root_position, to: fb.root_position, seam }
     }
 
     /// The pose (world root) and the floor height at frame time `t`.
     fn at(&self, t: f64) -> (Pose, f64) {
-        let (t, moved) = match self.wrap {
-            Some((a, b, turn, from, to)) if t > b as f64 => (t - (b - a) as f64, Some((turn, from, to))),
-            _ => (t, None),
-        };
+        let (a, b) = self.period;
+        let moved = self.wrapped && t > b as f64;
+        let t = if moved { t - (b - a) as f64 } else { t };
         let last = self.motion.frames.len() - 1;
         let i = (t.floor() as usize).min(last);
         let (j, u) = ((i + 1).min(last), t - i as f64);
-        let (a, b) = (&self.motion.frames[i], &self.motion.frames[j]);
-        let mut root = a.root_position.lerp(b.root_position, u);
-        let mut rotations: Vec<DQuat> = a.rotations.iter().zip(&b.rotations).map(|(x, y)| x.slerp(*y, u)).collect();
-        if let Some((turn, from, to)) = moved {
-            let shifted = to + turn * (root - from);
-            root = DVec3::new(shifted.x, root.y, shifted.z);
-            rotations[0] = turn * rotations[0];
+        let (p, q) = (&self.motion.frames[i], &self.motion.frames[j]);
+        let rotations = p.rotations.iter().zip(&q.rotations).map(|(x, y)| x.slerp(*y, u)).collect();
+        let mut pose = Pose { root_position: p.root_position.lerp(q.root_position, u), rotations };
+        self.seam.close(&mut pose, (t - a as f64) / (b - a) as f64);
+        if moved {
+            let shifted = self.to + self.turn * (pose.root_position - self.from);
+            pose.root_position = DVec3::new(shifted.x, pose.root_position.y, shifted.z);
+            pose.rotations[0] = self.turn * pose.rotations[0];
         }
         let floor = self.floor[i] + u * (self.floor[j] - self.floor[i]);
-        (Pose { root_position: root, rotations }, floor)
+        (pose, floor)
     }
 }
 
-/// Frame times s0..s1 resampled to FRAMES poses (slerp rotations, lerp root) and moved into
-/// the cycle's frame.
+/// Frame times s0..s1 resampled to FRAMES poses (slerp rotations, lerp root), closed into a
+/// loop by the timeline, and moved into the cycle's frame.
 fn resample(timeline: &Timeline, s0: usize, s1: usize) -> Cycle {
     let (first, _) = timeline.at(s0 as f64);
     let (last, _) = timeline.at(s1 as f64);
