@@ -24,7 +24,12 @@ else
   echo "SKIPPED: ../shared/data/cmu is absent, so the committed model was not rebuilt and compared"
 fi
 
+echo "== typescript"
+node_modules/.bin/tsc -p tsconfig.json
+
 echo "== vitest"
+# The wasm-vs-CLI tests run the native binary on the same seed.
+cargo build --quiet --release --manifest-path rust/Cargo.toml --bin eigengait
 node_modules/.bin/vitest run
 
 echo "== playwright"
