@@ -9,19 +9,30 @@
 //! What the paper leaves open, and what is chosen here (figures in docs/figures-ga.md):
 //! * First survivors. A literal uniform draw per eq. 12 in 20 dimensions almost never lands
 //!   inside a rule's support: on the CMU model none of 10^6 draws reaches Y > 0 (docs/
-//!   figures-ga.md), so a literal GA would wait thousands of generations for a first survivor.
-//!   Generation 0 is therefore N such draws (their survivors count) plus the m samples' own
-//!   score vectors, which have Y = 1. The samples breed but are never counted as generated
-//!   individuals. This departs from the paper, which does not say how its first survivors
-//!   appeared.
-//! * Population size N = 1024 by default (`population`): measured from 64 to 16384, the
+//!   figures-ga.md). Two answers, chosen by `init` ([`Init`]):
+//!   - `grouped` (default), the paper's own future work ("grouping before drawing the random
+//!     numbers of (12)"): each draw of generation 0 picks a rule j uniformly and draws every
+//!     gene uniformly in a_ij +- reach alpha sigma_i, inside rule j's support and so inside
+//!     eq. 12's range. With the default reach 0.2, about all survive, no gene equals a sample's.
+//!   - `samples`, the reading first built: N literal eq. 12 draws plus the m samples' own score
+//!     vectors (Y = 1), which breed but are never counted. Its early generations are samples
+//!     with a few genes swapped: at 1,000 on the CMU model a quarter of all genes are exact
+//!     copies of the winning sample's (`copy_share` in the report).
+//! * Population size N = 1024 by default (`population`): measured (literal variant) from 64 to 16384, the
 //!   evaluations per accepted individual stay 1.07-1.12 up to N = 4096 at 100,000 and spread
 //!   barely moves; small N leaves supports uncovered (75 of 86 at N = 64 after 1,000), large N
 //!   spends evaluations on generation 0 (17,666 for 1,000 at N = 16384).
 //! * Pairing: the population is shuffled and consecutive individuals are paired, reshuffling
 //!   until N children exist; each pair gives two children cut at one uniform point in 1..dims.
-//! * Mutation: each child, with probability rho, has one gene (uniform i) redrawn uniformly in
-//!   its eq. 12 range: the reading of "the number of mutations is rho relative to N".
+//! * Mutation: each child, with probability rho, has one gene (uniform i) changed: the reading
+//!   of "the number of mutations is rho relative to N". How, `mutation` ([`Mutation`]) says:
+//!   `local` (default) adds a uniform step in +- reach alpha sigma_i, so the child mostly stays
+//!   in its parent's support; `uniform` redraws the gene in its whole eq. 12 range, which
+//!   usually throws the child out of every support.
+//! * Reach 0.2 (`reach`), not the whole support (1): measured, reach 1 spreads the crowd
+//!   wider than the data but its gaits are about as unnatural as the direct sampler's (joint
+//!   range excess 12 degrees against 1.7); 0.2 keeps the naturalness figures at the literal
+//!   variant's.
 //! * Next generation: the children that pass eq. 13 and are new, topped up to N with parents
 //!   picked at random (all parents passed eq. 13), so the population never leaves the region.
 //! * Distinct means not bit-for-bit equal to an accepted individual or to a sample.
@@ -37,12 +48,19 @@ use rand_chacha::ChaCha8Rng;
 use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
 
+mod report;
+pub use report::{closeness, Closeness, Report, ALL_PAIRS_UP_TO, PAIR_SAMPLE};
+
 /// The paper's culling threshold (eq. 13).
 pub const DEFAULT_THRESHOLD: f64 = 0.01;
 /// The paper's mutation rate.
 pub const DEFAULT_RHO: f64 = 0.1;
 /// Population size N (not given by the paper; chosen by measurement, see docs/figures-ga.md).
 pub const DEFAULT_POPULATION: usize = 1024;
+
+/// Default reach (see [`GaParams::reach`]), chosen by measurement (docs/figures-ga.md): 0.2
+/// keeps the naturalness figures at the literal variant's while no gene is a sample's copy.
+pub const DEFAULT_REACH: f64 = 0.2;
 
 /// With a blend, how many proposals per population slot the first survivors may take.
 const BLEND_TRIES: usize = 100;
@@ -167,12 +185,41 @@ pub struct GaParams {
     pub threshold: f64,
     pub population: usize,
     pub rho: f64,
+    pub init: Init,
+    pub mutation: Mutation,
+    /// Fraction in (0, 1] of the membership half-width alpha sigma_i that grouped draws and
+    /// local mutation steps span: a grouped gene is uniform in a_ij +- reach alpha sigma_i, a
+    /// local step uniform in +- reach alpha sigma_i. 1 is the whole support.
+    pub reach: f64,
 }
 
 impl GaParams {
     pub fn new(target: usize, seed: u64) -> GaParams {
-        GaParams { target, seed, threshold: DEFAULT_THRESHOLD, population: DEFAULT_POPULATION, rho: DEFAULT_RHO }
+        GaParams { target, seed, threshold: DEFAULT_THRESHOLD, population: DEFAULT_POPULATION, rho: DEFAULT_RHO, init: Init::default(), mutation: Mutation::default(), reach: DEFAULT_REACH }
     }
+}
+
+/// How generation 0 is drawn.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Init {
+    /// N uniform draws per eq. 12 plus the m samples' own score vectors (the literal reading).
+    Samples,
+    /// Eq. 12 grouped by rule: each draw picks a rule j and draws every gene uniformly in its
+    /// support |x_i - a_ij| < alpha sigma_i (which lies inside eq. 12's range).
+    #[default]
+    Grouped,
+}
+
+/// How a mutated gene changes.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Mutation {
+    /// Redrawn uniformly in its whole eq. 12 range.
+    Uniform,
+    /// Moved by a uniform step in [-alpha sigma_i, alpha sigma_i] from its value.
+    #[default]
+    Local,
 }
 
 /// One GA run, advanced a generation at a time.
@@ -185,8 +232,6 @@ pub struct Ga {
     /// The population: rows of `dims`, with each row's winning sample (the evaluation hint).
     pop: Vec<f64>,
     pop_sample: Vec<usize>,
-    /// True when the blend sampler provided the first survivors (generation 0 is then bred).
-    seeded: bool,
     pub accepted: Accepted,
     pub generations: usize,
     pub evaluations: usize,
@@ -206,6 +251,9 @@ impl Ga {
         if !(p.rho.is_finite() && (0.0..=1.0).contains(&p.rho)) {
             return Err(Error::param("rho", format!("must be in [0, 1] (got {})", p.rho)));
         }
+        if !(p.reach.is_finite() && p.reach > 0.0 && p.reach <= 1.0) {
+            return Err(Error::param("reach", format!("must be in (0, 1] (got {})", p.reach)));
+        }
         let (lo, hi) = initial_range(&rules);
         let mut accepted = Accepted::new(rules.dims());
         for j in 0..rules.sample_count() {
@@ -224,7 +272,7 @@ impl Ga {
             pop_sample = seeds.accepted.sample.iter().map(|s| s.unwrap_or(0)).collect();
             evaluations = seeds.evaluations;
         }
-        Ok(Ga { p, rules, lo, hi, rng, pop, pop_sample, seeded: evaluations > 0, accepted, generations: 0, evaluations, initial_survivors: 0 })
+        Ok(Ga { p, rules, lo, hi, rng, pop, pop_sample, accepted, generations: 0, evaluations, initial_survivors: 0 })
     }
 
     pub fn rules(&self) -> &Rules {
@@ -250,13 +298,11 @@ impl Ga {
         let mut u = vec![0.0; dims];
         let mut children = Vec::with_capacity(n * dims);
         let mut hints = Vec::with_capacity(n);
-        if self.generations == 0 && !self.seeded {
-            for _ in 0..n {
-                for i in 0..dims {
-                    children.push(self.rng.gen_range(self.lo[i]..=self.hi[i]));
-                }
-                hints.push(usize::MAX);
-            }
+        // Generation 0, or a later one when no draw of generation 0 survived (grouped draws
+        // at a high threshold): there are no parents yet.
+        let initial = self.pop_sample.is_empty();
+        if initial {
+            self.draw_initial(n, &mut children, &mut hints);
         } else {
             self.breed(n, &mut children, &mut hints);
         }
@@ -271,14 +317,14 @@ impl Ga {
                 continue;
             };
             if self.accepted.insert(c, e) {
-                if self.generations == 0 && !self.seeded {
+                if initial {
                     self.initial_survivors += 1;
                 }
                 next.extend_from_slice(c);
                 next_sample.push(e.sample.unwrap_or(0));
             }
         }
-        if self.generations == 0 && !self.seeded {
+        if initial && self.p.init == Init::Samples {
             for j in 0..self.rules.sample_count() {
                 next.extend_from_slice(self.rules.centre(j));
                 next_sample.push(j);
@@ -294,6 +340,30 @@ impl Ga {
         self.pop = next;
         self.pop_sample = next_sample;
         self.generations += 1;
+    }
+
+    /// Generation 0: N draws per eq. 12, literal or grouped by rule (see [`Init`]).
+    fn draw_initial(&mut self, n: usize, children: &mut Vec<f64>, hints: &mut Vec<usize>) {
+        let dims = self.rules.dims();
+        for _ in 0..n {
+            match self.p.init {
+                Init::Samples => {
+                    for i in 0..dims {
+                        children.push(self.rng.gen_range(self.lo[i]..=self.hi[i]));
+                    }
+                    hints.push(usize::MAX);
+                }
+                Init::Grouped => {
+                    let j = index(&mut self.rng, self.rules.sample_count());
+                    let (a, w, r) = (self.rules.centre(j), self.rules.width(), self.p.reach);
+                    for i in 0..dims {
+                        let (lo, hi) = ((a[i] - r * w[i]).max(self.lo[i]), (a[i] + r * w[i]).min(self.hi[i]));
+                        children.push(self.rng.gen_range(lo..=hi));
+                    }
+                    hints.push(j);
+                }
+            }
+        }
     }
 
     /// N children from shuffled pairs of the population, one-point crossover, then mutation.
@@ -319,7 +389,11 @@ impl Ga {
                 children.extend_from_slice(&self.pop[second * dims + cut..(second + 1) * dims]);
                 if self.rng.gen::<f64>() < self.p.rho {
                     let i = index(&mut self.rng, dims);
-                    children[start + i] = self.rng.gen_range(self.lo[i]..=self.hi[i]);
+                    let w = self.p.reach * self.rules.width()[i];
+                    children[start + i] = match self.p.mutation {
+                        Mutation::Uniform => self.rng.gen_range(self.lo[i]..=self.hi[i]),
+                        Mutation::Local => children[start + i] + self.rng.gen_range(-w..=w),
+                    };
                 }
                 hints.push(self.pop_sample[first]);
             }
@@ -346,77 +420,4 @@ pub fn initial_range(rules: &Rules) -> (Vec<f64>, Vec<f64>) {
         }
     }
     (lo, hi)
-}
-
-/// What every run reports (the keys `eigengait generate` prints).
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-pub struct Report {
-    pub target: usize,
-    pub accepted: usize,
-    pub generations: usize,
-    pub evaluations: usize,
-    /// Accepted / evaluations.
-    pub acceptance_rate: f64,
-    /// Wall time of the generation alone (the spread figures below are not included).
-    pub seconds: f64,
-    /// Mean Euclidean distance between accepted individuals in score space divided by sigma_i
-    /// per component: over all pairs up to [`ALL_PAIRS_UP_TO`] individuals, else over
-    /// [`PAIR_SAMPLE`] pairs drawn with a fixed seed.
-    pub mean_pairwise_distance: f64,
-    /// How many samples' supports (mu_j > 0) hold at least one accepted individual.
-    pub supports_covered: usize,
-}
-
-/// Up to this many individuals every pair counts in `mean_pairwise_distance`.
-pub const ALL_PAIRS_UP_TO: usize = 2000;
-/// Otherwise this many random pairs.
-pub const PAIR_SAMPLE: usize = 200_000;
-
-impl Report {
-    pub fn new(rules: &Rules, set: &Accepted, target: usize, generations: usize, evaluations: usize, seconds: f64) -> Report {
-        let accepted = set.len();
-        Report {
-            target,
-            accepted,
-            generations,
-            evaluations,
-            acceptance_rate: if evaluations > 0 { accepted as f64 / evaluations as f64 } else { 0.0 },
-            seconds,
-            mean_pairwise_distance: mean_pairwise_distance(rules, set),
-            supports_covered: supports_covered(rules, set),
-        }
-    }
-}
-
-fn mean_pairwise_distance(rules: &Rules, set: &Accepted) -> f64 {
-    let n = set.len();
-    if n < 2 {
-        return 0.0;
-    }
-    // sigma_i = width_i / alpha.
-    let inv_sigma: Vec<f64> = rules.width().iter().map(|w| rules.alpha() / w).collect();
-    let dist = |a: usize, b: usize| {
-        let (x, y) = (set.row(a), set.row(b));
-        x.iter().zip(y).zip(&inv_sigma).map(|((p, q), s)| ((p - q) * s).powi(2)).sum::<f64>().sqrt()
-    };
-    if n <= ALL_PAIRS_UP_TO {
-        let total: f64 = (0..n).flat_map(|a| (a + 1..n).map(move |b| (a, b))).map(|(a, b)| dist(a, b)).sum();
-        return total / (n * (n - 1) / 2) as f64;
-    }
-    let mut rng = ChaCha8Rng::seed_from_u64(0x5EED);
-    let mut total = 0.0;
-    for _ in 0..PAIR_SAMPLE {
-        let a = index(&mut rng, n);
-        let b = (a + 1 + index(&mut rng, n - 1)) % n;
-        total += dist(a, b);
-    }
-    total / PAIR_SAMPLE as f64
-}
-
-fn supports_covered(rules: &Rules, set: &Accepted) -> usize {
-    let mut covered = vec![false; rules.sample_count()];
-    for i in 0..set.len() {
-        rules.supports_holding(set.row(i), &mut covered);
-    }
-    covered.iter().filter(|&&c| c).count()
 }

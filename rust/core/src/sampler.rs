@@ -9,7 +9,7 @@
 
 use crate::direct::{Blend, Direct};
 use crate::fuzzy::{Evaluation, Rules, DEFAULT_ALPHA, DEFAULT_DIMS};
-use crate::ga::{check_target, Accepted, Ga, GaParams, Report, DEFAULT_POPULATION, DEFAULT_RHO, DEFAULT_THRESHOLD};
+use crate::ga::{check_target, Accepted, Ga, GaParams, Init, Mutation, Report, DEFAULT_POPULATION, DEFAULT_REACH, DEFAULT_RHO, DEFAULT_THRESHOLD};
 use crate::{Error, Result};
 use serde::{Deserialize, Serialize};
 
@@ -59,6 +59,12 @@ pub struct Params {
     pub population: usize,
     /// GA mutation rate rho (paper: 0.1).
     pub rho: f64,
+    /// GA generation 0: "grouped" by rule (default) or "samples" (literal eq. 12 plus the samples).
+    pub init: Init,
+    /// GA mutation: "local" step (default) or "uniform" redraw in eq. 12's range.
+    pub mutation: Mutation,
+    /// GA reach in (0, 1]: grouped draws and local steps span +- reach alpha sigma_i.
+    pub reach: f64,
 }
 
 impl Default for Params {
@@ -76,6 +82,9 @@ impl Default for Params {
             sigma_from: SigmaFrom::Mean,
             population: DEFAULT_POPULATION,
             rho: DEFAULT_RHO,
+            init: Init::default(),
+            mutation: Mutation::default(),
+            reach: DEFAULT_REACH,
         }
     }
 }
@@ -139,7 +148,16 @@ impl Generator {
         let blend = params.blend.map(|b| Blend::new(b, is_run)).transpose()?.filter(|_| params.method != Method::Sigma);
         let inner = match params.method {
             Method::Ga => {
-                let gp = GaParams { target: params.target, seed: params.seed, threshold: params.threshold, population: params.population, rho: params.rho };
+                let gp = GaParams {
+                    target: params.target,
+                    seed: params.seed,
+                    threshold: params.threshold,
+                    population: params.population,
+                    rho: params.rho,
+                    init: params.init,
+                    mutation: params.mutation,
+                    reach: params.reach,
+                };
                 Inner::Ga(Box::new(Ga::new(rules, gp, blend)?))
             }
             Method::Direct => Inner::Direct(Box::new(Direct::new(rules, params.target, params.seed, params.threshold, blend)?)),

@@ -8,7 +8,7 @@ use super::evaluate::load_model;
 use super::CmdResult;
 use eigengait_core::dataset::Label;
 use eigengait_core::fuzzy::{DEFAULT_ALPHA, DEFAULT_DIMS};
-use eigengait_core::ga::{DEFAULT_POPULATION, DEFAULT_RHO, DEFAULT_THRESHOLD};
+use eigengait_core::ga::{Init, Mutation, DEFAULT_POPULATION, DEFAULT_REACH, DEFAULT_RHO, DEFAULT_THRESHOLD};
 use eigengait_core::model::Model;
 use eigengait_core::sampler::{Generator, Method, Params, SigmaFrom};
 use serde::{Deserialize, Serialize};
@@ -46,7 +46,7 @@ pub struct GenerateArgs {
     pub out: Option<PathBuf>,
 }
 
-/// The arguments every sampler shares (`generate` and `metrics`).
+/// The arguments every sampler shares (`generate` and `metrics`; init and mutation are the GA's).
 #[derive(clap::Args, Clone)]
 pub struct RuleArgs {
     #[arg(long, default_value_t = 1)]
@@ -60,12 +60,41 @@ pub struct RuleArgs {
     /// Principal components the rules and individuals cover (paper: 20).
     #[arg(long, default_value_t = DEFAULT_DIMS)]
     pub dims: usize,
+    /// GA generation 0: grouped by rule, or the literal eq. 12 draws plus the samples.
+    #[arg(long, value_enum, default_value_t = InitArg::Grouped)]
+    pub init: InitArg,
+    /// GA mutation: local step within alpha sigma, or uniform redraw in eq. 12's range.
+    #[arg(long, value_enum, default_value_t = MutationArg::Local)]
+    pub mutation: MutationArg,
+    /// GA reach in (0, 1]: grouped draws and local steps span +- reach alpha sigma_i.
+    #[arg(long, default_value_t = DEFAULT_REACH)]
+    pub reach: f64,
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+pub enum InitArg {
+    Grouped,
+    Samples,
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+pub enum MutationArg {
+    Local,
+    Uniform,
 }
 
 impl RuleArgs {
     /// Default parameters with these four set.
     pub fn params(&self) -> Params {
-        Params { seed: self.seed, alpha: self.alpha, threshold: self.threshold, dims: self.dims, ..Params::default() }
+        let init = match self.init {
+            InitArg::Grouped => Init::Grouped,
+            InitArg::Samples => Init::Samples,
+        };
+        let mutation = match self.mutation {
+            MutationArg::Local => Mutation::Local,
+            MutationArg::Uniform => Mutation::Uniform,
+        };
+        Params { seed: self.seed, alpha: self.alpha, threshold: self.threshold, dims: self.dims, init, mutation, reach: self.reach, ..Params::default() }
     }
 }
 
