@@ -5,13 +5,15 @@
 //! near its own planted height and slow; a heel strike is the first frame of a contact.
 //! Each cycle is closed into a seamless loop (`seam`).
 
-use crate::features::FRAMES;
 use crate::skeleton::{Motion, Pose, LEFT_ANKLE, LEFT_TOE, RIGHT_ANKLE, RIGHT_TOE};
 use crate::{Error, Result};
 use glam::{DQuat, DVec3};
 use seam::Seam;
 
 mod seam;
+
+/// Frames per cycle (the paper's 64): every cycle is resampled to this many poses.
+pub const FRAMES: usize = 64;
 
 /// A joint counts as planted within this height (metres) above its lowest level in the trial.
 const CONTACT_HEIGHT: f64 = 0.05;

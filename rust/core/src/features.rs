@@ -9,8 +9,10 @@ use crate::skeleton::{Motion, Pose, Skeleton, JOINT_COUNT};
 use crate::{Error, Result};
 use glam::{DQuat, DVec3};
 
-/// Frames per cycle (the paper's 64).
-pub const FRAMES: usize = 64;
+// Defined upstream (cycles resample to FRAMES; skeleton owns rotation math) so that those
+// modules need nothing from this one; re-exported because the layout is stated in their terms.
+pub use crate::cycles::FRAMES;
+pub use crate::skeleton::rotation_vector;
 /// Values per frame: root position, root rotation, one rotation per other joint.
 pub const PER_FRAME: usize = 6 + 3 * (JOINT_COUNT - 1);
 /// Where the three per-cycle scalars start.
@@ -21,17 +23,6 @@ pub const LEN: usize = SCALARS_AT + 3;
 pub const FORWARD: usize = 0;
 pub const DURATION: usize = 1;
 pub const HEADING: usize = 2;
-
-/// Rotation vector of the shortest rotation equal to `q` (|v| <= pi).
-pub fn rotation_vector(q: DQuat) -> DVec3 {
-    let q = if q.w < 0.0 { -q } else { q };
-    let v = DVec3::new(q.x, q.y, q.z);
-    let s = v.length();
-    if s < 1e-12 {
-        return 2.0 * v;
-    }
-    v * (2.0 * s.atan2(q.w) / s)
-}
 
 pub fn from_rotation_vector(v: DVec3) -> DQuat {
     DQuat::from_scaled_axis(v)

@@ -204,6 +204,17 @@ pub fn retarget(src: &SourceMotion, metres_per_unit: f64) -> Result<Motion> {
     Ok(Motion { skeleton, frame_time: src.frame_time, frames })
 }
 
+/// Rotation vector (axis * angle, radians) of the shortest rotation equal to `q` (|v| <= pi).
+pub fn rotation_vector(q: DQuat) -> DVec3 {
+    let q = if q.w < 0.0 { -q } else { q };
+    let v = DVec3::new(q.x, q.y, q.z);
+    let s = v.length();
+    if s < 1e-12 {
+        return 2.0 * v;
+    }
+    v * (2.0 * s.atan2(q.w) / s)
+}
+
 /// The tip of a kept leaf: the source's end site, or for a hand whose finger joints are
 /// dropped, the first non-zero rest position down its first-child chain (CMU BVH: the finger
 /// base sits at offset 0, the index finger beyond it).

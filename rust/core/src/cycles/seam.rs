@@ -14,8 +14,7 @@
 //! (3u^2 - 2u^3) would keep the seam's steps but add accelerations of up to 6/F^2 of the
 //! mismatch inside the cycle, and its flat ends buy nothing where there is no end.
 
-use crate::features::rotation_vector;
-use crate::skeleton::Pose;
+use crate::skeleton::{rotation_vector, Pose};
 use glam::{DQuat, DVec3};
 
 /// The mismatch between a period's end pose and its start pose (both in one frame).
