@@ -15,7 +15,7 @@
 //! proposals skip the 1 / c correction: their centres are a continuum, not m boxes.
 
 use crate::fuzzy::{Evaluation, Rules};
-use crate::ga::{check_target, check_threshold, index, Accepted};
+use crate::accepted::{check_target, check_threshold, index, Accepted};
 use crate::{Error, Result};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;

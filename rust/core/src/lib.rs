@@ -5,7 +5,7 @@
 //! motion files (`bvh`, `asf`, found by `dataset`) -> `motion` (one source representation) ->
 //! `skeleton` (canonical skeleton, retargeting, forward kinematics) -> `cycles` (gait cycles,
 //! 64 frames) -> `features` -> `pca` -> `model` (the file in `public/models/`) -> `fuzzy` ->
-//! `ga` / `direct` / `sampler` -> `reconstruct` -> `metrics`.
+//! `ga` / `direct` / `sampler` (sharing `accepted`) -> `reconstruct` -> `metrics`.
 
 pub mod error;
 pub mod motion;
@@ -21,6 +21,7 @@ pub mod skeleton;
 pub mod model;
 pub mod pca;
 
+pub mod accepted;
 pub mod direct;
 pub mod fuzzy;
 pub mod ga;

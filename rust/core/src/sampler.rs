@@ -9,7 +9,8 @@
 
 use crate::direct::{Blend, Direct};
 use crate::fuzzy::{Evaluation, Rules, DEFAULT_ALPHA, DEFAULT_DIMS};
-use crate::ga::{check_target, Accepted, Ga, GaParams, Init, Mutation, Report, DEFAULT_POPULATION, DEFAULT_REACH, DEFAULT_RHO, DEFAULT_THRESHOLD};
+use crate::accepted::{check_target, Accepted};
+use crate::ga::{Ga, GaParams, Init, Mutation, Report, DEFAULT_POPULATION, DEFAULT_REACH, DEFAULT_RHO, DEFAULT_THRESHOLD};
 use crate::{Error, Result};
 use serde::{Deserialize, Serialize};
 

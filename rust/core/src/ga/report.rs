@@ -2,7 +2,7 @@
 //! WebAssembly `Generator.reportJson` returns): counts, time, spread, coverage and how far the
 //! accepted individuals are from copies of the samples they resemble most.
 
-use super::{index, Accepted};
+use crate::accepted::{index, Accepted};
 use crate::fuzzy::Rules;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
