@@ -11,8 +11,9 @@
 use crate::features::{rotation_vector, FRAMES};
 use crate::model::Model;
 use crate::reconstruct;
-use crate::skeleton::{JOINT_COUNT, LEFT_ANKLE, LEFT_TOE, RIGHT_ANKLE, RIGHT_TOE};
+use crate::skeleton::{Motion, JOINT_COUNT, LEFT_ANKLE, LEFT_TOE, RIGHT_ANKLE, RIGHT_TOE};
 use crate::Result;
+use glam::DVec3;
 use serde::Serialize;
 
 /// A foot joint this close (metres) to its planted height is on the ground.
@@ -83,24 +84,33 @@ pub fn measure(model: &Model, features: &[f32]) -> Result<Metrics> {
         }
         out_frames += out as usize;
     }
-    let (a, b, c) = (FRAMES - 2, FRAMES - 1, FRAMES);
-    let loop_jump = (0..JOINT_COUNT)
-        .map(|j| ((world[c][j] - world[b][j]) - (world[b][j] - world[a][j])).length())
-        .fold(0.0, f64::max);
-    let loop_turn = (0..JOINT_COUNT)
-        .map(|j| {
-            let q = |f: usize| motion.frames[f].rotations[j];
-            let expected = q(b) * (q(a).inverse() * q(b));
-            expected.angle_between(q(c))
-        })
-        .fold(0.0, f64::max);
+    // The step from the last frame into the next loop's first against the step before it.
+    let (loop_jump_cm, loop_jump_deg) = second_difference(&motion, &world, FRAMES - 1);
     Ok(Metrics {
         skating_fraction: skating_frames as f64 / FRAMES as f64,
         sliding_cm: 100.0 * sliding,
         penetration_cm: 100.0 * depth.max(0.0),
         out_of_range_frames: out_frames,
         range_excess_deg: excess.to_degrees(),
-        loop_jump_cm: 100.0 * loop_jump,
-        loop_jump_deg: loop_turn.to_degrees(),
+        loop_jump_cm,
+        loop_jump_deg,
     })
+}
+
+/// Second difference of a played-back motion at frame `f` (1 <= f < frames - 1: the step into
+/// f + 1 against the step into f), worst joint: centimetres of world position (`world`: each
+/// frame's joint positions in metres), degrees of local rotation. A hitch the eye sees is an
+/// acceleration, which is what this measures; `measure` takes it at the loop seam.
+pub fn second_difference(motion: &Motion, world: &[Vec<DVec3>], f: usize) -> (f64, f64) {
+    let (a, b, c) = (f - 1, f, f + 1);
+    let cm = (0..JOINT_COUNT)
+        .map(|j| ((world[c][j] - world[b][j]) - (world[b][j] - world[a][j])).length())
+        .fold(0.0, f64::max);
+    let deg = (0..JOINT_COUNT)
+        .map(|j| {
+            let q = |f: usize| motion.frames[f].rotations[j];
+            (q(b) * (q(a).inverse() * q(b))).angle_between(q(c))
+        })
+        .fold(0.0, f64::max);
+    (100.0 * cm, deg.to_degrees())
 }

@@ -3,8 +3,9 @@
 use eigengait_core::cycles::{extract, Found};
 use eigengait_core::dataset::{self, Label};
 use eigengait_core::features::{playback, FRAMES};
+use eigengait_core::metrics::second_difference;
 use eigengait_core::motion::CMU_UNITS_TO_METRES;
-use eigengait_core::skeleton::{retarget, Motion, JOINT_COUNT, LEFT_TOE, RIGHT_TOE};
+use eigengait_core::skeleton::{retarget, JOINT_COUNT, LEFT_TOE, RIGHT_TOE};
 use glam::DVec3;
 
 mod model_support;
@@ -85,23 +86,6 @@ fn blank_frames_at_the_start_are_skipped_and_counted_in_the_frame_numbers() {
     padded.frames.insert(100, blank);
     let err = extract(&padded, false).unwrap_err().to_string();
     assert!(err.contains("motion frame 101 is blank"), "{err}");
-}
-
-/// Second difference of the played-back motion at frame `f` (the step into f + 1 against the
-/// step into f), worst joint: centimetres of world position, degrees of local rotation. The
-/// same measure as `metrics::measure`'s loop jump, which takes it at f = 63.
-fn second_difference(motion: &Motion, world: &[Vec<DVec3>], f: usize) -> (f64, f64) {
-    let (a, b, c) = (f - 1, f, f + 1);
-    let cm = (0..JOINT_COUNT)
-        .map(|j| ((world[c][j] - world[b][j]) - (world[b][j] - world[a][j])).length())
-        .fold(0.0, f64::max);
-    let deg = (0..JOINT_COUNT)
-        .map(|j| {
-            let q = |f: usize| motion.frames[f].rotations[j];
-            (q(b) * (q(a).inverse() * q(b))).angle_between(q(c))
-        })
-        .fold(0.0, f64::max);
-    (100.0 * cm, deg.to_degrees())
 }
 
 #[test]
