@@ -24,6 +24,7 @@
 //! The inner loop is then one subtract-abs-max over 8 lanes per dimension, which compilers
 //! vectorise (SSE2 natively, simd128 in WebAssembly).
 
+use crate::model::Model;
 use crate::{Error, Result};
 
 /// The paper's default number of dimensions (components) the rules cover.
@@ -133,6 +134,11 @@ impl Rules {
             rank[j] = r;
         }
         Ok(Rules { m, dims, alpha, width, inv_width, tiles, tile_c0, order, rank, scores: raw })
+    }
+
+    /// The rules of a model's samples (its scores and sigma as stored) over `dims` components.
+    pub fn from_model(model: &Model, dims: usize, alpha: f64) -> Result<Rules> {
+        Rules::new(model.scores(), model.sample_count(), model.component_count(), model.sigma(), dims, alpha)
     }
 
     pub fn sample_count(&self) -> usize {

@@ -163,6 +163,10 @@ impl Model {
     pub fn samples(&self) -> &[Sample] {
         &self.samples
     }
+    /// Per sample, whether it is a run (what the walk-run blend needs).
+    pub fn is_run(&self) -> Vec<bool> {
+        self.samples.iter().map(|s| s.label == Label::Run).collect()
+    }
     /// m x k row-major: sample j's score on component i at `j * k + i`.
     pub fn scores(&self) -> &[f64] {
         &self.scores

@@ -48,14 +48,9 @@ pub fn scalar_basis(model: &Model, dims: usize) -> Result<Vec<f32>> {
     Ok(rows(model, dims)?.iter().flat_map(|r| r[FRAME_PART..FRAME_PART + 3].iter().map(|&v| v as f32)).collect())
 }
 
-/// The fuzzy rules of a model (scores and sigma as stored).
-pub fn rules(model: &Model, dims: usize, alpha: f64) -> Result<Rules> {
-    Rules::new(model.scores(), model.sample_count(), model.component_count(), model.sigma(), dims, alpha)
-}
-
 /// Equations 6-9 on `scores` (count x dims): [y0, s0, y1, s1, ...], s = -1 without a winner.
 pub fn evaluate(model: &Model, scores: &[f64], alpha: f64, dims: usize) -> Result<Vec<f64>> {
-    let rules = rules(model, dims, alpha)?;
+    let rules = Rules::from_model(model, dims, alpha)?;
     if !scores.len().is_multiple_of(dims) {
         return Err(Error::param("scores", format!("length {} is not a multiple of dims = {dims}", scores.len())));
     }

@@ -2,7 +2,6 @@
 
 use crate::basis;
 use crate::error::{js, JsResult};
-use eigengait_core::dataset::Label;
 use eigengait_core::model::Model;
 use eigengait_core::{bvh, metrics, reconstruct};
 use wasm_bindgen::prelude::*;
@@ -15,7 +14,7 @@ pub struct GaitModel {
 impl GaitModel {
     /// Sample j is a run (for the walk-run blend).
     pub(crate) fn is_run(&self) -> Vec<bool> {
-        self.model.samples().iter().map(|s| s.label == Label::Run).collect()
+        self.model.is_run()
     }
 }
 

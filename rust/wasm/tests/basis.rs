@@ -49,7 +49,7 @@ fn bases_rebuild_the_features() {
 #[test]
 fn evaluate_interleaves_y_and_winner() {
     let Some(model) = model() else { return };
-    let rules = Rules::new(model.scores(), model.sample_count(), model.component_count(), model.sigma(), 20, 2.0).unwrap();
+    let rules = Rules::from_model(&model, 20, 2.0).unwrap();
     let mut xs: Vec<f64> = (0..5).flat_map(|j| model.sample_scores(j * 3)[..20].iter().map(|a| a * 1.01)).collect();
     xs.extend([1e6; 20]);
     let out = basis::evaluate(&model, &xs, 2.0, 20).unwrap();

@@ -16,14 +16,9 @@ pub fn load_model(path: &Path) -> Result<Model, Box<dyn std::error::Error>> {
     Model::from_bytes(&bytes).map_err(|e| format!("{}: {e}", path.display()).into())
 }
 
-/// The model's fuzzy rules over `dims` components with width factor `alpha`.
-pub fn rules(model: &Model, dims: usize, alpha: f64) -> eigengait_core::Result<Rules> {
-    Rules::new(model.scores(), model.sample_count(), model.component_count(), model.sigma(), dims, alpha)
-}
-
 pub fn run(model: &Path, alpha: f64, dims: usize) -> CmdResult {
     let model = load_model(model)?;
-    let rules = rules(&model, dims, alpha)?;
+    let rules = Rules::from_model(&model, dims, alpha)?;
     let stdout = std::io::stdout();
     let mut out = std::io::BufWriter::new(stdout.lock());
     for (n, line) in std::io::stdin().lock().lines().enumerate() {

@@ -6,7 +6,6 @@
 
 use super::evaluate::load_model;
 use super::CmdResult;
-use eigengait_core::dataset::Label;
 use eigengait_core::fuzzy::{DEFAULT_ALPHA, DEFAULT_DIMS};
 use eigengait_core::ga::{Init, Mutation, DEFAULT_POPULATION, DEFAULT_REACH, DEFAULT_RHO, DEFAULT_THRESHOLD};
 use eigengait_core::model::Model;
@@ -152,8 +151,7 @@ impl GenerateArgs {
 
 /// A sampler over the model's scores, not yet run.
 pub fn generator(model: &Model, params: Params) -> eigengait_core::Result<Generator> {
-    let is_run: Vec<bool> = model.samples().iter().map(|s| s.label == Label::Run).collect();
-    Generator::new(model.scores(), model.sample_count(), model.component_count(), model.sigma(), &is_run, params)
+    Generator::new(model.scores(), model.sample_count(), model.component_count(), model.sigma(), &model.is_run(), params)
 }
 
 /// The set file of a finished run.
