@@ -4,6 +4,7 @@
 mod commands;
 
 use clap::{Parser, Subcommand};
+use eigengait_core::fuzzy::{DEFAULT_ALPHA, DEFAULT_DIMS};
 use std::path::PathBuf;
 
 /// The committed model's path, relative to the project root.
@@ -41,9 +42,9 @@ enum Command {
     Evaluate {
         #[arg(long)]
         model: Option<PathBuf>,
-        #[arg(long, default_value_t = 2.0)]
+        #[arg(long, default_value_t = DEFAULT_ALPHA)]
         alpha: f64,
-        #[arg(long, default_value_t = 20)]
+        #[arg(long, default_value_t = DEFAULT_DIMS)]
         dims: usize,
     },
     /// Generate a set of distinct natural individuals.

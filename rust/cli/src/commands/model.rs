@@ -1,5 +1,6 @@
 //! `eigengait model build|info` and `eigengait reconstruct`.
 
+use super::evaluate::load_model;
 use super::CmdResult;
 use eigengait_core::dataset::Label;
 use eigengait_core::model::{build::build as build_model, Model};
@@ -7,11 +8,6 @@ use eigengait_core::{bvh, reconstruct};
 use std::collections::BTreeMap;
 use std::io::Write;
 use std::path::Path;
-
-fn read_model(path: &Path) -> Result<Model, Box<dyn std::error::Error>> {
-    let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    Ok(Model::from_bytes(&bytes).map_err(|e| format!("{}: {e}", path.display()))?)
-}
 
 fn write_file(path: &Path, bytes: &[u8]) -> CmdResult {
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
@@ -59,7 +55,7 @@ pub fn build(data: &Path, out: &Path, all: bool) -> CmdResult {
 }
 
 pub fn info(path: &Path, json: bool) -> CmdResult {
-    let model = read_model(path)?;
+    let model = load_model(path)?;
     if json {
         let text = serde_json::to_string(&model.summary())?;
         // A reader that stops early (`| head`) is not an error.
@@ -100,7 +96,7 @@ pub fn info(path: &Path, json: bool) -> CmdResult {
 }
 
 pub fn reconstruct(path: &Path, sample: usize, components: Option<usize>, out: &Path) -> CmdResult {
-    let model = read_model(path)?;
+    let model = load_model(path)?;
     let k = components.unwrap_or(model.component_count());
     let x = reconstruct::sample_from_mean(&model, sample, k)?;
     let motion = reconstruct::motion(&model, &x, 1)?;
