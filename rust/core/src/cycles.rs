@@ -93,7 +93,8 @@ pub fn contacts(motion: &Motion) -> Result<Contacts> {
         })
         .collect();
     let dt = motion.frame_time;
-    let w = (FLOOR_WINDOW / dt).round() as usize;
+    // At most n: a tiny frame time from a file must not overflow f + w below.
+    let w = ((FLOOR_WINDOW / dt).round() as usize).min(n);
     // planted[k][f]: joint k's lowest height near frame f.
     let planted: Vec<Vec<f64>> = (0..4)
         .map(|k| {

@@ -277,9 +277,14 @@ impl Model {
             return Err(bad(format!("joint ranges must hold {ranges_len} values each")));
         }
         let start = (8 + h).div_ceil(4) * 4;
-        let count = d + k * d + 2 * k + m * k;
-        if bytes.len() != start + 4 * count {
-            return Err(bad(format!("{} bytes, expected {} for these arrays", bytes.len(), start + 4 * count)));
+        // Checked: m and k come from the file, and usize is 32 bits in WebAssembly.
+        let expected_len = (k + 1)
+            .checked_mul(d)
+            .and_then(|n| m.checked_add(2)?.checked_mul(k)?.checked_add(n))
+            .and_then(|count| count.checked_mul(4)?.checked_add(start));
+        if expected_len != Some(bytes.len()) {
+            let expected = expected_len.map_or("more than fits in memory".to_string(), |n| n.to_string());
+            return Err(bad(format!("{} bytes, expected {expected} for these arrays", bytes.len())));
         }
         let values: Vec<f32> = bytes[start..].chunks_exact(4).map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect();
         if let Some(i) = values.iter().position(|v| !v.is_finite()) {
