@@ -44,6 +44,21 @@ describe('parseQuery', () => {
     expect(parseQuery('comps=0,99').messages[0]).toMatch(/outside 0\.\.63/);
   });
 
+  it('reads, clamps and refuses the GA parameters, naming each range', () => {
+    const ok = parseQuery('population=64&init=samples&mutation=uniform&reach=0.5');
+    expect(ok.messages).toEqual([]);
+    expect(ok.params).toMatchObject({ population: 64, init: 'samples', mutation: 'uniform', reach: 0.5 });
+    const bad = parseQuery('population=3&reach=0&init=literal&mutation=&');
+    expect(bad.params).toMatchObject({ population: 8, reach: 0.01, init: DEFAULTS.init, mutation: DEFAULTS.mutation });
+    const text = bad.messages.join('\n');
+    expect(text).toMatch(/population=3 is outside a whole number 8\.\.16384; using 8/);
+    expect(text).toMatch(/reach=0 is outside 0\.01\.\.1; using 0\.01/);
+    expect(text).toMatch(/init="literal" is not allowed \(one of grouped, samples\)/);
+    expect(text).toMatch(/mutation="" is not allowed \(one of local, uniform\)/);
+    expect(parseQuery('reach=1.5').params.reach).toBe(1);
+    expect(parseQuery('reach=abc').messages[0]).toMatch(/reach="abc" is not a number \(allowed 0\.01\.\.1\)/);
+  });
+
   it('drops sigma components that are not below dims', () => {
     const r = parseQuery('dims=3&comps=1,2,7');
     expect(r.params.comps).toEqual([1, 2]);
@@ -87,5 +102,10 @@ describe('generatorParams', () => {
     expect(generatorParams({ ...DEFAULTS, gait: 'run' }).blend).toBe(1);
     expect(generatorParams({ ...DEFAULTS, gait: 'blend', mix: 0.3 }).blend).toBe(0.3);
     expect(generatorParams({ ...DEFAULTS, method: 'sigma', k: 4, comps: [1] })).toMatchObject({ method: 'sigma', sigma_k: 4, sigma_components: [1] });
+  });
+
+  it('passes the GA parameters under the contract names', () => {
+    const p = { ...DEFAULTS, population: 32, init: 'samples', mutation: 'uniform', reach: 0.7 } as Params;
+    expect(generatorParams(p)).toMatchObject({ population: 32, init: 'samples', mutation: 'uniform', reach: 0.7 });
   });
 });

@@ -5,6 +5,7 @@ import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
+import { DEFAULTS, SPECS, generatorParams, type Params } from '../../web/src/params';
 import { cli, load, ready, skipNote } from './wasm-native';
 
 skipNote('wasm');
@@ -21,13 +22,22 @@ describe.skipIf(!ready)('WebAssembly facade against the native CLI', async () =>
     return { g, steps };
   }
 
-  for (const method of ['ga', 'direct'] as const) {
-    it(`${method}: the same individuals as eigengait generate on the same seed`, () => {
+  // The literal GA (init samples, uniform mutation) copies sample genes, so copy_share is not 0 there.
+  const cases: Array<[string, Record<string, string>]> = [
+    ['ga', {}],
+    ['ga', { reach: '0.5' }],
+    ['ga', { init: 'samples', mutation: 'uniform' }],
+    ['direct', {}],
+  ];
+  for (const [method, extra] of cases) {
+    it(`${method} ${JSON.stringify(extra)}: the same individuals as eigengait generate on the same seed`, () => {
       const dir = mkdtempSync(join(tmpdir(), 'eg-'));
       const out = join(dir, 'set.json');
-      const report = JSON.parse(cli(['generate', '--method', method, '--target', '3000', '--seed', '42', '--out', out]));
+      const flags = Object.entries(extra).flatMap(([key, v]) => [`--${key}`, v]);
+      const report = JSON.parse(cli(['generate', '--method', method, '--target', '3000', '--seed', '42', ...flags, '--out', out]));
       const set = JSON.parse(readFileSync(out, 'utf8'));
-      const { g, steps } = run({ method, target: 3000, seed: 42 });
+      const wasmExtra = Object.fromEntries(Object.entries(extra).map(([key, v]) => [key, key === 'reach' ? Number(v) : v]));
+      const { g, steps } = run({ method, target: 3000, seed: 42, ...wasmExtra });
       expect(steps).toBeGreaterThan(1); // stepped in batches, as a worker does
       expect(g.accepted).toBe(3000);
       const scores: Float64Array = g.scores(), y: Float64Array = g.y(), sample: Int32Array = g.sample();
@@ -38,12 +48,32 @@ describe.skipIf(!ready)('WebAssembly facade against the native CLI', async () =>
         expect(sample[i]).toBe(ind.sample ?? -1);
       });
       const mine = JSON.parse(g.reportJson());
-      for (const key of ['target', 'accepted', 'generations', 'evaluations', 'supports_covered']) expect(mine[key]).toBe(report[key]);
-      expect(mine.mean_pairwise_distance).toBeCloseTo(report.mean_pairwise_distance, 12);
+      if (extra.init === 'samples') expect(report.copy_share).toBeGreaterThan(0);
+      for (const key of ['target', 'accepted', 'generations', 'evaluations', 'supports_covered', 'copy_share']) expect(mine[key]).toBe(report[key]);
+      for (const key of ['mean_pairwise_distance', 'mean_distance_to_winner']) {
+        expect(typeof mine[key]).toBe('number');
+        expect(mine[key]).toBeCloseTo(report[key], 12);
+      }
       expect(mine.seconds).toBeGreaterThan(0);
       g.free();
     });
   }
+
+  it("the app's GA ranges and choices are all accepted by the core, under the contract's keys", () => {
+    const edges: Array<Partial<Params>> = [];
+    for (const name of ['population', 'reach'] as const) {
+      const spec = SPECS[name] as { min: number; max: number };
+      edges.push({ [name]: spec.min }, { [name]: spec.max });
+    }
+    for (const name of ['init', 'mutation'] as const) {
+      for (const v of (SPECS[name] as { values: readonly string[] }).values) edges.push({ [name]: v } as Partial<Params>);
+    }
+    for (const change of edges) {
+      const { g } = run(generatorParams({ ...DEFAULTS, target: 50, ...change }));
+      expect(g.accepted).toBe(50);
+      g.free();
+    }
+  });
 
   it('evaluate agrees with eigengait evaluate', () => {
     const { g } = run({ method: 'direct', target: 50, seed: 3, threshold: 0.5 });

@@ -95,9 +95,9 @@ async function start() {
     generation.started++;
   };
   let timer: ReturnType<typeof setTimeout> | undefined;
-  const generatorKeys: (keyof Params)[] = ['alpha', 'threshold', 'dims', 'target', 'seed', 'gait', 'mix', 'method', 'k', 'comps', 'from'];
   const update = (next: Params) => {
-    const needsRun = generatorKeys.some((key) => JSON.stringify(next[key]) !== JSON.stringify(params[key]));
+    // Whatever changes what the worker's Generator is given needs a new run; nothing else does.
+    const needsRun = JSON.stringify(generatorParams(next)) !== JSON.stringify(generatorParams(params));
     const moreCharacters = next.crowd !== params.crowd;
     params = next;
     history.replaceState(null, '', `${location.pathname}${toQuery(params)}${location.hash}`);

@@ -5,6 +5,8 @@ export type Method = 'ga' | 'direct' | 'sigma';
 export type Gait = 'any' | 'walk' | 'run' | 'blend';
 export type ColorMode = 'variety' | 'y';
 export type SigmaFrom = 'mean' | 'samples';
+export type Init = 'grouped' | 'samples';
+export type Mutation = 'local' | 'uniform';
 
 export interface Params {
   /** Width of the membership triangles, in multiples of each component's sigma. */
@@ -27,12 +29,21 @@ export interface Params {
   /** Component indices (0-based) the sigma sampler moves. */
   comps: number[];
   from: SigmaFrom;
+  /** GA population size N: generation 0 is N draws, and each later generation N children. */
+  population: number;
+  /** GA generation 0: grouped by rule (each draw near one sample), or the paper's literal eq. 12 draws plus the samples. */
+  init: Init;
+  /** GA mutation: a local step from the gene's value, or the paper's uniform redraw in eq. 12's range. */
+  mutation: Mutation;
+  /** GA reach: how far inside a rule's support grouped draws and local steps go, as a share of alpha * sigma_i. */
+  reach: number;
   color: ColorMode;
 }
 
 export const DEFAULTS: Readonly<Params> = Object.freeze({
   alpha: 2, threshold: 0.01, dims: 20, target: 500, seed: 1, crowd: 500,
-  gait: 'any', mix: 0.5, method: 'ga', k: 3, comps: [0, 1, 2], from: 'samples', color: 'variety',
+  gait: 'any', mix: 0.5, method: 'ga', k: 3, comps: [0, 1, 2], from: 'samples',
+  population: 1024, init: 'grouped', mutation: 'local', reach: 0.2, color: 'variety',
 } as Params);
 
 interface NumberSpec { kind: 'number'; min: number; max: number; integer: boolean }
@@ -54,6 +65,13 @@ export const SPECS: Readonly<Record<keyof Params, Spec>> = {
   k: { kind: 'number', min: 0, max: 5, integer: false },
   comps: { kind: 'list', min: 0, max: 63, maxLength: 64 },
   from: { kind: 'choice', values: ['mean', 'samples'] },
+  // The core takes 2..1e6; this range is enough to watch many generations breed (N = 8 reaches
+  // the default target in about 76) or to fill any crowd in generation 0.
+  population: { kind: 'number', min: 8, max: 16384, integer: true },
+  init: { kind: 'choice', values: ['grouped', 'samples'] },
+  mutation: { kind: 'choice', values: ['local', 'uniform'] },
+  // The core takes any reach in (0, 1]; the app's floor is one slider step, so clamping has a closed range.
+  reach: { kind: 'number', min: 0.01, max: 1, integer: false },
   color: { kind: 'choice', values: ['variety', 'y'] },
 };
 
@@ -173,5 +191,6 @@ export function generatorParams(p: Params): Record<string, unknown> {
   return {
     method: p.method, target: p.target, seed: p.seed, alpha: p.alpha, threshold: p.threshold,
     dims: p.dims, blend, sigma_k: p.k, sigma_components: p.comps, sigma_from: p.from,
+    population: p.population, init: p.init, mutation: p.mutation, reach: p.reach,
   };
 }

@@ -28,7 +28,9 @@ fn now() -> f64 {
 #[wasm_bindgen]
 impl Generator {
     /// `params_json`: see docs/CONTRACTS.md (`method`, `target`, `seed`, `alpha`, `threshold`,
-    /// `dims`, `blend`, `sigma_k`, `sigma_components`, `sigma_from`, optional `population`).
+    /// `dims`, `blend`, `sigma_k`, `sigma_components`, `sigma_from`, and for the GA `population`,
+    /// `rho`, `init` ("grouped" | "samples"), `mutation` ("local" | "uniform") and `reach` in
+    /// (0, 1], a share of alpha sigma_i); every key optional, an unknown key refused.
     #[wasm_bindgen(constructor)]
     pub fn new(model: &GaitModel, params_json: &str) -> JsResult<Generator> {
         let params = Params::from_json(params_json).map_err(js)?;
