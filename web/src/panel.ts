@@ -21,17 +21,30 @@ function numberRange(c: Controller, name: keyof Params, step?: number): Controll
   return c;
 }
 
+/** A line of plain text under a folder's controls (lil-gui has no help text of its own). */
+function help(folder: GUI, text: string): void {
+  const p = document.createElement('p');
+  p.className = 'gui-help';
+  p.textContent = text;
+  folder.$children.appendChild(p);
+}
+
 /** `onChange` gets a complete, valid parameter set whenever an edit is accepted. */
 export function createPanel(container: HTMLElement, initial: Params, componentCount: number, onChange: (p: Params) => void): Panel {
   let current: Params = { ...initial, comps: [...initial.comps] };
   const ui: Editable = { ...current, comps: current.comps.join(',') };
   const gui = new GUI({ container, title: 'Eigengait controls' });
   const gen = gui.addFolder('Generation');
+  const ga = gui.addFolder('GA');
   const sigma = gui.addFolder('Sigma-multiplier sampler');
   const crowd = gui.addFolder('Crowd');
   const controllers: Partial<Record<keyof Params, Controller>> = {};
   // Only the controls that the chosen mode uses are shown.
-  const showUsed = () => { sigma.show(ui.method === 'sigma'); controllers.mix?.show(ui.gait === 'blend'); };
+  const showUsed = () => {
+    ga.show(ui.method === 'ga');
+    sigma.show(ui.method === 'sigma');
+    controllers.mix?.show(ui.gait === 'blend');
+  };
 
   const accept = (name: keyof Params) => (value: unknown) => {
     const r = checkParam(name, value, current[name]);
@@ -70,6 +83,11 @@ export function createPanel(container: HTMLElement, initial: Params, componentCo
   add(gen, 'seed', 'seed');
   add(gen, 'gait', 'walk / run', { 'walk and run': 'any', walk: 'walk', run: 'run', 'blend walk-run': 'blend' });
   add(gen, 'mix', 'blend (0 walk, 1 run)');
+  add(ga, 'population', 'population N');
+  add(ga, 'init', 'generation 0', { 'grouped by rule': 'grouped', 'paper: eq. 12 + samples': 'samples' });
+  add(ga, 'mutation', 'mutation', { 'local step': 'local', 'paper: uniform redraw': 'uniform' });
+  add(ga, 'reach', 'reach (of alpha·sigma)');
+  help(ga, 'Generation 0 is N draws; grouped ones nearly all pass, so with N at or above the target it fills the crowd alone: lower N to watch generations breed.');
   add(sigma, 'k', 'k (sigmas)', undefined, 0.1);
   add(sigma, 'comps', 'components moved (0-based)');
   add(sigma, 'from', 'start from', { 'the samples': 'samples', 'the mean': 'mean' });
