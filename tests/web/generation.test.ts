@@ -1,19 +1,20 @@
 // The worker's run loop against a scripted stand-in Generator: progress carries each accepted
 // point once, cancel stops it between batches, quality is measured on a spread sample.
 import { describe, expect, it } from 'vitest';
-import { runGeneration, type GeneratorLike } from '../../web/src/generation';
+import { EVALUATIONS_PER_STEP, runGeneration, type GeneratorLike } from '../../web/src/generation';
 import type { FromWorker } from '../../web/src/protocol';
 import { meanFigures, spreadIndices } from '../../web/src/quality';
 
-/** Accepts `perStep` individuals of `dims` scores per step until `target`; score (i, c) = i + c / 10. */
-function fakeGenerator(target: number, dims: number, perStep: number): GeneratorLike {
+/** Accepts `perStep` individuals of `dims` scores per step until `target`; score (i, c) = i + c / 10.
+ *  Each step is one generation, unless `generational` is false (a sampler without them). */
+function fakeGenerator(target: number, dims: number, perStep: number, generational = true, asked: number[] = []): GeneratorLike {
   let accepted = 0;
   let steps = 0;
   const rows = (n: number) => Float64Array.from({ length: n * dims }, (_, k) => Math.floor(k / dims) + (k % dims) / 10);
   return {
-    step() { steps++; accepted = Math.min(target, accepted + perStep); return accepted >= target; },
+    step(max) { asked.push(max); steps++; accepted = Math.min(target, accepted + perStep); return accepted >= target; },
     get accepted() { return accepted; },
-    get generations() { return steps; },
+    get generations() { return generational ? steps : 0; },
     get evaluations() { return steps * 1000; },
     scores: () => rows(accepted),
     y: () => Float64Array.from({ length: accepted }, (_, i) => 0.5 + (i % 5) / 10),
@@ -30,11 +31,11 @@ const model = {
   },
 };
 
-async function run(target: number, cancelAfter = Infinity) {
+async function run(target: number, cancelAfter = Infinity, gen = fakeGenerator(target, 3, 7)) {
   const msgs: FromWorker[] = [];
   let pauses = 0;
   model.calls = [];
-  await runGeneration(model, fakeGenerator(target, 3, 7), { type: 'run', id: 4, params: { dims: 3, target }, qualitySample: 5 }, {
+  await runGeneration(model, gen, { type: 'run', id: 4, params: { dims: 3, target }, qualitySample: 5 }, {
     post: (m) => msgs.push(m),
     cancelled: () => pauses >= cancelAfter,
     pause: async () => { pauses++; },
@@ -53,6 +54,18 @@ describe('runGeneration', () => {
     expect(done.scores).toHaveLength(120);
     expect(done.y).toHaveLength(40);
     expect(done.report).toEqual({ accepted: 40, generations: 6 });
+  });
+
+  it('steps generation 0 alone first, and says how many individuals it accepted', async () => {
+    const asked: number[] = [];
+    const msgs = await run(40, Infinity, fakeGenerator(40, 3, 7, true, asked));
+    expect(asked[0]).toBe(1);
+    expect(asked.slice(1).every((n) => n === EVALUATIONS_PER_STEP)).toBe(true);
+    const progress = msgs.flatMap((m) => (m.type === 'progress' ? [m] : []));
+    expect(progress.length).toBeGreaterThan(0);
+    for (const p of progress) expect(p.firstGeneration).toBe(7);
+    const flat = await run(40, Infinity, fakeGenerator(40, 3, 7, false));
+    for (const m of flat) if (m.type === 'progress') expect(m.firstGeneration).toBeNull();
   });
 
   it('measures quality on a spread sample with the right mode per winning sample', async () => {

@@ -75,6 +75,16 @@ describe.skipIf(!ready)('WebAssembly facade against the native CLI', async () =>
     }
   });
 
+  it('a step of one evaluation runs exactly generation 0 of the GA (the worker counts it apart)', () => {
+    const g = new wasm.Generator(model, JSON.stringify({ target: 500, population: 8 }));
+    expect(g.step(1)).toBe(false);
+    expect(g.generations).toBe(1);
+    expect(g.evaluations).toBe(8);
+    expect(g.accepted).toBeLessThanOrEqual(8);
+    expect(g.accepted).toBeGreaterThan(0);
+    g.free();
+  });
+
   it('evaluate agrees with eigengait evaluate', () => {
     const { g } = run({ method: 'direct', target: 50, seed: 3, threshold: 0.5 });
     const scores: Float64Array = g.scores();

@@ -42,6 +42,7 @@ export async function runGeneration(model: ModelLike, gen: GeneratorLike, req: R
   const target = Number(req.params.target);
   let sent = 0;
   let last = -Infinity;
+  let firstGeneration: number | null = null;
   const report = (force: boolean) => {
     const now = Date.now();
     if (!force && now - last < PROGRESS_EVERY_MS) return;
@@ -57,11 +58,14 @@ export async function runGeneration(model: ModelLike, gen: GeneratorLike, req: R
       }
       sent = accepted;
     }
-    hooks.post({ type: 'progress', id: req.id, accepted, target, generations: gen.generations, evaluations: gen.evaluations, newPoints }, [newPoints.buffer]);
+    hooks.post({ type: 'progress', id: req.id, accepted, target, generations: gen.generations, evaluations: gen.evaluations, newPoints, firstGeneration }, [newPoints.buffer]);
   };
-  for (;;) {
+  for (let batch = 0; ; batch++) {
     if (hooks.cancelled()) { hooks.post({ type: 'cancelled', id: req.id }); return; }
-    const finished = gen.step(EVALUATIONS_PER_STEP);
+    // The first step is one evaluation, which the GA rounds up to exactly generation 0 (the core
+    // steps whole generations): so the page can tell generation 0's individuals from bred ones.
+    const finished = gen.step(batch === 0 ? 1 : EVALUATIONS_PER_STEP);
+    if (batch === 0 && gen.generations > 0) firstGeneration = gen.accepted;
     report(finished);
     if (finished) break;
     await hooks.pause();

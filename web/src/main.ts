@@ -64,7 +64,7 @@ async function start() {
     view.crowd.setColorMode(params.color);
   };
   const runner = new Runner(() => new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' }), bytes, {
-    onProgress: (p) => scatter.add(p.newPoints),
+    onProgress: (p) => scatter.add(p),
     onResult: (r) => {
       if (r.y.length === 0) {
         notify('this run accepted no individuals (try a larger alpha or a lower threshold); the previous crowd stays', 'warn');

@@ -24,6 +24,9 @@ export interface Progress {
   evaluations: number;
   /** PC1 and PC2 of the individuals accepted since the previous message, interleaved [x0, y0, x1, ...]. */
   newPoints: Float64Array;
+  /** How many individuals the GA's generation 0 accepted (those come first; the rest were
+   *  bred); null for samplers without generations. */
+  firstGeneration: number | null;
 }
 
 export interface Result {

@@ -3,7 +3,7 @@
 //! chart, a scatter and a set of triangles, which uPlot's line-series model does not fit well.)
 
 export const COLORS = {
-  walk: '#2f7fd8', run: '#e8772e', other: '#8a8f98', generated: 'rgba(30, 150, 80, 0.75)',
+  walk: '#2f7fd8', run: '#e8772e', other: '#8a8f98', generated: 'rgba(30, 150, 80, 0.75)', bred: 'rgba(10, 80, 40, 0.85)',
   mark: '#d62f4b', axis: '#444', grid: '#e4e6ea', text: '#222',
 };
 
