@@ -141,6 +141,8 @@ describe.skipIf(!ready)('WebAssembly facade against the native CLI', async () =>
       [() => model.poseBasis(k + 1), /^eigengait: .*dims/],
       [() => model.features(new Float64Array(20), m, 'sample'), /^eigengait: .*sample/],
       [() => new wasm.GaitModel(new Uint8Array([1, 2, 3])), /^eigengait: /],
+      // An unreachable threshold stops at its evaluation budget instead of running for ever.
+      [() => run({ target: 40, threshold: 0.99, max_evaluations: 20000 }), /^eigengait: .*gave up.*threshold 0.99/],
     ];
     for (const [f, re] of cases) {
       expect(f).toThrow(Error);

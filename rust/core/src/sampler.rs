@@ -66,7 +66,16 @@ pub struct Params {
     pub mutation: Mutation,
     /// GA reach in (0, 1]: grouped draws and local steps span +- reach alpha sigma_i.
     pub reach: f64,
+    /// Evaluations after which a run that has not reached its target gives up with an error
+    /// (a threshold near 1 can make the acceptance region too small to hit); `None` means
+    /// `max(DEFAULT_BUDGET, BUDGET_PER_TARGET * target)`.
+    pub max_evaluations: Option<usize>,
 }
+
+/// Evaluations a run may spend before giving up, at the least (about 10 s natively) ...
+pub const DEFAULT_BUDGET: usize = 10_000_000;
+/// ... and per individual asked for (the defaults accept about 99 of 100 candidates).
+pub const BUDGET_PER_TARGET: usize = 200;
 
 impl Default for Params {
     fn default() -> Params {
@@ -86,6 +95,7 @@ impl Default for Params {
             init: Init::default(),
             mutation: Mutation::default(),
             reach: DEFAULT_REACH,
+            max_evaluations: None,
         }
     }
 }
@@ -174,18 +184,41 @@ impl Generator {
         &self.params
     }
 
-    /// Judges about `max_evaluations` candidates (whole GA generations); true when finished.
-    pub fn step(&mut self, max_evaluations: usize) -> bool {
-        match &mut self.inner {
+    /// Judges about `max_evaluations` candidates (whole GA generations); `Ok(true)` when
+    /// finished, an error once the run's evaluation budget is spent short of the target, so
+    /// that an unreachable threshold stops with a message instead of running for ever.
+    pub fn step(&mut self, max_evaluations: usize) -> Result<bool> {
+        let done = match &mut self.inner {
             Inner::Ga(g) => g.step(max_evaluations),
             Inner::Direct(d) => d.step(max_evaluations),
             Inner::Sigma { .. } => true,
+        };
+        let budget = self.budget();
+        if !done && self.evaluations() >= budget {
+            let p = &self.params;
+            return Err(Error::Data(format!(
+                "gave up after {} evaluations (max_evaluations {budget}) with {} of {} individuals accepted: \
+                 threshold {} is hard to reach at alpha {} and reach {}; lower the threshold or raise alpha",
+                self.evaluations(),
+                self.set().len(),
+                p.target,
+                p.threshold,
+                p.alpha,
+                p.reach
+            )));
         }
+        Ok(done)
+    }
+
+    /// The evaluations this run may spend (see `Params::max_evaluations`).
+    pub fn budget(&self) -> usize {
+        self.params.max_evaluations.unwrap_or(DEFAULT_BUDGET.max(BUDGET_PER_TARGET.saturating_mul(self.params.target)))
     }
 
     /// Runs to the end.
-    pub fn run(&mut self) {
-        while !self.step(1 << 20) {}
+    pub fn run(&mut self) -> Result<()> {
+        while !self.step(1 << 16)? {}
+        Ok(())
     }
 
     pub fn rules(&self) -> &Rules {

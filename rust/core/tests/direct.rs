@@ -15,7 +15,7 @@ fn direct(dims: usize, target: usize, threshold: f64) -> Generator {
     let s = support::cmu_sized(21);
     let p = Params { method: Method::Direct, target, seed: 2, threshold, dims, ..Default::default() };
     let mut g = Generator::new(&s.scores, s.m, s.k, &s.sigma, &s.is_run, p).unwrap();
-    g.run();
+    g.run().unwrap();
     g
 }
 

@@ -24,7 +24,7 @@ fn params(target: usize, seed: u64, threshold: f64, (init, mutation): (Init, Mut
 fn run_with(p: Params) -> Generator {
     let s = support::cmu_sized(7);
     let mut g = Generator::new(&s.scores, s.m, s.k, &s.sigma, &s.is_run, p).unwrap();
-    g.run();
+    g.run().unwrap();
     g
 }
 
@@ -77,7 +77,7 @@ fn stepping_in_batches_gives_the_same_run() {
         let s = support::cmu_sized(7);
         let mut g = Generator::new(&s.scores, s.m, s.k, &s.sigma, &s.is_run, params(5000, 4, 0.01, v)).unwrap();
         let mut steps = 0;
-        while !g.step(100) {
+        while !g.step(100).unwrap() {
             steps += 1;
         }
         assert!(steps > 2);

@@ -10,7 +10,7 @@ use eigengait_core::sampler::{Generator, Method, Params, SigmaFrom};
 fn generate(p: Params) -> Generator {
     let s = support::cmu_sized(7);
     let mut g = Generator::new(&s.scores, s.m, s.k, &s.sigma, &s.is_run, p).unwrap();
-    g.run();
+    g.run().unwrap();
     g
 }
 
@@ -80,4 +80,19 @@ fn blend_keeps_only_natural_individuals_and_reports_acceptance() {
     assert!(rates[2] < rates[0] && rates[2] < rates[4], "{rates:?}");
     let ga = generate(Params { method: Method::Ga, blend: Some(0.25), target: 2000, ..Default::default() });
     assert_eq!(ga.set().len(), 2000);
+}
+
+#[test]
+fn an_unreachable_threshold_gives_up_with_a_message_instead_of_running_for_ever() {
+    let s = support::cmu_sized(7);
+    let p = Params { method: Method::Ga, target: 40, threshold: 0.99, max_evaluations: Some(200_000), ..Default::default() };
+    let mut g = Generator::new(&s.scores, s.m, s.k, &s.sigma, &s.is_run, p).unwrap();
+    let e = g.run().unwrap_err().to_string();
+    assert!(e.contains("gave up") && e.contains("threshold 0.99") && e.contains("max_evaluations 200000"), "{e}");
+    assert!(g.evaluations() >= 200_000 && g.evaluations() < 200_000 + (1 << 16) + 1024, "{}", g.evaluations());
+    // The default threshold finishes well inside the same budget.
+    let p = Params { method: Method::Ga, target: 40, max_evaluations: Some(200_000), ..Default::default() };
+    let mut g = Generator::new(&s.scores, s.m, s.k, &s.sigma, &s.is_run, p).unwrap();
+    g.run().unwrap();
+    assert_eq!(g.set().len(), 40);
 }

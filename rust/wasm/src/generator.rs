@@ -41,11 +41,13 @@ impl Generator {
     }
 
     /// Judges about `max_evaluations` candidates (GA: whole generations); true when finished.
-    pub fn step(&mut self, max_evaluations: usize) -> bool {
+    /// Throws once the run's evaluation budget (`max_evaluations` in the params) is spent short
+    /// of the target.
+    pub fn step(&mut self, max_evaluations: usize) -> JsResult<bool> {
         let start = now();
         let done = self.inner.step(max_evaluations);
         self.seconds += now() - start;
-        done
+        done.map_err(js)
     }
 
     #[wasm_bindgen(getter)]

@@ -68,6 +68,10 @@ pub struct RuleArgs {
     /// GA reach in (0, 1]: grouped draws and local steps span +- reach alpha sigma_i.
     #[arg(long, default_value_t = DEFAULT_REACH)]
     pub reach: f64,
+    /// Give up with an error after this many evaluations short of the target
+    /// (default: max(10,000,000, 200 x target)).
+    #[arg(long)]
+    pub max_evaluations: Option<usize>,
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -93,7 +97,7 @@ impl RuleArgs {
             MutationArg::Local => Mutation::Local,
             MutationArg::Uniform => Mutation::Uniform,
         };
-        Params { seed: self.seed, alpha: self.alpha, threshold: self.threshold, dims: self.dims, init, mutation, reach: self.reach, ..Params::default() }
+        Params { seed: self.seed, alpha: self.alpha, threshold: self.threshold, dims: self.dims, init, mutation, reach: self.reach, max_evaluations: self.max_evaluations, ..Params::default() }
     }
 }
 
@@ -169,7 +173,7 @@ pub fn run(args: GenerateArgs) -> CmdResult {
     let model = load_model(&crate::model_path(args.model.clone()))?;
     let mut g = generator(&model, args.params())?;
     let start = Instant::now();
-    g.run();
+    g.run()?;
     let report = g.report(start.elapsed().as_secs_f64());
     if let Some(out) = &args.out {
         let text = serde_json::to_string(&set_file(&g))?;

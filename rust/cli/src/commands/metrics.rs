@@ -40,7 +40,7 @@ type Group = Vec<(Vec<f64>, Option<usize>, f64)>;
 
 fn sampled(model: &Model, p: Params, count: usize) -> Result<Group, Box<dyn std::error::Error>> {
     let mut g = generator(model, p)?;
-    g.run();
+    g.run()?;
     let set = g.set();
     let n = set.len();
     Ok((0..count.min(n)).map(|c| c * n / count.min(n)).map(|i| (set.row(i).to_vec(), set.sample[i], set.y[i])).collect())
