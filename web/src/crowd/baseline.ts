@@ -41,6 +41,7 @@ export function createBaselineCrowd(scene: THREE.Scene, model: CrowdModel, seed 
   const rowLen = FRAMES * FLOATS_PER_FRAME;
   const v = new THREE.Vector3();
   const q = new THREE.Quaternion();
+  const place = { x: 0, z: 0, yaw: 0 };
 
   function makeMesh(c: number): { mesh: THREE.SkinnedMesh; bones: THREE.Bone[] } {
     const bones = Array.from({ length: JOINT_COUNT }, (_, j) => {
@@ -99,7 +100,7 @@ export function createBaselineCrowd(scene: THREE.Scene, model: CrowdModel, seed 
           const angle = v.length();
           bones[slot - 1].quaternion.copy(angle < 1e-9 ? q.identity() : q.setFromAxisAngle(v.divideScalar(angle), angle));
         }
-        const place = rootPlace(p.theta0[c], p.radius[c], set.layout.omega, time);
+        rootPlace(p.theta0[c], p.radius[c], set.layout.omega, time, place);
         mesh.position.set(place.x, 0, place.z);
         mesh.rotation.set(0, place.yaw, 0);
         mesh.scale.setScalar(p.scale[c]);

@@ -16,6 +16,7 @@ export interface Follower {
 export function createFollower(crowd: Crowd, camera: THREE.Camera, controls: OrbitControls): Follower {
   let target = -1;
   const now = new THREE.Vector3();
+  const step = new THREE.Vector3();
   return {
     get following() { return target; },
     follow(i) {
@@ -30,7 +31,7 @@ export function createFollower(crowd: Crowd, camera: THREE.Camera, controls: Orb
     update() {
       if (target < 0) return;
       crowd.worldPosition(target, now);
-      camera.position.add(now.clone().sub(controls.target));
+      camera.position.add(step.subVectors(now, controls.target));
       controls.target.copy(now);
     },
   };

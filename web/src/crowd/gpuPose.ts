@@ -101,13 +101,16 @@ export class PosePasses {
     const previous = renderer.getRenderTarget();
     const shadowAuto = renderer.shadowMap.autoUpdate;
     renderer.shadowMap.autoUpdate = false;
-    for (const [material, target] of [[this.poseMaterial, this.poseTarget], [this.bonesMaterial, this.boneTarget]] as const) {
-      this.quad.material = material;
-      renderer.setRenderTarget(target);
-      renderer.render(this.scene, this.camera);
-    }
+    this.draw(renderer, this.poseMaterial, this.poseTarget);
+    this.draw(renderer, this.bonesMaterial, this.boneTarget);
     renderer.setRenderTarget(previous);
     renderer.shadowMap.autoUpdate = shadowAuto;
+  }
+
+  private draw(renderer: THREE.WebGLRenderer, material: THREE.ShaderMaterial, target: THREE.WebGLRenderTarget): void {
+    this.quad.material = material;
+    renderer.setRenderTarget(target);
+    renderer.render(this.scene, this.camera);
   }
 
   /** Reads character i's bone texels back (2 x 23 RGBA floats). Slow: for checks, never per frame. */

@@ -160,6 +160,10 @@ export function createCrowd(opts: CrowdOptions): Crowd {
   }
 
   const ray = new THREE.Raycaster();
+  const pointer = new THREE.Vector2();
+  // Scratch for worldPosition, which the follow camera calls every frame.
+  const place = { x: 0, z: 0, yaw: 0 };
+  const hips = hipsHeight(skeleton);
   return {
     mesh,
     get time() { return time; },
@@ -201,7 +205,7 @@ export function createCrowd(opts: CrowdOptions): Crowd {
     },
     pick(ndcX, ndcY, camera) {
       if (!characters) return -1;
-      ray.setFromCamera(new THREE.Vector2(ndcX, ndcY), camera);
+      ray.setFromCamera(pointer.set(ndcX, ndcY), camera);
       const o = ray.ray.origin, d = ray.ray.direction;
       const p = characters.params;
       return pickCharacter({ origin: [o.x, o.y, o.z], direction: [d.x, d.y, d.z] }, characters.count,
@@ -210,8 +214,8 @@ export function createCrowd(opts: CrowdOptions): Crowd {
     worldPosition(i, target = new THREE.Vector3()) {
       if (!characters || i < 0 || i >= characters.count) return target.set(0, 0, 0);
       const p = characters.params;
-      const place = rootPlace(p.theta0[i], p.radius[i], characters.layout.omega, time);
-      return target.set(place.x, hipsHeight(skeleton) * p.scale[i], place.z);
+      rootPlace(p.theta0[i], p.radius[i], characters.layout.omega, time, place);
+      return target.set(place.x, hips * p.scale[i], place.z);
     },
     individualOf(i) {
       return characters && i >= 0 && i < characters.count ? characters.individual[i] : -1;

@@ -42,8 +42,9 @@ export function pickCharacter(ray: Ray, count: number, theta0: Float32Array, rad
   scale: Float32Array, omega: number, t: number): number {
   let best = -1;
   let bestT = Infinity;
+  const place = { x: 0, z: 0, yaw: 0 };
   for (let i = 0; i < count; i++) {
-    const place = rootPlace(theta0[i], radius[i], omega, t);
+    rootPlace(theta0[i], radius[i], omega, t, place);
     const s = scale[i];
     const hit = rayCapsule(ray, place.x, place.z, CAPSULE.bottom * s, CAPSULE.top * s, CAPSULE.radius * s);
     if (hit < bestT) { bestT = hit; best = i; }

@@ -23,10 +23,17 @@ export interface RootPlace {
   yaw: number;
 }
 
-/** The formula the pose shader uses too (see poseShader.ts): angle, then a point on the circle. */
-export function rootPlace(theta0: number, radius: number, omega: number, t: number): RootPlace {
+/**
+ * The formula the pose shader uses too (see shaders.ts): angle, then a point on the circle.
+ * Writes into `out` when given, so per-frame callers (follow camera, picking, the baseline) allocate nothing.
+ */
+export function rootPlace(theta0: number, radius: number, omega: number, t: number,
+  out: RootPlace = { x: 0, z: 0, yaw: 0 }): RootPlace {
   const theta = theta0 + omega * t;
-  return { x: radius * Math.sin(theta), z: radius * Math.cos(theta), yaw: theta + YAW_OFFSET };
+  out.x = radius * Math.sin(theta);
+  out.z = radius * Math.cos(theta);
+  out.yaw = theta + YAW_OFFSET;
+  return out;
 }
 
 /** Gait phase in cycles, 0..1. */
