@@ -12,8 +12,13 @@ export interface RunnerHooks {
   onCancelled(id: number): void;
 }
 
+/** Crashes in a row, with no 'ready' between them, after which the worker is not started again. */
+export const MAX_RESTARTS = 2;
+
 export class Runner {
   private nextId = 1;
+  private crashes = 0;
+  private stopped = false;
   private active = 0;
   private readonly ready: Promise<{ componentCount: number; sampleCount: number }>;
   private readonly status = document.getElementById('status') as HTMLElement;
@@ -36,7 +41,7 @@ export class Runner {
     this.worker = worker;
     worker.onmessage = (ev: MessageEvent<FromWorker>) => {
       const m = ev.data;
-      if (m.type === 'ready') onReady(m);
+      if (m.type === 'ready') { this.crashes = 0; onReady(m); }
       else if (m.type === 'error' && m.id === null) { onFail(new Error(m.message)); this.fail(m.message, null); }
       else this.handle(m);
     };
@@ -51,9 +56,18 @@ export class Runner {
     worker.postMessage({ type: 'init', model: copy }, [copy]);
   }
 
-  /** After a crash or a WebAssembly trap the module may be in a bad state: start over. */
+  /**
+   * After a crash or a WebAssembly trap the module may be in a bad state: start over, but not
+   * for ever: a worker that dies before it is ready (a script that cannot load) would otherwise
+   * be respawned in a tight loop.
+   */
   private restart() {
     this.worker.terminate();
+    if (++this.crashes > MAX_RESTARTS) {
+      this.stopped = true;
+      this.hooks.onError(`the generation worker failed ${this.crashes} times in a row; generation is off until the page is reloaded`, null);
+      return;
+    }
     this.start(() => {}, () => {});
   }
 
@@ -65,6 +79,10 @@ export class Runner {
   run(params: Record<string, unknown>, qualitySample: number): number {
     this.cancel();
     const id = this.nextId++;
+    if (this.stopped) {
+      this.hooks.onError('the generation worker is not running (reload the page)', id);
+      return id;
+    }
     this.active = id;
     this.bar.value = 0;
     this.text.textContent = 'generating…';

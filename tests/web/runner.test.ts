@@ -1,0 +1,62 @@
+// The page's worker runner: a worker that keeps crashing is not respawned for ever.
+import { afterEach, beforeEach, describe, expect, it } from 'vitest';
+import { MAX_RESTARTS, Runner } from '../../web/src/runner';
+
+/** A stand-in Worker that fails like a worker script that cannot load: onerror after init. */
+class CrashingWorker {
+  onmessage: ((ev: MessageEvent) => void) | null = null;
+  onerror: ((ev: { message: string; preventDefault(): void }) => void) | null = null;
+  terminated = false;
+  postMessage(msg: { type: string }) {
+    if (msg.type === 'init') setTimeout(() => { if (!this.terminated) this.onerror?.({ message: 'boom', preventDefault() {} }); }, 0);
+  }
+  terminate() { this.terminated = true; }
+}
+
+/** A stand-in Worker that loads, then crashes on every run. */
+class ReadyThenCrashWorker extends CrashingWorker {
+  postMessage(msg: { type: string }) {
+    if (msg.type === 'init') setTimeout(() => this.onmessage?.({ data: { type: 'ready', componentCount: 4, sampleCount: 3 } } as MessageEvent), 0);
+    if (msg.type === 'run') setTimeout(() => { if (!this.terminated) this.onerror?.({ message: 'trap', preventDefault() {} }); }, 0);
+  }
+}
+
+const element = () => ({ hidden: false, value: 0, textContent: '', addEventListener() {} });
+const settle = () => new Promise((r) => setTimeout(r, 20));
+
+describe('Runner', () => {
+  beforeEach(() => {
+    (globalThis as Record<string, unknown>).document = { getElementById: () => element() };
+  });
+  afterEach(() => { delete (globalThis as Record<string, unknown>).document; });
+
+  it('stops restarting a worker that crashes before it is ready, and says so', async () => {
+    let made = 0;
+    const errors: string[] = [];
+    const runner = new Runner(() => { made++; return new CrashingWorker() as unknown as Worker; }, new Uint8Array(4), {
+      onProgress() {}, onResult() {}, onCancelled() {}, onError: (m) => { errors.push(m); },
+    });
+    runner.whenReady().catch(() => {});
+    await settle();
+    await settle();
+    expect(made).toBe(MAX_RESTARTS + 1);
+    expect(errors.at(-1)).toMatch(/generation is off until the page is reloaded/);
+    const before = errors.length;
+    runner.run({}, 1);
+    expect(errors.length).toBe(before + 1);
+    expect(runner.running).toBe(false);
+  });
+
+  it('keeps restarting a worker that was ready between crashes', async () => {
+    let made = 0;
+    const runner = new Runner(() => { made++; return new ReadyThenCrashWorker() as unknown as Worker; }, new Uint8Array(4), {
+      onProgress() {}, onResult() {}, onCancelled() {}, onError() {},
+    });
+    await runner.whenReady();
+    for (let i = 0; i < MAX_RESTARTS + 2; i++) {
+      runner.run({}, 1);
+      await settle();
+    }
+    expect(made).toBe(MAX_RESTARTS + 3);
+  });
+});
