@@ -189,11 +189,14 @@ export function createCrowd(opts: CrowdOptions): Crowd {
       if (!Number.isInteger(n) || n < 0 || n > MAX_CHARACTERS) {
         throw new Error(`crowd: count must be an integer in 0..${MAX_CHARACTERS}, got ${n}`);
       }
+      // The page calls this on every parameter change; only a new size needs new characters.
+      if (n === wanted) return;
       wanted = n;
       rebuild();
     },
     setColorMode(mode) {
       if (mode !== 'variety' && mode !== 'y') throw new Error(`crowd: colour mode must be 'variety' or 'y', got ${String(mode)}`);
+      if (mode === colorMode) return;
       colorMode = mode;
       writeColours();
     },
