@@ -26,6 +26,9 @@ const QUALITY_SAMPLE = 32;
 /** Wait after the last edit before regenerating, milliseconds. */
 const DEBOUNCE_MS = 350;
 
+/** Keeps the address bar in step with the parameters, without adding history entries. */
+const writeUrl = (p: Params) => history.replaceState(null, '', `${location.pathname}${toQuery(p)}${location.hash}`);
+
 async function start() {
   const parsed = parseQuery(location.search);
   const bytes = await fetchModel();
@@ -36,7 +39,7 @@ async function start() {
   const messages = [...parsed.messages, ...crossCheck(params, k)];
   messages.forEach((m) => notify(m, 'warn'));
   // A shared link that needed fixing is replaced by the one that rebuilds what is shown.
-  if (messages.length > 0) history.replaceState(null, '', `${location.pathname}${toQuery(params)}${location.hash}`);
+  if (messages.length > 0) writeUrl(params);
   document.getElementById('loading')?.remove();
   const walks = tables.samples.filter((x) => x.gait === 'walk').length;
   const what = document.getElementById('what') as HTMLElement;
@@ -100,7 +103,7 @@ async function start() {
     const needsRun = JSON.stringify(generatorParams(next)) !== JSON.stringify(generatorParams(params));
     const moreCharacters = next.crowd !== params.crowd;
     params = next;
-    history.replaceState(null, '', `${location.pathname}${toQuery(params)}${location.hash}`);
+    writeUrl(params);
     scree.draw(); membership.draw();
     if (result) applyLook();
     if (moreCharacters) view.frameCrowd(params.crowd);
