@@ -5,7 +5,8 @@
 //! motion files (`bvh`, `asf`, found by `dataset`) -> `motion` (one source representation) ->
 //! `skeleton` (canonical skeleton, retargeting, forward kinematics) -> `cycles` (gait cycles,
 //! 64 frames) -> `features` -> `pca` -> `model` (the file in `public/models/`) -> `fuzzy` ->
-//! `ga` / `direct` / `sampler` (sharing `accepted`) -> `reconstruct` -> `metrics`.
+//! `ga` / `direct` / `sampler` (sharing `accepted`) -> `reconstruct` (and `basis`, its GPU form)
+//! -> `metrics`.
 
 pub mod error;
 pub mod motion;
@@ -27,6 +28,7 @@ pub mod fuzzy;
 pub mod ga;
 pub mod sampler;
 
+pub mod basis;
 pub mod metrics;
 pub mod reconstruct;
 

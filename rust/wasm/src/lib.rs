@@ -17,7 +17,7 @@
 //!
 //! Errors become JavaScript `Error`s whose message starts with `eigengait: ` (module `error`).
 
-pub mod basis;
+pub mod args;
 mod error;
 mod generator;
 mod model;

@@ -1,9 +1,9 @@
 //! `GaitModel`: the model file's bytes turned into one long-lived handle.
 
-use crate::basis;
+use crate::args;
 use crate::error::{js, JsResult};
 use eigengait_core::model::Model;
-use eigengait_core::{bvh, metrics, reconstruct};
+use eigengait_core::{basis, bvh, metrics, reconstruct};
 use wasm_bindgen::prelude::*;
 
 #[wasm_bindgen]
@@ -57,7 +57,7 @@ impl GaitModel {
 
     /// Feature vector (d values, natural units) of an individual; see `reconstruct::features`.
     pub fn features(&self, scores: &[f64], sample: i32, mode: &str) -> JsResult<Vec<f32>> {
-        let (sample, mode) = basis::mode(&self.model, sample, mode).map_err(js)?;
+        let (sample, mode) = args::mode(&self.model, sample, mode).map_err(js)?;
         reconstruct::features(&self.model, scores, sample, mode).map_err(js)
     }
 
@@ -76,13 +76,13 @@ impl GaitModel {
         serde_json::to_string(&figures).map_err(js)
     }
 
-    /// GPU pose basis; layout in the crate doc.
+    /// GPU pose basis (`basis::pose_basis`); layout in the crate doc.
     #[wasm_bindgen(js_name = poseBasis)]
     pub fn pose_basis(&self, dims: usize) -> JsResult<Vec<f32>> {
         basis::pose_basis(&self.model, dims).map_err(js)
     }
 
-    /// The bases' trailing scalars; layout in the crate doc.
+    /// The bases' trailing scalars (`basis::scalar_basis`); layout in the crate doc.
     #[wasm_bindgen(js_name = scalarBasis)]
     pub fn scalar_basis(&self, dims: usize) -> JsResult<Vec<f32>> {
         basis::scalar_basis(&self.model, dims).map_err(js)
@@ -90,6 +90,6 @@ impl GaitModel {
 
     /// Paper eqs. 6-9 on count x dims scores: [y0, s0, y1, s1, ...], s = -1 when Y = 0.
     pub fn evaluate(&self, scores: &[f64], alpha: f64, dims: usize) -> JsResult<Vec<f64>> {
-        basis::evaluate(&self.model, scores, alpha, dims).map_err(js)
+        args::evaluate(&self.model, scores, alpha, dims).map_err(js)
     }
 }
