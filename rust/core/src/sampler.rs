@@ -11,6 +11,7 @@ use crate::direct::{Blend, Direct};
 use crate::fuzzy::{Evaluation, Rules, DEFAULT_ALPHA, DEFAULT_DIMS};
 use crate::accepted::{check_target, Accepted};
 use crate::ga::{Ga, GaParams, Init, Mutation, Report, DEFAULT_POPULATION, DEFAULT_REACH, DEFAULT_RHO, DEFAULT_THRESHOLD};
+use crate::model::Model;
 use crate::{Error, Result};
 use serde::{Deserialize, Serialize};
 
@@ -178,6 +179,11 @@ impl Generator {
             }
         };
         Ok(Generator { params, inner })
+    }
+
+    /// A run over a model's scores, sigma and walk/run labels: what the CLI and the facade use.
+    pub fn from_model(model: &Model, params: Params) -> Result<Generator> {
+        Generator::new(model.scores(), model.sample_count(), model.component_count(), model.sigma(), &model.is_run(), params)
     }
 
     pub fn params(&self) -> &Params {

@@ -4,6 +4,7 @@
 
 #[path = "sampler_support/mod.rs"]
 mod support;
+mod model_support;
 
 use eigengait_core::sampler::{Generator, Method, Params, SigmaFrom};
 
@@ -95,4 +96,22 @@ fn an_unreachable_threshold_gives_up_with_a_message_instead_of_running_for_ever(
     let mut g = Generator::new(&s.scores, s.m, s.k, &s.sigma, &s.is_run, p).unwrap();
     g.run().unwrap();
     assert_eq!(g.set().len(), 40);
+}
+
+#[test]
+fn from_model_runs_on_the_model_scores_sigma_and_labels() {
+    let model = model_support::committed().1;
+    let (m, k) = (model.sample_count(), model.component_count());
+    // A blend, so that the walk/run labels matter as much as the scores and sigma.
+    let p = Params { method: Method::Direct, blend: Some(0.3), target: 300, seed: 5, ..Default::default() };
+    let mut a = Generator::from_model(&model, p.clone()).unwrap();
+    let mut b = Generator::new(model.scores(), m, k, model.sigma(), &model.is_run(), p).unwrap();
+    a.run().unwrap();
+    b.run().unwrap();
+    assert_eq!(a.set().len(), 300);
+    assert_eq!((&a.set().scores, &a.set().y, &a.set().sample), (&b.set().scores, &b.set().y, &b.set().sample));
+    let runs = a.set().sample.iter().filter(|s| model.is_run()[s.unwrap()]).count();
+    assert!(runs > 0 && runs < 300, "a blend of 0.3 keeps walks and runs ({runs} runs)");
+    let e = Generator::from_model(&model, Params { dims: k + 1, ..Default::default() }).err().expect("refused").to_string();
+    assert!(e.contains("dims"), "{e}");
 }

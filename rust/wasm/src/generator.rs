@@ -34,9 +34,7 @@ impl Generator {
     #[wasm_bindgen(constructor)]
     pub fn new(model: &GaitModel, params_json: &str) -> JsResult<Generator> {
         let params = Params::from_json(params_json).map_err(js)?;
-        let m = &model.model;
-        let inner = sampler::Generator::new(m.scores(), m.sample_count(), m.component_count(), m.sigma(), &model.is_run(), params)
-            .map_err(js)?;
+        let inner = sampler::Generator::from_model(&model.model, params).map_err(js)?;
         Ok(Generator { inner, seconds: 0.0 })
     }
 

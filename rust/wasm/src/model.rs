@@ -11,13 +11,6 @@ pub struct GaitModel {
     pub(crate) model: Model,
 }
 
-impl GaitModel {
-    /// Sample j is a run (for the walk-run blend).
-    pub(crate) fn is_run(&self) -> Vec<bool> {
-        self.model.is_run()
-    }
-}
-
 #[wasm_bindgen]
 impl GaitModel {
     /// `bytes`: the .egm file.

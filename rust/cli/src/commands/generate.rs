@@ -8,7 +8,6 @@ use super::evaluate::load_model;
 use super::CmdResult;
 use eigengait_core::fuzzy::{DEFAULT_ALPHA, DEFAULT_DIMS};
 use eigengait_core::ga::{Init, Mutation, DEFAULT_POPULATION, DEFAULT_REACH, DEFAULT_RHO, DEFAULT_THRESHOLD};
-use eigengait_core::model::Model;
 use eigengait_core::sampler::{Generator, Method, Params, SigmaFrom};
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
@@ -153,11 +152,6 @@ impl GenerateArgs {
     }
 }
 
-/// A sampler over the model's scores, not yet run.
-pub fn generator(model: &Model, params: Params) -> eigengait_core::Result<Generator> {
-    Generator::new(model.scores(), model.sample_count(), model.component_count(), model.sigma(), &model.is_run(), params)
-}
-
 /// The set file of a finished run.
 pub fn set_file(g: &Generator) -> SetFile {
     let p = g.params();
@@ -171,7 +165,7 @@ pub fn set_file(g: &Generator) -> SetFile {
 
 pub fn run(args: GenerateArgs) -> CmdResult {
     let model = load_model(&crate::model_path(args.model.clone()))?;
-    let mut g = generator(&model, args.params())?;
+    let mut g = Generator::from_model(&model, args.params())?;
     let start = Instant::now();
     g.run()?;
     let report = g.report(start.elapsed().as_secs_f64());

@@ -7,12 +7,12 @@
 //! sample's higher components (the mean's when Y = 0). A table, or `--json`.
 
 use super::evaluate::load_model;
-use super::generate::{generator, RuleArgs};
+use super::generate::RuleArgs;
 use super::CmdResult;
 use eigengait_core::ga::MAX_TARGET;
 use eigengait_core::model::Model;
 use eigengait_core::reconstruct::{self, Mode};
-use eigengait_core::sampler::{Method, Params, SigmaFrom};
+use eigengait_core::sampler::{Generator, Method, Params, SigmaFrom};
 use serde_json::{Map, Value};
 use std::fmt::Write as _;
 use std::io::Write as _;
@@ -39,7 +39,7 @@ pub struct MetricsArgs {
 type Group = Vec<(Vec<f64>, Option<usize>, f64)>;
 
 fn sampled(model: &Model, p: Params, count: usize) -> Result<Group, Box<dyn std::error::Error>> {
-    let mut g = generator(model, p)?;
+    let mut g = Generator::from_model(model, p)?;
     g.run()?;
     let set = g.set();
     let n = set.len();
