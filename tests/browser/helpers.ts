@@ -53,14 +53,19 @@ export function meanAbsDiff(a: number[], b: number[]): number {
 /** Clicks the characters that are on screen, one after another, until one is picked. */
 export async function pickSomeone(page: Page, count: number): Promise<boolean> {
   const box = await page.locator('canvas.scene').boundingBox();
-  for (let i = 0; i < count; i++) {
-    const at = await page.evaluate((k) => (window as any).eigengait.view.screenOf(k), i);
-    if (!at) continue;
-    // Skip characters hidden behind the panel, the quality box or a message.
-    const free = await page.evaluate(([x, y]) => document.elementFromPoint(x, y)?.classList.contains('scene') ?? false, [box!.x + at[0], box!.y + at[1]]);
-    if (!free) continue;
-    await page.mouse.click(box!.x + at[0], box!.y + at[1]);
-    if (await page.evaluate(() => (window as any).eigengait.picking.picked() !== null)) return true;
+  // The crowd keeps walking between finding a character on screen and the click landing, and at
+  // some moments most of a small crowd is behind the panels: try again a few frames later.
+  for (let round = 0; round < 6; round++) {
+    for (let i = 0; i < count; i++) {
+      const at = await page.evaluate((k) => (window as any).eigengait.view.screenOf(k), i);
+      if (!at) continue;
+      // Skip characters hidden behind the panel, the quality box or a message.
+      const free = await page.evaluate(([x, y]) => document.elementFromPoint(x, y)?.classList.contains('scene') ?? false, [box!.x + at[0], box!.y + at[1]]);
+      if (!free) continue;
+      await page.mouse.click(box!.x + at[0], box!.y + at[1]);
+      if (await page.evaluate(() => (window as any).eigengait.picking.picked() !== null)) return true;
+    }
+    await waitFrames(page, 15);
   }
   return false;
 }
