@@ -55,20 +55,34 @@ impl SourceMotion {
     /// World-space positions of every joint at frame `f`, source units.
     pub fn world_positions(&self, f: usize) -> Vec<DVec3> {
         let frame = &self.frames[f];
-        let mut world_rot = vec![DQuat::IDENTITY; self.joints.len()];
-        let mut world_pos = vec![DVec3::ZERO; self.joints.len()];
-        for (i, j) in self.joints.iter().enumerate() {
-            match j.parent {
-                None => {
-                    world_pos[i] = frame.root_position + j.offset;
-                    world_rot[i] = frame.rotations[i];
-                }
-                Some(p) => {
-                    world_pos[i] = world_pos[p] + world_rot[p] * j.offset;
-                    world_rot[i] = world_rot[p] * frame.rotations[i];
-                }
+        let joints = self.joints.iter().map(|j| (j.parent, j.offset));
+        forward_kinematics(joints, frame.root_position, &frame.rotations).0
+    }
+}
+
+/// Forward kinematics of any BVH-style hierarchy (world-aligned rest frames, parents before
+/// children): `joints` gives each joint's parent and rest offset, `rotations` its local rotation.
+/// Returns world positions (the offsets' units) and world rotations. The source skeleton and the
+/// canonical one (`skeleton::Skeleton::world`) both pose through this.
+pub fn forward_kinematics(
+    joints: impl ExactSizeIterator<Item = (Option<usize>, DVec3)>,
+    root_position: DVec3,
+    rotations: &[DQuat],
+) -> (Vec<DVec3>, Vec<DQuat>) {
+    let n = joints.len();
+    let mut pos = vec![DVec3::ZERO; n];
+    let mut rot = vec![DQuat::IDENTITY; n];
+    for (i, (parent, offset)) in joints.enumerate() {
+        match parent {
+            None => {
+                pos[i] = root_position + offset;
+                rot[i] = rotations[i];
+            }
+            Some(p) => {
+                pos[i] = pos[p] + rot[p] * offset;
+                rot[i] = rot[p] * rotations[i];
             }
         }
-        world_pos
     }
+    (pos, rot)
 }

@@ -94,22 +94,8 @@ impl Skeleton {
 
     /// World positions (metres) and world rotations of every joint in `pose`.
     pub fn world(&self, pose: &Pose) -> (Vec<DVec3>, Vec<DQuat>) {
-        let n = self.joints.len();
-        let mut pos = vec![DVec3::ZERO; n];
-        let mut rot = vec![DQuat::IDENTITY; n];
-        for j in 0..n {
-            match self.parent(j) {
-                None => {
-                    pos[j] = pose.root_position + self.offset(j);
-                    rot[j] = pose.rotations[j];
-                }
-                Some(p) => {
-                    pos[j] = pos[p] + rot[p] * self.offset(j);
-                    rot[j] = rot[p] * pose.rotations[j];
-                }
-            }
-        }
-        (pos, rot)
+        let joints = (0..self.joints.len()).map(|j| (self.parent(j), self.offset(j)));
+        crate::motion::forward_kinematics(joints, pose.root_position, &pose.rotations)
     }
 
     /// Length of the left and right leg (thigh + shin, metres), averaged: the scale that
