@@ -15,12 +15,14 @@ bin=rust/target/release/eigengait
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 now() { date +%s.%N; }
+# Seconds between two `now` stamps (awk, not bc: bc is not on every machine).
+secs() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f", b - a }'; }
 t0=$(now); cat "$data"/*.bvh "$data"/asfamc/*.amc "$data"/asfamc/*.asf > /dev/null; t1=$(now)
 "$bin" model build --data "$data" --out "$tmp/model.egm" > "$tmp/build.log" 2>&1; t2=$(now)
 "$bin" model build --data "$data" --out "$tmp/model2.egm" > /dev/null 2>&1; t3=$(now)
-echo "baseline, reading every raw file once: $(echo "$t1 - $t0" | bc) s"
-echo "eigengait model build (run 1): $(echo "$t2 - $t1" | bc) s"
-echo "eigengait model build (run 2): $(echo "$t3 - $t2" | bc) s"
+echo "baseline, reading every raw file once: $(secs "$t0" "$t1") s"
+echo "eigengait model build (run 1): $(secs "$t1" "$t2") s"
+echo "eigengait model build (run 2): $(secs "$t2" "$t3") s"
 tail -n 2 "$tmp/build.log"
 cmp -s "$tmp/model.egm" "$tmp/model2.egm" && echo "both builds byte-identical" || echo "WARNING: the two builds differ"
 rust/target/release/examples/model_load "$tmp/model.egm"
