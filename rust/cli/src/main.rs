@@ -13,7 +13,11 @@ pub const DEFAULT_MODEL: &str = "public/models/gait.egm";
 pub const DEFAULT_DATA: &str = "../shared/data/cmu";
 
 #[derive(Parser)]
-#[command(name = "eigengait", version, about = "Real gait cycles -> PCA model -> fuzzy evaluation -> genetic algorithm -> crowds of distinct gaits")]
+#[command(
+    name = "eigengait",
+    version,
+    about = "Real gait cycles -> PCA model -> fuzzy evaluation -> genetic algorithm -> crowds of distinct gaits"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,

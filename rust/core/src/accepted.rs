@@ -100,7 +100,8 @@ impl Accepted {
     }
     fn known(&self, x: &[f64], k: u64) -> bool {
         let same = |i: u32| self.row(i as usize) == x;
-        (self.banned_keys.binary_search(&k).is_ok() && self.banned.chunks_exact(self.dims).any(|b| b == x))
+        (self.banned_keys.binary_search(&k).is_ok()
+            && self.banned.chunks_exact(self.dims).any(|b| b == x))
             || self.seen.get(&k).is_some_and(|&i| same(i))
             || self.spill.iter().any(|&i| same(i))
     }

@@ -112,9 +112,7 @@ pub fn compose(order: &[Channel], angles: impl IntoIterator<Item = f64>) -> DQua
         .iter()
         .zip(angles)
         .filter(|(c, _)| c.is_rotation())
-        .fold(DQuat::IDENTITY, |q, (c, a)| {
-            DQuat::from_axis_angle(c.axis(), a) * q
-        })
+        .fold(DQuat::IDENTITY, |q, (c, a)| DQuat::from_axis_angle(c.axis(), a) * q)
 }
 
 /// Reads an ASF skeleton and an AMC motion of it into a `SourceMotion` with BVH joint names
@@ -182,16 +180,8 @@ pub fn to_source_motion(asf: &Asf, amc: &Amc) -> SourceMotion {
                 let m = compose(&bone.dof, f.bones[b].iter().copied());
                 rotations.push(bone.axis * m * bone.axis.inverse());
             }
-            SourceFrame {
-                root_position: asf.root.position + translation,
-                rotations,
-            }
+            SourceFrame { root_position: asf.root.position + translation, rotations }
         })
         .collect();
-    SourceMotion {
-        source: text::file_name(&amc.file),
-        joints,
-        frame_time: AMC_FRAME_TIME,
-        frames,
-    }
+    SourceMotion { source: text::file_name(&amc.file), joints, frame_time: AMC_FRAME_TIME, frames }
 }

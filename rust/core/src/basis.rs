@@ -50,5 +50,8 @@ pub fn pose_basis(model: &Model, dims: usize) -> Result<Vec<f32>> {
 
 /// (m + 1 + dims) x 3 values, row r at 3 r.
 pub fn scalar_basis(model: &Model, dims: usize) -> Result<Vec<f32>> {
-    Ok(rows(model, dims)?.iter().flat_map(|r| r[SCALARS_AT..SCALARS_AT + 3].iter().map(|&v| v as f32)).collect())
+    Ok(rows(model, dims)?
+        .iter()
+        .flat_map(|r| r[SCALARS_AT..SCALARS_AT + 3].iter().map(|&v| v as f32))
+        .collect())
 }

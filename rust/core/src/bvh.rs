@@ -50,16 +50,11 @@ impl Channel {
 
     /// Case-insensitive, as most readers accept it.
     pub fn from_name(word: &str) -> Option<Channel> {
-        Channel::ALL
-            .into_iter()
-            .find(|c| c.name().eq_ignore_ascii_case(word))
+        Channel::ALL.into_iter().find(|c| c.name().eq_ignore_ascii_case(word))
     }
 
     pub fn is_rotation(self) -> bool {
-        matches!(
-            self,
-            Channel::Xrotation | Channel::Yrotation | Channel::Zrotation
-        )
+        matches!(self, Channel::Xrotation | Channel::Yrotation | Channel::Zrotation)
     }
 
     /// The unit axis the channel moves along or turns about.
@@ -146,10 +141,7 @@ impl Bvh {
                 let values = self.frame(f);
                 let root_position = translation(&self.joints[0], values);
                 let rotations = self.joints.iter().map(|j| rotation(j, values)).collect();
-                SourceFrame {
-                    root_position,
-                    rotations,
-                }
+                SourceFrame { root_position, rotations }
             })
             .collect();
         Ok(SourceMotion {

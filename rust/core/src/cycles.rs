@@ -99,11 +99,17 @@ pub fn contacts(motion: &Motion) -> Result<Contacts> {
     let planted: Vec<Vec<f64>> = (0..4)
         .map(|k| {
             (0..n)
-                .map(|f| track[f.saturating_sub(w)..(f + w + 1).min(n)].iter().map(|t| t[k].y).fold(f64::INFINITY, f64::min))
+                .map(|f| {
+                    track[f.saturating_sub(w)..(f + w + 1).min(n)]
+                        .iter()
+                        .map(|t| t[k].y)
+                        .fold(f64::INFINITY, f64::min)
+                })
                 .collect()
         })
         .collect();
-    let floor: Vec<f64> = (0..n).map(|f| (0..4).map(|k| planted[k][f]).fold(f64::INFINITY, f64::min)).collect();
+    let floor: Vec<f64> =
+        (0..n).map(|f| (0..4).map(|k| planted[k][f]).fold(f64::INFINITY, f64::min)).collect();
     let near = |f: usize, k: usize| {
         let (a, b) = (f.saturating_sub(1), (f + 1).min(n - 1));
         let d = track[b][k] - track[a][k];
@@ -155,12 +161,22 @@ pub fn extract(motion: &Motion, all: bool) -> Result<Vec<Found>> {
     // Some captures start with blank frames (every channel 0: 07_12 has one, 09_10 four),
     // which would put the floor a metre low; they are not part of the motion.
     let blank: Vec<bool> = motion.frames.iter().map(is_blank).collect();
-    let first = blank.iter().position(|b| !b).ok_or_else(|| Error::Data("every frame is blank (all channels 0)".into()))?;
+    let first = blank
+        .iter()
+        .position(|b| !b)
+        .ok_or_else(|| Error::Data("every frame is blank (all channels 0)".into()))?;
     let last = blank.iter().rposition(|b| !b).unwrap_or(first);
     if let Some(f) = (first..=last).find(|&f| blank[f]) {
-        return Err(Error::Data(format!("motion frame {} is blank (all channels 0): a gap in the capture", f + 1)));
+        return Err(Error::Data(format!(
+            "motion frame {} is blank (all channels 0): a gap in the capture",
+            f + 1
+        )));
     }
-    let trimmed = Motion { skeleton: motion.skeleton.clone(), frame_time: motion.frame_time, frames: motion.frames[first..=last].to_vec() };
+    let trimmed = Motion {
+        skeleton: motion.skeleton.clone(),
+        frame_time: motion.frame_time,
+        frames: motion.frames[first..=last].to_vec(),
+    };
     let mut found = extract_from(&trimmed, all)?;
     for f in &mut found {
         f.start_frame += first;
@@ -189,7 +205,8 @@ fn extract_from(motion: &Motion, all: bool) -> Result<Vec<Found>> {
             .flat_map(|events| events.windows(2))
             .filter_map(|w| {
                 let inside: Vec<&usize> = left.iter().filter(|&&l| l > w[0] && l < w[1]).collect();
-                (inside.len() == 1).then(|| (*inside[0], inside[0] + w[1] - w[0], Some((w[0], w[1]))))
+                (inside.len() == 1)
+                    .then(|| (*inside[0], inside[0] + w[1] - w[0], Some((w[0], w[1]))))
             })
             .collect();
         found = clean(motion, &c, &wrapped, &right, &mut reasons);
@@ -246,7 +263,9 @@ fn clean(
         };
         match problem {
             Some(p) => reasons.push(format!("frames {s0}-{s1} {p}")),
-            None => found.push(Found { start_frame: s0, end_frame: s1, wrapped: wrap.is_some(), cycle }),
+            None => {
+                found.push(Found { start_frame: s0, end_frame: s1, wrapped: wrap.is_some(), cycle })
+            }
         }
     }
     found
@@ -274,8 +293,18 @@ impl<'a> Timeline<'a> {
         // The start as the next loop plays it: turned with the root's heading.
         let mut start = fa.clone();
         start.rotations[0] = turn * start.rotations[0];
-        let seam = Seam::between(fb, fb.root_position.y - floor[b], &start, fa.root_position.y - floor[a]);
-        Timeline { motion, floor, period: (a, b), wrapped, turn, from: fa.root_position, to: fb.root_position, seam }
+        let seam =
+            Seam::between(fb, fb.root_position.y - floor[b], &start, fa.root_position.y - floor[a]);
+        Timeline {
+            motion,
+            floor,
+            period: (a, b),
+            wrapped,
+            turn,
+            from: fa.root_position,
+            to: fb.root_position,
+            seam,
+        }
     }
 
     /// The pose (world root) and the floor height at frame time `t`.
@@ -310,7 +339,8 @@ fn resample(timeline: &Timeline, s0: usize, s1: usize) -> Cycle {
     let to_cycle = DQuat::from_rotation_y(-travel.x.atan2(travel.z));
     let frames = (0..FRAMES)
         .map(|f| {
-            let (mut pose, floor) = timeline.at(s0 as f64 + f as f64 * (s1 - s0) as f64 / FRAMES as f64);
+            let (mut pose, floor) =
+                timeline.at(s0 as f64 + f as f64 * (s1 - s0) as f64 / FRAMES as f64);
             let p = to_cycle * (pose.root_position - start);
             pose.root_position = DVec3::new(p.x, pose.root_position.y - floor, p.z);
             pose.rotations[0] = (to_cycle * pose.rotations[0]).normalize();
@@ -335,7 +365,11 @@ pub fn facing(q: DQuat) -> f64 {
 pub fn wrap_angle(a: f64) -> f64 {
     let tau = std::f64::consts::TAU;
     let w = a - tau * (a / tau).round();
-    if w <= -std::f64::consts::PI { w + tau } else { w }
+    if w <= -std::f64::consts::PI {
+        w + tau
+    } else {
+        w
+    }
 }
 
 /// The q-quantile (0..=1) of `v` by the nearest rank; 0 for no values.

@@ -89,7 +89,11 @@ fn read_index(index: &Path, dir: &Path, format: Format) -> Result<Vec<Trial>> {
     let header: Vec<&str> = lines.next().map(|(_, l)| l.split('\t').collect()).unwrap_or_default();
     let column = |want: &str| {
         header.iter().position(|h| h.trim() == want).ok_or_else(|| {
-            Error::parse(&name, 1, format!("header lacks the column `{want}` (has: {})", header.join(", ")))
+            Error::parse(
+                &name,
+                1,
+                format!("header lacks the column `{want}` (has: {})", header.join(", ")),
+            )
         })
     };
     let (c_file, c_subject, c_trial, c_label) =
@@ -111,19 +115,31 @@ fn read_index(index: &Path, dir: &Path, format: Format) -> Result<Vec<Trial>> {
             "walk" => Label::Walk,
             "run" => Label::Run,
             other => {
-                return Err(Error::parse(&name, i + 1, format!("label must be `walk` or `run` (got `{other}`)")))
+                return Err(Error::parse(
+                    &name,
+                    i + 1,
+                    format!("label must be `walk` or `run` (got `{other}`)"),
+                ))
             }
         };
         let path = dir.join(file);
         if !path.is_file() {
-            return Err(Error::parse(&name, i + 1, format!("{file} is listed but not in {}", dir.display())));
+            return Err(Error::parse(
+                &name,
+                i + 1,
+                format!("{file} is listed but not in {}", dir.display()),
+            ));
         }
         let skeleton = match format {
             Format::Bvh => None,
             Format::AsfAmc => {
                 let asf = dir.join(format!("{subject}.asf"));
                 if !asf.is_file() {
-                    return Err(Error::parse(&name, i + 1, format!("{file} needs {subject}.asf, which is missing")));
+                    return Err(Error::parse(
+                        &name,
+                        i + 1,
+                        format!("{file} needs {subject}.asf, which is missing"),
+                    ));
                 }
                 Some(asf)
             }
@@ -149,4 +165,3 @@ fn read_text(path: &Path) -> Result<String> {
 fn file_name(path: &Path) -> String {
     path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default()
 }
-

@@ -14,8 +14,8 @@
 //! box centre leaves every sample's support (measured in docs/figures-ga.md). Blended
 //! proposals skip the 1 / c correction: their centres are a continuum, not m boxes.
 
-use crate::fuzzy::{Evaluation, Rules};
 use crate::accepted::{check_target, check_threshold, index, Accepted};
+use crate::fuzzy::{Evaluation, Rules};
 use crate::{Error, Result};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -37,7 +37,14 @@ impl Blend {
         let walks: Vec<usize> = (0..is_run.len()).filter(|&j| !is_run[j]).collect();
         let runs: Vec<usize> = (0..is_run.len()).filter(|&j| is_run[j]).collect();
         if walks.is_empty() || runs.is_empty() {
-            return Err(Error::param("blend", format!("needs walk and run samples (the model has {} walks, {} runs)", walks.len(), runs.len())));
+            return Err(Error::param(
+                "blend",
+                format!(
+                    "needs walk and run samples (the model has {} walks, {} runs)",
+                    walks.len(),
+                    runs.len()
+                ),
+            ));
         }
         Ok(Blend { b, walks, runs })
     }
@@ -57,12 +64,21 @@ pub struct Direct {
 }
 
 impl Direct {
-    pub fn new(rules: Rules, target: usize, seed: u64, threshold: f64, blend: Option<Blend>) -> Result<Direct> {
+    pub fn new(
+        rules: Rules,
+        target: usize,
+        seed: u64,
+        threshold: f64,
+        blend: Option<Blend>,
+    ) -> Result<Direct> {
         check_target(target)?;
         check_threshold(threshold)?;
         if let Some(b) = &blend {
             if let Some(&j) = b.walks.iter().chain(&b.runs).find(|&&j| j >= rules.sample_count()) {
-                return Err(Error::param("blend", format!("sample {j} is out of range 0..{}", rules.sample_count())));
+                return Err(Error::param(
+                    "blend",
+                    format!("sample {j} is out of range 0..{}", rules.sample_count()),
+                ));
             }
         }
         let half = rules.width().iter().map(|w| (1.0 - threshold) * w * (1.0 - 1e-12)).collect();

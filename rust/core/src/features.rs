@@ -58,7 +58,8 @@ pub fn decode(x: &[f32]) -> Result<Cycle> {
             let at = f * PER_FRAME;
             let mut root_position = v3(at);
             root_position.z += forward * f as f64 / FRAMES as f64;
-            let rotations = (0..JOINT_COUNT).map(|j| from_rotation_vector(v3(at + 3 + 3 * j))).collect();
+            let rotations =
+                (0..JOINT_COUNT).map(|j| from_rotation_vector(v3(at + 3 + 3 * j))).collect();
             Pose { root_position, rotations }
         })
         .collect();

@@ -90,10 +90,20 @@ pub(crate) fn check_positive(name: &str, x: f64) -> Result<()> {
 impl Rules {
     /// Builds the rules from `scores` (m x k row-major, score units) and `sigma` (k values, the
     /// standard deviation of each component's scores), over the first `dims` components.
-    pub fn new(scores: &[f64], m: usize, k: usize, sigma: &[f64], dims: usize, alpha: f64) -> Result<Rules> {
+    pub fn new(
+        scores: &[f64],
+        m: usize,
+        k: usize,
+        sigma: &[f64],
+        dims: usize,
+        alpha: f64,
+    ) -> Result<Rules> {
         check_positive("alpha", alpha)?;
         if m < 2 {
-            return Err(Error::param("samples", format!("the rules need at least 2 samples (got {m})")));
+            return Err(Error::param(
+                "samples",
+                format!("the rules need at least 2 samples (got {m})"),
+            ));
         }
         if dims < 1 || dims > m - 1 || dims > k {
             return Err(Error::param(
@@ -102,20 +112,35 @@ impl Rules {
             ));
         }
         if scores.len() != m * k {
-            return Err(Error::param("scores", format!("must hold m x k = {m} x {k} = {} values (got {})", m * k, scores.len())));
+            return Err(Error::param(
+                "scores",
+                format!("must hold m x k = {m} x {k} = {} values (got {})", m * k, scores.len()),
+            ));
         }
         if sigma.len() != k {
-            return Err(Error::param("sigma", format!("must hold k = {k} values (got {})", sigma.len())));
+            return Err(Error::param(
+                "sigma",
+                format!("must hold k = {k} values (got {})", sigma.len()),
+            ));
         }
         if let Some(p) = scores.iter().position(|v| !v.is_finite()) {
-            return Err(Error::param("scores", format!("value {} (sample {}, component {}) is not finite", scores[p], p / k, p % k)));
+            return Err(Error::param(
+                "scores",
+                format!(
+                    "value {} (sample {}, component {}) is not finite",
+                    scores[p],
+                    p / k,
+                    p % k
+                ),
+            ));
         }
         for (i, &s) in sigma[..dims].iter().enumerate() {
             check_positive(&format!("sigma[{i}]"), s)?;
         }
         let width: Vec<f64> = sigma[..dims].iter().map(|s| alpha * s).collect();
         let inv_width: Vec<f64> = width.iter().map(|w| 1.0 / w).collect();
-        let raw: Vec<f64> = (0..m).flat_map(|j| scores[j * k..j * k + dims].iter().copied()).collect();
+        let raw: Vec<f64> =
+            (0..m).flat_map(|j| scores[j * k..j * k + dims].iter().copied()).collect();
         let mut order: Vec<usize> = (0..m).collect();
         order.sort_by(|&a, &b| raw[a * dims].total_cmp(&raw[b * dims]).then(a.cmp(&b)));
         let n_tiles = m.div_ceil(LANES);
@@ -138,7 +163,14 @@ impl Rules {
 
     /// The rules of a model's samples (its scores and sigma as stored) over `dims` components.
     pub fn from_model(model: &Model, dims: usize, alpha: f64) -> Result<Rules> {
-        Rules::new(model.scores(), model.sample_count(), model.component_count(), model.sigma(), dims, alpha)
+        Rules::new(
+            model.scores(),
+            model.sample_count(),
+            model.component_count(),
+            model.sigma(),
+            dims,
+            alpha,
+        )
     }
 
     pub fn sample_count(&self) -> usize {
@@ -162,7 +194,10 @@ impl Rules {
     /// Refuses a score vector of the wrong length or with a NaN.
     pub fn check(&self, x: &[f64]) -> Result<()> {
         if x.len() != self.dims {
-            return Err(Error::param("scores", format!("must hold dims = {} values (got {})", self.dims, x.len())));
+            return Err(Error::param(
+                "scores",
+                format!("must hold dims = {} values (got {})", self.dims, x.len()),
+            ));
         }
         if let Some(i) = x.iter().position(|v| v.is_nan()) {
             return Err(Error::param("scores", format!("value {i} is NaN")));
@@ -185,14 +220,22 @@ impl Rules {
     /// mu_j of equation 8 for every rule, in sample order (for the teaching view).
     pub fn fitness_all(&self, x: &[f64]) -> Result<Vec<f64>> {
         self.check(x)?;
-        Ok((0..self.m).map(|j| (0..self.dims).map(|i| self.membership(i, j, x[i])).fold(1.0, f64::min)).collect())
+        Ok((0..self.m)
+            .map(|j| (0..self.dims).map(|i| self.membership(i, j, x[i])).fold(1.0, f64::min))
+            .collect())
     }
 
     /// Fast path for the samplers, on an already checked vector: `None` when Y < `threshold`
     /// (then Y is not computed exactly); otherwise the exact evaluation. `u` is scratch space of
     /// `dims` values; `hint` is a sample likely to be near (the parent's winner), tried first so
     /// that the tiles after it can be dropped early.
-    pub(crate) fn judge(&self, x: &[f64], u: &mut [f64], hint: Option<usize>, threshold: f64) -> Option<Evaluation> {
+    pub(crate) fn judge(
+        &self,
+        x: &[f64],
+        u: &mut [f64],
+        hint: Option<usize>,
+        threshold: f64,
+    ) -> Option<Evaluation> {
         self.normalise(x, u);
         // Distances strictly below 1 give Y > 0; a margin of a few ulps keeps the pruning from
         // dropping a sample whose Y rounds to exactly the threshold.
@@ -234,7 +277,12 @@ impl Rules {
     /// The rules whose boxes d_j <= `bound` hold `x` (for the direct sampler): how many, and
     /// the nearest (lowest j on ties) with its distance. When Y >= 1 - `bound`, that nearest
     /// box is the winner of equation 9, so one pass gives both the count and the evaluation.
-    pub(crate) fn boxes_holding(&self, x: &[f64], u: &mut [f64], bound: f64) -> (usize, Option<(f64, usize)>) {
+    pub(crate) fn boxes_holding(
+        &self,
+        x: &[f64],
+        u: &mut [f64],
+        bound: f64,
+    ) -> (usize, Option<(f64, usize)>) {
         self.normalise(x, u);
         let (mut count, mut nearest) = (0, None::<(f64, usize)>);
         for t in 0..self.tile_c0.len() {
@@ -299,6 +347,9 @@ impl Rules {
     fn distance(&self, u: &[f64], r: usize) -> f64 {
         let (t, l) = (r / LANES, r % LANES);
         let base = t * self.dims * LANES + l;
-        u.iter().enumerate().map(|(i, ui)| (ui - self.tiles[base + i * LANES]).abs()).fold(0.0, f64::max)
+        u.iter()
+            .enumerate()
+            .map(|(i, ui)| (ui - self.tiles[base + i * LANES]).abs())
+            .fold(0.0, f64::max)
     }
 }

@@ -83,7 +83,16 @@ pub struct GaParams {
 
 impl GaParams {
     pub fn new(target: usize, seed: u64) -> GaParams {
-        GaParams { target, seed, threshold: DEFAULT_THRESHOLD, population: DEFAULT_POPULATION, rho: DEFAULT_RHO, init: Init::default(), mutation: Mutation::default(), reach: DEFAULT_REACH }
+        GaParams {
+            target,
+            seed,
+            threshold: DEFAULT_THRESHOLD,
+            population: DEFAULT_POPULATION,
+            rho: DEFAULT_RHO,
+            init: Init::default(),
+            mutation: Mutation::default(),
+            reach: DEFAULT_REACH,
+        }
     }
 }
 
@@ -134,7 +143,10 @@ impl Ga {
         check_target(p.target)?;
         check_threshold(p.threshold)?;
         if !(2..=1_000_000).contains(&p.population) {
-            return Err(Error::param("population", format!("must be in 2..=1000000 (got {})", p.population)));
+            return Err(Error::param(
+                "population",
+                format!("must be in 2..=1000000 (got {})", p.population),
+            ));
         }
         if !(p.rho.is_finite() && (0.0..=1.0).contains(&p.rho)) {
             return Err(Error::param("rho", format!("must be in [0, 1] (got {})", p.rho)));
@@ -151,7 +163,8 @@ impl Ga {
         let (mut pop, mut pop_sample, mut evaluations) = (vec![], vec![], 0);
         if let Some(b) = blend {
             let factor = b.b;
-            let mut seeds = Direct::new(rules.clone(), p.population, rng.gen(), p.threshold, Some(b))?;
+            let mut seeds =
+                Direct::new(rules.clone(), p.population, rng.gen(), p.threshold, Some(b))?;
             seeds.step(BLEND_TRIES * p.population);
             if seeds.accepted.is_empty() {
                 return Err(Error::param("blend", format!("b = {factor}: no individual with Y >= {} in {} proposals; choose b nearer 0 or 1", p.threshold, seeds.evaluations)));
@@ -160,7 +173,19 @@ impl Ga {
             pop_sample = seeds.accepted.sample.iter().map(|s| s.unwrap_or(0)).collect();
             evaluations = seeds.evaluations;
         }
-        Ok(Ga { p, rules, lo, hi, rng, pop, pop_sample, accepted, generations: 0, evaluations, initial_survivors: 0 })
+        Ok(Ga {
+            p,
+            rules,
+            lo,
+            hi,
+            rng,
+            pop,
+            pop_sample,
+            accepted,
+            generations: 0,
+            evaluations,
+            initial_survivors: 0,
+        })
     }
 
     pub fn rules(&self) -> &Rules {
@@ -174,7 +199,9 @@ impl Ga {
     /// call or the target is reached; returns whether the run is finished.
     pub fn step(&mut self, max_evaluations: usize) -> bool {
         let start = self.evaluations;
-        while !self.done() && (self.evaluations == start || self.evaluations - start < max_evaluations) {
+        while !self.done()
+            && (self.evaluations == start || self.evaluations - start < max_evaluations)
+        {
             self.generation();
         }
         self.done()
@@ -201,7 +228,9 @@ impl Ga {
                 break;
             }
             self.evaluations += 1;
-            let Some(e) = self.rules.judge(c, &mut u, (h != usize::MAX).then_some(h), self.p.threshold) else {
+            let Some(e) =
+                self.rules.judge(c, &mut u, (h != usize::MAX).then_some(h), self.p.threshold)
+            else {
                 continue;
             };
             if self.accepted.insert(c, e) {
@@ -245,7 +274,8 @@ impl Ga {
                     let j = index(&mut self.rng, self.rules.sample_count());
                     let (a, w, r) = (self.rules.centre(j), self.rules.width(), self.p.reach);
                     for i in 0..dims {
-                        let (lo, hi) = ((a[i] - r * w[i]).max(self.lo[i]), (a[i] + r * w[i]).min(self.hi[i]));
+                        let (lo, hi) =
+                            ((a[i] - r * w[i]).max(self.lo[i]), (a[i] + r * w[i]).min(self.hi[i]));
                         children.push(self.rng.gen_range(lo..=hi));
                     }
                     hints.push(j);

@@ -48,7 +48,13 @@ pub fn measure(model: &Model, features: &[f32]) -> Result<Metrics> {
     let dt = motion.frame_time;
     let r = &model.ranges;
     let feet = [[LEFT_ANKLE, LEFT_TOE], [RIGHT_ANKLE, RIGHT_TOE]];
-    let planted = |j: usize| if j == LEFT_ANKLE || j == RIGHT_ANKLE { r.planted_ankle } else { r.planted_toe };
+    let planted = |j: usize| {
+        if j == LEFT_ANKLE || j == RIGHT_ANKLE {
+            r.planted_ankle
+        } else {
+            r.planted_toe
+        }
+    };
     let (mut skating_frames, mut sliding, mut depth) = (0, 0.0, 0.0f64);
     for f in 0..FRAMES {
         let mut skated = false;

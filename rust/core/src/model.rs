@@ -49,7 +49,9 @@ impl Layout {
             joint_count: JOINT_COUNT,
             values_per_frame: PER_FRAME,
             feature_len: LEN,
-            scalars: ["forward_displacement_m", "duration_s", "heading_change_rad"].map(String::from).to_vec(),
+            scalars: ["forward_displacement_m", "duration_s", "heading_change_rad"]
+                .map(String::from)
+                .to_vec(),
         }
     }
 }
@@ -250,10 +252,15 @@ impl Model {
         }
         let h = u32::from_le_bytes([bytes[4], bytes[5], bytes[6], bytes[7]]) as usize;
         if h > bytes.len() - 8 {
-            return Err(bad(format!("header length {h} runs past the end of the file ({} bytes)", bytes.len())));
+            return Err(bad(format!(
+                "header length {h} runs past the end of the file ({} bytes)",
+                bytes.len()
+            )));
         }
-        let text = std::str::from_utf8(&bytes[8..8 + h]).map_err(|e| bad(format!("header is not UTF-8: {e}")))?;
-        let header: Header = serde_json::from_str(text).map_err(|e| bad(format!("header JSON: {e}")))?;
+        let text = std::str::from_utf8(&bytes[8..8 + h])
+            .map_err(|e| bad(format!("header is not UTF-8: {e}")))?;
+        let header: Header =
+            serde_json::from_str(text).map_err(|e| bad(format!("header JSON: {e}")))?;
         let layout = Layout::current();
         if header.layout != layout {
             return Err(bad(format!(
@@ -263,17 +270,33 @@ impl Model {
         }
         check_skeleton(&header.skeleton)?;
         let (m, d) = (header.samples.len(), layout.feature_len);
-        let k = header.arrays.iter().find(|a| a.name == "sigma").and_then(|a| a.shape.first().copied()).unwrap_or(0);
+        let k = header
+            .arrays
+            .iter()
+            .find(|a| a.name == "sigma")
+            .and_then(|a| a.shape.first().copied())
+            .unwrap_or(0);
         if m < 3 || k == 0 || k >= m {
             return Err(bad(format!("{m} samples and {k} components: needs m >= 3 and 0 < k < m")));
         }
-        let expected = [("mean", vec![d]), ("components", vec![k, d]), ("eigenvalues", vec![k]), ("sigma", vec![k]), ("scores", vec![m, k])];
-        let listed: Vec<(&str, &[usize])> = header.arrays.iter().map(|a| (a.name.as_str(), a.shape.as_slice())).collect();
-        if listed.len() != expected.len() || listed.iter().zip(&expected).any(|(a, e)| a.0 != e.0 || a.1 != e.1.as_slice()) {
+        let expected = [
+            ("mean", vec![d]),
+            ("components", vec![k, d]),
+            ("eigenvalues", vec![k]),
+            ("sigma", vec![k]),
+            ("scores", vec![m, k]),
+        ];
+        let listed: Vec<(&str, &[usize])> =
+            header.arrays.iter().map(|a| (a.name.as_str(), a.shape.as_slice())).collect();
+        if listed.len() != expected.len()
+            || listed.iter().zip(&expected).any(|(a, e)| a.0 != e.0 || a.1 != e.1.as_slice())
+        {
             return Err(bad(format!("arrays {listed:?} are not mean, components, eigenvalues, sigma, scores of {m} samples, {k} components, {d} features")));
         }
         let ranges_len = 3 * JOINT_COUNT;
-        if header.ranges.rotation_min.len() != ranges_len || header.ranges.rotation_max.len() != ranges_len {
+        if header.ranges.rotation_min.len() != ranges_len
+            || header.ranges.rotation_max.len() != ranges_len
+        {
             return Err(bad(format!("joint ranges must hold {ranges_len} values each")));
         }
         let start = (8 + h).div_ceil(4) * 4;
@@ -283,10 +306,17 @@ impl Model {
             .and_then(|n| m.checked_add(2)?.checked_mul(k)?.checked_add(n))
             .and_then(|count| count.checked_mul(4)?.checked_add(start));
         if expected_len != Some(bytes.len()) {
-            let expected = expected_len.map_or("more than fits in memory".to_string(), |n| n.to_string());
-            return Err(bad(format!("{} bytes, expected {expected} for these arrays", bytes.len())));
+            let expected =
+                expected_len.map_or("more than fits in memory".to_string(), |n| n.to_string());
+            return Err(bad(format!(
+                "{} bytes, expected {expected} for these arrays",
+                bytes.len()
+            )));
         }
-        let values: Vec<f32> = bytes[start..].chunks_exact(4).map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect();
+        let values: Vec<f32> = bytes[start..]
+            .chunks_exact(4)
+            .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+            .collect();
         if let Some(i) = values.iter().position(|v| !v.is_finite()) {
             return Err(bad(format!("array value {i} is not finite ({})", values[i])));
         }
@@ -317,13 +347,19 @@ fn check_skeleton(s: &Skeleton) -> Result<()> {
     let names: Vec<&str> = s.joints.iter().map(|j| j.name.as_str()).collect();
     let want: Vec<&str> = JOINTS.iter().map(|j| j.0).collect();
     if names != want {
-        return Err(Error::Model(format!("skeleton joints {names:?} are not the canonical {want:?}")));
+        return Err(Error::Model(format!(
+            "skeleton joints {names:?} are not the canonical {want:?}"
+        )));
     }
     for (j, joint) in s.joints.iter().enumerate() {
         let parent = JOINTS[j].1.map_or(-1, |p| p as i32);
-        let finite = joint.offset.iter().chain(joint.end_site.iter().flatten()).all(|v| v.is_finite());
+        let finite =
+            joint.offset.iter().chain(joint.end_site.iter().flatten()).all(|v| v.is_finite());
         if joint.parent != parent || !finite {
-            return Err(Error::Model(format!("skeleton joint {} has a wrong parent or a non-finite offset", joint.name)));
+            return Err(Error::Model(format!(
+                "skeleton joint {} has a wrong parent or a non-finite offset",
+                joint.name
+            )));
         }
     }
     Ok(())

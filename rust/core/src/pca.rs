@@ -50,10 +50,16 @@ pub fn fit(samples: &[Vec<f64>], weights: &[f64]) -> Result<Pca> {
     }
     let d = weights.len();
     if let Some(j) = samples.iter().position(|s| s.len() != d) {
-        return Err(Error::Data(format!("sample {j} has {} values, the weights {d}", samples[j].len())));
+        return Err(Error::Data(format!(
+            "sample {j} has {} values, the weights {d}",
+            samples[j].len()
+        )));
     }
     if let Some(k) = weights.iter().position(|w| !(w.is_finite() && *w > 0.0)) {
-        return Err(Error::param("weights", format!("each must be finite and > 0 (value {k} is {})", weights[k])));
+        return Err(Error::param(
+            "weights",
+            format!("each must be finite and > 0 (value {k} is {})", weights[k]),
+        ));
     }
     let mut mean = vec![0.0; d];
     for s in samples {
@@ -87,7 +93,8 @@ pub fn fit(samples: &[Vec<f64>], weights: &[f64]) -> Result<Pca> {
         components.extend(c);
         eigenvalues.push(g / (m - 1) as f64);
     }
-    let mut pca = Pca { mean, components, eigenvalues, sigma: vec![], scores: vec![], dim: d, count: m };
+    let mut pca =
+        Pca { mean, components, eigenvalues, sigma: vec![], scores: vec![], dim: d, count: m };
     let mut scores = Vec::with_capacity(m * k);
     for s in samples {
         scores.extend(project(&pca, weights, s));

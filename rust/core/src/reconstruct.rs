@@ -24,10 +24,18 @@ pub enum Mode {
 
 /// The feature vector (d values, natural units) for `scores` on the first components. `sample`
 /// is required in `Mode::Sample` and ignored in `Mode::Mean`.
-pub fn features(model: &Model, scores: &[f64], sample: Option<usize>, mode: Mode) -> Result<Vec<f32>> {
+pub fn features(
+    model: &Model,
+    scores: &[f64],
+    sample: Option<usize>,
+    mode: Mode,
+) -> Result<Vec<f32>> {
     let (m, k) = (model.sample_count(), model.component_count());
     if scores.len() > k {
-        return Err(Error::param("scores", format!("at most {k} components (got {})", scores.len())));
+        return Err(Error::param(
+            "scores",
+            format!("at most {k} components (got {})", scores.len()),
+        ));
     }
     if let Some(i) = scores.iter().position(|s| !s.is_finite()) {
         return Err(Error::param("scores", format!("score {i} is not finite ({})", scores[i])));
@@ -55,7 +63,10 @@ pub fn features(model: &Model, scores: &[f64], sample: Option<usize>, mode: Mode
 /// the reconstruction that dropping components degrades.
 pub fn sample_from_mean(model: &Model, j: usize, components: usize) -> Result<Vec<f32>> {
     if j >= model.sample_count() {
-        return Err(Error::param("sample", format!("must be in 0..{} (got {j})", model.sample_count())));
+        return Err(Error::param(
+            "sample",
+            format!("must be in 0..{} (got {j})", model.sample_count()),
+        ));
     }
     let k = model.component_count();
     if components > k {
@@ -71,7 +82,10 @@ pub fn motion(model: &Model, x: &[f32], cycles: usize) -> Result<Motion> {
     }
     let cycle = features::decode(x)?;
     if cycle.duration <= 0.0 {
-        return Err(Error::Data(format!("the cycle's duration is {} s; it must be > 0", cycle.duration)));
+        return Err(Error::Data(format!(
+            "the cycle's duration is {} s; it must be > 0",
+            cycle.duration
+        )));
     }
     Ok(features::playback(&cycle, &model.skeleton, cycles))
 }

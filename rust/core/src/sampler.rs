@@ -7,10 +7,13 @@
 //! and each carries its Y, even Y = 0: the sampler shows where evaluation and motion break
 //! down (near 3 sigma in the paper), it does not select.
 
+use crate::accepted::{check_target, Accepted};
 use crate::direct::{Blend, Direct};
 use crate::fuzzy::{Evaluation, Rules, DEFAULT_ALPHA, DEFAULT_DIMS};
-use crate::accepted::{check_target, Accepted};
-use crate::ga::{Ga, GaParams, Init, Mutation, Report, DEFAULT_POPULATION, DEFAULT_REACH, DEFAULT_RHO, DEFAULT_THRESHOLD};
+use crate::ga::{
+    Ga, GaParams, Init, Mutation, Report, DEFAULT_POPULATION, DEFAULT_REACH, DEFAULT_RHO,
+    DEFAULT_THRESHOLD,
+};
 use crate::model::Model;
 use crate::{Error, Result};
 use serde::{Deserialize, Serialize};
@@ -114,9 +117,16 @@ fn sigma_set(rules: &Rules, sigma: &[f64], p: &Params) -> Result<Accepted> {
         return Err(Error::param("sigma_k", format!("must be in [0, 5] (got {})", p.sigma_k)));
     }
     let dims = rules.dims();
-    let components: Vec<usize> = if p.sigma_components.is_empty() { (0..dims).collect() } else { p.sigma_components.clone() };
+    let components: Vec<usize> = if p.sigma_components.is_empty() {
+        (0..dims).collect()
+    } else {
+        p.sigma_components.clone()
+    };
     if let Some(&c) = components.iter().find(|&&c| c >= dims) {
-        return Err(Error::param("sigma_components", format!("each must be in 0..{dims} (got {c})")));
+        return Err(Error::param(
+            "sigma_components",
+            format!("each must be in 0..{dims} (got {c})"),
+        ));
     }
     let origins: Vec<Vec<f64>> = match p.sigma_from {
         SigmaFrom::Mean => vec![vec![0.0; dims]],
@@ -153,11 +163,22 @@ pub struct Generator {
 
 impl Generator {
     /// `scores` m x k row-major and `sigma` k (score units), `is_run[j]` the label of sample j.
-    pub fn new(scores: &[f64], m: usize, k: usize, sigma: &[f64], is_run: &[bool], params: Params) -> Result<Generator> {
+    pub fn new(
+        scores: &[f64],
+        m: usize,
+        k: usize,
+        sigma: &[f64],
+        is_run: &[bool],
+        params: Params,
+    ) -> Result<Generator> {
         check_target(params.target)?;
         let rules = Rules::new(scores, m, k, sigma, params.dims, params.alpha)?;
         // Checked for every method; the sigma sampler moves from fixed origins, so it ignores it.
-        let blend = params.blend.map(|b| Blend::new(b, is_run)).transpose()?.filter(|_| params.method != Method::Sigma);
+        let blend = params
+            .blend
+            .map(|b| Blend::new(b, is_run))
+            .transpose()?
+            .filter(|_| params.method != Method::Sigma);
         let inner = match params.method {
             Method::Ga => {
                 let gp = GaParams {
@@ -172,7 +193,13 @@ impl Generator {
                 };
                 Inner::Ga(Box::new(Ga::new(rules, gp, blend)?))
             }
-            Method::Direct => Inner::Direct(Box::new(Direct::new(rules, params.target, params.seed, params.threshold, blend)?)),
+            Method::Direct => Inner::Direct(Box::new(Direct::new(
+                rules,
+                params.target,
+                params.seed,
+                params.threshold,
+                blend,
+            )?)),
             Method::Sigma => {
                 let set = sigma_set(&rules, sigma, &params)?;
                 Inner::Sigma { rules: Box::new(rules), set }
@@ -183,7 +210,14 @@ impl Generator {
 
     /// A run over a model's scores, sigma and walk/run labels: what the CLI and the facade use.
     pub fn from_model(model: &Model, params: Params) -> Result<Generator> {
-        Generator::new(model.scores(), model.sample_count(), model.component_count(), model.sigma(), &model.is_run(), params)
+        Generator::new(
+            model.scores(),
+            model.sample_count(),
+            model.component_count(),
+            model.sigma(),
+            &model.is_run(),
+            params,
+        )
     }
 
     pub fn params(&self) -> &Params {
@@ -218,7 +252,9 @@ impl Generator {
 
     /// The evaluations this run may spend (see `Params::max_evaluations`).
     pub fn budget(&self) -> usize {
-        self.params.max_evaluations.unwrap_or(DEFAULT_BUDGET.max(BUDGET_PER_TARGET.saturating_mul(self.params.target)))
+        self.params
+            .max_evaluations
+            .unwrap_or(DEFAULT_BUDGET.max(BUDGET_PER_TARGET.saturating_mul(self.params.target)))
     }
 
     /// Runs to the end.
@@ -260,7 +296,14 @@ impl Generator {
 
     /// The run's figures; `seconds` is measured by the caller (there is no clock in bare wasm).
     pub fn report(&self, seconds: f64) -> Report {
-        Report::new(self.rules(), self.set(), self.params.target, self.generations(), self.evaluations(), seconds)
+        Report::new(
+            self.rules(),
+            self.set(),
+            self.params.target,
+            self.generations(),
+            self.evaluations(),
+            seconds,
+        )
     }
 }
 

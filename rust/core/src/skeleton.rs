@@ -109,16 +109,17 @@ impl Skeleton {
     pub fn mean(all: &[Skeleton]) -> Result<Skeleton> {
         let first = all.first().ok_or_else(|| Error::Data("no skeletons to average".into()))?;
         let n = all.len() as f64;
-        let avg = |get: &dyn Fn(&Skeleton) -> DVec3| {
-            (all.iter().map(get).sum::<DVec3>() / n).to_array()
-        };
+        let avg =
+            |get: &dyn Fn(&Skeleton) -> DVec3| (all.iter().map(get).sum::<DVec3>() / n).to_array();
         let joints = (0..first.joints.len())
             .map(|j| Joint {
                 name: first.joints[j].name.clone(),
                 parent: first.joints[j].parent,
                 offset: avg(&|s: &Skeleton| s.offset(j)),
                 end_site: first.joints[j].end_site.map(|_| {
-                    avg(&|s: &Skeleton| s.joints[j].end_site.map(DVec3::from_array).unwrap_or_default())
+                    avg(&|s: &Skeleton| {
+                        s.joints[j].end_site.map(DVec3::from_array).unwrap_or_default()
+                    })
                 }),
             })
             .collect();
@@ -135,7 +136,10 @@ pub fn retarget(src: &SourceMotion, metres_per_unit: f64) -> Result<Motion> {
         .iter()
         .map(|(name, _)| {
             src.joint_index(name).ok_or_else(|| {
-                Error::Data(format!("{}: joint {name} of the canonical skeleton is missing", src.source))
+                Error::Data(format!(
+                    "{}: joint {name} of the canonical skeleton is missing",
+                    src.source
+                ))
             })
         })
         .collect::<Result<_>>()?;
@@ -206,8 +210,7 @@ pub fn rotation_vector(q: DQuat) -> DVec3 {
 /// base sits at offset 0, the index finger beyond it).
 fn end_site_of(src: &SourceMotion, s: usize) -> Option<DVec3> {
     let is_kept = |name: &str| JOINTS.iter().any(|(n, _)| *n == name);
-    let has_kept_child =
-        src.joints.iter().any(|j| j.parent == Some(s) && is_kept(&j.name));
+    let has_kept_child = src.joints.iter().any(|j| j.parent == Some(s) && is_kept(&j.name));
     if has_kept_child {
         return None;
     }

@@ -27,9 +27,7 @@ fn expect_error(asf_text: &str, amc_text: &str, file: &str, line: usize, says: &
         Ok(_) => panic!("accepted; expected {file}:{line} saying `{says}`"),
         Err(e) => e,
     };
-    let Error::Parse { at, message } = &err else {
-        panic!("not a parse error: {err}")
-    };
+    let Error::Parse { at, message } = &err else { panic!("not a parse error: {err}") };
     assert_eq!((at.file.as_str(), at.line), (file, line), "{err}");
     assert!(message.contains(says), "`{err}` does not say `{says}`");
 }
@@ -67,39 +65,19 @@ fn bad_amc(start: &str, with: &str, says: &str) {
 
 #[test]
 fn amc_bone_the_asf_lacks() {
-    bad_amc(
-        "lfemur 90",
-        "rfemur 90",
-        "bone `rfemur` is not in the skeleton bad.asf",
-    );
+    bad_amc("lfemur 90", "rfemur 90", "bone `rfemur` is not in the skeleton bad.asf");
 }
 
 #[test]
 fn amc_line_with_the_wrong_number_of_values() {
-    bad_amc(
-        "ltibia 30",
-        "ltibia 30 -45",
-        "`ltibia` has 2 values, expected 3",
-    );
+    bad_amc("ltibia 30", "ltibia 30 -45", "`ltibia` has 2 values, expected 3");
 }
 
 #[test]
 fn amc_non_numeric_and_non_finite_values() {
-    bad_amc(
-        "ltibia 30",
-        "ltibia 30 abc 60",
-        "`ltibia` Yrotation: expected a number, got `abc`",
-    );
-    bad_amc(
-        "ltibia 30",
-        "ltibia 30 NaN 60",
-        "`NaN` is not a finite number",
-    );
-    bad_amc(
-        "root 1 2",
-        "root 1 2 1e400 10 20 30",
-        "`1e400` is not a finite number",
-    );
+    bad_amc("ltibia 30", "ltibia 30 abc 60", "`ltibia` Yrotation: expected a number, got `abc`");
+    bad_amc("ltibia 30", "ltibia 30 NaN 60", "`NaN` is not a finite number");
+    bad_amc("root 1 2", "root 1 2 1e400 10 20 30", "`1e400` is not a finite number");
 }
 
 #[test]
@@ -122,12 +100,7 @@ fn amc_frame_numbers_must_count_up() {
 
 #[test]
 fn amc_bone_twice_in_a_frame() {
-    bad_amc_at(
-        "lfemur -30",
-        "ltibia 1 2 3",
-        1,
-        "bone `ltibia` given twice in frame 6",
-    );
+    bad_amc_at("lfemur -30", "ltibia 1 2 3", 1, "bone `ltibia` given twice in frame 6");
 }
 
 #[test]
@@ -152,19 +125,9 @@ fn empty_asf() {
 
 #[test]
 fn asf_missing_section() {
-    let text: String = fixture("tiny.asf")
-        .split(":hierarchy")
-        .next()
-        .unwrap()
-        .to_string();
+    let text: String = fixture("tiny.asf").split(":hierarchy").next().unwrap().to_string();
     let last = text.lines().count();
-    expect_error(
-        &text,
-        &fixture("tiny.amc"),
-        "bad.asf",
-        last,
-        "no `:hierarchy` section",
-    );
+    expect_error(&text, &fixture("tiny.amc"), "bad.asf", last, "no `:hierarchy` section");
 }
 
 #[test]
@@ -172,13 +135,7 @@ fn asf_bone_without_end() {
     let text = fixture("tiny.asf");
     let (text, _) = replace(&text, "end", "");
     let begin = text.lines().position(|l| l.trim() == "begin").unwrap() + 1;
-    let second = text
-        .lines()
-        .skip(begin)
-        .position(|l| l.trim() == "begin")
-        .unwrap()
-        + begin
-        + 1;
+    let second = text.lines().skip(begin).position(|l| l.trim() == "begin").unwrap() + begin + 1;
     expect_error(
         &text,
         &fixture("tiny.amc"),
@@ -190,61 +147,33 @@ fn asf_bone_without_end() {
 
 #[test]
 fn asf_bad_numbers() {
-    bad_asf(
-        "length 2",
-        "length two",
-        "bone length: expected a number, got `two`",
-    );
-    bad_asf(
-        "direction 0 -1 0",
-        "direction 0 inf 0",
-        "`inf` is not a finite number",
-    );
-    bad_asf(
-        "direction 0 -1 0",
-        "direction 0 -1",
-        "bone direction: expected 3 numbers, got 2",
-    );
+    bad_asf("length 2", "length two", "bone length: expected a number, got `two`");
+    bad_asf("direction 0 -1 0", "direction 0 inf 0", "`inf` is not a finite number");
+    bad_asf("direction 0 -1 0", "direction 0 -1", "bone direction: expected 3 numbers, got 2");
 }
 
 #[test]
 fn asf_unknown_dof_and_axis_order() {
     bad_asf("dof rx ry rz", "dof rx rw rz", "dof: unknown channel `rw`");
-    bad_asf(
-        "dof rx ry rz",
-        "dof rx tx",
-        "dof `Xposition`: translating bones are not supported",
-    );
+    bad_asf("dof rx ry rz", "dof rx tx", "dof `Xposition`: translating bones are not supported");
     bad_asf("axis 0 0 90", "axis 0 0 90 XYQ", "unknown channel `rQ`");
 }
 
 #[test]
 fn asf_hierarchy_names_an_unknown_bone() {
-    bad_asf(
-        "lfemur ltibia",
-        "lfemur rtibia",
-        "`rtibia` is not a bone of :bonedata",
-    );
+    bad_asf("lfemur ltibia", "lfemur rtibia", "`rtibia` is not a bone of :bonedata");
 }
 
 #[test]
 fn asf_bone_with_two_parents() {
-    bad_asf(
-        "lfemur ltibia",
-        "lfemur ltibia lowerback",
-        "bone `lowerback` has a parent already",
-    );
+    bad_asf("lfemur ltibia", "lfemur ltibia lowerback", "bone `lowerback` has a parent already");
 }
 
 #[test]
 fn asf_bone_not_connected_to_root() {
     let text = fixture("tiny.asf");
     let (text, _) = replace(&text, "lfemur ltibia", "");
-    let section = text
-        .lines()
-        .position(|l| l.starts_with(":hierarchy"))
-        .unwrap()
-        + 1;
+    let section = text.lines().position(|l| l.starts_with(":hierarchy")).unwrap() + 1;
     expect_error(
         &text,
         &fixture("tiny.amc"),
@@ -256,11 +185,7 @@ fn asf_bone_not_connected_to_root() {
 
 #[test]
 fn asf_bad_units() {
-    bad_asf(
-        "angle deg",
-        "angle grad",
-        "units angle must be `deg` or `rad`, got `grad`",
-    );
+    bad_asf("angle deg", "angle grad", "units angle must be `deg` or `rad`, got `grad`");
     bad_asf("length 0.45", "length -1", "units length must be > 0");
 }
 

@@ -25,11 +25,7 @@ fn hand_written_skeleton_gives_the_expected_joints() {
     let m = tiny();
     let names: Vec<&str> = m.joints.iter().map(|j| j.name.as_str()).collect();
     assert_eq!(names, ["Hips", "LeftUpLeg", "LeftLeg", "LowerBack"]);
-    assert_eq!(
-        m.joints[1].offset,
-        DVec3::ZERO,
-        "a bone off root starts at the root"
-    );
+    assert_eq!(m.joints[1].offset, DVec3::ZERO, "a bone off root starts at the root");
     assert!(
         (m.joints[2].offset - DVec3::new(0.0, -2.0, 0.0)).length() < 1e-12,
         "parent bone's direction * length"
@@ -53,18 +49,10 @@ fn acclaim_rotations_are_applied_in_listed_order_inside_the_bone_axis() {
     assert!(angle(f.rotations[0], root) < 1e-12);
     // axis Z 90 turns the bone's X onto world Y: rx 90 in the bone is a quarter turn about Y.
     assert!(angle(f.rotations[1], DQuat::from_rotation_y(FRAC_PI_2)) < 1e-12);
-    let (a, b, c) = (
-        30f64.to_radians(),
-        (-45f64).to_radians(),
-        60f64.to_radians(),
-    );
+    let (a, b, c) = (30f64.to_radians(), (-45f64).to_radians(), 60f64.to_radians());
     let tibia = DQuat::from_rotation_z(c) * DQuat::from_rotation_y(b) * DQuat::from_rotation_x(a);
     assert!(angle(f.rotations[2], tibia) < 1e-12);
-    assert_eq!(
-        f.rotations[3],
-        DQuat::IDENTITY,
-        "a bone without dof does not turn"
-    );
+    assert_eq!(f.rotations[3], DQuat::IDENTITY, "a bone without dof does not turn");
     let p = m.world_positions(1);
     let expected_knee = m.frames[1].root_position
         + m.frames[1].rotations[0] * m.frames[1].rotations[1] * DVec3::new(0.0, -2.0, 0.0);
@@ -89,12 +77,7 @@ fn index_ranges() -> Vec<(String, usize, usize)> {
     lines
         .map(|l| {
             let c: Vec<&str> = l.split('\t').collect();
-            let range = c[notes]
-                .strip_prefix("frames ")
-                .unwrap()
-                .split(';')
-                .next()
-                .unwrap();
+            let range = c[notes].strip_prefix("frames ").unwrap().split(';').next().unwrap();
             let (a, b) = range.split_once('-').unwrap();
             (c[0].to_string(), a.parse().unwrap(), b.parse().unwrap())
         })
@@ -105,10 +88,7 @@ fn index_ranges() -> Vec<(String, usize, usize)> {
 fn every_cmu_amc_reads_with_the_frames_its_index_lists() {
     let dir = Path::new(CMU).join("asfamc");
     if !dir.is_dir() {
-        println!(
-            "SKIPPED: {} is absent; the CMU ASF/AMC checks did not run",
-            dir.display()
-        );
+        println!("SKIPPED: {} is absent; the CMU ASF/AMC checks did not run", dir.display());
         return;
     }
     let ranges = index_ranges();

@@ -56,12 +56,7 @@ fn pairs() -> Option<Vec<Pair>> {
             first + from_amc.frames.len() <= from_bvh.frames.len(),
             "{amc_name}: more frames than the BVH"
         );
-        out.push(Pair {
-            name: stem.to_string(),
-            from_bvh,
-            from_amc,
-            first,
-        });
+        out.push(Pair { name: stem.to_string(), from_bvh, from_amc, first });
     }
     assert!(!out.is_empty(), "no trial found in both formats");
     Some(out)
@@ -74,10 +69,8 @@ fn worst_per_joint(
     measure: impl Fn(usize, usize, usize, usize) -> f64,
 ) -> Vec<(String, f64, String)> {
     let joints = &pairs[0].from_bvh.joints;
-    let mut worst: Vec<(String, f64, String)> = joints
-        .iter()
-        .map(|j| (j.name.clone(), 0.0, String::new()))
-        .collect();
+    let mut worst: Vec<(String, f64, String)> =
+        joints.iter().map(|j| (j.name.clone(), 0.0, String::new())).collect();
     for (i, p) in pairs.iter().enumerate() {
         for (jb, joint) in p.from_bvh.joints.iter().enumerate() {
             let ja = p
@@ -87,11 +80,7 @@ fn worst_per_joint(
             for f in 0..p.from_amc.frames.len() {
                 let v = measure(i, jb, ja, f);
                 if v > worst[jb].1 {
-                    worst[jb] = (
-                        joint.name.clone(),
-                        v,
-                        format!("{} AMC frame index {f}", p.name),
-                    );
+                    worst[jb] = (joint.name.clone(), v, format!("{} AMC frame index {f}", p.name));
                 }
             }
         }
@@ -104,11 +93,8 @@ fn local_rotations_agree() {
     let Some(pairs) = pairs() else { return };
     let worst = worst_per_joint(&pairs, |i, jb, ja, f| {
         let p = &pairs[i];
-        angle(
-            p.from_bvh.frames[p.first + f].rotations[jb],
-            p.from_amc.frames[f].rotations[ja],
-        )
-        .to_degrees()
+        angle(p.from_bvh.frames[p.first + f].rotations[jb], p.from_amc.frames[f].rotations[ja])
+            .to_degrees()
     });
     let (name, deg, at) = worst.iter().max_by(|a, b| a.1.total_cmp(&b.1)).unwrap();
     println!(
@@ -167,12 +153,9 @@ fn offsets_agree_except_the_bones_the_bvh_conversion_drops() {
                 );
             }
             match (jb.end_site, ja.end_site) {
-                (Some(b), Some(a)) => assert!(
-                    (a - b).abs().max_element() < 1e-5,
-                    "{} {} end site",
-                    p.name,
-                    jb.name
-                ),
+                (Some(b), Some(a)) => {
+                    assert!((a - b).abs().max_element() < 1e-5, "{} {} end site", p.name, jb.name)
+                }
                 (b, a) => assert_eq!(b.is_some(), a.is_some(), "{} {} end site", p.name, jb.name),
             }
         }
@@ -219,11 +202,7 @@ fn world_positions_agree() {
     let dropped_cm = |p: &Pair, names: &[&str]| -> f64 {
         names
             .iter()
-            .map(|n| {
-                p.from_amc.joints[p.from_amc.joint_index(n).unwrap()]
-                    .offset
-                    .length()
-            })
+            .map(|n| p.from_amc.joints[p.from_amc.joint_index(n).unwrap()].offset.length())
             .sum::<f64>()
             * CMU_UNITS_TO_METRES
             * 100.0
@@ -236,9 +215,6 @@ fn world_positions_agree() {
         })
         .fold(0.0, f64::max);
     for (name, cm, at) in &as_read {
-        assert!(
-            *cm < bound + 0.01,
-            "{name}: {cm} cm at {at} (bound {bound})"
-        );
+        assert!(*cm < bound + 0.01, "{name}: {cm} cm at {at} (bound {bound})");
     }
 }

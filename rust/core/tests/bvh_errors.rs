@@ -19,10 +19,7 @@ fn replace_line(n: usize, with: &str) -> String {
 }
 
 fn line_of(text: &str, start: &str) -> usize {
-    text.lines()
-        .position(|l| l.trim_start().starts_with(start))
-        .unwrap()
-        + 1
+    text.lines().position(|l| l.trim_start().starts_with(start)).unwrap() + 1
 }
 
 fn expect_error(text: &str, line: usize, says: &str) {
@@ -30,16 +27,11 @@ fn expect_error(text: &str, line: usize, says: &str) {
         Ok(_) => panic!("accepted; expected an error at line {line} saying `{says}`"),
         Err(e) => e,
     };
-    let Error::Parse { at, message } = &err else {
-        panic!("not a parse error: {err}")
-    };
+    let Error::Parse { at, message } = &err else { panic!("not a parse error: {err}") };
     assert_eq!(at.file, FILE, "{err}");
     assert_eq!(at.line, line, "{err}");
     assert!(message.contains(says), "`{err}` does not say `{says}`");
-    assert!(
-        err.to_string().starts_with(&format!("{FILE}:{line}: ")) || line == 0,
-        "{err}"
-    );
+    assert!(err.to_string().starts_with(&format!("{FILE}:{line}: ")) || line == 0, "{err}");
 }
 
 #[test]
@@ -59,19 +51,8 @@ fn truncated_motion_block() {
 fn wrong_number_of_values_on_a_frame_line() {
     let f = fixture();
     let last = f.lines().count();
-    let short = f
-        .lines()
-        .last()
-        .unwrap()
-        .rsplit_once(' ')
-        .unwrap()
-        .0
-        .to_string();
-    expect_error(
-        &replace_line(last, &short),
-        last,
-        "frame 3 has 15 values, expected 16",
-    );
+    let short = f.lines().last().unwrap().rsplit_once(' ').unwrap().0.to_string();
+    expect_error(&replace_line(last, &short), last, "frame 3 has 15 values, expected 16");
 }
 
 #[test]
@@ -100,21 +81,13 @@ fn nan_inf_and_overflow_values() {
 #[test]
 fn missing_frame_time() {
     let n = line_of(&fixture(), "Frame Time:");
-    expect_error(
-        &replace_line(n, ""),
-        n + 1,
-        "expected `Frame Time: <seconds>`",
-    );
+    expect_error(&replace_line(n, ""), n + 1, "expected `Frame Time: <seconds>`");
 }
 
 #[test]
 fn frame_time_must_be_positive() {
     let n = line_of(&fixture(), "Frame Time:");
-    expect_error(
-        &replace_line(n, "Frame Time: 0"),
-        n,
-        "Frame Time must be > 0",
-    );
+    expect_error(&replace_line(n, "Frame Time: 0"), n, "Frame Time must be > 0");
 }
 
 #[test]
@@ -167,11 +140,7 @@ fn file_ends_inside_the_hierarchy() {
 #[test]
 fn negative_frame_count() {
     let n = line_of(&fixture(), "Frames:");
-    expect_error(
-        &replace_line(n, "Frames: -3"),
-        n,
-        "Frames must be >= 0, got -3",
-    );
+    expect_error(&replace_line(n, "Frames: -3"), n, "Frames must be >= 0, got -3");
 }
 
 #[test]
@@ -193,21 +162,13 @@ fn empty_file() {
 
 #[test]
 fn not_a_bvh_file() {
-    expect_error(
-        "# a comment\nHIERARCHY\n",
-        1,
-        "expected `HIERARCHY`, got `#`",
-    );
+    expect_error("# a comment\nHIERARCHY\n", 1, "expected `HIERARCHY`, got `#`");
 }
 
 #[test]
 fn duplicate_joint_name() {
     let n = line_of(&fixture(), "JOINT Leg");
-    expect_error(
-        &replace_line(n, "\tJOINT Chest"),
-        n,
-        "joint `Chest` already defined on line 6",
-    );
+    expect_error(&replace_line(n, "\tJOINT Chest"), n, "joint `Chest` already defined on line 6");
 }
 
 #[test]
@@ -223,11 +184,7 @@ fn bad_offset() {
 #[test]
 fn too_many_channels() {
     let n = line_of(&fixture(), "CHANNELS 3 Yrotation");
-    expect_error(
-        &replace_line(n, "CHANNELS 7 Yrotation"),
-        n,
-        "channel count must be 0..=6, got 7",
-    );
+    expect_error(&replace_line(n, "CHANNELS 7 Yrotation"), n, "channel count must be 0..=6, got 7");
 }
 
 #[test]
@@ -252,8 +209,7 @@ fn no_frames_left_after_skipping() {
     let text = lines.join("\n");
     let err = bvh::read_cmu(&text, FILE).unwrap_err();
     assert!(
-        err.to_string()
-            .starts_with(&format!("{FILE}:{}: no motion frames left", n + 2)),
+        err.to_string().starts_with(&format!("{FILE}:{}: no motion frames left", n + 2)),
         "{err}"
     );
 }

@@ -22,12 +22,7 @@ fn golden_motion() -> SourceMotion {
     let joints = vec![
         joint("Hips", None, [0.0, 0.0, 0.0], None),
         joint("LeftUpLeg", Some(0), [0.1, -0.05, 0.0], None),
-        joint(
-            "LeftLeg",
-            Some(1),
-            [0.0, -0.42, 0.0],
-            Some([0.0, -0.4, 0.05]),
-        ),
+        joint("LeftLeg", Some(1), [0.0, -0.42, 0.0], Some([0.0, -0.4, 0.05])),
         joint("Spine", Some(0), [0.0, 0.12, -0.01], None),
         joint("Head", Some(3), [0.0, 0.45, 0.02], Some([0.0, 0.2, 0.0])),
     ];
@@ -51,12 +46,7 @@ fn golden_motion() -> SourceMotion {
             }
         })
         .collect();
-    SourceMotion {
-        source: "golden".into(),
-        joints,
-        frame_time: 1.0 / 30.0,
-        frames,
-    }
+    SourceMotion { source: "golden".into(), joints, frame_time: 1.0 / 30.0, frames }
 }
 
 fn sidecar(m: &SourceMotion) -> String {
@@ -83,26 +73,17 @@ fn sidecar(m: &SourceMotion) -> String {
 fn golden_fixture_matches_the_writer() {
     let m = golden_motion();
     let (text, json) = (bvh::write(&m), sidecar(&m));
-    let (bvh_path, json_path) = (
-        Path::new(FIXTURES).join("golden.bvh"),
-        Path::new(FIXTURES).join("golden.json"),
-    );
+    let (bvh_path, json_path) =
+        (Path::new(FIXTURES).join("golden.bvh"), Path::new(FIXTURES).join("golden.json"));
     if std::env::var("EIGENGAIT_BLESS").as_deref() == Ok("1") {
         std::fs::write(&bvh_path, &text).unwrap();
         std::fs::write(&json_path, &json).unwrap();
-        println!(
-            "BLESSED: rewrote {} and {}",
-            bvh_path.display(),
-            json_path.display()
-        );
+        println!("BLESSED: rewrote {} and {}", bvh_path.display(), json_path.display());
         return;
     }
     let committed = |p: &Path| {
         std::fs::read_to_string(p).unwrap_or_else(|e| {
-            panic!(
-                "{}: {e} (run with EIGENGAIT_BLESS=1 to create it)",
-                p.display()
-            )
+            panic!("{}: {e} (run with EIGENGAIT_BLESS=1 to create it)", p.display())
         })
     };
     assert!(

@@ -55,11 +55,7 @@ fn every_cmu_bvh_reads_with_the_documented_structure() {
         let raw = bvh::parse(&text, name).unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(raw.joints.len(), 31, "{name}");
         assert_eq!(raw.channel_count, 96, "{name}");
-        assert_eq!(
-            raw.frame_count(),
-            counts[name],
-            "{name}: INDEX.tsv frame_count"
-        );
+        assert_eq!(raw.frame_count(), counts[name], "{name}: INDEX.tsv frame_count");
         assert!(
             (raw.frame_time - 1.0 / 120.0).abs() < 1e-6,
             "{name}: frame time {}",
@@ -81,22 +77,13 @@ fn every_cmu_bvh_reads_with_the_documented_structure() {
             );
         }
         let motion = bvh::read_cmu(&text, name).unwrap();
-        assert_eq!(
-            motion.frames.len(),
-            raw.frame_count() - 1,
-            "{name}: T-pose frame dropped"
-        );
+        assert_eq!(motion.frames.len(), raw.frame_count() - 1, "{name}: T-pose frame dropped");
         assert_eq!(motion.source, name);
         frames += motion.frames.len();
         // The thigh is about 0.4 m: the units are CMU's ASF units.
-        let shin = motion.joints[motion.joint_index("LeftLeg").unwrap()]
-            .offset
-            .length()
+        let shin = motion.joints[motion.joint_index("LeftLeg").unwrap()].offset.length()
             * CMU_UNITS_TO_METRES;
-        assert!(
-            (0.3..0.5).contains(&shin),
-            "{name}: LeftLeg offset {shin} m"
-        );
+        assert!((0.3..0.5).contains(&shin), "{name}: LeftLeg offset {shin} m");
     }
     println!(
         "read {} BVH files, {frames} motion frames, in {:.3} s (parse + convert, twice each)",
@@ -138,11 +125,7 @@ fn rotation_channels_compose_in_file_order() {
                     _ => DQuat::IDENTITY,
                 };
             }
-            assert!(
-                angle(frame.rotations[j], expected) < 1e-12,
-                "frame {f} joint {}",
-                joint.name
-            );
+            assert!(angle(frame.rotations[j], expected) < 1e-12, "frame {f} joint {}", joint.name);
         }
     }
 }
@@ -158,10 +141,6 @@ fn constant_positions_on_non_root_joints_join_the_offset() {
         .position(|j| j.channels.contains(&Channel::Yposition) && j.parent.is_some())
         .unwrap();
     let p = raw.joints[arm].first_channel
-        + raw.joints[arm]
-            .channels
-            .iter()
-            .position(|c| *c == Channel::Yposition)
-            .unwrap();
+        + raw.joints[arm].channels.iter().position(|c| *c == Channel::Yposition).unwrap();
     assert!((m.joints[arm].offset.y - (raw.joints[arm].offset.y + raw.frame(0)[p])).abs() < 1e-12);
 }

@@ -20,10 +20,7 @@ fn angle(a: DQuat, b: DQuat) -> f64 {
 fn assert_round_trip(what: &str, m: &SourceMotion) {
     let (deg, pos) = compare(m, &round_trip(m));
     println!("{what}: worst {deg:.2e} deg, {pos:.2e} units");
-    assert!(
-        deg < TOLERANCE_DEG && pos < 1e-6,
-        "{what}: {deg} deg, {pos}"
-    );
+    assert!(deg < TOLERANCE_DEG && pos < 1e-6, "{what}: {deg} deg, {pos}");
 }
 
 fn round_trip(m: &SourceMotion) -> SourceMotion {
@@ -37,22 +34,12 @@ fn round_trip(m: &SourceMotion) -> SourceMotion {
 /// matched by name.
 fn compare(a: &SourceMotion, b: &SourceMotion) -> (f64, f64) {
     assert_eq!(a.frames.len(), b.frames.len());
-    assert!(
-        (a.frame_time - b.frame_time).abs() < 1e-15,
-        "{} vs {}",
-        a.frame_time,
-        b.frame_time
-    );
+    assert!((a.frame_time - b.frame_time).abs() < 1e-15, "{} vs {}", a.frame_time, b.frame_time);
     let (mut deg, mut pos) = (0.0f64, 0.0f64);
     for (ja, joint) in a.joints.iter().enumerate() {
         let jb = b.joint_index(&joint.name).unwrap();
         let parent = |m: &SourceMotion, p: Option<usize>| p.map(|i| m.joints[i].name.clone());
-        assert_eq!(
-            parent(a, joint.parent),
-            parent(b, b.joints[jb].parent),
-            "{}",
-            joint.name
-        );
+        assert_eq!(parent(a, joint.parent), parent(b, b.joints[jb].parent), "{}", joint.name);
         pos = pos.max((joint.offset - b.joints[jb].offset).length());
         assert_eq!(joint.end_site.is_some(), b.joints[jb].end_site.is_some());
         if let (Some(x), Some(y)) = (joint.end_site, b.joints[jb].end_site) {
@@ -71,29 +58,15 @@ fn compare(a: &SourceMotion, b: &SourceMotion) -> (f64, f64) {
 /// A small chain with two branches whose joint indices are not in depth-first order.
 fn random_motion(seed: u64, frames: usize, gimbal: bool) -> SourceMotion {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let joint =
-        |name: &str, parent: Option<usize>, offset: DVec3, end: Option<DVec3>| SourceJoint {
-            name: name.into(),
-            parent,
-            offset,
-            end_site: end,
-        };
+    let joint = |name: &str, parent: Option<usize>, offset: DVec3, end: Option<DVec3>| {
+        SourceJoint { name: name.into(), parent, offset, end_site: end }
+    };
     let joints = vec![
         joint("Hips", None, DVec3::new(0.0, 0.9, 0.0), None),
         joint("Spine", Some(0), DVec3::new(0.0, 0.1, 0.0), None),
         joint("LeftUpLeg", Some(0), DVec3::new(0.1, -0.05, 0.0), None),
-        joint(
-            "Head",
-            Some(1),
-            DVec3::new(0.0, 0.5, 0.02),
-            Some(DVec3::new(0.0, 0.2, 0.0)),
-        ),
-        joint(
-            "LeftLeg",
-            Some(2),
-            DVec3::new(0.0, -0.45, 0.0),
-            Some(DVec3::new(0.0, -0.4, 0.1)),
-        ),
+        joint("Head", Some(1), DVec3::new(0.0, 0.5, 0.02), Some(DVec3::new(0.0, 0.2, 0.0))),
+        joint("LeftLeg", Some(2), DVec3::new(0.0, -0.45, 0.0), Some(DVec3::new(0.0, -0.4, 0.1))),
     ];
     let rotation = |rng: &mut ChaCha8Rng| {
         if gimbal {
@@ -123,12 +96,7 @@ fn random_motion(seed: u64, frames: usize, gimbal: bool) -> SourceMotion {
             rotations: (0..joints.len()).map(|_| rotation(&mut rng)).collect(),
         })
         .collect();
-    SourceMotion {
-        source: "random".into(),
-        joints,
-        frame_time: 1.0 / 60.0,
-        frames,
-    }
+    SourceMotion { source: "random".into(), joints, frame_time: 1.0 / 60.0, frames }
 }
 
 #[test]
@@ -145,12 +113,7 @@ fn gimbal_lock_rotations_survive_a_round_trip() {
 fn zyx_angles_rebuild_the_quaternion_and_keep_y_in_range() {
     let m = random_motion(3, 200, true);
     let more = random_motion(5, 200, false);
-    for q in m
-        .frames
-        .iter()
-        .chain(&more.frames)
-        .flat_map(|f| f.rotations.iter().copied())
-    {
+    for q in m.frames.iter().chain(&more.frames).flat_map(|f| f.rotations.iter().copied()) {
         let [z, y, x] = bvh::zyx_degrees(q);
         assert!((-90.0..=90.0).contains(&y), "{y}");
         let back = DQuat::from_rotation_z(z.to_radians())

@@ -31,7 +31,11 @@ fn every_run_and_nearly_every_walk_yields_a_normalised_cycle() {
         };
         walks_with_cycle += (t.label == Label::Walk) as usize;
         runs_with_cycle += (t.label == Label::Run) as usize;
-        assert!(found.windows(2).all(|w| w[0].start_frame < w[1].start_frame), "{}: one cycle per left strike", t.source);
+        assert!(
+            found.windows(2).all(|w| w[0].start_frame < w[1].start_frame),
+            "{}: one cycle per left strike",
+            t.source
+        );
         for f in &found {
             let c = &f.cycle;
             let first = c.frames[0].root_position;
@@ -44,10 +48,19 @@ fn every_run_and_nearly_every_walk_yields_a_normalised_cycle() {
             assert_eq!(c.frames.len(), FRAMES);
             // No frame-to-frame jump across the seam of a wrapped cycle beyond what real frames
             // show. Toe rotations are left out: CMU's toes flick by up to ~40 degrees a frame.
-            let step = c.frames.windows(2)
+            let step = c
+                .frames
+                .windows(2)
                 .flat_map(|w| {
-                    let turns = w[0].rotations.iter().zip(&w[1].rotations).map(|(a, b)| a.angle_between(*b).to_degrees());
-                    turns.enumerate().filter(|(j, _)| *j != LEFT_TOE && *j != RIGHT_TOE).map(|(_, d)| d)
+                    let turns = w[0]
+                        .rotations
+                        .iter()
+                        .zip(&w[1].rotations)
+                        .map(|(a, b)| a.angle_between(*b).to_degrees());
+                    turns
+                        .enumerate()
+                        .filter(|(j, _)| *j != LEFT_TOE && *j != RIGHT_TOE)
+                        .map(|(_, d)| d)
                 })
                 .fold(0.0, f64::max);
             let worst = if f.wrapped { &mut worst_step[1] } else { &mut worst_step[0] };
@@ -55,13 +68,19 @@ fn every_run_and_nearly_every_walk_yields_a_normalised_cycle() {
             assert!(first.x.abs() < 1e-9 && first.z.abs() < 1e-9, "starts at the origin");
             // The last frame is 63/64 of the way along +Z, close to the travel line.
             assert!(last.z > 0.8 * c.forward_displacement && last.x.abs() < 0.1);
-            let (lo, hi) = match t.label { Label::Walk => (0.8, 1.9), Label::Run => (0.5, 0.9) };
+            let (lo, hi) = match t.label {
+                Label::Walk => (0.8, 1.9),
+                Label::Run => (0.5, 0.9),
+            };
             assert!((lo..hi).contains(&c.duration), "{} cycle lasts {} s", t.source, c.duration);
             assert!(first.y > 0.7 && first.y < 1.2, "root height {} m above the floor", first.y);
         }
     }
     eprintln!("cycles from {walks_with_cycle} of {walks} walks, {runs_with_cycle} of {runs} runs; largest joint turn in one frame {:.1} degrees in direct cycles, {:.1} in wrapped ones", worst_step[0], worst_step[1]);
-    assert!(worst_step[1] <= worst_step[0], "the seam of a wrapped cycle jumps more than any real frame step");
+    assert!(
+        worst_step[1] <= worst_step[0],
+        "the seam of a wrapped cycle jumps more than any real frame step"
+    );
     assert!(walks_with_cycle * 10 >= walks * 9, "{walks_with_cycle} of {walks} walks gave a cycle");
     assert_eq!(runs_with_cycle, runs, "every run clip, short as they are, gives a cycle");
 }
@@ -100,13 +119,19 @@ fn the_loop_seam_is_as_smooth_as_the_frames_inside_the_cycle() {
         let motion = retarget(&t.load().unwrap(), CMU_UNITS_TO_METRES).unwrap();
         let Ok(found) = extract(&motion, false) else { continue };
         let played = playback(&found[0].cycle, &motion.skeleton, 2);
-        let world: Vec<Vec<DVec3>> = played.frames.iter().map(|p| motion.skeleton.world(p).0).collect();
-        let d: Vec<(f64, f64)> = (1..=FRAMES).map(|f| second_difference(&played, &world, f)).collect();
+        let world: Vec<Vec<DVec3>> =
+            played.frames.iter().map(|p| motion.skeleton.world(p).0).collect();
+        let d: Vec<(f64, f64)> =
+            (1..=FRAMES).map(|f| second_difference(&played, &world, f)).collect();
         let inside = &d[..FRAMES - 2];
         let n = inside.len() as f64;
         seam.push([d[FRAMES - 2], d[FRAMES - 1]]);
-        inside_mean.push((inside.iter().map(|x| x.0).sum::<f64>() / n, inside.iter().map(|x| x.1).sum::<f64>() / n));
-        inside_worst.push(inside.iter().fold((0.0f64, 0.0f64), |w, x| (w.0.max(x.0), w.1.max(x.1))));
+        inside_mean.push((
+            inside.iter().map(|x| x.0).sum::<f64>() / n,
+            inside.iter().map(|x| x.1).sum::<f64>() / n,
+        ));
+        inside_worst
+            .push(inside.iter().fold((0.0f64, 0.0f64), |w, x| (w.0.max(x.0), w.1.max(x.1))));
         let [s63, s64] = seam[seam.len() - 1];
         let w = inside_worst[inside_worst.len() - 1];
         eprintln!(
@@ -118,8 +143,10 @@ fn the_loop_seam_is_as_smooth_as_the_frames_inside_the_cycle() {
     let mean = |v: &mut dyn Iterator<Item = f64>| v.sum::<f64>() / m;
     let seam63 = (mean(&mut seam.iter().map(|s| s[0].0)), mean(&mut seam.iter().map(|s| s[0].1)));
     let seam64 = (mean(&mut seam.iter().map(|s| s[1].0)), mean(&mut seam.iter().map(|s| s[1].1)));
-    let ordinary = (mean(&mut inside_mean.iter().map(|s| s.0)), mean(&mut inside_mean.iter().map(|s| s.1)));
-    let worst = (mean(&mut inside_worst.iter().map(|s| s.0)), mean(&mut inside_worst.iter().map(|s| s.1)));
+    let ordinary =
+        (mean(&mut inside_mean.iter().map(|s| s.0)), mean(&mut inside_mean.iter().map(|s| s.1)));
+    let worst =
+        (mean(&mut inside_worst.iter().map(|s| s.0)), mean(&mut inside_worst.iter().map(|s| s.1)));
     eprintln!(
         "{m} samples, means: seam at frame 63 {:.2} cm / {:.2} deg, at frame 64 {:.2} cm / {:.2} deg; \
          other frames {:.2} cm / {:.2} deg (each sample's worst other frame {:.2} cm / {:.2} deg)",
@@ -128,8 +155,14 @@ fn the_loop_seam_is_as_smooth_as_the_frames_inside_the_cycle() {
     // Left open, the seam averaged 3.9 cm / 12.5 degrees, above each sample's worst ordinary
     // frame in position. Closed, what is left is the two strides' different speeds at the strike.
     for s in [seam63, seam64] {
-        assert!(s.0 < 1.5 * ordinary.0 && s.1 < 1.5 * ordinary.1, "seam {s:?} against ordinary frames {ordinary:?}");
-        assert!(s.0 < 0.5 * worst.0 && s.1 < 0.5 * worst.1, "seam {s:?} against each sample's worst frame {worst:?}");
+        assert!(
+            s.0 < 1.5 * ordinary.0 && s.1 < 1.5 * ordinary.1,
+            "seam {s:?} against ordinary frames {ordinary:?}"
+        );
+        assert!(
+            s.0 < 0.5 * worst.0 && s.1 < 0.5 * worst.1,
+            "seam {s:?} against each sample's worst frame {worst:?}"
+        );
     }
 }
 
@@ -151,15 +184,27 @@ fn closing_the_loop_moves_no_joint_more_than_its_own_seam_mismatch() {
             motion.frames[i].rotations[j].slerp(motion.frames[i + 1].rotations[j], t - i as f64)
         };
         for j in 1..JOINT_COUNT {
-            let mismatch = motion.frames[s1].rotations[j].angle_between(motion.frames[s0].rotations[j]);
+            let mismatch =
+                motion.frames[s1].rotations[j].angle_between(motion.frames[s0].rotations[j]);
             worst_mismatch = worst_mismatch.max(mismatch);
             for (k, pose) in f.cycle.frames.iter().enumerate() {
-                let moved = pose.rotations[j].angle_between(source(s0 as f64 + k as f64 * (s1 - s0) as f64 / FRAMES as f64, j));
+                let moved = pose.rotations[j].angle_between(source(
+                    s0 as f64 + k as f64 * (s1 - s0) as f64 / FRAMES as f64,
+                    j,
+                ));
                 // 1e-6 rad: angle_between's acos is that coarse near 0.
-                assert!(moved <= mismatch + 1e-6, "{} joint {j} frame {k}: moved {moved} rad, mismatch {mismatch}", t.source);
+                assert!(
+                    moved <= mismatch + 1e-6,
+                    "{} joint {j} frame {k}: moved {moved} rad, mismatch {mismatch}",
+                    t.source
+                );
                 // The share grows with the frame: none at the strike, nearly all of it at the end.
                 let share = k as f64 / FRAMES as f64;
-                assert!((moved - share * mismatch).abs() < 1e-6, "{} joint {j} frame {k}: moved {moved} rad of {mismatch}", t.source);
+                assert!(
+                    (moved - share * mismatch).abs() < 1e-6,
+                    "{} joint {j} frame {k}: moved {moved} rad of {mismatch}",
+                    t.source
+                );
             }
         }
         checked += 1;

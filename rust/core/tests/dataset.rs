@@ -14,7 +14,8 @@ fn the_cmu_folder_lists_every_trial_once_in_order() {
     let amc = trials.len() - bvh;
     eprintln!("{} trials: {bvh} BVH, {amc} ASF/AMC not also in BVH", trials.len());
     assert_eq!(bvh, 39, "every BVH is kept");
-    let keys: Vec<(String, String)> = trials.iter().map(|t| (t.subject.clone(), t.trial.clone())).collect();
+    let keys: Vec<(String, String)> =
+        trials.iter().map(|t| (t.subject.clone(), t.trial.clone())).collect();
     let mut sorted = keys.clone();
     sorted.sort();
     sorted.dedup();
@@ -22,7 +23,10 @@ fn the_cmu_folder_lists_every_trial_once_in_order() {
     // 07_01 exists in both formats and is taken from the BVH.
     let t = trials.iter().find(|t| t.subject == "07" && t.trial == "01").unwrap();
     assert_eq!((t.format, t.source.as_str()), (Format::Bvh, "07_01.bvh"));
-    assert!(trials.iter().any(|t| t.source == "35_01.amc" && t.skeleton.as_ref().is_some_and(|s| s.ends_with("35.asf"))));
+    assert!(trials
+        .iter()
+        .any(|t| t.source == "35_01.amc"
+            && t.skeleton.as_ref().is_some_and(|s| s.ends_with("35.asf"))));
     assert_eq!(trials.iter().filter(|t| t.label == Label::Run).count(), 12);
 }
 
@@ -42,9 +46,21 @@ fn bad_folders_and_index_lines_are_named_in_the_error() {
     assert!(list(&none).unwrap_err().to_string().contains("not a motion data folder"));
     let header = "file\tsubject\ttrial\tlabel\n";
     let cases = [
-        ("nolabel", "file\tsubject\ttrial\n".to_string(), "INDEX.tsv:1: header lacks the column `label`"),
-        ("hop", format!("{header}01_01.bvh\t01\t01\thop\n"), "INDEX.tsv:2: label must be `walk` or `run` (got `hop`)"),
-        ("missing", format!("{header}01_01.bvh\t01\t01\twalk\n01_02.bvh\t01\t02\twalk\n"), "INDEX.tsv:3: 01_02.bvh is listed but not in"),
+        (
+            "nolabel",
+            "file\tsubject\ttrial\n".to_string(),
+            "INDEX.tsv:1: header lacks the column `label`",
+        ),
+        (
+            "hop",
+            format!("{header}01_01.bvh\t01\t01\thop\n"),
+            "INDEX.tsv:2: label must be `walk` or `run` (got `hop`)",
+        ),
+        (
+            "missing",
+            format!("{header}01_01.bvh\t01\t01\twalk\n01_02.bvh\t01\t02\twalk\n"),
+            "INDEX.tsv:3: 01_02.bvh is listed but not in",
+        ),
         ("short", format!("{header}01_01.bvh\t01\n"), "INDEX.tsv:2: missing `label` (column 4)"),
     ];
     for (name, index, want) in cases {

@@ -13,7 +13,8 @@ use rand_chacha::ChaCha8Rng;
 
 fn direct(dims: usize, target: usize, threshold: f64) -> Generator {
     let s = support::cmu_sized(21);
-    let p = Params { method: Method::Direct, target, seed: 2, threshold, dims, ..Default::default() };
+    let p =
+        Params { method: Method::Direct, target, seed: 2, threshold, dims, ..Default::default() };
     let mut g = Generator::new(&s.scores, s.m, s.k, &s.sigma, &s.is_run, p).unwrap();
     g.run().unwrap();
     g
@@ -32,7 +33,11 @@ fn every_point_passes_the_threshold() {
         for i in 0..g.set().len() {
             let e = g.rules().evaluate(g.set().row(i)).unwrap();
             assert!(e.y >= t, "point {i}: Y {} < {t}", e.y);
-            assert_eq!((e.y, e.sample), (g.set().y[i], g.set().sample[i]), "stored evaluation of {i}");
+            assert_eq!(
+                (e.y, e.sample),
+                (g.set().y[i], g.set().sample[i]),
+                "stored evaluation of {i}"
+            );
         }
         assert_eq!(g.set().len(), 20_000);
     }
@@ -64,7 +69,8 @@ fn overlaps_get_their_volume_share() {
     let g = direct(dims, 40_000, t);
     let rules = g.rules();
     let in_overlap = |x: &[f64]| boxes(rules, x, t).len() >= 2;
-    let direct_share = (0..g.set().len()).filter(|&i| in_overlap(g.set().row(i))).count() as f64 / g.set().len() as f64;
+    let direct_share = (0..g.set().len()).filter(|&i| in_overlap(g.set().row(i))).count() as f64
+        / g.set().len() as f64;
     let (lo, hi) = initial_range(rules);
     let mut rng = ChaCha8Rng::seed_from_u64(3);
     let (mut inside, mut overlap) = (0usize, 0usize);
@@ -75,7 +81,12 @@ fn overlaps_get_their_volume_share() {
         overlap += (c >= 2) as usize;
     }
     let reference = overlap as f64 / inside as f64;
-    println!("share of points in overlaps: direct {direct_share:.4}, rejection reference {reference:.4}");
+    println!(
+        "share of points in overlaps: direct {direct_share:.4}, rejection reference {reference:.4}"
+    );
     assert!(reference > 0.3, "the test needs overlaps ({reference})");
-    assert!((direct_share - reference).abs() < 0.015, "direct {direct_share} vs reference {reference}");
+    assert!(
+        (direct_share - reference).abs() < 0.015,
+        "direct {direct_share} vs reference {reference}"
+    );
 }

@@ -2,7 +2,9 @@
 
 use eigengait_core::cycles::extract;
 use eigengait_core::dataset;
-use eigengait_core::features::{self, decode, encode, playback, rotation_vector, FRAMES, LEN, PER_FRAME};
+use eigengait_core::features::{
+    self, decode, encode, playback, rotation_vector, FRAMES, LEN, PER_FRAME,
+};
 use eigengait_core::motion::CMU_UNITS_TO_METRES;
 use eigengait_core::skeleton::retarget;
 use glam::{DQuat, EulerRot};
@@ -19,7 +21,8 @@ fn zyx(z: f64, y: f64, x: f64) -> DQuat {
 fn euler_angle_crossing_180_degrees_makes_no_spike() {
     // Z sweeps 170 -> 190 (written 170..180, -179..-170) with Y = X = 180: the raw Z channel
     // jumps by 358 degrees, the rotation itself stays within 10 degrees of the identity.
-    let zs: Vec<f64> = (170..=190).map(|z| if z > 180 { z as f64 - 360.0 } else { z as f64 }).collect();
+    let zs: Vec<f64> =
+        (170..=190).map(|z| if z > 180 { z as f64 - 360.0 } else { z as f64 }).collect();
     let raw_jump = zs.windows(2).map(|w| (w[1] - w[0]).abs()).fold(0.0, f64::max);
     assert!(raw_jump > 300.0, "the test must cross the wrap ({raw_jump})");
     let v: Vec<_> = zs.iter().map(|&z| rotation_vector(zyx(z, 180.0, 180.0))).collect();
@@ -32,7 +35,9 @@ fn euler_angle_crossing_180_degrees_makes_no_spike() {
 
 #[test]
 fn rotation_vector_round_trips_and_takes_the_short_way() {
-    for (z, y, x) in [(10.0, -20.0, 30.0), (179.0, 5.0, -3.0), (-90.0, 45.0, 170.0), (0.0, 0.0, 0.0)] {
+    for (z, y, x) in
+        [(10.0, -20.0, 30.0), (179.0, 5.0, -3.0), (-90.0, 45.0, 170.0), (0.0, 0.0, 0.0)]
+    {
         let q = zyx(z, y, x);
         let v = rotation_vector(q);
         assert!(v.length() <= std::f64::consts::PI + 1e-12);
@@ -65,9 +70,14 @@ fn real_cycle_encodes_decodes_and_loops_by_its_root_motion() {
     let looped = playback(&back, &motion.skeleton, 3);
     assert_eq!(looped.frames.len(), 3 * FRAMES);
     // Cycle 2 starts where cycle 1 would have reached frame 64: one forward displacement on.
-    let jump = (looped.frames[FRAMES].root_position - looped.frames[FRAMES - 1].root_position).length();
-    let step = (looped.frames[FRAMES - 1].root_position - looped.frames[FRAMES - 2].root_position).length();
-    assert!(jump < 3.0 * step + 0.01, "loop seam moves the root {jump} m, a frame step is {step} m");
+    let jump =
+        (looped.frames[FRAMES].root_position - looped.frames[FRAMES - 1].root_position).length();
+    let step = (looped.frames[FRAMES - 1].root_position - looped.frames[FRAMES - 2].root_position)
+        .length();
+    assert!(
+        jump < 3.0 * step + 0.01,
+        "loop seam moves the root {jump} m, a frame step is {step} m"
+    );
     assert!((looped.frame_time - cycle.duration / FRAMES as f64).abs() < 1e-7);
 }
 

@@ -10,7 +10,14 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 /// Equations 6-9 as written: every membership of every rule, min then max (first max wins).
-fn naive(scores: &[f64], k: usize, sigma: &[f64], dims: usize, alpha: f64, x: &[f64]) -> (f64, Option<usize>, f64) {
+fn naive(
+    scores: &[f64],
+    k: usize,
+    sigma: &[f64],
+    dims: usize,
+    alpha: f64,
+    x: &[f64],
+) -> (f64, Option<usize>, f64) {
     let m = scores.len() / k;
     let mut mus: Vec<f64> = (0..m)
         .map(|j| {
@@ -18,7 +25,11 @@ fn naive(scores: &[f64], k: usize, sigma: &[f64], dims: usize, alpha: f64, x: &[
                 .map(|i| {
                     let d = (x[i] - scores[j * k + i]).abs();
                     let w = alpha * sigma[i];
-                    if d >= w { 0.0 } else { 1.0 - d / w }
+                    if d >= w {
+                        0.0
+                    } else {
+                        1.0 - d / w
+                    }
                 })
                 .fold(1.0, f64::min)
         })
@@ -49,11 +60,17 @@ fn equals_the_literal_equations_on_many_points() {
             } else {
                 // Near a sample: inside or just outside its support.
                 let j = rng.gen_range(0..s.m);
-                (0..dims).map(|i| s.scores[j * s.k + i] + rng.gen_range(-1.1..1.1) * alpha * s.sigma[i]).collect()
+                (0..dims)
+                    .map(|i| s.scores[j * s.k + i] + rng.gen_range(-1.1..1.1) * alpha * s.sigma[i])
+                    .collect()
             };
             let fast = rules.evaluate(&x).unwrap();
             let (y, j, second) = naive(&s.scores, s.k, &s.sigma, dims, alpha, &x);
-            assert!((fast.y - y).abs() <= 1e-12, "dims {dims} alpha {alpha}: Y {} vs naive {y}", fast.y);
+            assert!(
+                (fast.y - y).abs() <= 1e-12,
+                "dims {dims} alpha {alpha}: Y {} vs naive {y}",
+                fast.y
+            );
             if y - second > 1e-9 {
                 assert_eq!(fast.sample, j, "dims {dims} alpha {alpha}: winner");
             }

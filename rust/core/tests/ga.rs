@@ -44,7 +44,10 @@ fn accepted_individuals_pass_selection_and_are_distinct() {
             let e = g.rules().evaluate(x).unwrap();
             assert!(e.y >= threshold, "individual {i}: Y {} < {threshold}", e.y);
             assert_eq!((e.y, e.sample), (set.y[i], set.sample[i]), "stored evaluation of {i}");
-            assert!(seen.insert(x.iter().map(|v| v.to_bits()).collect::<Vec<_>>()), "duplicate {i}");
+            assert!(
+                seen.insert(x.iter().map(|v| v.to_bits()).collect::<Vec<_>>()),
+                "duplicate {i}"
+            );
             for j in 0..g.rules().sample_count() {
                 assert_ne!(x, g.rules().centre(j), "individual {i} is sample {j}");
             }
@@ -61,13 +64,20 @@ fn accepted_individuals_pass_selection_and_are_distinct() {
 #[test]
 fn same_seed_same_individuals_other_seed_others() {
     for v in [GROUPED, LITERAL] {
-        let (a, b, c) = (run_with(params(3000, 9, 0.01, v)), run_with(params(3000, 9, 0.01, v)), run_with(params(3000, 10, 0.01, v)));
+        let (a, b, c) = (
+            run_with(params(3000, 9, 0.01, v)),
+            run_with(params(3000, 9, 0.01, v)),
+            run_with(params(3000, 10, 0.01, v)),
+        );
         assert_eq!(a.set().scores, b.set().scores);
         assert_eq!(a.set().sample, b.set().sample);
         assert_ne!(a.set().scores, c.set().scores);
     }
     // The variants are different algorithms, not relabelled ones.
-    assert_ne!(run_with(params(3000, 9, 0.01, GROUPED)).set().scores, run_with(params(3000, 9, 0.01, LITERAL)).set().scores);
+    assert_ne!(
+        run_with(params(3000, 9, 0.01, GROUPED)).set().scores,
+        run_with(params(3000, 9, 0.01, LITERAL)).set().scores
+    );
 }
 
 #[test]
@@ -75,7 +85,9 @@ fn stepping_in_batches_gives_the_same_run() {
     for v in [GROUPED, LITERAL] {
         let whole = run_with(params(5000, 4, 0.01, v));
         let s = support::cmu_sized(7);
-        let mut g = Generator::new(&s.scores, s.m, s.k, &s.sigma, &s.is_run, params(5000, 4, 0.01, v)).unwrap();
+        let mut g =
+            Generator::new(&s.scores, s.m, s.k, &s.sigma, &s.is_run, params(5000, 4, 0.01, v))
+                .unwrap();
         let mut steps = 0;
         while !g.step(100).unwrap() {
             steps += 1;
@@ -110,7 +122,10 @@ fn grouped_individuals_copy_no_sample_genes() {
             let (exact, dist) = naive_closeness(g, 0.0);
             let (near, _) = naive_closeness(g, 0.05);
             println!("{name} {target}: copy share {exact:.4} (within 0.05 sigma {near:.4}), distance to winner {dist:.3}, spread {:.3}", r.mean_pairwise_distance);
-            assert!((r.copy_share - exact).abs() < 1e-12 && (r.mean_distance_to_winner - dist).abs() < 1e-9 * dist);
+            assert!(
+                (r.copy_share - exact).abs() < 1e-12
+                    && (r.mean_distance_to_winner - dist).abs() < 1e-9 * dist
+            );
             assert_eq!(closeness(g.rules(), g.set(), 0.05).share, near);
         }
         let (rg, rl) = (grouped.report(0.0), literal.report(0.0));
@@ -118,8 +133,16 @@ fn grouped_individuals_copy_no_sample_genes() {
         // A uniform gene within +- 0.4 sigma lands within 0.05 sigma one time in 8.
         assert!(naive_closeness(&grouped, 0.05).0 < 0.2);
         // The literal variant breeds the samples themselves: many genes are copies.
-        assert!(rl.copy_share > 10.0 * rg.copy_share.max(1e-3), "literal copy share {}", rl.copy_share);
-        assert!(rg.mean_distance_to_winner > 0.5, "grouped distance {}", rg.mean_distance_to_winner);
+        assert!(
+            rl.copy_share > 10.0 * rg.copy_share.max(1e-3),
+            "literal copy share {}",
+            rl.copy_share
+        );
+        assert!(
+            rg.mean_distance_to_winner > 0.5,
+            "grouped distance {}",
+            rg.mean_distance_to_winner
+        );
     }
 }
 
@@ -138,9 +161,13 @@ fn literal_initial_draws_rarely_survive() {
         })
         .count();
     println!("literal eq. 12 draws passing eq. 13: {hits} of {n} ({:.2e})", hits as f64 / n as f64);
-    assert!((hits as f64) < 0.01 * n as f64, "{hits} of {n}: the literal reading is not as hard as claimed");
+    assert!(
+        (hits as f64) < 0.01 * n as f64,
+        "{hits} of {n}: the literal reading is not as hard as claimed"
+    );
     // The GA itself counts its generation-0 survivors the same way.
-    let mut ga = Ga::new(rules, GaParams { init: Init::Samples, ..GaParams::new(100, 1) }, None).unwrap();
+    let mut ga =
+        Ga::new(rules, GaParams { init: Init::Samples, ..GaParams::new(100, 1) }, None).unwrap();
     ga.step(1);
     assert!(ga.initial_survivors < 20, "{}", ga.initial_survivors);
 }
@@ -159,13 +186,17 @@ fn refuses_bad_parameters() {
         (Params { reach: 1.5, ..Default::default() }, "(0, 1]"),
     ];
     for (p, word) in bad {
-        let e = Generator::new(&s.scores, s.m, s.k, &s.sigma, &s.is_run, p).err().expect("refused").to_string();
+        let e = Generator::new(&s.scores, s.m, s.k, &s.sigma, &s.is_run, p)
+            .err()
+            .expect("refused")
+            .to_string();
         assert!(e.contains(word), "{e}");
     }
     let e = Params::from_json(r#"{"target": 5, "colour": 1}"#).unwrap_err().to_string();
     assert!(e.contains("colour"), "{e}");
     let e = Params::from_json(r#"{"init": "copies"}"#).unwrap_err().to_string();
     assert!(e.contains("copies") && e.contains("grouped"), "{e}");
-    let p = Params::from_json(r#"{"init": "samples", "mutation": "uniform", "reach": 0.5}"#).unwrap();
+    let p =
+        Params::from_json(r#"{"init": "samples", "mutation": "uniform", "reach": 0.5}"#).unwrap();
     assert_eq!((p.init, p.mutation, p.reach), (Init::Samples, Mutation::Uniform, 0.5));
 }

@@ -61,9 +61,18 @@ fn scores_at_5_sigma_measure_worse() {
     let own = measured(&model, 0, |_, a, _| a);
     let pushed = measured(&model, 5, |i, _, s| if i % 2 == 0 { 5.0 * s } else { -5.0 * s });
     report("5 sigma", &pushed);
-    assert!(mean_of(&pushed, |m| m.out_of_range_frames as f64) > mean_of(&own, |m| m.out_of_range_frames as f64) + 5.0);
-    assert!(worst_of(&pushed, |m| m.penetration_cm) > worst_of(&own, |m| m.penetration_cm), "penetration grows");
-    assert!(mean_of(&pushed, |m| m.loop_jump_cm) > mean_of(&own, |m| m.loop_jump_cm), "the loop seam grows");
+    assert!(
+        mean_of(&pushed, |m| m.out_of_range_frames as f64)
+            > mean_of(&own, |m| m.out_of_range_frames as f64) + 5.0
+    );
+    assert!(
+        worst_of(&pushed, |m| m.penetration_cm) > worst_of(&own, |m| m.penetration_cm),
+        "penetration grows"
+    );
+    assert!(
+        mean_of(&pushed, |m| m.loop_jump_cm) > mean_of(&own, |m| m.loop_jump_cm),
+        "the loop seam grows"
+    );
 }
 
 #[test]

@@ -26,11 +26,19 @@ fn committed_model_round_trips_byte_for_byte_and_fits_in_3_mb() {
     assert_eq!(model.feature_len(), 4611);
     assert!(model.samples().iter().any(|s| s.label == Label::Run));
     assert!(model.samples().iter().any(|s| s.label == Label::Walk));
-    assert!(model.sigma().windows(2).all(|s| s[0] >= s[1] * 0.999), "sigma follows the eigenvalue order");
+    assert!(
+        model.sigma().windows(2).all(|s| s[0] >= s[1] * 0.999),
+        "sigma follows the eigenvalue order"
+    );
     let json = serde_json::to_value(model.summary()).unwrap();
     assert_eq!(json["scores"].as_array().unwrap().len(), m);
     assert_eq!(json["samples"][0]["label"].as_str().map(|l| l == "walk" || l == "run"), Some(true));
-    let ratio: f64 = json["explained_variance_ratio"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).sum();
+    let ratio: f64 = json["explained_variance_ratio"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .sum();
     assert!((ratio - 1.0).abs() < 1e-6);
 }
 
@@ -74,7 +82,8 @@ fn damaged_files_are_refused_with_a_model_error() {
     assert!(swap("\"name\":\"LeftLeg\"", "\"name\":\"LeftKnee\"").contains("canonical"));
     assert!(swap("\"label\":\"walk\"", "\"label\":\"hop\"").contains("header JSON"));
     assert!(swap("{\"format\"", "[{\"format\"").contains("header JSON"));
-    assert!(swap("\"name\":\"sigma\",\"shape\":[", "\"name\":\"sigma\",\"shape\":[],\"was\":[").contains("components"));
+    assert!(swap("\"name\":\"sigma\",\"shape\":[", "\"name\":\"sigma\",\"shape\":[],\"was\":[")
+        .contains("components"));
     let m = committed().1.sample_count();
     let rows = |n: usize| format!("\"name\":\"scores\",\"shape\":[{n}");
     assert!(swap(&rows(m), &rows(m + 1)).contains("arrays"));

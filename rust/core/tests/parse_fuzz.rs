@@ -14,9 +14,8 @@ const CMU: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/cmu
 const FIXTURES: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../tests/fixtures");
 const MUTANTS_PER_FORMAT: usize = 2000;
 
-const GARBAGE: [&str; 10] = [
-    "nan", "NaN", "inf", "-inf", "1e400", "-1e400", "x", "1.2.3", "--5", "{",
-];
+const GARBAGE: [&str; 10] =
+    ["nan", "NaN", "inf", "-inf", "1e400", "-1e400", "x", "1.2.3", "--5", "{"];
 
 fn mutate(text: &str, rng: &mut ChaCha8Rng) -> String {
     let mut lines: Vec<String> = text.lines().map(String::from).collect();
@@ -44,9 +43,8 @@ fn mutate(text: &str, rng: &mut ChaCha8Rng) -> String {
             4 => {
                 let mut words: Vec<String> =
                     lines[n].split_whitespace().map(String::from).collect();
-                let numeric: Vec<usize> = (0..words.len())
-                    .filter(|&i| words[i].parse::<f64>().is_ok())
-                    .collect();
+                let numeric: Vec<usize> =
+                    (0..words.len()).filter(|&i| words[i].parse::<f64>().is_ok()).collect();
                 if let Some(&i) = numeric.choose(rng) {
                     words[i] = GARBAGE.choose(rng).unwrap().to_string();
                     lines[n] = words.join(" ");
@@ -177,14 +175,7 @@ fn fuzz(name: &str, inputs: &Inputs, seed: u64) {
     }
     println!("{name}: {MUTANTS_PER_FORMAT} mutants per format; rejected with a located message: bvh {bvh_errors}, asf {asf_errors}, amc {amc_errors}");
     // Most mutations break something; a fuzzer that never trips the readers is not fuzzing.
-    for (what, n) in [
-        ("bvh", bvh_errors),
-        ("asf", asf_errors),
-        ("amc", amc_errors),
-    ] {
-        assert!(
-            n > MUTANTS_PER_FORMAT / 4,
-            "{what}: only {n} mutants rejected"
-        );
+    for (what, n) in [("bvh", bvh_errors), ("asf", asf_errors), ("amc", amc_errors)] {
+        assert!(n > MUTANTS_PER_FORMAT / 4, "{what}: only {n} mutants rejected");
     }
 }

@@ -8,11 +8,17 @@ use rand_chacha::ChaCha8Rng;
 /// m samples of d values with a few strong directions plus noise, and positive weights.
 fn synthetic(m: usize, d: usize, seed: u64) -> (Vec<Vec<f64>>, Vec<f64>) {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let basis: Vec<Vec<f64>> = (0..4).map(|_| (0..d).map(|_| rng.gen_range(-1.0..1.0)).collect()).collect();
+    let basis: Vec<Vec<f64>> =
+        (0..4).map(|_| (0..d).map(|_| rng.gen_range(-1.0..1.0)).collect()).collect();
     let samples = (0..m)
         .map(|_| {
             let a: Vec<f64> = (0..4).map(|i| rng.gen_range(-1.0..1.0) * (4 - i) as f64).collect();
-            (0..d).map(|k| 0.5 + (0..4).map(|i| a[i] * basis[i][k]).sum::<f64>() + rng.gen_range(-0.05..0.05)).collect()
+            (0..d)
+                .map(|k| {
+                    0.5 + (0..4).map(|i| a[i] * basis[i][k]).sum::<f64>()
+                        + rng.gen_range(-0.05..0.05)
+                })
+                .collect()
         })
         .collect();
     let weights = (0..d).map(|k| if k % 7 == 0 { 3.0 } else { 1.0 }).collect();
@@ -69,7 +75,10 @@ fn explained_variance_sums_to_one_and_sigma_is_the_score_spread() {
         let mean = col.iter().sum::<f64>() / m as f64;
         let var = col.iter().map(|a| (a - mean).powi(2)).sum::<f64>() / (m - 1) as f64;
         assert!(mean.abs() < 1e-9);
-        assert!((p.sigma[i] - var.sqrt()).abs() < 1e-9 && (p.eigenvalues[i] - var).abs() < 1e-9 * var.max(1.0));
+        assert!(
+            (p.sigma[i] - var.sqrt()).abs() < 1e-9
+                && (p.eigenvalues[i] - var).abs() < 1e-9 * var.max(1.0)
+        );
     }
 }
 
@@ -82,7 +91,12 @@ fn signs_are_deterministic_and_independent_of_sample_order() {
     reversed.reverse();
     let q = fit(&reversed, &w).unwrap();
     for i in 0..4 {
-        let diff = p.component(i).iter().zip(q.component(i)).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+        let diff = p
+            .component(i)
+            .iter()
+            .zip(q.component(i))
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
         assert!(diff < 1e-6, "component {i} changed by {diff} when the samples were reordered");
     }
 }

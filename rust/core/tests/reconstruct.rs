@@ -2,7 +2,9 @@
 
 use eigengait_core::bvh;
 use eigengait_core::model::Model;
-use eigengait_core::reconstruct::{error_from_mean, features, motion, sample_from_mean, to_source, Mode};
+use eigengait_core::reconstruct::{
+    error_from_mean, features, motion, sample_from_mean, to_source, Mode,
+};
 
 mod model_support;
 
@@ -56,10 +58,22 @@ fn bad_arguments_are_refused_with_their_range() {
     let m = model();
     let (n, k) = (m.sample_count(), m.component_count());
     let too_many = vec![0.0; k + 1];
-    assert!(features(&m, &too_many, Some(0), Mode::Sample).unwrap_err().to_string().contains(&format!("at most {k}")));
-    assert!(features(&m, &[f64::NAN], Some(0), Mode::Sample).unwrap_err().to_string().contains("not finite"));
-    assert!(features(&m, &[], Some(n), Mode::Sample).unwrap_err().to_string().contains(&format!("0..{n}")));
-    assert!(features(&m, &[], None, Mode::Sample).unwrap_err().to_string().contains("needs a sample"));
+    assert!(features(&m, &too_many, Some(0), Mode::Sample)
+        .unwrap_err()
+        .to_string()
+        .contains(&format!("at most {k}")));
+    assert!(features(&m, &[f64::NAN], Some(0), Mode::Sample)
+        .unwrap_err()
+        .to_string()
+        .contains("not finite"));
+    assert!(features(&m, &[], Some(n), Mode::Sample)
+        .unwrap_err()
+        .to_string()
+        .contains(&format!("0..{n}")));
+    assert!(features(&m, &[], None, Mode::Sample)
+        .unwrap_err()
+        .to_string()
+        .contains("needs a sample"));
     assert!(sample_from_mean(&m, 0, k + 1).unwrap_err().to_string().contains("components"));
     assert!(motion(&m, &m.mean, 0).unwrap_err().to_string().contains("cycles"));
 }

@@ -2,9 +2,9 @@
 //! rule's membership falling as 1 - k / alpha) and the walk-run blend (acceptance measured
 //! per b, every kept individual judged by the unchanged evaluation).
 
+mod model_support;
 #[path = "sampler_support/mod.rs"]
 mod support;
-mod model_support;
 
 use eigengait_core::sampler::{Generator, Method, Params, SigmaFrom};
 
@@ -19,7 +19,14 @@ fn generate(p: Params) -> Generator {
 fn sigma_moves_one_component_by_k_sigma() {
     let s = support::cmu_sized(7);
     for k in [0.0, 1.0, 2.5, 5.0] {
-        let p = Params { method: Method::Sigma, sigma_k: k, sigma_from: SigmaFrom::Samples, sigma_components: vec![0, 3], target: 1_000_000, ..Default::default() };
+        let p = Params {
+            method: Method::Sigma,
+            sigma_k: k,
+            sigma_from: SigmaFrom::Samples,
+            sigma_components: vec![0, 3],
+            target: 1_000_000,
+            ..Default::default()
+        };
         let g = generate(p);
         let set = g.set();
         assert_eq!(set.len(), s.m * 2 * 2);
@@ -39,7 +46,8 @@ fn sigma_moves_one_component_by_k_sigma() {
     }
     let mean = generate(Params { method: Method::Sigma, sigma_k: 3.0, ..Default::default() });
     assert_eq!(mean.set().len(), 40);
-    let capped = generate(Params { method: Method::Sigma, sigma_k: 3.0, target: 7, ..Default::default() });
+    let capped =
+        generate(Params { method: Method::Sigma, sigma_k: 3.0, target: 7, ..Default::default() });
     assert_eq!(capped.set().len(), 7);
 }
 
@@ -48,10 +56,16 @@ fn sigma_refuses_bad_parameters() {
     let s = support::cmu_sized(7);
     for (p, word) in [
         (Params { method: Method::Sigma, sigma_k: 5.5, ..Default::default() }, "[0, 5]"),
-        (Params { method: Method::Sigma, sigma_components: vec![20], ..Default::default() }, "0..20"),
+        (
+            Params { method: Method::Sigma, sigma_components: vec![20], ..Default::default() },
+            "0..20",
+        ),
         (Params { method: Method::Direct, blend: Some(1.5), ..Default::default() }, "[0, 1]"),
     ] {
-        let e = Generator::new(&s.scores, s.m, s.k, &s.sigma, &s.is_run, p).err().expect("refused").to_string();
+        let e = Generator::new(&s.scores, s.m, s.k, &s.sigma, &s.is_run, p)
+            .err()
+            .expect("refused")
+            .to_string();
         assert!(e.contains(word), "{e}");
     }
 }
@@ -61,12 +75,20 @@ fn blend_keeps_only_natural_individuals_and_reports_acceptance() {
     let s = support::cmu_sized(7);
     let mut rates = vec![];
     for b in [0.0, 0.25, 0.5, 0.75, 1.0] {
-        let g = generate(Params { method: Method::Direct, blend: Some(b), target: 500, ..Default::default() });
+        let g = generate(Params {
+            method: Method::Direct,
+            blend: Some(b),
+            target: 500,
+            ..Default::default()
+        });
         for i in 0..g.set().len() {
             assert!(g.rules().evaluate(g.set().row(i)).unwrap().y >= 0.01);
         }
         let r = g.report(0.0);
-        println!("blend b {b}: acceptance {:.4} ({} of {})", r.acceptance_rate, r.accepted, r.evaluations);
+        println!(
+            "blend b {b}: acceptance {:.4} ({} of {})",
+            r.acceptance_rate, r.accepted, r.evaluations
+        );
         rates.push(r.acceptance_rate);
         let runs = (0..g.set().len()).filter(|&i| s.is_run[g.set().sample[i].unwrap()]).count();
         // At the ends the winners are of the blend's own kind.
@@ -79,20 +101,45 @@ fn blend_keeps_only_natural_individuals_and_reports_acceptance() {
     }
     // The middle is the hardest place to be natural.
     assert!(rates[2] < rates[0] && rates[2] < rates[4], "{rates:?}");
-    let ga = generate(Params { method: Method::Ga, blend: Some(0.25), target: 2000, ..Default::default() });
+    let ga = generate(Params {
+        method: Method::Ga,
+        blend: Some(0.25),
+        target: 2000,
+        ..Default::default()
+    });
     assert_eq!(ga.set().len(), 2000);
 }
 
 #[test]
 fn an_unreachable_threshold_gives_up_with_a_message_instead_of_running_for_ever() {
     let s = support::cmu_sized(7);
-    let p = Params { method: Method::Ga, target: 40, threshold: 0.99, max_evaluations: Some(200_000), ..Default::default() };
+    let p = Params {
+        method: Method::Ga,
+        target: 40,
+        threshold: 0.99,
+        max_evaluations: Some(200_000),
+        ..Default::default()
+    };
     let mut g = Generator::new(&s.scores, s.m, s.k, &s.sigma, &s.is_run, p).unwrap();
     let e = g.run().unwrap_err().to_string();
-    assert!(e.contains("gave up") && e.contains("threshold 0.99") && e.contains("max_evaluations 200000"), "{e}");
-    assert!(g.evaluations() >= 200_000 && g.evaluations() < 200_000 + (1 << 16) + 1024, "{}", g.evaluations());
+    assert!(
+        e.contains("gave up")
+            && e.contains("threshold 0.99")
+            && e.contains("max_evaluations 200000"),
+        "{e}"
+    );
+    assert!(
+        g.evaluations() >= 200_000 && g.evaluations() < 200_000 + (1 << 16) + 1024,
+        "{}",
+        g.evaluations()
+    );
     // The default threshold finishes well inside the same budget.
-    let p = Params { method: Method::Ga, target: 40, max_evaluations: Some(200_000), ..Default::default() };
+    let p = Params {
+        method: Method::Ga,
+        target: 40,
+        max_evaluations: Some(200_000),
+        ..Default::default()
+    };
     let mut g = Generator::new(&s.scores, s.m, s.k, &s.sigma, &s.is_run, p).unwrap();
     g.run().unwrap();
     assert_eq!(g.set().len(), 40);
@@ -103,15 +150,27 @@ fn from_model_runs_on_the_model_scores_sigma_and_labels() {
     let model = model_support::committed().1;
     let (m, k) = (model.sample_count(), model.component_count());
     // A blend, so that the walk/run labels matter as much as the scores and sigma.
-    let p = Params { method: Method::Direct, blend: Some(0.3), target: 300, seed: 5, ..Default::default() };
+    let p = Params {
+        method: Method::Direct,
+        blend: Some(0.3),
+        target: 300,
+        seed: 5,
+        ..Default::default()
+    };
     let mut a = Generator::from_model(&model, p.clone()).unwrap();
     let mut b = Generator::new(model.scores(), m, k, model.sigma(), &model.is_run(), p).unwrap();
     a.run().unwrap();
     b.run().unwrap();
     assert_eq!(a.set().len(), 300);
-    assert_eq!((&a.set().scores, &a.set().y, &a.set().sample), (&b.set().scores, &b.set().y, &b.set().sample));
+    assert_eq!(
+        (&a.set().scores, &a.set().y, &a.set().sample),
+        (&b.set().scores, &b.set().y, &b.set().sample)
+    );
     let runs = a.set().sample.iter().filter(|s| model.is_run()[s.unwrap()]).count();
     assert!(runs > 0 && runs < 300, "a blend of 0.3 keeps walks and runs ({runs} runs)");
-    let e = Generator::from_model(&model, Params { dims: k + 1, ..Default::default() }).err().expect("refused").to_string();
+    let e = Generator::from_model(&model, Params { dims: k + 1, ..Default::default() })
+        .err()
+        .expect("refused")
+        .to_string();
     assert!(e.contains("dims"), "{e}");
 }

@@ -60,10 +60,20 @@ fn source_with_hip_joint(hip_rotation_deg: f64) -> eigengait_core::motion::Sourc
     for (name, parent) in JOINTS {
         let mut parent = parent.and_then(|p| find(&joints, JOINTS[p].0));
         if name == "LeftUpLeg" {
-            joints.push(SourceJoint { name: "LHipJoint".into(), parent, offset: DVec3::ZERO, end_site: None });
+            joints.push(SourceJoint {
+                name: "LHipJoint".into(),
+                parent,
+                offset: DVec3::ZERO,
+                end_site: None,
+            });
             parent = Some(joints.len() - 1);
         }
-        joints.push(SourceJoint { name: name.into(), parent, offset: DVec3::new(0.0, -1.0, 0.5), end_site: None });
+        joints.push(SourceJoint {
+            name: name.into(),
+            parent,
+            offset: DVec3::new(0.0, -1.0, 0.5),
+            end_site: None,
+        });
     }
     let hip = find(&joints, "LHipJoint").unwrap();
     let frames = (0..3)
@@ -85,8 +95,14 @@ fn a_rotating_hip_joint_cannot_be_folded_and_says_where() {
     assert_eq!(ok.skeleton.joints[1].parent, 0);
     assert_eq!(ok.skeleton.joints[1].offset, [0.0, -1.0, 0.5]);
     let err = retarget(&source_with_hip_joint(2.0), 1.0).unwrap_err().to_string();
-    assert!(err.contains("synthetic.bvh: motion frame 2: LHipJoint rotates by 2.0000 degrees"), "{err}");
+    assert!(
+        err.contains("synthetic.bvh: motion frame 2: LHipJoint rotates by 2.0000 degrees"),
+        "{err}"
+    );
     let mut missing = source_with_hip_joint(0.0);
     missing.joints.iter_mut().find(|j| j.name == "Neck1").unwrap().name = "Neck2".into();
-    assert!(retarget(&missing, 1.0).unwrap_err().to_string().contains("joint Neck1 of the canonical skeleton is missing"));
+    assert!(retarget(&missing, 1.0)
+        .unwrap_err()
+        .to_string()
+        .contains("joint Neck1 of the canonical skeleton is missing"));
 }

@@ -48,8 +48,14 @@ fn both_formats_give_the_same_canonical_rotations() {
         let mut trial_worst = 0.0f64;
         for f in 0..n {
             let (pa, pb) = (&a.frames[f], &b.frames[f + off]);
-            assert!((pa.root_position - pb.root_position).length() < 1e-3, "{} frame {f}: roots differ", t.source);
-            for (worst, (qa, qb)) in per_joint.iter_mut().zip(pa.rotations.iter().zip(&pb.rotations)) {
+            assert!(
+                (pa.root_position - pb.root_position).length() < 1e-3,
+                "{} frame {f}: roots differ",
+                t.source
+            );
+            for (worst, (qa, qb)) in
+                per_joint.iter_mut().zip(pa.rotations.iter().zip(&pb.rotations))
+            {
                 let d = qa.angle_between(*qb).to_degrees();
                 *worst = worst.max(d);
                 trial_worst = trial_worst.max(d);
@@ -64,8 +70,12 @@ fn both_formats_give_the_same_canonical_rotations() {
         eprintln!("SKIPPED: no trial in both formats");
         return;
     }
-    let table: Vec<String> = (0..JOINT_COUNT).map(|j| format!("{} {:.3}", JOINTS[j].0, per_joint[j])).collect();
-    eprintln!("cross-format, {pairs} trials, worst canonical rotation difference per joint (degrees): {}", table.join(", "));
+    let table: Vec<String> =
+        (0..JOINT_COUNT).map(|j| format!("{} {:.3}", JOINTS[j].0, per_joint[j])).collect();
+    eprintln!(
+        "cross-format, {pairs} trials, worst canonical rotation difference per joint (degrees): {}",
+        table.join(", ")
+    );
     eprintln!("worst trial: {} {:.2e} degrees", worst_trial.0, worst_trial.1);
     let agreed = (0..JOINT_COUNT).filter(|&j| per_joint[j] < 0.5).count();
     assert!(agreed == JOINT_COUNT, "joints over 0.5 degrees: {}", table.join(", "));

@@ -10,11 +10,15 @@ use eigengait_core::{Error, Result};
 pub fn evaluate(model: &Model, scores: &[f64], alpha: f64, dims: usize) -> Result<Vec<f64>> {
     let rules = Rules::from_model(model, dims, alpha)?;
     if !scores.len().is_multiple_of(dims) {
-        return Err(Error::param("scores", format!("length {} is not a multiple of dims = {dims}", scores.len())));
+        return Err(Error::param(
+            "scores",
+            format!("length {} is not a multiple of dims = {dims}", scores.len()),
+        ));
     }
     let mut out = Vec::with_capacity(scores.len() / dims * 2);
     for (n, x) in scores.chunks_exact(dims).enumerate() {
-        let e = rules.evaluate(x).map_err(|e| Error::param("scores", format!("vector {n}: {e}")))?;
+        let e =
+            rules.evaluate(x).map_err(|e| Error::param("scores", format!("vector {n}: {e}")))?;
         out.push(e.y);
         out.push(e.sample.map_or(-1.0, |j| j as f64));
     }
@@ -26,13 +30,23 @@ pub fn mode(model: &Model, sample: i32, mode: &str) -> Result<(Option<usize>, Mo
     let mode = match mode {
         "sample" => Mode::Sample,
         "mean" => Mode::Mean,
-        other => return Err(Error::param("mode", format!("must be \"sample\" or \"mean\" (got \"{other}\")"))),
+        other => {
+            return Err(Error::param(
+                "mode",
+                format!("must be \"sample\" or \"mean\" (got \"{other}\")"),
+            ))
+        }
     };
     let m = model.sample_count();
     let sample = match (mode, usize::try_from(sample)) {
         (_, Ok(j)) if j < m => Some(j),
         (Mode::Mean, _) => None,
-        _ => return Err(Error::param("sample", format!("must be in 0..{m} in mode \"sample\" (got {sample})"))),
+        _ => {
+            return Err(Error::param(
+                "sample",
+                format!("must be in 0..{m} in mode \"sample\" (got {sample})"),
+            ))
+        }
     };
     Ok((sample, mode))
 }

@@ -16,7 +16,9 @@ pub struct Generator {
 fn now() -> f64 {
     let performance = js_sys::Reflect::get(&js_sys::global(), &"performance".into()).ok();
     if let Some(p) = performance.filter(|p| p.is_object()) {
-        if let Ok(f) = js_sys::Reflect::get(&p, &"now".into()).and_then(|f| f.dyn_into::<js_sys::Function>()) {
+        if let Ok(f) =
+            js_sys::Reflect::get(&p, &"now".into()).and_then(|f| f.dyn_into::<js_sys::Function>())
+        {
             if let Some(ms) = f.call0(&p).ok().and_then(|v| v.as_f64()) {
                 return ms / 1000.0;
             }

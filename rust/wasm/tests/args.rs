@@ -21,7 +21,8 @@ fn model() -> Option<Model> {
 fn evaluate_interleaves_y_and_winner() {
     let Some(model) = model() else { return };
     let rules = Rules::from_model(&model, 20, 2.0).unwrap();
-    let mut xs: Vec<f64> = (0..5).flat_map(|j| model.sample_scores(j * 3)[..20].iter().map(|a| a * 1.01)).collect();
+    let mut xs: Vec<f64> =
+        (0..5).flat_map(|j| model.sample_scores(j * 3)[..20].iter().map(|a| a * 1.01)).collect();
     xs.extend([1e6; 20]);
     let out = args::evaluate(&model, &xs, 2.0, 20).unwrap();
     assert_eq!(out.len(), 12);
@@ -45,7 +46,9 @@ fn mode_and_sample_are_checked() {
     let m = model.sample_count() as i32;
     assert_eq!(args::mode(&model, 3, "sample").unwrap(), (Some(3), Mode::Sample));
     assert_eq!(args::mode(&model, -1, "mean").unwrap(), (None, Mode::Mean));
-    for (s, mode, word) in [(-1, "sample", "sample"), (m, "sample", "sample"), (0, "median", "mode")] {
+    for (s, mode, word) in
+        [(-1, "sample", "sample"), (m, "sample", "sample"), (0, "median", "mode")]
+    {
         let e = args::mode(&model, s, mode).unwrap_err().to_string();
         assert!(e.contains(word), "{e}");
     }

@@ -26,8 +26,9 @@ pub fn run(model: &Path, alpha: f64, dims: usize) -> CmdResult {
         if line.trim().is_empty() {
             continue;
         }
-        let x: Vec<f64> = serde_json::from_str(&line)
-            .map_err(|e| format!("stdin line {}: expected a JSON array of {dims} numbers: {e}", n + 1))?;
+        let x: Vec<f64> = serde_json::from_str(&line).map_err(|e| {
+            format!("stdin line {}: expected a JSON array of {dims} numbers: {e}", n + 1)
+        })?;
         let e = rules.evaluate(&x).map_err(|e| format!("stdin line {}: {e}", n + 1))?;
         writeln!(out, "{}", serde_json::json!({ "y": e.y, "sample": e.sample }))?;
     }

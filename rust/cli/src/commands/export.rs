@@ -12,18 +12,21 @@ use std::path::Path;
 
 pub fn run(model: &Path, set: &Path, index: usize, out: &Path) -> CmdResult {
     let text = std::fs::read_to_string(set).map_err(|e| format!("{}: {e}", set.display()))?;
-    let set_file: SetFile = serde_json::from_str(&text).map_err(|e| format!("{}: not a set file: {e}", set.display()))?;
+    let set_file: SetFile = serde_json::from_str(&text)
+        .map_err(|e| format!("{}: not a set file: {e}", set.display()))?;
     let n = set_file.individuals.len();
-    let ind = set_file
-        .individuals
-        .get(index)
-        .ok_or_else(|| format!("parameter index: must be in 0..{n} for {} (got {index})", set.display()))?;
+    let ind = set_file.individuals.get(index).ok_or_else(|| {
+        format!("parameter index: must be in 0..{n} for {} (got {index})", set.display())
+    })?;
     let model = load_model(model)?;
     let mode = if ind.sample.is_some() { Mode::Sample } else { Mode::Mean };
     let x = reconstruct::features(&model, &ind.scores, ind.sample, mode)
         .map_err(|e| format!("{} individual {index}: {e}", set.display()))?;
     let motion = reconstruct::motion(&model, &x, 1)?;
-    let bvh = eigengait_core::bvh::write(&reconstruct::to_source(&motion, &format!("eigengait individual {index}")));
+    let bvh = eigengait_core::bvh::write(&reconstruct::to_source(
+        &motion,
+        &format!("eigengait individual {index}"),
+    ));
     std::fs::write(out, bvh).map_err(|e| format!("{}: {e}", out.display()))?;
     Ok(())
 }

@@ -7,11 +7,13 @@
 use super::evaluate::load_model;
 use super::CmdResult;
 use eigengait_core::fuzzy::{DEFAULT_ALPHA, DEFAULT_DIMS};
-use eigengait_core::ga::{Init, Mutation, DEFAULT_POPULATION, DEFAULT_REACH, DEFAULT_RHO, DEFAULT_THRESHOLD};
+use eigengait_core::ga::{
+    Init, Mutation, DEFAULT_POPULATION, DEFAULT_REACH, DEFAULT_RHO, DEFAULT_THRESHOLD,
+};
 use eigengait_core::sampler::{Generator, Method, Params, SigmaFrom};
 use serde::{Deserialize, Serialize};
-use std::path::PathBuf;
 use std::io::Write;
+use std::path::PathBuf;
 use std::time::Instant;
 
 #[derive(clap::Args)]
@@ -96,7 +98,17 @@ impl RuleArgs {
             MutationArg::Local => Mutation::Local,
             MutationArg::Uniform => Mutation::Uniform,
         };
-        Params { seed: self.seed, alpha: self.alpha, threshold: self.threshold, dims: self.dims, init, mutation, reach: self.reach, max_evaluations: self.max_evaluations, ..Params::default() }
+        Params {
+            seed: self.seed,
+            alpha: self.alpha,
+            threshold: self.threshold,
+            dims: self.dims,
+            init,
+            mutation,
+            reach: self.reach,
+            max_evaluations: self.max_evaluations,
+            ..Params::default()
+        }
     }
 }
 
@@ -157,9 +169,17 @@ pub fn set_file(g: &Generator) -> SetFile {
     let p = g.params();
     let set = g.set();
     SetFile {
-        params: SetParams { alpha: p.alpha, threshold: p.threshold, dims: p.dims, method: p.method.name().into(), blend: p.blend },
+        params: SetParams {
+            alpha: p.alpha,
+            threshold: p.threshold,
+            dims: p.dims,
+            method: p.method.name().into(),
+            blend: p.blend,
+        },
         seed: p.seed,
-        individuals: (0..set.len()).map(|i| Individual { scores: set.row(i).to_vec(), y: set.y[i], sample: set.sample[i] }).collect(),
+        individuals: (0..set.len())
+            .map(|i| Individual { scores: set.row(i).to_vec(), y: set.y[i], sample: set.sample[i] })
+            .collect(),
     }
 }
 

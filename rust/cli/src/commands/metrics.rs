@@ -43,7 +43,10 @@ fn sampled(model: &Model, p: Params, count: usize) -> Result<Group, Box<dyn std:
     g.run()?;
     let set = g.set();
     let n = set.len();
-    Ok((0..count.min(n)).map(|c| c * n / count.min(n)).map(|i| (set.row(i).to_vec(), set.sample[i], set.y[i])).collect())
+    Ok((0..count.min(n))
+        .map(|c| c * n / count.min(n))
+        .map(|i| (set.row(i).to_vec(), set.sample[i], set.y[i]))
+        .collect())
 }
 
 /// Mean of every numeric field of the figures over a group (field names as `metrics` gives them).
@@ -52,7 +55,9 @@ fn measure(model: &Model, group: &Group) -> Result<Map<String, Value>, Box<dyn s
     for (scores, sample, _) in group {
         let mode = if sample.is_some() { Mode::Sample } else { Mode::Mean };
         let x = reconstruct::features(model, scores, *sample, mode)?;
-        let Value::Object(fields) = serde_json::to_value(eigengait_core::metrics::measure(model, &x)?)? else {
+        let Value::Object(fields) =
+            serde_json::to_value(eigengait_core::metrics::measure(model, &x)?)?
+        else {
             return Err("metrics: figures are not an object".into());
         };
         for (name, v) in fields.iter().filter_map(|(k, v)| v.as_f64().map(|v| (k, v))) {
@@ -77,15 +82,25 @@ pub fn run(args: MetricsArgs) -> CmdResult {
     let (m, k) = (model.sample_count(), model.component_count());
     let base = args.rules.params();
     let dims = base.dims;
-    let data: Group = (0..m).map(|j| (model.sample_scores(j)[..dims.min(k)].to_vec(), Some(j), 1.0)).collect();
+    let data: Group =
+        (0..m).map(|j| (model.sample_scores(j)[..dims.min(k)].to_vec(), Some(j), 1.0)).collect();
     let mut groups: Vec<(String, Group)> = vec![("data samples".into(), data)];
     for method in [Method::Ga, Method::Direct] {
         let p = Params { method, target: args.pool, ..base.clone() };
-        groups.push((format!("{} (Y >= {})", method.name(), base.threshold), sampled(&model, p, args.count)?));
+        groups.push((
+            format!("{} (Y >= {})", method.name(), base.threshold),
+            sampled(&model, p, args.count)?,
+        ));
     }
     for sk in 1..=5 {
         // Every sample, every component, both signs: m x dims x 2 individuals, all listed.
-        let p = Params { method: Method::Sigma, sigma_k: sk as f64, sigma_from: SigmaFrom::Samples, target: MAX_TARGET, ..base.clone() };
+        let p = Params {
+            method: Method::Sigma,
+            sigma_k: sk as f64,
+            sigma_from: SigmaFrom::Samples,
+            target: MAX_TARGET,
+            ..base.clone()
+        };
         groups.push((format!("sigma k = {sk}"), sampled(&model, p, args.count)?));
     }
     let mut rows = vec![];
@@ -95,7 +110,8 @@ pub fn run(args: MetricsArgs) -> CmdResult {
     // Written in one piece: a closed pipe is then an error message, not a panic.
     let mut text = String::new();
     if args.json {
-        let obj: Map<String, Value> = rows.into_iter().map(|(n, r)| (n, Value::Object(r))).collect();
+        let obj: Map<String, Value> =
+            rows.into_iter().map(|(n, r)| (n, Value::Object(r))).collect();
         writeln!(text, "{}", Value::Object(obj))?;
     } else {
         let cols: Vec<String> = rows[0].1.keys().cloned().collect();

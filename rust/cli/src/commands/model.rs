@@ -44,13 +44,20 @@ pub fn build(data: &Path, out: &Path, all: bool) -> CmdResult {
         model.sample_count() - walks,
         if all { "every clean cycle" } else { "one cycle" }
     );
-    let wrapped: Vec<&str> = model.samples().iter().filter(|s| s.wrapped).map(|s| s.source.as_str()).collect();
+    let wrapped: Vec<&str> =
+        model.samples().iter().filter(|s| s.wrapped).map(|s| s.source.as_str()).collect();
     if !wrapped.is_empty() {
         println!("cycles completed from one cycle earlier (clip too short): {}", wrapped.join(" "));
     }
-    let per: Vec<String> = by_subject(model).iter().map(|((s, l), n)| format!("{s} {l:?} {n}")).collect();
+    let per: Vec<String> =
+        by_subject(model).iter().map(|((s, l), n)| format!("{s} {l:?} {n}")).collect();
     println!("by subject: {} (the paper used 64 walk and 20 run CMU files)", per.join(", "));
-    println!("{} components; wrote {} ({} bytes)", model.component_count(), out.display(), bytes.len());
+    println!(
+        "{} components; wrote {} ({} bytes)",
+        model.component_count(),
+        out.display(),
+        bytes.len()
+    );
     Ok(())
 }
 
@@ -81,12 +88,18 @@ pub fn info(path: &Path, json: bool) -> CmdResult {
     for (i, r) in ratio.iter().enumerate() {
         cumulative += r;
         if [1, 5, 10, 20, 40].contains(&(i + 1)) || i + 1 == ratio.len() {
-            println!("  first {:>2} components: {:5.1}% of the variance", i + 1, 100.0 * cumulative);
+            println!(
+                "  first {:>2} components: {:5.1}% of the variance",
+                i + 1,
+                100.0 * cumulative
+            );
         }
     }
     let sigma: Vec<String> = model.sigma().iter().take(5).map(|s| format!("{s:.3}")).collect();
     println!("  sigma of components 1-5: {}", sigma.join(" "));
-    println!("  joint-position error of the samples rebuilt from the mean and their first K components:");
+    println!(
+        "  joint-position error of the samples rebuilt from the mean and their first K components:"
+    );
     let k = model.component_count();
     for n in [5, 10, 20, 40, k].into_iter().filter(|&n| n <= k) {
         let (mean, worst) = reconstruct::error_from_mean(&model, n)?;
@@ -103,6 +116,12 @@ pub fn reconstruct(path: &Path, sample: usize, components: Option<usize>, out: &
     let s = &model.samples()[sample];
     let source = reconstruct::to_source(&motion, &s.source);
     write_file(out, bvh::write(&source).as_bytes())?;
-    println!("sample {sample} ({}, {:?}) from {k} of {} components: wrote {} (metres)", s.source, s.label, model.component_count(), out.display());
+    println!(
+        "sample {sample} ({}, {:?}) from {k} of {} components: wrote {} (metres)",
+        s.source,
+        s.label,
+        model.component_count(),
+        out.display()
+    );
     Ok(())
 }

@@ -35,34 +35,19 @@ pub fn parse_amc(text: &str, file: &str, asf: &Asf) -> Result<Amc> {
     for (i, raw) in text.lines().enumerate() {
         let l = i + 1;
         last_line = l;
-        let words: Vec<&str> = raw
-            .split('#')
-            .next()
-            .unwrap_or("")
-            .split_whitespace()
-            .collect();
+        let words: Vec<&str> = raw.split('#').next().unwrap_or("").split_whitespace().collect();
         let Some(&first) = words.first() else {
             continue;
         };
         if let Some(keyword) = first.strip_prefix(':') {
             if !frames.is_empty() {
-                return Err(Error::parse(
-                    file,
-                    l,
-                    format!("`{first}` after the first frame"),
-                ));
+                return Err(Error::parse(file, l, format!("`{first}` after the first frame")));
             }
             match keyword.to_ascii_uppercase().as_str() {
                 "FULLY-SPECIFIED" => {}
                 "DEGREES" => degrees = true,
                 "RADIANS" => degrees = false,
-                _ => {
-                    return Err(Error::parse(
-                        file,
-                        l,
-                        format!("unknown AMC keyword `{first}`"),
-                    ))
-                }
+                _ => return Err(Error::parse(file, l, format!("unknown AMC keyword `{first}`"))),
             }
             continue;
         }
@@ -95,11 +80,7 @@ pub fn parse_amc(text: &str, file: &str, asf: &Asf) -> Result<Amc> {
             continue;
         }
         let Some(frame) = frames.last_mut() else {
-            return Err(Error::parse(
-                file,
-                l,
-                format!("expected a frame number, got `{first}`"),
-            ));
+            return Err(Error::parse(file, l, format!("expected a frame number, got `{first}`")));
         };
         let (channels, slot) = if first == "root" {
             if std::mem::replace(&mut root_seen, true) {
@@ -111,17 +92,9 @@ pub fn parse_amc(text: &str, file: &str, asf: &Asf) -> Result<Amc> {
             }
             (&asf.root.order, &mut frame.root)
         } else {
-            let b = asf
-                .bones
-                .iter()
-                .position(|b| b.name == first)
-                .ok_or_else(|| {
-                    Error::parse(
-                        file,
-                        l,
-                        format!("bone `{first}` is not in the skeleton {}", asf.file),
-                    )
-                })?;
+            let b = asf.bones.iter().position(|b| b.name == first).ok_or_else(|| {
+                Error::parse(file, l, format!("bone `{first}` is not in the skeleton {}", asf.file))
+            })?;
             if std::mem::replace(&mut seen[b], true) {
                 return Err(Error::parse(
                     file,
@@ -154,17 +127,12 @@ pub fn parse_amc(text: &str, file: &str, asf: &Asf) -> Result<Amc> {
         }
     }
     match frames.last() {
-        None => Err(Error::parse(
-            file,
-            last_line.max(1),
-            "no frames: expected a frame number line",
-        )),
+        None => {
+            Err(Error::parse(file, last_line.max(1), "no frames: expected a frame number line"))
+        }
         Some(prev) => {
             check_complete(prev, &seen, root_seen, asf, file)?;
-            Ok(Amc {
-                file: file.to_string(),
-                frames,
-            })
+            Ok(Amc { file: file.to_string(), frames })
         }
     }
 }
@@ -183,11 +151,7 @@ fn check_complete(
             format!("frame {} has no `root` line", frame.number),
         ));
     }
-    let missing = asf
-        .bones
-        .iter()
-        .zip(seen)
-        .find(|(b, s)| !**s && !b.dof.is_empty());
+    let missing = asf.bones.iter().zip(seen).find(|(b, s)| !**s && !b.dof.is_empty());
     match missing {
         Some((b, _)) => Err(Error::parse(
             file,

@@ -21,11 +21,7 @@ fn sections<'a>(text: &'a str, file: &str) -> Result<Vec<Section<'a>>> {
         let words: Vec<&str> = line.split_whitespace().collect();
         let Some(first) = words.first() else { continue };
         if let Some(name) = first.strip_prefix(':') {
-            out.push(Section {
-                name,
-                line: i + 1,
-                body: vec![(i + 1, words[1..].to_vec())],
-            });
+            out.push(Section { name, line: i + 1, body: vec![(i + 1, words[1..].to_vec())] });
         } else if let Some(s) = out.last_mut() {
             s.body.push((i + 1, words));
         } else {
@@ -54,9 +50,7 @@ pub fn parse_asf(text: &str, file: &str) -> Result<Asf> {
         ));
     }
     let find = |name: &str| -> Result<&Section> {
-        let mut it = sections
-            .iter()
-            .filter(|s| s.name.eq_ignore_ascii_case(name));
+        let mut it = sections.iter().filter(|s| s.name.eq_ignore_ascii_case(name));
         let s = it
             .next()
             .ok_or_else(|| Error::parse(file, last_line, format!("no `:{name}` section")))?;
@@ -69,25 +63,16 @@ pub fn parse_asf(text: &str, file: &str) -> Result<Asf> {
         }
         Ok(s)
     };
-    let (length_scale, degrees) = match sections
-        .iter()
-        .find(|s| s.name.eq_ignore_ascii_case("units"))
-    {
-        Some(s) => units(s, file)?,
-        None => (1.0, true),
-    };
+    let (length_scale, degrees) =
+        match sections.iter().find(|s| s.name.eq_ignore_ascii_case("units")) {
+            Some(s) => units(s, file)?,
+            None => (1.0, true),
+        };
     let angle = |v: f64| if degrees { v.to_radians() } else { v };
     let root = root(find("root")?, file, length_scale, &angle)?;
     let mut bones = bonedata(find("bonedata")?, file, length_scale, &angle)?;
     let root_children = hierarchy(find("hierarchy")?, file, &mut bones)?;
-    Ok(Asf {
-        file: file.to_string(),
-        root,
-        bones,
-        root_children,
-        degrees,
-        length_scale,
-    })
+    Ok(Asf { file: file.to_string(), root, bones, root_children, degrees, length_scale })
 }
 
 fn units(s: &Section, file: &str) -> Result<(f64, bool)> {
@@ -125,10 +110,7 @@ fn units(s: &Section, file: &str) -> Result<(f64, bool)> {
                 return Err(Error::parse(
                     file,
                     *l,
-                    format!(
-                        "expected `mass|length|angle <value>`, got `{}`",
-                        w.join(" ")
-                    ),
+                    format!("expected `mass|length|angle <value>`, got `{}`", w.join(" ")),
                 ))
             }
         }
@@ -156,11 +138,7 @@ fn acclaim_channels(words: &[&str], file: &str, line: usize, what: &str) -> Resu
             }
         };
         if out.contains(&c) {
-            return Err(Error::parse(
-                file,
-                line,
-                format!("{what}: channel `{w}` listed twice"),
-            ));
+            return Err(Error::parse(file, line, format!("{what}: channel `{w}` listed twice")));
         }
         out.push(c);
     }
@@ -218,13 +196,7 @@ fn root(s: &Section, file: &str, scale: f64, angle: &dyn Fn(f64) -> f64) -> Resu
     }
     let order = order.ok_or_else(|| Error::parse(file, s.line, ":root has no `order` line"))?;
     let axis = axis.ok_or_else(|| Error::parse(file, s.line, ":root has no `axis` line"))?;
-    Ok(AsfRoot {
-        order,
-        axis,
-        position,
-        orientation,
-        line: s.line,
-    })
+    Ok(AsfRoot { order, axis, position, orientation, line: s.line })
 }
 
 fn bonedata(
@@ -247,11 +219,7 @@ fn bonedata(
                 ))
             }
             (Some(_), "begin") => {
-                return Err(Error::parse(
-                    file,
-                    *l,
-                    "`begin` inside a bone: missing `end`",
-                ))
+                return Err(Error::parse(file, *l, "`begin` inside a bone: missing `end`"))
             }
             (Some((start, f)), "end") => {
                 let bone = f.finish(file, *start, scale)?;
@@ -259,10 +227,7 @@ fn bonedata(
                     return Err(Error::parse(
                         file,
                         *start,
-                        format!(
-                            "bone `{}` already defined on line {}",
-                            bone.name, other.line
-                        ),
+                        format!("bone `{}` already defined on line {}", bone.name, other.line),
                     ));
                 }
                 bones.push(bone);
@@ -341,11 +306,7 @@ impl BoneFields {
             return Err(Error::parse(
                 file,
                 start,
-                format!(
-                    "bone `{name}` has {} limits for {} dof",
-                    self.limits,
-                    self.dof.len()
-                ),
+                format!("bone `{name}` has {} limits for {} dof", self.limits, self.dof.len()),
             ));
         }
         Ok(AsfBone {
@@ -363,18 +324,9 @@ impl BoneFields {
 /// `(lo hi)` as one or more words; infinite bounds are allowed here (`inf`).
 fn limit_pair(words: &[&str], file: &str, line: usize) -> Result<usize> {
     let joined = words.join(" ");
-    let inner = joined
-        .trim()
-        .strip_prefix('(')
-        .and_then(|s| s.strip_suffix(')'));
-    let parts: Vec<&str> = inner
-        .map(|s| s.split_whitespace().collect())
-        .unwrap_or_default();
-    if parts.len() != 2
-        || parts
-            .iter()
-            .any(|p| p.parse::<f64>().map_or(true, |v| v.is_nan()))
-    {
+    let inner = joined.trim().strip_prefix('(').and_then(|s| s.strip_suffix(')'));
+    let parts: Vec<&str> = inner.map(|s| s.split_whitespace().collect()).unwrap_or_default();
+    if parts.len() != 2 || parts.iter().any(|p| p.parse::<f64>().map_or(true, |v| v.is_nan())) {
         return Err(Error::parse(
             file,
             line,
@@ -406,19 +358,12 @@ fn hierarchy(s: &Section, file: &str, bones: &mut [AsfBone]) -> Result<Vec<usize
     let mut attached = vec![false; bones.len()];
     let mut root_children = Vec::new();
     for (l, w) in inner {
-        let parent = if w[0].eq_ignore_ascii_case("root") {
-            None
-        } else {
-            Some(index(w[0], *l, bones)?)
-        };
+        let parent =
+            if w[0].eq_ignore_ascii_case("root") { None } else { Some(index(w[0], *l, bones)?) };
         for child in &w[1..] {
             let c = index(child, *l, bones)?;
             if attached[c] {
-                return Err(Error::parse(
-                    file,
-                    *l,
-                    format!("bone `{child}` has a parent already"),
-                ));
+                return Err(Error::parse(file, *l, format!("bone `{child}` has a parent already")));
             }
             attached[c] = true;
             bones[c].parent = parent;

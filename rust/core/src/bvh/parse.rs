@@ -14,30 +14,15 @@ pub fn parse(text: &str, file: &str) -> Result<Bvh> {
         None => return Err(Error::parse(file, 1, "empty file: expected `HIERARCHY`")),
         Some((_, w)) if w.eq_ignore_ascii_case("HIERARCHY") => {}
         Some((l, w)) => {
-            return Err(Error::parse(
-                file,
-                l,
-                format!("expected `HIERARCHY`, got `{w}`"),
-            ))
+            return Err(Error::parse(file, l, format!("expected `HIERARCHY`, got `{w}`")))
         }
     }
     let (root_line, _) = keyword(&mut words, file, "ROOT")?;
     let mut channel_count = 0;
-    read_joint_header(
-        &mut words,
-        file,
-        root_line,
-        None,
-        &mut joints,
-        &mut channel_count,
-    )?;
+    read_joint_header(&mut words, file, root_line, None, &mut joints, &mut channel_count)?;
     read_children(&mut words, file, &mut joints, &mut channel_count)?;
     if channel_count == 0 {
-        return Err(Error::parse(
-            file,
-            root_line,
-            "the HIERARCHY declares no channels",
-        ));
+        return Err(Error::parse(file, root_line, "the HIERARCHY declares no channels"));
     }
     match words.next() {
         Some((_, w)) if w.eq_ignore_ascii_case("MOTION") => {}
@@ -55,50 +40,23 @@ pub fn parse(text: &str, file: &str) -> Result<Bvh> {
                 format!("expected `MOTION` after the root's closing `}}`, got `{w}`"),
             ))
         }
-        None => {
-            return Err(Error::parse(
-                file,
-                words.line(),
-                "file ends before `MOTION`",
-            ))
-        }
+        None => return Err(Error::parse(file, words.line(), "file ends before `MOTION`")),
     }
     if let Some(w) = words.rest_of_line() {
-        return Err(Error::parse(
-            file,
-            words.line(),
-            format!("unexpected `{w}` after `MOTION`"),
-        ));
+        return Err(Error::parse(file, words.line(), format!("unexpected `{w}` after `MOTION`")));
     }
     let mut lines = words.into_lines();
     let (frames_line, frame_count) = read_frames_header(&mut lines, file)?;
     let frame_time = read_frame_time(&mut lines, file)?;
-    let (values, frame_lines) = read_frames(
-        &mut lines,
-        file,
-        &joints,
-        channel_count,
-        frame_count,
-        frames_line,
-    )?;
-    Ok(Bvh {
-        file: file.to_string(),
-        joints,
-        frame_time,
-        values,
-        channel_count,
-        frame_lines,
-    })
+    let (values, frame_lines) =
+        read_frames(&mut lines, file, &joints, channel_count, frame_count, frames_line)?;
+    Ok(Bvh { file: file.to_string(), joints, frame_time, values, channel_count, frame_lines })
 }
 
 fn keyword<'a>(words: &mut Words<'a>, file: &str, expected: &str) -> Result<(usize, &'a str)> {
     match words.next() {
         Some((l, w)) if w.eq_ignore_ascii_case(expected) => Ok((l, w)),
-        Some((l, w)) => Err(Error::parse(
-            file,
-            l,
-            format!("expected `{expected}`, got `{w}`"),
-        )),
+        Some((l, w)) => Err(Error::parse(file, l, format!("expected `{expected}`, got `{w}`"))),
         None => Err(Error::parse(
             file,
             words.line(),
@@ -131,11 +89,7 @@ fn read_joint_header(
         .next()
         .ok_or_else(|| Error::parse(file, line, "file ends where a joint name was expected"))?;
     if name == "{" {
-        return Err(Error::parse(
-            file,
-            name_line,
-            "joint without a name before `{`",
-        ));
+        return Err(Error::parse(file, name_line, "joint without a name before `{`"));
     }
     if let Some(other) = joints.iter().find(|j| j.name == name) {
         return Err(Error::parse(
@@ -148,22 +102,16 @@ fn read_joint_header(
     keyword(words, file, "OFFSET")?;
     let offset = vec3(words, file, &format!("OFFSET of `{name}`"))?;
     let (cl, _) = keyword(words, file, "CHANNELS")?;
-    let (nl, nw) = words
-        .next()
-        .ok_or_else(|| Error::parse(file, cl, "file ends after `CHANNELS`"))?;
+    let (nl, nw) =
+        words.next().ok_or_else(|| Error::parse(file, cl, "file ends after `CHANNELS`"))?;
     let n = text::count(file, nl, nw, "channel count")?;
     if n > 6 {
-        return Err(Error::parse(
-            file,
-            nl,
-            format!("channel count must be 0..=6, got {n}"),
-        ));
+        return Err(Error::parse(file, nl, format!("channel count must be 0..=6, got {n}")));
     }
     let mut channels = Vec::with_capacity(n);
     for _ in 0..n {
-        let (l, w) = words
-            .next()
-            .ok_or_else(|| Error::parse(file, nl, "file ends inside CHANNELS"))?;
+        let (l, w) =
+            words.next().ok_or_else(|| Error::parse(file, nl, "file ends inside CHANNELS"))?;
         let c = Channel::from_name(w).ok_or_else(|| {
             Error::parse(
                 file,
@@ -172,11 +120,7 @@ fn read_joint_header(
             )
         })?;
         if channels.contains(&c) {
-            return Err(Error::parse(
-                file,
-                l,
-                format!("channel `{w}` listed twice for `{name}`"),
-            ));
+            return Err(Error::parse(file, l, format!("channel `{w}` listed twice for `{name}`")));
         }
         channels.push(c);
     }
@@ -207,10 +151,7 @@ fn read_children(
             Error::parse(
                 file,
                 words.line(),
-                format!(
-                    "file ends inside joint `{}`: missing `}}`",
-                    joints[current].name
-                ),
+                format!("file ends inside joint `{}`: missing `}}`", joints[current].name),
             )
         })?;
         if w == "}" {
@@ -258,11 +199,9 @@ fn read_frames_header(lines: &mut NumberedLines, file: &str) -> Result<(usize, u
     let words: Vec<&str> = line.split_whitespace().collect();
     match words.as_slice() {
         [k, n] if k.eq_ignore_ascii_case("Frames:") => Ok((l, text::count(file, l, n, "Frames")?)),
-        _ => Err(Error::parse(
-            file,
-            l,
-            format!("expected `Frames: <count>`, got `{}`", line.trim()),
-        )),
+        _ => {
+            Err(Error::parse(file, l, format!("expected `Frames: <count>`, got `{}`", line.trim())))
+        }
     }
 }
 
@@ -277,11 +216,7 @@ fn read_frame_time(lines: &mut NumberedLines, file: &str) -> Result<f64> {
             if dt > 0.0 {
                 Ok(dt)
             } else {
-                Err(Error::parse(
-                    file,
-                    l,
-                    format!("Frame Time must be > 0 seconds, got {t}"),
-                ))
+                Err(Error::parse(file, l, format!("Frame Time must be > 0 seconds, got {t}")))
             }
         }
         _ => Err(Error::parse(
@@ -348,15 +283,10 @@ fn name_channel(e: Error, joints: &[BvhJoint], k: usize) -> Error {
     let Error::Parse { at, message } = e else {
         return e;
     };
-    let owner = joints
-        .iter()
-        .find(|j| (j.first_channel..j.first_channel + j.channels.len()).contains(&k));
+    let owner =
+        joints.iter().find(|j| (j.first_channel..j.first_channel + j.channels.len()).contains(&k));
     let message = match owner {
-        Some(j) => format!(
-            "{message} ({} {})",
-            j.name,
-            j.channels[k - j.first_channel].name()
-        ),
+        Some(j) => format!("{message} ({} {})", j.name, j.channels[k - j.first_channel].name()),
         None => message,
     };
     Error::Parse { at, message }

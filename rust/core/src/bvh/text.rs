@@ -53,10 +53,7 @@ impl<'a> Words<'a> {
 
     /// The lines after the current one, numbered, for line-oriented sections.
     pub(crate) fn into_lines(self) -> NumberedLines<'a> {
-        NumberedLines {
-            lines: self.lines,
-            last: self.line,
-        }
+        NumberedLines { lines: self.lines, last: self.line }
     }
 }
 
@@ -82,16 +79,8 @@ impl<'a> NumberedLines<'a> {
 pub(crate) fn number(file: &str, line: usize, word: &str, what: &str) -> Result<f64> {
     match word.parse::<f64>() {
         Ok(v) if v.is_finite() => Ok(v),
-        Ok(_) => Err(Error::parse(
-            file,
-            line,
-            format!("{what}: `{word}` is not a finite number"),
-        )),
-        Err(_) => Err(Error::parse(
-            file,
-            line,
-            format!("{what}: expected a number, got `{word}`"),
-        )),
+        Ok(_) => Err(Error::parse(file, line, format!("{what}: `{word}` is not a finite number"))),
+        Err(_) => Err(Error::parse(file, line, format!("{what}: expected a number, got `{word}`"))),
     }
 }
 
@@ -100,16 +89,10 @@ pub(crate) fn count(file: &str, line: usize, word: &str, what: &str) -> Result<u
     match word.parse::<i64>() {
         Ok(v) if v >= 0 => usize::try_from(v)
             .map_err(|_| Error::parse(file, line, format!("{what}: {v} is too large"))),
-        Ok(v) => Err(Error::parse(
-            file,
-            line,
-            format!("{what} must be >= 0, got {v}"),
-        )),
-        Err(_) => Err(Error::parse(
-            file,
-            line,
-            format!("{what}: expected a whole number, got `{word}`"),
-        )),
+        Ok(v) => Err(Error::parse(file, line, format!("{what} must be >= 0, got {v}"))),
+        Err(_) => {
+            Err(Error::parse(file, line, format!("{what}: expected a whole number, got `{word}`")))
+        }
     }
 }
 

@@ -24,12 +24,8 @@ pub fn write(motion: &SourceMotion) -> String {
     );
     out.push_str("HIERARCHY\n");
     write_hierarchy(motion, &order, &mut out);
-    let _ = writeln!(
-        out,
-        "MOTION\nFrames: {}\nFrame Time: {}",
-        motion.frames.len(),
-        motion.frame_time
-    );
+    let _ =
+        writeln!(out, "MOTION\nFrames: {}\nFrame Time: {}", motion.frames.len(), motion.frame_time);
     for frame in &motion.frames {
         let p = frame.root_position;
         let mut values = vec![p.x, p.y, p.z];
@@ -49,12 +45,8 @@ fn depth_first(motion: &SourceMotion) -> Vec<(usize, usize)> {
     let mut stack = vec![(0usize, 0usize)];
     while let Some((j, depth)) = stack.pop() {
         order.push((j, depth));
-        let children = motion
-            .joints
-            .iter()
-            .enumerate()
-            .filter(|(_, c)| c.parent == Some(j))
-            .map(|(i, _)| i);
+        let children =
+            motion.joints.iter().enumerate().filter(|(_, c)| c.parent == Some(j)).map(|(i, _)| i);
         let children: Vec<usize> = children.collect();
         stack.extend(children.into_iter().rev().map(|c| (c, depth + 1)));
     }
@@ -64,12 +56,7 @@ fn depth_first(motion: &SourceMotion) -> Vec<(usize, usize)> {
 fn write_hierarchy(motion: &SourceMotion, order: &[(usize, usize)], out: &mut String) {
     let tabs = |n: usize| "\t".repeat(n);
     let v3 = |v: glam::DVec3| {
-        format!(
-            "{} {} {}",
-            format_number(v.x),
-            format_number(v.y),
-            format_number(v.z)
-        )
+        format!("{} {} {}", format_number(v.x), format_number(v.y), format_number(v.z))
     };
     let mut open: Vec<usize> = Vec::new();
     for &(j, depth) in order {
@@ -79,10 +66,7 @@ fn write_hierarchy(motion: &SourceMotion, order: &[(usize, usize)], out: &mut St
         }
         let joint = &motion.joints[j];
         let (keyword, channels) = if depth == 0 {
-            (
-                "ROOT",
-                "CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation",
-            )
+            ("ROOT", "CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation")
         } else {
             ("JOINT", "CHANNELS 3 Zrotation Yrotation Xrotation")
         };
@@ -94,11 +78,7 @@ fn write_hierarchy(motion: &SourceMotion, order: &[(usize, usize)], out: &mut St
             v3(joint.offset)
         );
         if let Some(end) = joint.end_site {
-            let _ = writeln!(
-                out,
-                "{t}\tEnd Site\n{t}\t{{\n{t}\t\tOFFSET {}\n{t}\t}}",
-                v3(end)
-            );
+            let _ = writeln!(out, "{t}\tEnd Site\n{t}\t{{\n{t}\t\tOFFSET {}\n{t}\t}}", v3(end));
         }
         open.push(j);
     }
@@ -111,10 +91,7 @@ fn write_hierarchy(motion: &SourceMotion, order: &[(usize, usize)], out: &mut St
 /// Fixed decimals, without a negative zero.
 fn format_number(v: f64) -> String {
     let s = format!("{v:.DECIMALS$}");
-    if s.trim_start_matches('-')
-        .trim_start_matches(['0', '.'])
-        .is_empty()
-    {
+    if s.trim_start_matches('-').trim_start_matches(['0', '.']).is_empty() {
         format!("{:.DECIMALS$}", 0.0)
     } else {
         s
@@ -129,11 +106,7 @@ fn format_number(v: f64) -> String {
 pub fn zyx_degrees(q: DQuat) -> [f64; 3] {
     let m = DMat3::from_quat(q.normalize());
     let (r00, r10) = (m.x_axis.x, m.x_axis.y);
-    let z = if r00.hypot(r10) > 1e-12 {
-        r10.atan2(r00)
-    } else {
-        0.0
-    };
+    let z = if r00.hypot(r10) > 1e-12 { r10.atan2(r00) } else { 0.0 };
     // What is left, Ry(y) * Rx(x) = [[cy, sy sx, sy cx], [0, cx, -sx], [-sy, cy sx, cy cx]].
     let rest = DMat3::from_rotation_z(-z) * m;
     let y = (-rest.x_axis.z).atan2(rest.x_axis.x);

@@ -32,7 +32,12 @@ impl Seam {
     /// position needs no closing: the cycle's frame puts the end on the travel line, one
     /// forward displacement on (x = 0, z = displacement), where the next loop starts.
     pub fn between(end: &Pose, end_height: f64, start: &Pose, start_height: f64) -> Seam {
-        let rotations = end.rotations.iter().zip(&start.rotations).map(|(e, s)| rotation_vector(*e * s.inverse())).collect();
+        let rotations = end
+            .rotations
+            .iter()
+            .zip(&start.rotations)
+            .map(|(e, s)| rotation_vector(*e * s.inverse()))
+            .collect();
         Seam { rotations, height: end_height - start_height }
     }
 

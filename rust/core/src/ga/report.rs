@@ -39,7 +39,14 @@ pub const ALL_PAIRS_UP_TO: usize = 2000;
 pub const PAIR_SAMPLE: usize = 200_000;
 
 impl Report {
-    pub fn new(rules: &Rules, set: &Accepted, target: usize, generations: usize, evaluations: usize, seconds: f64) -> Report {
+    pub fn new(
+        rules: &Rules,
+        set: &Accepted,
+        target: usize,
+        generations: usize,
+        evaluations: usize,
+        seconds: f64,
+    ) -> Report {
         let accepted = set.len();
         let copy = closeness(rules, set, 0.0);
         Report {
@@ -47,7 +54,11 @@ impl Report {
             accepted,
             generations,
             evaluations,
-            acceptance_rate: if evaluations > 0 { accepted as f64 / evaluations as f64 } else { 0.0 },
+            acceptance_rate: if evaluations > 0 {
+                accepted as f64 / evaluations as f64
+            } else {
+                0.0
+            },
             seconds,
             mean_pairwise_distance: mean_pairwise_distance(rules, set),
             supports_covered: supports_covered(rules, set),
@@ -105,7 +116,8 @@ fn mean_pairwise_distance(rules: &Rules, set: &Accepted) -> f64 {
         x.iter().zip(y).zip(&inv_sigma).map(|((p, q), s)| ((p - q) * s).powi(2)).sum::<f64>().sqrt()
     };
     if n <= ALL_PAIRS_UP_TO {
-        let total: f64 = (0..n).flat_map(|a| (a + 1..n).map(move |b| (a, b))).map(|(a, b)| dist(a, b)).sum();
+        let total: f64 =
+            (0..n).flat_map(|a| (a + 1..n).map(move |b| (a, b))).map(|(a, b)| dist(a, b)).sum();
         return total / (n * (n - 1) / 2) as f64;
     }
     let mut rng = ChaCha8Rng::seed_from_u64(0x5EED);

@@ -37,7 +37,10 @@ pub struct Built {
 
 /// The cycles of every trial under `dir` (one per trial, or all with `all_cycles`). A file that
 /// cannot be read is an error; a trial without a clean cycle is left out with the reason.
-pub fn collect(dir: &Path, all_cycles: bool) -> Result<(Vec<Trial>, Vec<SampleCycle>, Vec<LeftOut>)> {
+pub fn collect(
+    dir: &Path,
+    all_cycles: bool,
+) -> Result<(Vec<Trial>, Vec<SampleCycle>, Vec<LeftOut>)> {
     let trials = dataset::list(dir)?;
     let mut cycles = Vec::new();
     let mut left_out = Vec::new();
