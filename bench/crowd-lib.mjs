@@ -4,14 +4,26 @@ import { spawn } from 'node:child_process';
 import { createServer } from 'node:net';
 import { chromium } from 'playwright-core';
 
-export const CHROMIUM_ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-  '--disable-background-networking', '--disable-component-update', '--disable-sync',
-  '--enable-unsafe-swiftshader', '--use-angle=swiftshader'];
+export const CHROMIUM_ARGS = [
+  '--headless',
+  '--no-sandbox',
+  '--disable-gpu',
+  '--disable-quic',
+  '--no-first-run',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--enable-unsafe-swiftshader',
+  '--use-angle=swiftshader',
+];
 
 function freePort() {
   return new Promise((resolve, reject) => {
     const s = createServer();
-    s.listen(0, '127.0.0.1', () => { const { port } = s.address(); s.close(() => resolve(port)); });
+    s.listen(0, '127.0.0.1', () => {
+      const { port } = s.address();
+      s.close(() => resolve(port));
+    });
     s.on('error', reject);
   });
 }
@@ -19,21 +31,33 @@ function freePort() {
 /** Starts vite (dev) for the repo; resolves to { url, stop }. */
 export async function startVite() {
   const port = await freePort();
-  const child = spawn('node_modules/.bin/vite', ['--port', String(port), '--strictPort', '--logLevel', 'warn'],
-    { stdio: ['ignore', 'inherit', 'inherit'] });
+  const child = spawn(
+    'node_modules/.bin/vite',
+    ['--port', String(port), '--strictPort', '--logLevel', 'warn'],
+    { stdio: ['ignore', 'inherit', 'inherit'] },
+  );
   const url = `http://127.0.0.1:${port}/`;
   for (let k = 0; k < 100; k++) {
-    try { if ((await fetch(url)).ok) break; } catch { /* not up yet */ }
+    try {
+      if ((await fetch(url)).ok) break;
+    } catch {
+      /* not up yet */
+    }
     await new Promise((r) => setTimeout(r, 200));
   }
   return { url, stop: () => child.kill('SIGTERM') };
 }
 
 export async function launch(viewport = { width: 960, height: 600 }) {
-  const browser = await chromium.launch({ executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium', args: CHROMIUM_ARGS });
+  const browser = await chromium.launch({
+    executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
+    args: CHROMIUM_ARGS,
+  });
   const newPage = async () => {
     const page = await browser.newPage({ viewport });
-    page.on('console', (m) => { if (m.type() === 'error') console.error('page:', m.text()); });
+    page.on('console', (m) => {
+      if (m.type() === 'error') console.error('page:', m.text());
+    });
     page.on('pageerror', (e) => console.error('page error:', e.message));
     return page;
   };
@@ -42,8 +66,17 @@ export async function launch(viewport = { width: 960, height: 600 }) {
 
 /** Opens the demo page with manual frame stepping and waits until the crowd exists. */
 export async function openDemo(page, base, query) {
-  await page.goto(`${base}crowd-demo.html?manual=1&${query}`, { waitUntil: 'domcontentloaded', timeout: 120000 });
-  await page.waitForFunction(() => window.crowdDemo !== undefined || document.getElementById('status')?.textContent, null, { timeout: 120000 });
-  const err = await page.evaluate(() => (window.crowdDemo ? '' : document.getElementById('status').textContent));
+  await page.goto(`${base}crowd-demo.html?manual=1&${query}`, {
+    waitUntil: 'domcontentloaded',
+    timeout: 120000,
+  });
+  await page.waitForFunction(
+    () => window.crowdDemo !== undefined || document.getElementById('status')?.textContent,
+    null,
+    { timeout: 120000 },
+  );
+  const err = await page.evaluate(() =>
+    window.crowdDemo ? '' : document.getElementById('status').textContent,
+  );
   if (err) throw new Error(err);
 }

@@ -7,7 +7,11 @@ const server = await startVite();
 const { browser, page } = await launch();
 try {
   await openDemo(page, server.url, query);
-  const views = [['wide', null], ['close', [4, 1.6, 4]], ['side', [0.01, 1.0, 3.5]]];
+  const views = [
+    ['wide', null],
+    ['close', [4, 1.6, 4]],
+    ['side', [0.01, 1.0, 3.5]],
+  ];
   for (const [name, eye] of views) {
     await page.evaluate((eye) => {
       const d = window.crowdDemo;

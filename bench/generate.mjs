@@ -20,8 +20,21 @@ wasm.initSync({ module: readFileSync(at('web/pkg/eigengait_wasm_bg.wasm')) });
 const model = new wasm.GaitModel(new Uint8Array(readFileSync(at('public/models/gait.egm'))));
 
 function native(method, target, seed) {
-  const out = execFileSync(at('rust/target/release/eigengait'), ['generate', '--model', at('public/models/gait.egm'),
-    '--method', method, '--target', String(target), '--seed', String(seed)], { encoding: 'utf8' });
+  const out = execFileSync(
+    at('rust/target/release/eigengait'),
+    [
+      'generate',
+      '--model',
+      at('public/models/gait.egm'),
+      '--method',
+      method,
+      '--target',
+      String(target),
+      '--seed',
+      String(seed),
+    ],
+    { encoding: 'utf8' },
+  );
   return JSON.parse(out);
 }
 
@@ -48,21 +61,37 @@ const pad = (s, n) => String(s).padStart(n);
 const secs = (s) => (s < 0.01 ? `${(s * 1000).toFixed(2)} ms` : `${s.toFixed(3)} s`);
 const rate = (r) => `${(r.evaluations / r.seconds / 1e6).toFixed(2)} M/s`;
 
-console.log(`Table 1 reproduced (GA, n 20, alpha 2, threshold 0.01; model: ${model.sampleCount} samples; best of ${REPEATS} seeds)`);
-console.log(`${pad('target', 8)} | ${pad('paper gens', 10)} ${pad('paper time', 12)} | ${pad('gens', 5)} ${pad('evaluations', 11)} | ${pad('native', 10)} ${pad('evals/s', 10)} | ${pad('wasm', 10)} ${pad('evals/s', 10)} | ${pad('speed-up vs paper (wasm)', 24)}`);
+console.log(
+  `Table 1 reproduced (GA, n 20, alpha 2, threshold 0.01; model: ${model.sampleCount} samples; best of ${REPEATS} seeds)`,
+);
+console.log(
+  `${pad('target', 8)} | ${pad('paper gens', 10)} ${pad('paper time', 12)} | ${pad('gens', 5)} ${pad('evaluations', 11)} | ${pad('native', 10)} ${pad('evals/s', 10)} | ${pad('wasm', 10)} ${pad('evals/s', 10)} | ${pad('speed-up vs paper (wasm)', 24)}`,
+);
 const paperSeconds = { 1000: 34, 10000: 338, 100000: 3310 };
 for (const t of TARGETS) {
-  const n = best(native, 'ga', t), w = best(inWasm, 'ga', t);
-  console.log(`${pad(t, 8)} | ${pad(PAPER[t][0], 10)} ${pad(PAPER[t][1], 12)} | ${pad(n.generations, 5)} ${pad(n.evaluations, 11)} | ${pad(secs(n.seconds), 10)} ${pad(rate(n), 10)} | ${pad(secs(w.seconds), 10)} ${pad(rate(w), 10)} | ${pad(Math.round(paperSeconds[t] / w.seconds).toLocaleString('en'), 24)}`);
+  const n = best(native, 'ga', t),
+    w = best(inWasm, 'ga', t);
+  console.log(
+    `${pad(t, 8)} | ${pad(PAPER[t][0], 10)} ${pad(PAPER[t][1], 12)} | ${pad(n.generations, 5)} ${pad(n.evaluations, 11)} | ${pad(secs(n.seconds), 10)} ${pad(rate(n), 10)} | ${pad(secs(w.seconds), 10)} ${pad(rate(w), 10)} | ${pad(Math.round(paperSeconds[t] / w.seconds).toLocaleString('en'), 24)}`,
+  );
 }
 
-console.log('\nDirect sampler beside the GA (100,000 accepted; spread = mean pairwise distance in sigma units, coverage = supports holding an individual)');
-console.log(`${pad('method', 7)} | ${pad('evaluations', 11)} ${pad('accept', 7)} | ${pad('native', 10)} ${pad('wasm', 10)} | ${pad('spread', 7)} ${pad('covered', 9)}`);
+console.log(
+  '\nDirect sampler beside the GA (100,000 accepted; spread = mean pairwise distance in sigma units, coverage = supports holding an individual)',
+);
+console.log(
+  `${pad('method', 7)} | ${pad('evaluations', 11)} ${pad('accept', 7)} | ${pad('native', 10)} ${pad('wasm', 10)} | ${pad('spread', 7)} ${pad('covered', 9)}`,
+);
 for (const m of ['ga', 'direct']) {
-  const n = best(native, m, 100000), w = best(inWasm, m, 100000);
-  console.log(`${pad(m, 7)} | ${pad(n.evaluations, 11)} ${pad(n.acceptance_rate.toFixed(3), 7)} | ${pad(secs(n.seconds), 10)} ${pad(secs(w.seconds), 10)} | ${pad(n.mean_pairwise_distance.toFixed(2), 7)} ${pad(`${n.supports_covered}/${model.sampleCount}`, 9)}`);
+  const n = best(native, m, 100000),
+    w = best(inWasm, m, 100000);
+  console.log(
+    `${pad(m, 7)} | ${pad(n.evaluations, 11)} ${pad(n.acceptance_rate.toFixed(3), 7)} | ${pad(secs(n.seconds), 10)} ${pad(secs(w.seconds), 10)} | ${pad(n.mean_pairwise_distance.toFixed(2), 7)} ${pad(`${n.supports_covered}/${model.sampleCount}`, 9)}`,
+  );
 }
-console.log('(native seconds: generation only, as the CLI reports; wasm seconds: wall time of constructor + steps)');
+console.log(
+  '(native seconds: generation only, as the CLI reports; wasm seconds: wall time of constructor + steps)',
+);
 
 // Baseline in the same run: the literal equations 6-9 (every rule, every dimension) in plain
 // JavaScript against GaitModel.evaluate (the tiled search, no hint, no threshold) on the same
@@ -73,7 +102,9 @@ console.log('(native seconds: generation only, as the CLI reports; wasm seconds:
   const xs = g.scores();
   g.free();
   const summary = JSON.parse(model.summaryJson());
-  const m = model.sampleCount, n = 20, alpha = 2;
+  const m = model.sampleCount,
+    n = 20,
+    alpha = 2;
   const a = summary.scores.map((row) => row.slice(0, n));
   const w = summary.sigma.slice(0, n).map((s) => alpha * s);
   const literal = (off) => {
@@ -98,6 +129,8 @@ console.log('(native seconds: generation only, as the CLI reports; wasm seconds:
   const tFast = (performance.now() - t0) / 1000;
   let worst = 0;
   for (let v = 0; v < count; v++) worst = Math.max(worst, Math.abs(fast[2 * v] - lit[v]));
-  console.log(`\nEvaluation baseline (${count.toLocaleString('en')} GA individuals, n 20, ${m} rules): literal eqs. 6-9 in JS ${secs(tLit)} ` +
-    `(${(count / tLit / 1e6).toFixed(2)} M/s); GaitModel.evaluate ${secs(tFast)} (${(count / tFast / 1e6).toFixed(2)} M/s); largest |Y difference| ${worst.toExponential(1)}`);
+  console.log(
+    `\nEvaluation baseline (${count.toLocaleString('en')} GA individuals, n 20, ${m} rules): literal eqs. 6-9 in JS ${secs(tLit)} ` +
+      `(${(count / tLit / 1e6).toFixed(2)} M/s); GaitModel.evaluate ${secs(tFast)} (${(count / tFast / 1e6).toFixed(2)} M/s); largest |Y difference| ${worst.toExponential(1)}`,
+  );
 }

@@ -25,5 +25,7 @@ for (let i = 0; i < RUNS; i++) {
   model.free();
 }
 console.log(`== model load in WebAssembly (${bytes.length} bytes, median of ${RUNS})`);
-console.log(`new GaitModel(bytes): ${median(load).toFixed(2)} ms   (bar: 50 ms; first load ${load[0].toFixed(2)} ms)`);
+console.log(
+  `new GaitModel(bytes): ${median(load).toFixed(2)} ms   (bar: 50 ms; first load ${load[0].toFixed(2)} ms)`,
+);
 console.log(`baseline, copying the bytes: ${median(copy).toFixed(3)} ms`);

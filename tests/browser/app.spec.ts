@@ -3,7 +3,16 @@
 import { expect, test } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { BVHLoader } from 'three/examples/jsm/loaders/BVHLoader.js';
-import { canvasPixels, collectErrors, distinctColours, meanAbsDiff, openApp, pickSomeone, waitForGenerations, waitFrames } from './helpers';
+import {
+  canvasPixels,
+  collectErrors,
+  distinctColours,
+  meanAbsDiff,
+  openApp,
+  pickSomeone,
+  waitForGenerations,
+  waitFrames,
+} from './helpers';
 
 test('loads with no console errors and shows a crowd that moves', async ({ page }) => {
   const errors = collectErrors(page);
@@ -33,7 +42,9 @@ test('changing alpha in the panel regenerates the crowd and updates the URL', as
   expect(await page.evaluate(() => (window as any).eigengait.params().alpha)).toBe(1.5);
 });
 
-test('picking a character shows its inference, and its BVH downloads and parses', async ({ page }) => {
+test('picking a character shows its inference, and its BVH downloads and parses', async ({
+  page,
+}) => {
   const errors = collectErrors(page);
   await openApp(page);
   expect(await pickSomeone(page, 20)).toBe(true);
@@ -41,7 +52,10 @@ test('picking a character shows its inference, and its BVH downloads and parses'
   await expect(info).toContainText('Y =');
   await expect(info).toContainText('Winning sample');
   await expect(page.locator('#tab-character')).toBeVisible();
-  const [download] = await Promise.all([page.waitForEvent('download', { timeout: 20000 }), page.locator('#download-bvh').click()]);
+  const [download] = await Promise.all([
+    page.waitForEvent('download', { timeout: 20000 }),
+    page.locator('#download-bvh').click(),
+  ]);
   expect(download.suggestedFilename()).toMatch(/\.bvh$/);
   const text = readFileSync(await download.path(), 'utf8');
   const { clip, skeleton } = new BVHLoader().parse(text);
@@ -56,14 +70,21 @@ test('bad URL parameters are refused or clamped with a visible message', async (
   await expect(page.locator('.message', { hasText: 'alpha="abc" is not a number' })).toBeVisible();
   await expect(page.locator('.message', { hasText: 'k=9 is outside 0..5' })).toBeVisible();
   await expect(page.locator('.message', { hasText: 'unknown parameter "nonsense"' })).toBeVisible();
-  expect(await page.evaluate(() => (window as any).eigengait.params())).toMatchObject({ alpha: 2, k: 5 });
+  expect(await page.evaluate(() => (window as any).eigengait.params())).toMatchObject({
+    alpha: 2,
+    k: 5,
+  });
 });
 
 test('a worker failure shows an error and keeps the last good crowd', async ({ page }) => {
   await openApp(page);
-  await page.evaluate(() => (window as any).eigengait.runner.run({ method: 'no-such-method', target: 10 }, 4));
+  await page.evaluate(() =>
+    (window as any).eigengait.runner.run({ method: 'no-such-method', target: 10 }, 4),
+  );
   await expect(page.locator('.message.error', { hasText: 'generation failed' })).toBeVisible();
-  expect(await page.evaluate(() => (window as any).eigengait.view.crowd.stats().characters)).toBe(20);
+  expect(await page.evaluate(() => (window as any).eigengait.view.crowd.stats().characters)).toBe(
+    20,
+  );
   expect(await page.evaluate(() => (window as any).eigengait.result().y.length)).toBe(40);
   // The next good run still works.
   await page.evaluate(() => (window as any).eigengait.regenerate());
@@ -77,7 +98,9 @@ test('a model that fails to load says so on the page', async ({ page }) => {
   await expect(page.locator('#fatal')).toContainText('404');
 });
 
-test('a malformed value typed into the panel is refused with a message and not used', async ({ page }) => {
+test('a malformed value typed into the panel is refused with a message and not used', async ({
+  page,
+}) => {
   await openApp(page, 'crowd=20&target=40&method=sigma');
   const comps = page.locator('.lil-controller', { hasText: 'components moved' }).locator('input');
   await comps.fill('1,x');
@@ -88,7 +111,9 @@ test('a malformed value typed into the panel is refused with a message and not u
   const k = page.locator('.lil-controller', { hasText: 'k (sigmas)' }).locator('input');
   await k.fill('abc');
   await k.press('Enter');
-  await expect(page.locator('.message', { hasText: 'k="abc" is not a number (allowed 0..5)' })).toBeVisible();
+  await expect(
+    page.locator('.message', { hasText: 'k="abc" is not a number (allowed 0..5)' }),
+  ).toBeVisible();
   await k.fill('7');
   await k.press('Enter');
   await expect(page.locator('.message', { hasText: 'k=7 is outside 0..5; using 5' })).toBeVisible();

@@ -1,10 +1,20 @@
 // The cancel button: a run that cannot reach its target is stopped, the progress goes away, the
 // last good crowd keeps walking with no error, and the next parameter change regenerates.
 import { expect, test, type Page } from '@playwright/test';
-import { canvasPixels, collectErrors, meanAbsDiff, openApp, waitForGenerations, waitFrames } from './helpers';
+import {
+  canvasPixels,
+  collectErrors,
+  meanAbsDiff,
+  openApp,
+  waitForGenerations,
+  waitFrames,
+} from './helpers';
 
 async function setThreshold(page: Page, value: string) {
-  const input = page.locator('.lil-controller', { hasText: 'selection threshold' }).locator('input').first();
+  const input = page
+    .locator('.lil-controller', { hasText: 'selection threshold' })
+    .locator('input')
+    .first();
   await input.fill(value);
   await input.press('Enter');
 }
@@ -12,7 +22,8 @@ async function setThreshold(page: Page, value: string) {
 test('cancel stops a long run and keeps the last good crowd', async ({ page }) => {
   const errors = collectErrors(page);
   await openApp(page);
-  const firstScores = () => page.evaluate(() => Array.from((window as any).eigengait.result().scores.slice(0, 20)));
+  const firstScores = () =>
+    page.evaluate(() => Array.from((window as any).eigengait.result().scores.slice(0, 20)));
   const before = await firstScores();
   // Y >= 0.99 asks for gaits within 1% of a rule's width from a sample on all 20 components: in
   // the browser the GA was still at 0 accepted after 1,500 generations (3 s), so the run is
@@ -26,16 +37,27 @@ test('cancel stops a long run and keeps the last good crowd', async ({ page }) =
   expect(await page.evaluate(() => (window as any).eigengait.runner.running)).toBe(false);
   // The crowd from the finished run stays, and keeps moving.
   expect(await firstScores()).toEqual(before);
-  expect(await page.evaluate(() => (window as any).eigengait.view.crowd.stats().characters)).toBe(20);
+  expect(await page.evaluate(() => (window as any).eigengait.view.crowd.stats().characters)).toBe(
+    20,
+  );
   const a = await canvasPixels(page);
   await waitFrames(page, 10);
   expect(meanAbsDiff(a, await canvasPixels(page))).toBeGreaterThan(0.05);
   await expect(page.locator('.message.error')).toHaveCount(0);
   // The next change runs once the cancelled run has stopped.
-  const done = await page.evaluate(() => { const eg = (window as any).eigengait; eg.kept = eg.result(); return eg.generation.done; });
+  const done = await page.evaluate(() => {
+    const eg = (window as any).eigengait;
+    eg.kept = eg.result();
+    return eg.generation.done;
+  });
   await setThreshold(page, '0.01');
   await waitForGenerations(page, done + 1);
-  expect(await page.evaluate(() => { const eg = (window as any).eigengait; return eg.result() !== eg.kept && eg.result().y.length === 40; })).toBe(true);
+  expect(
+    await page.evaluate(() => {
+      const eg = (window as any).eigengait;
+      return eg.result() !== eg.kept && eg.result().y.length === 40;
+    }),
+  ).toBe(true);
   expect(page.url()).not.toContain('threshold');
   expect(errors).toEqual([]);
 });

@@ -3,14 +3,19 @@
 import { expect, test } from '@playwright/test';
 import { collectErrors, openApp, waitForGenerations } from './helpers';
 
-test('the GA folder sets the population, and the quality box counts the generations', async ({ page }) => {
+test('the GA folder sets the population, and the quality box counts the generations', async ({
+  page,
+}) => {
   const errors = collectErrors(page);
   await openApp(page);
   const quality = page.locator('#quality-body');
   // The default N = 1024 is more than the 40 asked for: generation 0 is the whole run.
   await expect(quality).toContainText('all from generation 0 (its N = 1024 draws');
   await expect(quality).toContainText('% of genes copied');
-  const population = page.locator('.lil-controller', { hasText: 'population N' }).locator('input').first();
+  const population = page
+    .locator('.lil-controller', { hasText: 'population N' })
+    .locator('input')
+    .first();
   await expect(population).toBeVisible();
   await population.fill('8');
   await population.press('Enter');
@@ -20,7 +25,10 @@ test('the GA folder sets the population, and the quality box counts the generati
   const generations = Number(/over (\d+) generations \(N = 8\)/.exec(text)?.[1]);
   // 40 distinct gaits from populations of 8 need at least 5 generations.
   expect(generations).toBeGreaterThanOrEqual(5);
-  await page.locator('.lil-controller', { hasText: 'generation mode' }).locator('select').selectOption({ label: 'direct sampler' });
+  await page
+    .locator('.lil-controller', { hasText: 'generation mode' })
+    .locator('select')
+    .selectOption({ label: 'direct sampler' });
   await waitForGenerations(page, 3);
   await expect(population).toBeHidden();
   await expect(quality).toContainText('direct sampler: 40 gaits (no generations');

@@ -7,7 +7,9 @@ export const SMALL = 'crowd=20&target=40';
 
 export function collectErrors(page: Page): string[] {
   const errors: string[] = [];
-  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('console', (m) => {
+    if (m.type() === 'error') errors.push(m.text());
+  });
   page.on('pageerror', (e) => errors.push(String(e)));
   return errors;
 }
@@ -18,12 +20,16 @@ export async function openApp(page: Page, query = SMALL): Promise<void> {
 }
 
 export async function waitForGenerations(page: Page, n: number): Promise<void> {
-  await page.waitForFunction((k) => (window as any).eigengait?.generation.done >= k, n, { timeout: 60000 });
+  await page.waitForFunction((k) => (window as any).eigengait?.generation.done >= k, n, {
+    timeout: 60000,
+  });
 }
 
 export async function waitFrames(page: Page, n: number): Promise<void> {
   const start = await page.evaluate(() => (window as any).eigengait.view.frames());
-  await page.waitForFunction((s) => (window as any).eigengait.view.frames() >= s, start + n, { timeout: 60000 });
+  await page.waitForFunction((s) => (window as any).eigengait.view.frames() >= s, start + n, {
+    timeout: 60000,
+  });
 }
 
 /** The scene canvas's pixels, downscaled to 160 x 100, as RGBA bytes. */
@@ -31,7 +37,8 @@ export async function canvasPixels(page: Page): Promise<number[]> {
   return page.evaluate(() => {
     const src = document.querySelector('canvas.scene') as HTMLCanvasElement;
     const c = document.createElement('canvas');
-    c.width = 160; c.height = 100;
+    c.width = 160;
+    c.height = 100;
     const ctx = c.getContext('2d') as CanvasRenderingContext2D;
     ctx.drawImage(src, 0, 0, 160, 100);
     return Array.from(ctx.getImageData(0, 0, 160, 100).data);
@@ -40,7 +47,8 @@ export async function canvasPixels(page: Page): Promise<number[]> {
 
 export function distinctColours(px: number[]): number {
   const seen = new Set<number>();
-  for (let i = 0; i < px.length; i += 4) seen.add(((px[i] >> 3) << 10) | ((px[i + 1] >> 3) << 5) | (px[i + 2] >> 3));
+  for (let i = 0; i < px.length; i += 4)
+    seen.add(((px[i] >> 3) << 10) | ((px[i + 1] >> 3) << 5) | (px[i + 2] >> 3));
   return seen.size;
 }
 
@@ -60,10 +68,14 @@ export async function pickSomeone(page: Page, count: number): Promise<boolean> {
       const at = await page.evaluate((k) => (window as any).eigengait.view.screenOf(k), i);
       if (!at) continue;
       // Skip characters hidden behind the panel, the quality box or a message.
-      const free = await page.evaluate(([x, y]) => document.elementFromPoint(x, y)?.classList.contains('scene') ?? false, [box!.x + at[0], box!.y + at[1]]);
+      const free = await page.evaluate(
+        ([x, y]) => document.elementFromPoint(x, y)?.classList.contains('scene') ?? false,
+        [box!.x + at[0], box!.y + at[1]],
+      );
       if (!free) continue;
       await page.mouse.click(box!.x + at[0], box!.y + at[1]);
-      if (await page.evaluate(() => (window as any).eigengait.picking.picked() !== null)) return true;
+      if (await page.evaluate(() => (window as any).eigengait.picking.picked() !== null))
+        return true;
     }
     await waitFrames(page, 15);
   }

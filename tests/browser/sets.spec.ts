@@ -5,7 +5,9 @@ import { readFileSync } from 'node:fs';
 import { strFromU8, unzipSync } from 'fflate';
 import { openApp, pickSomeone } from './helpers';
 
-test('a picked character goes into a set that survives a reload and downloads as a zip', async ({ page }) => {
+test('a picked character goes into a set that survives a reload and downloads as a zip', async ({
+  page,
+}) => {
   await openApp(page);
   expect(await pickSomeone(page, 20)).toBe(true);
   await page.locator('#add-to-set').click();
@@ -20,7 +22,10 @@ test('a picked character goes into a set that survives a reload and downloads as
   await expect(page.locator('#set-name')).toHaveValue('Classroom walkers');
   await expect(page.locator('#set-members li')).toHaveCount(1);
 
-  const [download] = await Promise.all([page.waitForEvent('download', { timeout: 20000 }), page.locator('#set-zip').click()]);
+  const [download] = await Promise.all([
+    page.waitForEvent('download', { timeout: 20000 }),
+    page.locator('#set-zip').click(),
+  ]);
   expect(download.suggestedFilename()).toBe('Classroom-walkers.zip');
   const files = unzipSync(new Uint8Array(readFileSync(await download.path())));
   const names = Object.keys(files);
@@ -32,21 +37,35 @@ test('a picked character goes into a set that survives a reload and downloads as
   expect(strFromU8(files[`Classroom-walkers/${manifest.motions[0].file}`])).toMatch(/^HIERARCHY/);
 });
 
-test('a bad import file gets a message naming the field and keeps the current sets', async ({ page }) => {
+test('a bad import file gets a message naming the field and keeps the current sets', async ({
+  page,
+}) => {
   await openApp(page);
   await page.locator('#tabs [data-tab="set"]').click();
   const before = await page.locator('#set-choose option').count();
-  await page.locator('#sets-import').setInputFiles({ name: 'broken.json', mimeType: 'application/json', buffer: Buffer.from('{"version":1,"sets":[{"name":"x","members":[{"id":"a"}]}]}') });
-  await expect(page.locator('.message.error', { hasText: 'sets[0].members[0].scores' })).toBeVisible();
+  await page
+    .locator('#sets-import')
+    .setInputFiles({
+      name: 'broken.json',
+      mimeType: 'application/json',
+      buffer: Buffer.from('{"version":1,"sets":[{"name":"x","members":[{"id":"a"}]}]}'),
+    });
+  await expect(
+    page.locator('.message.error', { hasText: 'sets[0].members[0].scores' }),
+  ).toBeVisible();
   await expect(page.locator('.message.error')).toContainText('Your sets are unchanged');
   expect(await page.locator('#set-choose option').count()).toBe(before);
 });
 
 test('the same URL rebuilds exactly the same crowd', async ({ page }) => {
-  const fingerprint = () => page.evaluate(() => {
-    const r = (window as any).eigengait.result();
-    return { scores: Array.from(r.scores as Float64Array), sample: Array.from(r.sample as Int32Array) };
-  });
+  const fingerprint = () =>
+    page.evaluate(() => {
+      const r = (window as any).eigengait.result();
+      return {
+        scores: Array.from(r.scores as Float64Array),
+        sample: Array.from(r.sample as Int32Array),
+      };
+    });
   await openApp(page, 'crowd=20&target=40&seed=7&alpha=1.8');
   const a = await fingerprint();
   await openApp(page, 'crowd=20&target=40&seed=7&alpha=1.8');

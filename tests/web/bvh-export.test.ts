@@ -11,14 +11,22 @@ const WASM = new URL('../../web/pkg/eigengait_wasm_bg.wasm', import.meta.url);
 const JS = new URL('../../web/pkg/eigengait_wasm.js', import.meta.url);
 const MODEL = new URL('../../public/models/gait.egm', import.meta.url);
 const ready = existsSync(WASM) && existsSync(JS) && existsSync(MODEL);
-if (!ready) console.log('SKIPPED bvh-export: needs web/pkg (bash scripts/build-wasm.sh) and public/models/gait.egm');
+if (!ready)
+  console.log(
+    'SKIPPED bvh-export: needs web/pkg (bash scripts/build-wasm.sh) and public/models/gait.egm',
+  );
 
 const F = 64;
 const CYCLES = 3;
 
 function quatOfRotationVector(v: number[]): Quaternion {
   const angle = Math.hypot(v[0], v[1], v[2]);
-  return angle < 1e-12 ? new Quaternion() : new Quaternion().setFromAxisAngle(new Vector3(v[0] / angle, v[1] / angle, v[2] / angle), angle);
+  return angle < 1e-12
+    ? new Quaternion()
+    : new Quaternion().setFromAxisAngle(
+        new Vector3(v[0] / angle, v[1] / angle, v[2] / angle),
+        angle,
+      );
 }
 
 describe.skipIf(!ready)('BVH export round-trips through three.js BVHLoader', async () => {
@@ -27,17 +35,21 @@ describe.skipIf(!ready)('BVH export round-trips through three.js BVHLoader', asy
   const bytes = new Uint8Array(readFileSync(MODEL));
   const model = wasm ? new wasm.GaitModel(bytes) : null;
   const k = model?.componentCount ?? 0;
-  const J = model?.jointCount ?? 23, P = 6 + 3 * (J - 1);
+  const J = model?.jointCount ?? 23,
+    P = 6 + 3 * (J - 1);
   const tables = model ? tablesFromSummary(model.summaryJson()) : null;
   const dims = Math.min(20, k);
-  const names: string[] = model ? JSON.parse(model.skeletonJson()).joints.map((j: { name: string }) => j.name) : [];
+  const names: string[] = model
+    ? JSON.parse(model.skeletonJson()).joints.map((j: { name: string }) => j.name)
+    : [];
 
   // A real sample's own scores, and a point between two samples (a new gait).
   const individuals: Array<[string, Float64Array, number]> = [];
   if (tables) {
     const row = (j: number) => Float64Array.from(tables.scores.subarray(j * k, j * k + dims));
     individuals.push(['sample 0', row(0), 0]);
-    const a = row(1), b = row(2);
+    const a = row(1),
+      b = row(2);
     individuals.push(['between samples 1 and 2', a.map((x, i) => 0.6 * x + 0.4 * b[i]), 1]);
   }
 
@@ -46,7 +58,8 @@ describe.skipIf(!ready)('BVH export round-trips through three.js BVHLoader', asy
       const features: Float32Array = model.features(scores, sample, 'sample');
       const text: string = model.bvh(scores, sample, 'sample', CYCLES);
       const { clip, skeleton } = new BVHLoader().parse(text);
-      const forward = features[F * P], duration = features[F * P + 1];
+      const forward = features[F * P],
+        duration = features[F * P + 1];
       expect(skeleton.bones.map((b) => b.name).slice(0, 1)).toEqual(['Hips']);
       for (const n of names) expect(skeleton.bones.some((b) => b.name === n)).toBe(true);
 
@@ -62,7 +75,11 @@ describe.skipIf(!ready)('BVH export round-trips through three.js BVHLoader', asy
         expect(track, names[j]).toBeDefined();
         for (let f = 0; f < times.length; f++) {
           const base = (f % F) * P + 6 + 3 * (j - 1);
-          const want = quatOfRotationVector([features[base], features[base + 1], features[base + 2]]);
+          const want = quatOfRotationVector([
+            features[base],
+            features[base + 1],
+            features[base + 2],
+          ]);
           const got = new Quaternion().fromArray(track!.values as unknown as number[], f * 4);
           worst = Math.max(worst, 2 * Math.acos(Math.min(1, Math.abs(want.dot(got)))));
         }
@@ -78,11 +95,15 @@ describe.skipIf(!ready)('BVH export round-trips through three.js BVHLoader', asy
       const at = (f: number) => new Vector3(pos[3 * f], 0, pos[3 * f + 2]);
       const travelled = at(F * (CYCLES - 1)).distanceTo(at(0));
       // Loose: a gait's heading change over the cycle curves the path a little.
-      expect(Math.abs(travelled - forward * (CYCLES - 1))).toBeLessThan(0.15 * forward * (CYCLES - 1) + 0.02);
+      expect(Math.abs(travelled - forward * (CYCLES - 1))).toBeLessThan(
+        0.15 * forward * (CYCLES - 1) + 0.02,
+      );
     });
   }
 
   it('refuses bad arguments with an eigengait error', () => {
-    expect(() => model.bvh(Float64Array.from([1, 2]), 10 ** 6, 'sample', 2)).toThrow(/^eigengait: /);
+    expect(() => model.bvh(Float64Array.from([1, 2]), 10 ** 6, 'sample', 2)).toThrow(
+      /^eigengait: /,
+    );
   });
 });

@@ -8,10 +8,14 @@ import { Quaternion, QuaternionKeyframeTrack, VectorKeyframeTrack } from 'three'
 interface Sidecar {
   frame_time: number;
   joints: string[];
-  frames: { root_position: [number, number, number]; quaternions: [number, number, number, number][] }[];
+  frames: {
+    root_position: [number, number, number];
+    quaternions: [number, number, number, number][];
+  }[];
 }
 
-const fixture = (name: string) => readFileSync(new URL(`../fixtures/bvh/${name}`, import.meta.url), 'utf8');
+const fixture = (name: string) =>
+  readFileSync(new URL(`../fixtures/bvh/${name}`, import.meta.url), 'utf8');
 const expected: Sidecar = JSON.parse(fixture('golden.json'));
 
 function load() {
@@ -30,7 +34,9 @@ describe('golden BVH in three.js BVHLoader', () => {
   const { skeleton, clip } = load();
 
   it('has the joints of the sidecar, in order', () => {
-    expect(skeleton.bones.map((b) => b.name).filter((n) => n !== 'ENDSITE')).toEqual(expected.joints);
+    expect(skeleton.bones.map((b) => b.name).filter((n) => n !== 'ENDSITE')).toEqual(
+      expected.joints,
+    );
   });
 
   it('keeps the frame count and frame time', () => {
@@ -44,14 +50,17 @@ describe('golden BVH in three.js BVHLoader', () => {
   it('moves the root as the sidecar says', () => {
     const track = clip.tracks.find((t) => t.name === 'Hips.position') as VectorKeyframeTrack;
     expected.frames.forEach((frame, f) => {
-      for (let k = 0; k < 3; k++) expect(track.values[f * 3 + k]).toBeCloseTo(frame.root_position[k], 5);
+      for (let k = 0; k < 3; k++)
+        expect(track.values[f * 3 + k]).toBeCloseTo(frame.root_position[k], 5);
     });
   });
 
   it('gives every joint the local rotation of the sidecar (up to quaternion sign)', () => {
     let worstDeg = 0;
     expected.joints.forEach((name, j) => {
-      const track = clip.tracks.find((t) => t.name === `${name}.quaternion`) as QuaternionKeyframeTrack;
+      const track = clip.tracks.find(
+        (t) => t.name === `${name}.quaternion`,
+      ) as QuaternionKeyframeTrack;
       expect(track, name).toBeDefined();
       expected.frames.forEach((frame, f) => {
         const got = new Quaternion().fromArray(track.values as unknown as number[], f * 4);

@@ -24,9 +24,21 @@ describe('mannequin', () => {
 
   it('moves every bone that carries flesh, and is low-poly', () => {
     const used = new Set<number>();
-    body.skinWeight.forEach((w, k) => { if (w > 0) used.add(body.skinIndex[k]); });
+    body.skinWeight.forEach((w, k) => {
+      if (w > 0) used.add(body.skinIndex[k]);
+    });
     // Joints with zero-length bones (Neck, the shoulders, LowerBack) may carry little; limbs must.
-    for (const name of ['LeftUpLeg', 'LeftLeg', 'LeftFoot', 'RightLeg', 'LeftArm', 'LeftForeArm', 'RightHand', 'Head', 'Spine1']) {
+    for (const name of [
+      'LeftUpLeg',
+      'LeftLeg',
+      'LeftFoot',
+      'RightLeg',
+      'LeftArm',
+      'LeftForeArm',
+      'RightHand',
+      'Head',
+      'Spine1',
+    ]) {
       expect(used.has(skeleton.names.indexOf(name)), name).toBe(true);
     }
     const triangles = body.index.length / 3;
@@ -36,21 +48,33 @@ describe('mannequin', () => {
   });
 
   it('stands like a person: feet near the floor, head on top, about 1.7 m tall', () => {
-    let low = Infinity, high = -Infinity;
-    for (let v = 0; v < vertices; v++) { low = Math.min(low, body.positions[v * 3 + 1]); high = Math.max(high, body.positions[v * 3 + 1]); }
+    let low = Infinity,
+      high = -Infinity;
+    for (let v = 0; v < vertices; v++) {
+      low = Math.min(low, body.positions[v * 3 + 1]);
+      high = Math.max(high, body.positions[v * 3 + 1]);
+    }
     expect(high - low).toBeGreaterThan(1.5);
     expect(high - low).toBeLessThan(2.0);
   });
 
   it('has faces that point outwards (winding agrees with the normals)', () => {
     let agree = 0;
-    const p = body.positions, n = body.normals;
+    const p = body.positions,
+      n = body.normals;
     for (let t = 0; t < body.index.length; t += 3) {
       const [a, b, c] = [body.index[t], body.index[t + 1], body.index[t + 2]];
       const e1 = [0, 1, 2].map((k) => p[b * 3 + k] - p[a * 3 + k]);
       const e2 = [0, 1, 2].map((k) => p[c * 3 + k] - p[a * 3 + k]);
-      const face = [e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]];
-      const dot = [0, 1, 2].reduce((s, k) => s + face[k] * (n[a * 3 + k] + n[b * 3 + k] + n[c * 3 + k]), 0);
+      const face = [
+        e1[1] * e2[2] - e1[2] * e2[1],
+        e1[2] * e2[0] - e1[0] * e2[2],
+        e1[0] * e2[1] - e1[1] * e2[0],
+      ];
+      const dot = [0, 1, 2].reduce(
+        (s, k) => s + face[k] * (n[a * 3 + k] + n[b * 3 + k] + n[c * 3 + k]),
+        0,
+      );
       if (dot > 0) agree++;
     }
     expect(agree).toBe(body.index.length / 3);

@@ -47,17 +47,23 @@ describe('root motion', () => {
 
   it('is the formula the bone pass is compiled with', () => {
     expect(bonesFragment).toContain(`cos(${(YAW_OFFSET / 2).toFixed(16)})`);
-    expect(bonesFragment).toMatch(/vec3 root = vec3\(radius \* sinTheta, 0\.0, radius \* cosTheta\)/);
+    expect(bonesFragment).toMatch(
+      /vec3 root = vec3\(radius \* sinTheta, 0\.0, radius \* cosTheta\)/,
+    );
   });
 
   it('keeps every pair of characters apart at all times', () => {
     expect(set.layout.crowded).toBe(0);
     for (const t of [0, 41.5]) {
-      const places = Array.from({ length: set.count }, (_, c) => rootPlace(p.theta0[c], p.radius[c], omega, t));
+      const places = Array.from({ length: set.count }, (_, c) =>
+        rootPlace(p.theta0[c], p.radius[c], omega, t),
+      );
       let worst = Infinity;
       for (let a = 0; a < set.count; a++) {
         for (let b = a + 1; b < set.count; b++) {
-          const d = Math.hypot(places[a].x - places[b].x, places[a].z - places[b].z) / Math.max(p.scale[a], p.scale[b]);
+          const d =
+            Math.hypot(places[a].x - places[b].x, places[a].z - places[b].z) /
+            Math.max(p.scale[a], p.scale[b]);
           worst = Math.min(worst, d);
         }
       }
@@ -73,29 +79,57 @@ describe('picking', () => {
       const place = rootPlace(p.theta0[c], p.radius[c], omega, t);
       const target = [place.x, 1.0 * p.scale[c], place.z];
       // From straight above nobody stands in the way.
-      const hit = pickCharacter({ origin: [target[0], 50, target[2]], direction: [0, -1, 0] }, set.count,
-        p.theta0, p.radius, p.scale, omega, t);
+      const hit = pickCharacter(
+        { origin: [target[0], 50, target[2]], direction: [0, -1, 0] },
+        set.count,
+        p.theta0,
+        p.radius,
+        p.scale,
+        omega,
+        t,
+      );
       expect(hit).toBe(c);
     }
   });
 
   it('misses empty ground and measures the capsule', () => {
-    const down = { origin: [0, 10, 0] as [number, number, number], direction: [0, -1, 0] as [number, number, number] };
+    const down = {
+      origin: [0, 10, 0] as [number, number, number],
+      direction: [0, -1, 0] as [number, number, number],
+    };
     expect(pickCharacter(down, set.count, p.theta0, p.radius, p.scale, omega, 0)).toBe(-1); // the plaza's middle is free
-    const side = { origin: [-5, 1, 0] as [number, number, number], direction: [1, 0, 0] as [number, number, number] };
+    const side = {
+      origin: [-5, 1, 0] as [number, number, number],
+      direction: [1, 0, 0] as [number, number, number],
+    };
     expect(rayCapsule(side, 0, 0, CAPSULE.bottom, CAPSULE.top, 0.3)).toBeCloseTo(4.7, 6);
     expect(rayCapsule(side, 0, 0.31, CAPSULE.bottom, CAPSULE.top, 0.3)).toBe(Infinity);
   });
 });
 
 describe('bad individuals', () => {
-  const ok = { scores: new Float64Array(6), sample: new Int32Array([0, -1]), y: new Float64Array(2), dims: 3 };
+  const ok = {
+    scores: new Float64Array(6),
+    sample: new Int32Array([0, -1]),
+    y: new Float64Array(2),
+    dims: 3,
+  };
   it('are refused with a message naming the parameter', () => {
-    expect(() => checkIndividuals({ ...ok, dims: 0 }, 8, 64)).toThrow(/dims must be an integer in 1..64, got 0/);
-    expect(() => checkIndividuals({ ...ok, sample: new Int32Array([0]) }, 8, 64)).toThrow(/sample has 1 entries, y has 2/);
-    expect(() => checkIndividuals({ ...ok, scores: new Float64Array(5) }, 8, 64)).toThrow(/expected count 2 x dims 3/);
-    expect(() => checkIndividuals({ ...ok, sample: new Int32Array([0, 8]) }, 8, 64)).toThrow(/sample\[1\] = 8 is outside -1..7/);
-    expect(() => checkIndividuals({ ...ok, scores: new Float64Array([0, 0, NaN, 0, 0, 0]) }, 8, 64)).toThrow(/scores\[2\]/);
+    expect(() => checkIndividuals({ ...ok, dims: 0 }, 8, 64)).toThrow(
+      /dims must be an integer in 1..64, got 0/,
+    );
+    expect(() => checkIndividuals({ ...ok, sample: new Int32Array([0]) }, 8, 64)).toThrow(
+      /sample has 1 entries, y has 2/,
+    );
+    expect(() => checkIndividuals({ ...ok, scores: new Float64Array(5) }, 8, 64)).toThrow(
+      /expected count 2 x dims 3/,
+    );
+    expect(() => checkIndividuals({ ...ok, sample: new Int32Array([0, 8]) }, 8, 64)).toThrow(
+      /sample\[1\] = 8 is outside -1..7/,
+    );
+    expect(() =>
+      checkIndividuals({ ...ok, scores: new Float64Array([0, 0, NaN, 0, 0, 0]) }, 8, 64),
+    ).toThrow(/scores\[2\]/);
     expect(checkIndividuals(ok, 8, 64)).toBe(2);
   });
 });

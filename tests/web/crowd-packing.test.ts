@@ -1,7 +1,16 @@
 // Texture layouts: the basis and the instance data land where the GPU passes read them.
 import { describe, expect, it } from 'vitest';
 import {
-  FLOATS_PER_FRAME, FRAMES, HEADER, instanceTexel, instanceTexels, MAX_WIDTH, packBasis, packInstances, SLOTS, texelGrid,
+  FLOATS_PER_FRAME,
+  FRAMES,
+  HEADER,
+  instanceTexel,
+  instanceTexels,
+  MAX_WIDTH,
+  packBasis,
+  packInstances,
+  SLOTS,
+  texelGrid,
 } from '../../web/src/crowd/packing';
 import { buildCharacters, gaitScalars } from '../../web/src/crowd/characters';
 import { syntheticModel } from '../../web/src/crowd/synthetic';
@@ -15,9 +24,16 @@ describe('basis texture', () => {
   it('puts float r*F*P + f*P + 3*slot + c at texel (f*SLOTS + slot, r), channel c', () => {
     expect(packed.width).toBe(FRAMES * SLOTS);
     expect(packed.width).toBeLessThanOrEqual(MAX_WIDTH);
-    for (const [r, f, slot, c] of [[0, 0, 0, 0], [4, 63, 23, 2], [2, 17, 1, 1], [3, 40, 9, 0]]) {
+    for (const [r, f, slot, c] of [
+      [0, 0, 0, 0],
+      [4, 63, 23, 2],
+      [2, 17, 1, 1],
+      [3, 40, 9, 0],
+    ]) {
       const texel = (r * packed.width + f * SLOTS + slot) * 4 + c;
-      expect(packed.data[texel]).toBe(r * FRAMES * FLOATS_PER_FRAME + f * FLOATS_PER_FRAME + 3 * slot + c);
+      expect(packed.data[texel]).toBe(
+        r * FRAMES * FLOATS_PER_FRAME + f * FLOATS_PER_FRAME + 3 * slot + c,
+      );
     }
   });
 
@@ -36,7 +52,13 @@ describe('instance texture', () => {
   const model = syntheticModel();
   const dims = 5;
   const ind = { ...model.randomIndividuals(40, dims, 9), dims };
-  const set = buildCharacters(1000, ind, gaitScalars(model.scalarBasis(dims), model.sampleCount, ind), model.sampleCount, 4);
+  const set = buildCharacters(
+    1000,
+    ind,
+    gaitScalars(model.scalarBasis(dims), model.sampleCount, ind),
+    model.sampleCount,
+    4,
+  );
   const { data, grid } = packInstances(set.params, set.count);
 
   it('wraps instances into rows no wider than MAX_WIDTH', () => {

@@ -7,15 +7,33 @@ import { meanFigures, spreadIndices } from '../../web/src/quality';
 
 /** Accepts `perStep` individuals of `dims` scores per step until `target`; score (i, c) = i + c / 10.
  *  Each step is one generation, unless `generational` is false (a sampler without them). */
-function fakeGenerator(target: number, dims: number, perStep: number, generational = true, asked: number[] = []): GeneratorLike {
+function fakeGenerator(
+  target: number,
+  dims: number,
+  perStep: number,
+  generational = true,
+  asked: number[] = [],
+): GeneratorLike {
   let accepted = 0;
   let steps = 0;
-  const rows = (n: number) => Float64Array.from({ length: n * dims }, (_, k) => Math.floor(k / dims) + (k % dims) / 10);
+  const rows = (n: number) =>
+    Float64Array.from({ length: n * dims }, (_, k) => Math.floor(k / dims) + (k % dims) / 10);
   return {
-    step(max) { asked.push(max); steps++; accepted = Math.min(target, accepted + perStep); return accepted >= target; },
-    get accepted() { return accepted; },
-    get generations() { return generational ? steps : 0; },
-    get evaluations() { return steps * 1000; },
+    step(max) {
+      asked.push(max);
+      steps++;
+      accepted = Math.min(target, accepted + perStep);
+      return accepted >= target;
+    },
+    get accepted() {
+      return accepted;
+    },
+    get generations() {
+      return generational ? steps : 0;
+    },
+    get evaluations() {
+      return steps * 1000;
+    },
     scores: () => rows(accepted),
     y: () => Float64Array.from({ length: accepted }, (_, i) => 0.5 + (i % 5) / 10),
     sample: () => Int32Array.from({ length: accepted }, (_, i) => (i % 3) - 1),
@@ -35,11 +53,18 @@ async function run(target: number, cancelAfter = Infinity, gen = fakeGenerator(t
   const msgs: FromWorker[] = [];
   let pauses = 0;
   model.calls = [];
-  await runGeneration(model, gen, { type: 'run', id: 4, params: { dims: 3, target }, qualitySample: 5 }, {
-    post: (m) => msgs.push(m),
-    cancelled: () => pauses >= cancelAfter,
-    pause: async () => { pauses++; },
-  });
+  await runGeneration(
+    model,
+    gen,
+    { type: 'run', id: 4, params: { dims: 3, target }, qualitySample: 5 },
+    {
+      post: (m) => msgs.push(m),
+      cancelled: () => pauses >= cancelAfter,
+      pause: async () => {
+        pauses++;
+      },
+    },
+  );
   return msgs;
 }
 
@@ -75,8 +100,13 @@ describe('runGeneration', () => {
     const idx = spreadIndices(40, 5);
     expect(done.qualityPer.map((q) => q.index)).toEqual(idx);
     expect(model.calls.map((c) => c[0][0])).toEqual(idx);
-    expect(model.calls.map((c) => c[2])).toEqual(idx.map((i) => ((i % 3) - 1 >= 0 ? 'sample' : 'mean')));
-    expect(done.quality).toEqual({ 'foot_skating.mean_m': idx.reduce((a, b) => a + b, 0) / 5, penetration_m: 1 });
+    expect(model.calls.map((c) => c[2])).toEqual(
+      idx.map((i) => ((i % 3) - 1 >= 0 ? 'sample' : 'mean')),
+    );
+    expect(done.quality).toEqual({
+      'foot_skating.mean_m': idx.reduce((a, b) => a + b, 0) / 5,
+      penetration_m: 1,
+    });
     expect(done.qualityCount).toBe(5);
   });
 
@@ -90,10 +120,21 @@ describe('runGeneration', () => {
 describe('runGeneration when the quality figures fail', () => {
   it('still hands back the crowd, with the reason', async () => {
     const msgs: FromWorker[] = [];
-    const broken = { metricsJson(): string { throw new Error('eigengait: no metrics'); } };
-    await runGeneration(broken, fakeGenerator(10, 3, 7), { type: 'run', id: 1, params: { dims: 3, target: 10 }, qualitySample: 4 }, {
-      post: (m) => msgs.push(m), cancelled: () => false, pause: async () => {},
-    });
+    const broken = {
+      metricsJson(): string {
+        throw new Error('eigengait: no metrics');
+      },
+    };
+    await runGeneration(
+      broken,
+      fakeGenerator(10, 3, 7),
+      { type: 'run', id: 1, params: { dims: 3, target: 10 }, qualitySample: 4 },
+      {
+        post: (m) => msgs.push(m),
+        cancelled: () => false,
+        pause: async () => {},
+      },
+    );
     const done = msgs.at(-1);
     if (done?.type !== 'done') throw new Error('no result');
     expect(done.y).toHaveLength(10);
@@ -112,7 +153,12 @@ describe('quality helpers', () => {
     expect(s[31]).toBeLessThan(1000);
   });
   it('averages only the figures every set has', () => {
-    expect(meanFigures([{ a: 1, b: { c: 2 } }, { a: 3, b: { c: 4 }, d: 9 }])).toEqual({ a: 2, 'b.c': 3 });
+    expect(
+      meanFigures([
+        { a: 1, b: { c: 2 } },
+        { a: 3, b: { c: 4 }, d: 9 },
+      ]),
+    ).toEqual({ a: 2, 'b.c': 3 });
     expect(meanFigures([])).toEqual({});
   });
 });

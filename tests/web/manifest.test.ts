@@ -17,7 +17,15 @@ describe('set manifest', () => {
     expect(man.motions).toHaveLength(3);
     man.motions.forEach((mo, i) => {
       const m = set.members[i];
-      expect(mo).toMatchObject({ seed: m.params.seed, scores: m.scores, y: m.y, sample: m.sample, source: m.source, quality: m.quality, dims: 3 });
+      expect(mo).toMatchObject({
+        seed: m.params.seed,
+        scores: m.scores,
+        y: m.y,
+        sample: m.sample,
+        source: m.source,
+        quality: m.quality,
+        dims: 3,
+      });
       // The query string rebuilds the same generation run.
       expect(parseQuery(mo.query).params).toEqual(m.params);
     });
@@ -25,7 +33,7 @@ describe('set manifest', () => {
   });
 
   it('zips one BVH per member beside manifest.json, deterministically', () => {
-    const bvhOf = (m: typeof set.members[0]) => `HIERARCHY for ${m.id}\n`;
+    const bvhOf = (m: (typeof set.members)[0]) => `HIERARCHY for ${m.id}\n`;
     const bytes = zipSet(set, bvhOf);
     expect(zipSet(set, bvhOf)).toEqual(bytes);
     const files = unzipSync(bytes);

@@ -1,6 +1,15 @@
 // URL state: parsing, clamping and refusing with messages that name the parameter and range.
 import { describe, expect, it } from 'vitest';
-import { DEFAULTS, PARAM_NAMES, SPECS, crossCheck, generatorParams, parseQuery, toQuery, type Params } from '../../web/src/params';
+import {
+  DEFAULTS,
+  PARAM_NAMES,
+  SPECS,
+  crossCheck,
+  generatorParams,
+  parseQuery,
+  toQuery,
+  type Params,
+} from '../../web/src/params';
 
 describe('parseQuery', () => {
   it('gives the defaults for an empty query, without messages', () => {
@@ -10,9 +19,21 @@ describe('parseQuery', () => {
   });
 
   it('reads every kind of parameter', () => {
-    const r = parseQuery('?alpha=1.5&seed=42&crowd=20&method=sigma&k=4&comps=0-2,5&gait=blend&mix=0.25&color=y');
+    const r = parseQuery(
+      '?alpha=1.5&seed=42&crowd=20&method=sigma&k=4&comps=0-2,5&gait=blend&mix=0.25&color=y',
+    );
     expect(r.messages).toEqual([]);
-    expect(r.params).toMatchObject({ alpha: 1.5, seed: 42, crowd: 20, method: 'sigma', k: 4, comps: [0, 1, 2, 5], gait: 'blend', mix: 0.25, color: 'y' });
+    expect(r.params).toMatchObject({
+      alpha: 1.5,
+      seed: 42,
+      crowd: 20,
+      method: 'sigma',
+      k: 4,
+      comps: [0, 1, 2, 5],
+      gait: 'blend',
+      mix: 0.25,
+      color: 'y',
+    });
   });
 
   it('clamps out-of-range numbers and says so, naming the parameter and its range', () => {
@@ -47,16 +68,28 @@ describe('parseQuery', () => {
   it('reads, clamps and refuses the GA parameters, naming each range', () => {
     const ok = parseQuery('population=64&init=samples&mutation=uniform&reach=0.5');
     expect(ok.messages).toEqual([]);
-    expect(ok.params).toMatchObject({ population: 64, init: 'samples', mutation: 'uniform', reach: 0.5 });
+    expect(ok.params).toMatchObject({
+      population: 64,
+      init: 'samples',
+      mutation: 'uniform',
+      reach: 0.5,
+    });
     const bad = parseQuery('population=3&reach=0&init=literal&mutation=&');
-    expect(bad.params).toMatchObject({ population: 8, reach: 0.01, init: DEFAULTS.init, mutation: DEFAULTS.mutation });
+    expect(bad.params).toMatchObject({
+      population: 8,
+      reach: 0.01,
+      init: DEFAULTS.init,
+      mutation: DEFAULTS.mutation,
+    });
     const text = bad.messages.join('\n');
     expect(text).toMatch(/population=3 is outside a whole number 8\.\.16384; using 8/);
     expect(text).toMatch(/reach=0 is outside 0\.01\.\.1; using 0\.01/);
     expect(text).toMatch(/init="literal" is not allowed \(one of grouped, samples\)/);
     expect(text).toMatch(/mutation="" is not allowed \(one of local, uniform\)/);
     expect(parseQuery('reach=1.5').params.reach).toBe(1);
-    expect(parseQuery('reach=abc').messages[0]).toMatch(/reach="abc" is not a number \(allowed 0\.01\.\.1\)/);
+    expect(parseQuery('reach=abc').messages[0]).toMatch(
+      /reach="abc" is not a number \(allowed 0\.01\.\.1\)/,
+    );
   });
 
   it('drops sigma components that are not below dims', () => {
@@ -73,7 +106,7 @@ describe('toQuery', () => {
 
   it('round-trips random valid parameter sets exactly', () => {
     let s = 12345;
-    const rnd = () => ((s = (s * 1103515245 + 12345) % 2147483648) / 2147483648);
+    const rnd = () => (s = (s * 1103515245 + 12345) % 2147483648) / 2147483648;
     for (let trial = 0; trial < 200; trial++) {
       const p: Params = { ...DEFAULTS, comps: [] };
       for (const name of PARAM_NAMES) {
@@ -86,7 +119,9 @@ describe('toQuery', () => {
           rec[name] = spec.values[Math.floor(rnd() * spec.values.length)];
         }
       }
-      p.comps = [0, Math.floor(rnd() * p.dims)].filter((c, i, a) => a.indexOf(c) === i).sort((a, b) => a - b);
+      p.comps = [0, Math.floor(rnd() * p.dims)]
+        .filter((c, i, a) => a.indexOf(c) === i)
+        .sort((a, b) => a - b);
       expect(crossCheck(p)).toEqual([]);
       const back = parseQuery(toQuery(p));
       expect(back.messages).toEqual([]);
@@ -101,11 +136,26 @@ describe('generatorParams', () => {
     expect(generatorParams({ ...DEFAULTS, gait: 'walk' }).blend).toBe(0);
     expect(generatorParams({ ...DEFAULTS, gait: 'run' }).blend).toBe(1);
     expect(generatorParams({ ...DEFAULTS, gait: 'blend', mix: 0.3 }).blend).toBe(0.3);
-    expect(generatorParams({ ...DEFAULTS, method: 'sigma', k: 4, comps: [1] })).toMatchObject({ method: 'sigma', sigma_k: 4, sigma_components: [1] });
+    expect(generatorParams({ ...DEFAULTS, method: 'sigma', k: 4, comps: [1] })).toMatchObject({
+      method: 'sigma',
+      sigma_k: 4,
+      sigma_components: [1],
+    });
   });
 
   it('passes the GA parameters under the contract names', () => {
-    const p = { ...DEFAULTS, population: 32, init: 'samples', mutation: 'uniform', reach: 0.7 } as Params;
-    expect(generatorParams(p)).toMatchObject({ population: 32, init: 'samples', mutation: 'uniform', reach: 0.7 });
+    const p = {
+      ...DEFAULTS,
+      population: 32,
+      init: 'samples',
+      mutation: 'uniform',
+      reach: 0.7,
+    } as Params;
+    expect(generatorParams(p)).toMatchObject({
+      population: 32,
+      init: 'samples',
+      mutation: 'uniform',
+      reach: 0.7,
+    });
   });
 });

@@ -7,15 +7,23 @@ import { generatedLegend } from '../../web/src/teaching/scatter';
 
 describe('runSummary', () => {
   it('says a GA run that ended in generation 0 did so because N covered the target', () => {
-    expect(runSummary(40, { generations: 1 }, DEFAULTS)).toBe('fuzzy GA: 40 gaits, all from generation 0 (its N = 1024 draws were enough for the target)');
+    expect(runSummary(40, { generations: 1 }, DEFAULTS)).toBe(
+      'fuzzy GA: 40 gaits, all from generation 0 (its N = 1024 draws were enough for the target)',
+    );
   });
   it('counts the generations of a GA that bred, with its population', () => {
-    expect(runSummary(500, { generations: 76 }, { ...DEFAULTS, population: 8 })).toBe('fuzzy GA: 500 gaits over 76 generations (N = 8)');
+    expect(runSummary(500, { generations: 76 }, { ...DEFAULTS, population: 8 })).toBe(
+      'fuzzy GA: 500 gaits over 76 generations (N = 8)',
+    );
     expect(runSummary(500, {}, DEFAULTS)).toBe('fuzzy GA: 500 gaits');
   });
   it('claims no generations for the samplers that have none', () => {
-    expect(runSummary(40, { generations: 0 }, { ...DEFAULTS, method: 'direct' })).toMatch(/^direct sampler: 40 gaits \(no generations/);
-    expect(runSummary(12, { generations: 0 }, { ...DEFAULTS, method: 'sigma', k: 4 })).toBe('raw sigma multiples, k = 4: 12 gaits');
+    expect(runSummary(40, { generations: 0 }, { ...DEFAULTS, method: 'direct' })).toMatch(
+      /^direct sampler: 40 gaits \(no generations/,
+    );
+    expect(runSummary(12, { generations: 0 }, { ...DEFAULTS, method: 'sigma', k: 4 })).toBe(
+      'raw sigma multiples, k = 4: 12 gaits',
+    );
   });
 });
 

@@ -8,16 +8,31 @@ class CrashingWorker {
   onerror: ((ev: { message: string; preventDefault(): void }) => void) | null = null;
   terminated = false;
   postMessage(msg: { type: string }) {
-    if (msg.type === 'init') setTimeout(() => { if (!this.terminated) this.onerror?.({ message: 'boom', preventDefault() {} }); }, 0);
+    if (msg.type === 'init')
+      setTimeout(() => {
+        if (!this.terminated) this.onerror?.({ message: 'boom', preventDefault() {} });
+      }, 0);
   }
-  terminate() { this.terminated = true; }
+  terminate() {
+    this.terminated = true;
+  }
 }
 
 /** A stand-in Worker that loads, then crashes on every run. */
 class ReadyThenCrashWorker extends CrashingWorker {
   postMessage(msg: { type: string }) {
-    if (msg.type === 'init') setTimeout(() => this.onmessage?.({ data: { type: 'ready', componentCount: 4, sampleCount: 3 } } as MessageEvent), 0);
-    if (msg.type === 'run') setTimeout(() => { if (!this.terminated) this.onerror?.({ message: 'trap', preventDefault() {} }); }, 0);
+    if (msg.type === 'init')
+      setTimeout(
+        () =>
+          this.onmessage?.({
+            data: { type: 'ready', componentCount: 4, sampleCount: 3 },
+          } as MessageEvent),
+        0,
+      );
+    if (msg.type === 'run')
+      setTimeout(() => {
+        if (!this.terminated) this.onerror?.({ message: 'trap', preventDefault() {} });
+      }, 0);
   }
 }
 
@@ -28,14 +43,28 @@ describe('Runner', () => {
   beforeEach(() => {
     (globalThis as Record<string, unknown>).document = { getElementById: () => element() };
   });
-  afterEach(() => { delete (globalThis as Record<string, unknown>).document; });
+  afterEach(() => {
+    delete (globalThis as Record<string, unknown>).document;
+  });
 
   it('stops restarting a worker that crashes before it is ready, and says so', async () => {
     let made = 0;
     const errors: string[] = [];
-    const runner = new Runner(() => { made++; return new CrashingWorker() as unknown as Worker; }, new Uint8Array(4), {
-      onProgress() {}, onResult() {}, onCancelled() {}, onError: (m) => { errors.push(m); },
-    });
+    const runner = new Runner(
+      () => {
+        made++;
+        return new CrashingWorker() as unknown as Worker;
+      },
+      new Uint8Array(4),
+      {
+        onProgress() {},
+        onResult() {},
+        onCancelled() {},
+        onError: (m) => {
+          errors.push(m);
+        },
+      },
+    );
     runner.whenReady().catch(() => {});
     await settle();
     await settle();
@@ -49,9 +78,19 @@ describe('Runner', () => {
 
   it('keeps restarting a worker that was ready between crashes', async () => {
     let made = 0;
-    const runner = new Runner(() => { made++; return new ReadyThenCrashWorker() as unknown as Worker; }, new Uint8Array(4), {
-      onProgress() {}, onResult() {}, onCancelled() {}, onError() {},
-    });
+    const runner = new Runner(
+      () => {
+        made++;
+        return new ReadyThenCrashWorker() as unknown as Worker;
+      },
+      new Uint8Array(4),
+      {
+        onProgress() {},
+        onResult() {},
+        onCancelled() {},
+        onError() {},
+      },
+    );
     await runner.whenReady();
     for (let i = 0; i < MAX_RESTARTS + 2; i++) {
       runner.run({}, 1);

@@ -1,15 +1,27 @@
 // Curated sets: filters, storage, and import validation that names the bad field and keeps the current sets.
 import { describe, expect, it } from 'vitest';
 import {
-  STORAGE_KEY, addMember, emptyStore, filterMembers, loadStore, mergeSets, parseSets, saveStore,
-  serialize, SetFormatError,
+  STORAGE_KEY,
+  addMember,
+  emptyStore,
+  filterMembers,
+  loadStore,
+  mergeSets,
+  parseSets,
+  saveStore,
+  serialize,
+  SetFormatError,
 } from '../../web/src/sets';
 import { member } from './helpers/members';
 
 class MemoryStorage {
   items = new Map<string, string>();
-  getItem(k: string) { return this.items.get(k) ?? null; }
-  setItem(k: string, v: string) { this.items.set(k, v); }
+  getItem(k: string) {
+    return this.items.get(k) ?? null;
+  }
+  setItem(k: string, v: string) {
+    this.items.set(k, v);
+  }
 }
 
 describe('sets', () => {
@@ -23,9 +35,21 @@ describe('sets', () => {
 
   it('filters by Y, speed and gait', () => {
     const s = { name: 'x', members: [0, 1, 2, 3, 4].map((i) => member(i)) };
-    expect(filterMembers(s, { yMin: 0.25, yMax: 1, speedMin: 0, speedMax: 100, gait: 'all' }).map((m) => m.id)).toEqual(['m2', 'm3', 'm4']);
-    expect(filterMembers(s, { yMin: 0, yMax: 1, speedMin: 1.5, speedMax: 2.3, gait: 'all' }).map((m) => m.id)).toEqual(['m2', 'm3']);
-    expect(filterMembers(s, { yMin: 0, yMax: 1, speedMin: 0, speedMax: 100, gait: 'run' }).map((m) => m.id)).toEqual(['m1', 'm3']);
+    expect(
+      filterMembers(s, { yMin: 0.25, yMax: 1, speedMin: 0, speedMax: 100, gait: 'all' }).map(
+        (m) => m.id,
+      ),
+    ).toEqual(['m2', 'm3', 'm4']);
+    expect(
+      filterMembers(s, { yMin: 0, yMax: 1, speedMin: 1.5, speedMax: 2.3, gait: 'all' }).map(
+        (m) => m.id,
+      ),
+    ).toEqual(['m2', 'm3']);
+    expect(
+      filterMembers(s, { yMin: 0, yMax: 1, speedMin: 0, speedMax: 100, gait: 'run' }).map(
+        (m) => m.id,
+      ),
+    ).toEqual(['m1', 'm3']);
   });
 
   it('survives a save and load through storage', () => {
@@ -47,27 +71,88 @@ describe('sets', () => {
     const back = loadStore(st);
     expect(back.problem).toMatch(/sets\[0\]\.name/);
     expect(back.store.sets[0].members).toEqual([]);
-    expect(st.getItem(`${STORAGE_KEY}.unreadable`)).toBe('{"version":1,"sets":[{"name":3,"members":[]}]}');
+    expect(st.getItem(`${STORAGE_KEY}.unreadable`)).toBe(
+      '{"version":1,"sets":[{"name":3,"members":[]}]}',
+    );
   });
 });
 
 describe('parseSets (import validation)', () => {
-  const good = () => JSON.parse(serialize({ version: 1, sets: [{ name: 'A', members: [member(0), member(1)] }], current: 0 }));
+  const good = () =>
+    JSON.parse(
+      serialize({ version: 1, sets: [{ name: 'A', members: [member(0), member(1)] }], current: 0 }),
+    );
 
   it('accepts an exported file unchanged', () => {
-    expect(parseSets(JSON.stringify(good()))).toEqual([{ name: 'A', members: [member(0), member(1)] }]);
+    expect(parseSets(JSON.stringify(good()))).toEqual([
+      { name: 'A', members: [member(0), member(1)] },
+    ]);
   });
 
   const cases: Array<[string, (f: any) => void, RegExp]> = [
-    ['wrong version', (f) => { f.version = 2; }, /file\.version: expected 1, got 2/],
-    ['no sets array', (f) => { f.sets = {}; }, /file\.sets: expected an array/],
-    ['Y out of range', (f) => { f.sets[0].members[1].y = 1.5; }, /sets\[0\]\.members\[1\]\.y: expected a number 0\.\.1, got 1\.5/],
-    ['score not a number', (f) => { f.sets[0].members[0].scores[2] = 'x'; }, /sets\[0\]\.members\[0\]\.scores\[2\]: expected a number/],
-    ['fractional sample', (f) => { f.sets[0].members[0].sample = 1.5; }, /members\[0\]\.sample: expected a whole number/],
-    ['missing parameter', (f) => { delete f.sets[0].members[0].params.alpha; }, /members\[0\]\.params\.alpha: expected a value/],
-    ['parameter out of range', (f) => { f.sets[0].members[0].params.k = 9; }, /members\[0\]\.params\.k: k=9 is outside 0\.\.5/],
-    ['bad method', (f) => { f.sets[0].members[0].params.method = 'x'; }, /params\.method: method="x" is not allowed/],
-    ['member not an object', (f) => { f.sets[0].members[0] = 7; }, /members\[0\]: expected an object, got 7/],
+    [
+      'wrong version',
+      (f) => {
+        f.version = 2;
+      },
+      /file\.version: expected 1, got 2/,
+    ],
+    [
+      'no sets array',
+      (f) => {
+        f.sets = {};
+      },
+      /file\.sets: expected an array/,
+    ],
+    [
+      'Y out of range',
+      (f) => {
+        f.sets[0].members[1].y = 1.5;
+      },
+      /sets\[0\]\.members\[1\]\.y: expected a number 0\.\.1, got 1\.5/,
+    ],
+    [
+      'score not a number',
+      (f) => {
+        f.sets[0].members[0].scores[2] = 'x';
+      },
+      /sets\[0\]\.members\[0\]\.scores\[2\]: expected a number/,
+    ],
+    [
+      'fractional sample',
+      (f) => {
+        f.sets[0].members[0].sample = 1.5;
+      },
+      /members\[0\]\.sample: expected a whole number/,
+    ],
+    [
+      'missing parameter',
+      (f) => {
+        delete f.sets[0].members[0].params.alpha;
+      },
+      /members\[0\]\.params\.alpha: expected a value/,
+    ],
+    [
+      'parameter out of range',
+      (f) => {
+        f.sets[0].members[0].params.k = 9;
+      },
+      /members\[0\]\.params\.k: k=9 is outside 0\.\.5/,
+    ],
+    [
+      'bad method',
+      (f) => {
+        f.sets[0].members[0].params.method = 'x';
+      },
+      /params\.method: method="x" is not allowed/,
+    ],
+    [
+      'member not an object',
+      (f) => {
+        f.sets[0].members[0] = 7;
+      },
+      /members\[0\]: expected an object, got 7/,
+    ],
   ];
   for (const [what, spoil, message] of cases) {
     it(`refuses ${what}, naming the field`, () => {

@@ -4,9 +4,20 @@ import { infer, membership } from '../../web/src/fuzzy';
 import { tablesFromSummary } from '../../web/src/tables';
 
 const summary = {
-  sample_count: 3, component_count: 2, explained_variance_ratio: [0.75, 0.25], sigma: [1, 0.5],
-  scores: [[0, 0], [2, 1], [-1, 3]],
-  samples: [{ source: '07_01.bvh', subject: '07', label: 'walk' }, { source: '09_02.bvh', subject: '09', label: 'run' }, { source: '02_01.bvh', subject: '02', label: 'walk' }],
+  sample_count: 3,
+  component_count: 2,
+  explained_variance_ratio: [0.75, 0.25],
+  sigma: [1, 0.5],
+  scores: [
+    [0, 0],
+    [2, 1],
+    [-1, 3],
+  ],
+  samples: [
+    { source: '07_01.bvh', subject: '07', label: 'walk' },
+    { source: '09_02.bvh', subject: '09', label: 'run' },
+    { source: '02_01.bvh', subject: '02', label: 'walk' },
+  ],
 };
 
 describe('tablesFromSummary', () => {
@@ -20,9 +31,24 @@ describe('tablesFromSummary', () => {
 
   it('says what is wrong with a bad summary', () => {
     expect(() => tablesFromSummary('{')).toThrow(/not JSON/);
-    expect(() => tablesFromSummary(JSON.stringify({ ...summary, sigma: [1] }))).toThrow(/sigma should be 2 finite numbers/);
-    expect(() => tablesFromSummary(JSON.stringify({ ...summary, scores: [[0, 0], [1, 'x'], [0, 0]] }))).toThrow(/scores\[1\]/);
-    expect(() => tablesFromSummary(JSON.stringify({ ...summary, component_count: 0 }))).toThrow(/component_count/);
+    expect(() => tablesFromSummary(JSON.stringify({ ...summary, sigma: [1] }))).toThrow(
+      /sigma should be 2 finite numbers/,
+    );
+    expect(() =>
+      tablesFromSummary(
+        JSON.stringify({
+          ...summary,
+          scores: [
+            [0, 0],
+            [1, 'x'],
+            [0, 0],
+          ],
+        }),
+      ),
+    ).toThrow(/scores\[1\]/);
+    expect(() => tablesFromSummary(JSON.stringify({ ...summary, component_count: 0 }))).toThrow(
+      /component_count/,
+    );
   });
 });
 

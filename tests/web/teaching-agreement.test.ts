@@ -9,7 +9,10 @@ const WASM = new URL('../../web/pkg/eigengait_wasm_bg.wasm', import.meta.url);
 const JS = new URL('../../web/pkg/eigengait_wasm.js', import.meta.url);
 const MODEL = new URL('../../public/models/gait.egm', import.meta.url);
 const ready = existsSync(WASM) && existsSync(JS) && existsSync(MODEL);
-if (!ready) console.log('SKIPPED teaching-agreement: needs web/pkg (bash scripts/build-wasm.sh) and public/models/gait.egm');
+if (!ready)
+  console.log(
+    'SKIPPED teaching-agreement: needs web/pkg (bash scripts/build-wasm.sh) and public/models/gait.egm',
+  );
 
 describe.skipIf(!ready)('teaching inference agrees with the core', async () => {
   const wasm = ready ? await import(/* @vite-ignore */ JS.href) : null;
@@ -20,13 +23,15 @@ describe.skipIf(!ready)('teaching inference agrees with the core', async () => {
     const t = tablesFromSummary(model.summaryJson());
     const dims = Math.min(20, t.componentCount);
     let seed = 99;
-    const rnd = () => ((seed = (seed * 1664525 + 1013904223) % 4294967296) / 4294967296);
+    const rnd = () => (seed = (seed * 1664525 + 1013904223) % 4294967296) / 4294967296;
     const count = 300;
     const x = new Float64Array(count * dims);
     for (let n = 0; n < count; n++) {
       const j = Math.floor(rnd() * t.sampleCount);
       const spread = n % 3; // 0: near a sample, 1: a little off, 2: far off
-      for (let i = 0; i < dims; i++) x[n * dims + i] = t.scores[j * t.componentCount + i] + (rnd() - 0.5) * t.sigma[i] * [0.3, 1.5, 12][spread];
+      for (let i = 0; i < dims; i++)
+        x[n * dims + i] =
+          t.scores[j * t.componentCount + i] + (rnd() - 0.5) * t.sigma[i] * [0.3, 1.5, 12][spread];
     }
     for (const alpha of [1, 2, 3]) {
       const core: Float64Array = model.evaluate(x, alpha, dims);
@@ -34,7 +39,10 @@ describe.skipIf(!ready)('teaching inference agrees with the core', async () => {
       for (let n = 0; n < count; n++) {
         const r = infer(t, x.subarray(n * dims, (n + 1) * dims), alpha, dims);
         expect(r.y).toBeCloseTo(core[2 * n], 9);
-        if (core[2 * n] > 0) { expect(r.winner).toBe(core[2 * n + 1]); accepted++; } else expect(core[2 * n + 1]).toBe(-1);
+        if (core[2 * n] > 0) {
+          expect(r.winner).toBe(core[2 * n + 1]);
+          accepted++;
+        } else expect(core[2 * n + 1]).toBe(-1);
       }
       // The point set must exercise both outcomes, or the comparison says little.
       expect(accepted).toBeGreaterThan(10);

@@ -17,21 +17,33 @@ describe.skipIf(!ready)('CLI export and metrics', async () => {
     cli(['generate', '--target', '30', '--seed', '5', '--out', join(dir, 'set.json')]);
     const set = JSON.parse(readFileSync(join(dir, 'set.json'), 'utf8'));
     for (const index of [0, 29]) {
-      cli(['export', '--set', join(dir, 'set.json'), '--index', String(index), '--out', join(dir, 'x.bvh')]);
+      cli([
+        'export',
+        '--set',
+        join(dir, 'set.json'),
+        '--index',
+        String(index),
+        '--out',
+        join(dir, 'x.bvh'),
+      ]);
       const ind = set.individuals[index];
       const fromWasm: string = model.bvh(Float64Array.from(ind.scores), ind.sample, 'sample', 1);
       expect(readFileSync(join(dir, 'x.bvh'), 'utf8')).toBe(fromWasm);
     }
-    expect(() => cli(['export', '--set', join(dir, 'set.json'), '--index', '30', '--out', join(dir, 'y.bvh')])).toThrow(/index: must be in 0..30/);
+    expect(() =>
+      cli(['export', '--set', join(dir, 'set.json'), '--index', '30', '--out', join(dir, 'y.bvh')]),
+    ).toThrow(/index: must be in 0..30/);
   });
 
   it('metrics: breakdown with k, fuzzy-selected gaits near the data', () => {
     const t = JSON.parse(cli(['metrics', '--json', '--count', '100', '--pool', '2000']));
     const sigma = [1, 2, 3, 4, 5].map((k) => t[`sigma k = ${k}`]);
-    const data = t['data samples'], ga = t['ga (Y >= 0.01)'];
+    const data = t['data samples'],
+      ga = t['ga (Y >= 0.01)'];
     expect(data.range_excess_deg).toBe(0);
     // Leaving the data's joint range grows with k, and past alpha = 2 the evaluation says so.
-    for (let k = 1; k < 5; k++) expect(sigma[k].range_excess_deg).toBeGreaterThan(sigma[k - 1].range_excess_deg);
+    for (let k = 1; k < 5; k++)
+      expect(sigma[k].range_excess_deg).toBeGreaterThan(sigma[k - 1].range_excess_deg);
     expect(sigma[4].penetration_cm).toBeGreaterThan(sigma[0].penetration_cm);
     expect(sigma[2].mean_y).toBeLessThan(0.1);
     // The GA's gaits: closer to the data than the 3-sigma moves on joint range, than 5 sigma on penetration.

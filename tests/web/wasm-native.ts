@@ -12,12 +12,18 @@ const CLI = at('rust/target/release/eigengait');
 export const ready = [WASM, JS, MODEL, CLI].every((u) => existsSync(u));
 
 export function skipNote(name: string): void {
-  if (!ready) console.log(`SKIPPED ${name}: needs web/pkg, public/models/gait.egm and the release CLI (cargo build --release)`);
+  if (!ready)
+    console.log(
+      `SKIPPED ${name}: needs web/pkg, public/models/gait.egm and the release CLI (cargo build --release)`,
+    );
 }
 
 /** Runs the native CLI on the committed model; throws with its stderr on failure. */
 export function cli(args: string[], input?: string): string {
-  return execFileSync(CLI.pathname, [...args, '--model', MODEL.pathname], { encoding: 'utf8', input });
+  return execFileSync(CLI.pathname, [...args, '--model', MODEL.pathname], {
+    encoding: 'utf8',
+    input,
+  });
 }
 
 /** The initialised wasm module and a GaitModel of the committed model (null when not ready). */

@@ -12,7 +12,8 @@ skipNote('wasm');
 
 describe.skipIf(!ready)('WebAssembly facade against the native CLI', async () => {
   const { wasm, model } = await load();
-  const m: number = model?.sampleCount ?? 0, k: number = model?.componentCount ?? 0;
+  const m: number = model?.sampleCount ?? 0,
+    k: number = model?.componentCount ?? 0;
   const FP = 64 * (6 + 3 * 22);
 
   function run(params: object) {
@@ -34,22 +35,49 @@ describe.skipIf(!ready)('WebAssembly facade against the native CLI', async () =>
       const dir = mkdtempSync(join(tmpdir(), 'eg-'));
       const out = join(dir, 'set.json');
       const flags = Object.entries(extra).flatMap(([key, v]) => [`--${key}`, v]);
-      const report = JSON.parse(cli(['generate', '--method', method, '--target', '3000', '--seed', '42', ...flags, '--out', out]));
+      const report = JSON.parse(
+        cli([
+          'generate',
+          '--method',
+          method,
+          '--target',
+          '3000',
+          '--seed',
+          '42',
+          ...flags,
+          '--out',
+          out,
+        ]),
+      );
       const set = JSON.parse(readFileSync(out, 'utf8'));
-      const wasmExtra = Object.fromEntries(Object.entries(extra).map(([key, v]) => [key, key === 'reach' ? Number(v) : v]));
+      const wasmExtra = Object.fromEntries(
+        Object.entries(extra).map(([key, v]) => [key, key === 'reach' ? Number(v) : v]),
+      );
       const { g, steps } = run({ method, target: 3000, seed: 42, ...wasmExtra });
       expect(steps).toBeGreaterThan(1); // stepped in batches, as a worker does
       expect(g.accepted).toBe(3000);
-      const scores: Float64Array = g.scores(), y: Float64Array = g.y(), sample: Int32Array = g.sample();
+      const scores: Float64Array = g.scores(),
+        y: Float64Array = g.y(),
+        sample: Int32Array = g.sample();
       expect(scores.length).toBe(3000 * 20);
-      set.individuals.forEach((ind: { scores: number[]; y: number; sample: number | null }, i: number) => {
-        for (let c = 0; c < 20; c++) expect(scores[i * 20 + c]).toBe(ind.scores[c]);
-        expect(y[i]).toBe(ind.y);
-        expect(sample[i]).toBe(ind.sample ?? -1);
-      });
+      set.individuals.forEach(
+        (ind: { scores: number[]; y: number; sample: number | null }, i: number) => {
+          for (let c = 0; c < 20; c++) expect(scores[i * 20 + c]).toBe(ind.scores[c]);
+          expect(y[i]).toBe(ind.y);
+          expect(sample[i]).toBe(ind.sample ?? -1);
+        },
+      );
       const mine = JSON.parse(g.reportJson());
       if (extra.init === 'samples') expect(report.copy_share).toBeGreaterThan(0);
-      for (const key of ['target', 'accepted', 'generations', 'evaluations', 'supports_covered', 'copy_share']) expect(mine[key]).toBe(report[key]);
+      for (const key of [
+        'target',
+        'accepted',
+        'generations',
+        'evaluations',
+        'supports_covered',
+        'copy_share',
+      ])
+        expect(mine[key]).toBe(report[key]);
       for (const key of ['mean_pairwise_distance', 'mean_distance_to_winner']) {
         expect(typeof mine[key]).toBe('number');
         expect(mine[key]).toBeCloseTo(report[key], 12);
@@ -66,7 +94,8 @@ describe.skipIf(!ready)('WebAssembly facade against the native CLI', async () =>
       edges.push({ [name]: spec.min }, { [name]: spec.max });
     }
     for (const name of ['init', 'mutation'] as const) {
-      for (const v of (SPECS[name] as { values: readonly string[] }).values) edges.push({ [name]: v } as Partial<Params>);
+      for (const v of (SPECS[name] as { values: readonly string[] }).values)
+        edges.push({ [name]: v } as Partial<Params>);
     }
     for (const change of edges) {
       const { g } = run(generatorParams({ ...DEFAULTS, target: 50, ...change }));
@@ -91,8 +120,12 @@ describe.skipIf(!ready)('WebAssembly facade against the native CLI', async () =>
     const far = Float64Array.from({ length: 20 }, () => 1e4);
     const all = new Float64Array([...scores, ...far]);
     const lines = [];
-    for (let i = 0; i < all.length / 20; i++) lines.push(JSON.stringify([...all.subarray(i * 20, i * 20 + 20)]));
-    const native = cli(['evaluate', '--alpha', '2', '--dims', '20'], lines.join('\n')).trim().split('\n').map((l) => JSON.parse(l));
+    for (let i = 0; i < all.length / 20; i++)
+      lines.push(JSON.stringify([...all.subarray(i * 20, i * 20 + 20)]));
+    const native = cli(['evaluate', '--alpha', '2', '--dims', '20'], lines.join('\n'))
+      .trim()
+      .split('\n')
+      .map((l) => JSON.parse(l));
     const ys = model.evaluate(all, 2, 20);
     expect(ys.length).toBe(2 * lines.length);
     native.forEach((e: { y: number; sample: number | null }, i: number) => {
@@ -106,7 +139,8 @@ describe.skipIf(!ready)('WebAssembly facade against the native CLI', async () =>
 
   it('poseBasis and scalarBasis follow the documented layout', () => {
     const dims = 20;
-    const pose: Float32Array = model.poseBasis(dims), scal: Float32Array = model.scalarBasis(dims);
+    const pose: Float32Array = model.poseBasis(dims),
+      scal: Float32Array = model.scalarBasis(dims);
     expect(pose.length).toBe((m + 1 + dims) * FP);
     expect(scal.length).toBe((m + 1 + dims) * 3);
     // Sample j rebuilt from its base row plus its first `dims` scores times the component rows
@@ -133,7 +167,10 @@ describe.skipIf(!ready)('WebAssembly facade against the native CLI', async () =>
   it('throws Errors with the eigengait: prefix naming the parameter', () => {
     const cases: Array<[() => unknown, RegExp]> = [
       [() => model.evaluate(new Float64Array(20), 0, 20), /^eigengait: .*alpha.*> 0/],
-      [() => model.evaluate(new Float64Array(20), 2, m), new RegExp(`^eigengait: .*dims.*1..=${Math.min(m - 1, k)}`)],
+      [
+        () => model.evaluate(new Float64Array(20), 2, m),
+        new RegExp(`^eigengait: .*dims.*1..=${Math.min(m - 1, k)}`),
+      ],
       [() => model.evaluate(new Float64Array(21), 2, 20), /^eigengait: .*multiple of dims/],
       [() => new wasm.Generator(model, '{"target": 0}'), /^eigengait: .*target/],
       [() => new wasm.Generator(model, '{"method": "annealing"}'), /^eigengait: .*params/],
@@ -142,7 +179,10 @@ describe.skipIf(!ready)('WebAssembly facade against the native CLI', async () =>
       [() => model.features(new Float64Array(20), m, 'sample'), /^eigengait: .*sample/],
       [() => new wasm.GaitModel(new Uint8Array([1, 2, 3])), /^eigengait: /],
       // An unreachable threshold stops at its evaluation budget instead of running for ever.
-      [() => run({ target: 40, threshold: 0.99, max_evaluations: 20000 }), /^eigengait: .*gave up.*threshold 0.99/],
+      [
+        () => run({ target: 40, threshold: 0.99, max_evaluations: 20000 }),
+        /^eigengait: .*gave up.*threshold 0.99/,
+      ],
     ];
     for (const [f, re] of cases) {
       expect(f).toThrow(Error);

@@ -9,7 +9,12 @@ export const MODEL_URL = 'models/gait.egm';
 
 /** An error with a short headline for the page and the detail underneath. */
 export class BootError extends Error {
-  constructor(readonly headline: string, detail: string) { super(detail); }
+  constructor(
+    readonly headline: string,
+    detail: string,
+  ) {
+    super(detail);
+  }
 }
 
 export async function fetchModel(url = MODEL_URL): Promise<Uint8Array> {
@@ -19,9 +24,17 @@ export async function fetchModel(url = MODEL_URL): Promise<Uint8Array> {
   } catch (e) {
     throw new BootError('The gait model could not be loaded', `${url}: ${errorText(e)}`);
   }
-  if (!res.ok) throw new BootError('The gait model could not be loaded', `${url}: the server answered ${res.status} ${res.statusText}`);
+  if (!res.ok)
+    throw new BootError(
+      'The gait model could not be loaded',
+      `${url}: the server answered ${res.status} ${res.statusText}`,
+    );
   const bytes = new Uint8Array(await res.arrayBuffer());
-  if (bytes.length < 8) throw new BootError('The gait model could not be loaded', `${url}: the file is only ${bytes.length} bytes`);
+  if (bytes.length < 8)
+    throw new BootError(
+      'The gait model could not be loaded',
+      `${url}: the file is only ${bytes.length} bytes`,
+    );
   return bytes;
 }
 
@@ -29,7 +42,10 @@ export async function loadModel(bytes: Uint8Array): Promise<GaitModel> {
   try {
     await init({ module_or_path: wasmUrl });
   } catch (e) {
-    throw new BootError('The WebAssembly module could not be started', `${errorText(e)} (this page needs a browser with WebAssembly)`);
+    throw new BootError(
+      'The WebAssembly module could not be started',
+      `${errorText(e)} (this page needs a browser with WebAssembly)`,
+    );
   }
   try {
     return new GaitModel(bytes);

@@ -14,8 +14,12 @@ export type BvhOf = (m: Member) => string;
 export function zipSet(set: CuratedSet, bvhOf: BvhOf): Uint8Array {
   const dir = safeName(set.name);
   const files: Record<string, Uint8Array> = {};
-  set.members.forEach((m, i) => { files[`${dir}/${motionFileName(m, i)}`] = strToU8(bvhOf(m)); });
-  files[`${dir}/manifest.json`] = strToU8(JSON.stringify(buildManifest(set, EXPORT_CYCLES), null, 1));
+  set.members.forEach((m, i) => {
+    files[`${dir}/${motionFileName(m, i)}`] = strToU8(bvhOf(m));
+  });
+  files[`${dir}/manifest.json`] = strToU8(
+    JSON.stringify(buildManifest(set, EXPORT_CYCLES), null, 1),
+  );
   // Fixed timestamps make the same set give the same bytes.
   return zipSync(files, { level: 6, mtime: new Date(2000, 0, 1) });
 }

@@ -23,19 +23,33 @@ export interface Inference {
 }
 
 /** Max-min inference of an individual's first `dims` scores against every sample's rule. */
-export function infer(t: ModelTables, x: ArrayLike<number>, alpha: number, dims: number): Inference {
+export function infer(
+  t: ModelTables,
+  x: ArrayLike<number>,
+  alpha: number,
+  dims: number,
+): Inference {
   const mu = new Float64Array(t.sampleCount);
   let y = 0;
   let winner = -1;
   for (let j = 0; j < t.sampleCount; j++) {
     let m = 1;
-    for (let i = 0; i < dims && m > 0; i++) m = Math.min(m, membership(x[i], t.scores[j * t.componentCount + i], alpha, t.sigma[i]));
+    for (let i = 0; i < dims && m > 0; i++)
+      m = Math.min(m, membership(x[i], t.scores[j * t.componentCount + i], alpha, t.sigma[i]));
     mu[j] = m;
-    if (m > y) { y = m; winner = j; }
+    if (m > y) {
+      y = m;
+      winner = j;
+    }
   }
   const winnerMemberships = new Float64Array(winner < 0 ? 0 : dims);
   for (let i = 0; i < winnerMemberships.length; i++) {
-    winnerMemberships[i] = membership(x[i], t.scores[winner * t.componentCount + i], alpha, t.sigma[i]);
+    winnerMemberships[i] = membership(
+      x[i],
+      t.scores[winner * t.componentCount + i],
+      alpha,
+      t.sigma[i],
+    );
   }
   return { mu, y, winner, winnerMemberships };
 }

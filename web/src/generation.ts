@@ -37,7 +37,12 @@ export function modeOf(sample: number): 'sample' | 'mean' {
   return sample >= 0 ? 'sample' : 'mean';
 }
 
-export async function runGeneration(model: ModelLike, gen: GeneratorLike, req: RunRequest, hooks: RunHooks): Promise<void> {
+export async function runGeneration(
+  model: ModelLike,
+  gen: GeneratorLike,
+  req: RunRequest,
+  hooks: RunHooks,
+): Promise<void> {
   const dims = Number(req.params.dims);
   const target = Number(req.params.target);
   let sent = 0;
@@ -58,10 +63,25 @@ export async function runGeneration(model: ModelLike, gen: GeneratorLike, req: R
       }
       sent = accepted;
     }
-    hooks.post({ type: 'progress', id: req.id, accepted, target, generations: gen.generations, evaluations: gen.evaluations, newPoints, firstGeneration }, [newPoints.buffer]);
+    hooks.post(
+      {
+        type: 'progress',
+        id: req.id,
+        accepted,
+        target,
+        generations: gen.generations,
+        evaluations: gen.evaluations,
+        newPoints,
+        firstGeneration,
+      },
+      [newPoints.buffer],
+    );
   };
   for (let batch = 0; ; batch++) {
-    if (hooks.cancelled()) { hooks.post({ type: 'cancelled', id: req.id }); return; }
+    if (hooks.cancelled()) {
+      hooks.post({ type: 'cancelled', id: req.id });
+      return;
+    }
     // The first step is one evaluation, which the GA rounds up to exactly generation 0 (the core
     // steps whole generations): so the page can tell generation 0's individuals from bred ones.
     const finished = gen.step(batch === 0 ? 1 : EVALUATIONS_PER_STEP);
@@ -80,14 +100,32 @@ export async function runGeneration(model: ModelLike, gen: GeneratorLike, req: R
   try {
     qualityPer = spreadIndices(count, req.qualitySample).map((index) => {
       const row = scores.slice(index * dims, (index + 1) * dims);
-      return { index, figures: JSON.parse(model.metricsJson(row, sample[index], modeOf(sample[index]))) as Record<string, unknown> };
+      return {
+        index,
+        figures: JSON.parse(model.metricsJson(row, sample[index], modeOf(sample[index]))) as Record<
+          string,
+          unknown
+        >,
+      };
     });
   } catch (e) {
     qualityPer = [];
     qualityError = e instanceof Error ? e.message : String(e);
   }
-  hooks.post({
-    type: 'done', id: req.id, dims, scores, y, sample, report: JSON.parse(gen.reportJson()) as Record<string, unknown>,
-    quality: meanFigures(qualityPer.map((q) => q.figures)), qualityCount: qualityPer.length, qualityPer, qualityError,
-  }, [scores.buffer, y.buffer, sample.buffer]);
+  hooks.post(
+    {
+      type: 'done',
+      id: req.id,
+      dims,
+      scores,
+      y,
+      sample,
+      report: JSON.parse(gen.reportJson()) as Record<string, unknown>,
+      quality: meanFigures(qualityPer.map((q) => q.figures)),
+      qualityCount: qualityPer.length,
+      qualityPer,
+      qualityError,
+    },
+    [scores.buffer, y.buffer, sample.buffer],
+  );
 }

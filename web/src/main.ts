@@ -27,7 +27,8 @@ const QUALITY_SAMPLE = 32;
 const DEBOUNCE_MS = 350;
 
 /** Keeps the address bar in step with the parameters, without adding history entries. */
-const writeUrl = (p: Params) => history.replaceState(null, '', `${location.pathname}${toQuery(p)}${location.hash}`);
+const writeUrl = (p: Params) =>
+  history.replaceState(null, '', `${location.pathname}${toQuery(p)}${location.hash}`);
 
 async function start() {
   const parsed = parseQuery(location.search);
@@ -43,15 +44,32 @@ async function start() {
   document.getElementById('loading')?.remove();
   const walks = tables.samples.filter((x) => x.gait === 'walk').length;
   const what = document.getElementById('what') as HTMLElement;
-  what.textContent = what.textContent!.replace('a few dozen real CMU walks and runs', `${walks} real CMU walks and ${tables.sampleCount - walks} runs`);
+  what.textContent = what.textContent!.replace(
+    'a few dozen real CMU walks and runs',
+    `${walks} real CMU walks and ${tables.sampleCount - walks} runs`,
+  );
 
   const stage = document.getElementById('stage') as HTMLElement;
   const method = document.getElementById('tab-method') as HTMLElement;
   const scree = createScree(method, tables.explained, () => params.dims);
   const scatter = createScatter(method, tables);
-  const membership = createMembership(method, tables, () => params.alpha, () => params.dims);
-  const inference = createInference(document.getElementById('tab-character') as HTMLElement, tables, () => params.alpha);
-  const drawViews = () => { scree.draw(); scatter.draw(); membership.draw(); inference.draw(); };
+  const membership = createMembership(
+    method,
+    tables,
+    () => params.alpha,
+    () => params.dims,
+  );
+  const inference = createInference(
+    document.getElementById('tab-character') as HTMLElement,
+    tables,
+    () => params.alpha,
+  );
+  const drawViews = () => {
+    scree.draw();
+    scatter.draw();
+    membership.draw();
+    inference.draw();
+  };
   const showTab = setupTabs(drawViews);
   requestAnimationFrame(drawViews);
   window.addEventListener('resize', () => requestAnimationFrame(drawViews));
@@ -59,37 +77,59 @@ async function start() {
   let result: Result | null = null;
   let resultParams: Params = params;
   const view = createView(stage, model, (i) => picking.pick(i));
-  const sets = createSetsView(document.getElementById('tab-set') as HTMLElement, (m) => model.bvh(Float64Array.from(m.scores), m.sample, modeOf(m.sample), EXPORT_CYCLES));
-  const picking = createPicking({ model, tables, view, inference, membership, scatter, sets, current: () => (result ? { result, params: resultParams } : null), showTab });
+  const sets = createSetsView(document.getElementById('tab-set') as HTMLElement, (m) =>
+    model.bvh(Float64Array.from(m.scores), m.sample, modeOf(m.sample), EXPORT_CYCLES),
+  );
+  const picking = createPicking({
+    model,
+    tables,
+    view,
+    inference,
+    membership,
+    scatter,
+    sets,
+    current: () => (result ? { result, params: resultParams } : null),
+    showTab,
+  });
 
   const applyLook = () => {
     view.crowd.setCount(params.crowd);
     view.crowd.setColorMode(params.color);
   };
-  const runner = new Runner(() => new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' }), bytes, {
-    onProgress: (p) => scatter.add(p),
-    onResult: (r) => {
-      if (r.y.length === 0) {
-        notify('this run accepted no individuals (try a larger alpha or a lower threshold); the previous crowd stays', 'warn');
-        return;
-      }
-      try {
-        view.crowd.setIndividuals(r.scores, r.sample, r.y, r.dims);
-        applyLook();
-      } catch (e) {
-        notify(`the crowd could not show this result: ${errorText(e)}; the previous crowd stays`, 'error');
-        return;
-      }
-      if (!result) view.frameCrowd(params.crowd);
-      result = r;
-      resultParams = { ...params, comps: [...params.comps] };
-      showQuality(r, resultParams);
-      picking.pick(null);
-      generation.done++;
+  const runner = new Runner(
+    () => new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' }),
+    bytes,
+    {
+      onProgress: (p) => scatter.add(p),
+      onResult: (r) => {
+        if (r.y.length === 0) {
+          notify(
+            'this run accepted no individuals (try a larger alpha or a lower threshold); the previous crowd stays',
+            'warn',
+          );
+          return;
+        }
+        try {
+          view.crowd.setIndividuals(r.scores, r.sample, r.y, r.dims);
+          applyLook();
+        } catch (e) {
+          notify(
+            `the crowd could not show this result: ${errorText(e)}; the previous crowd stays`,
+            'error',
+          );
+          return;
+        }
+        if (!result) view.frameCrowd(params.crowd);
+        result = r;
+        resultParams = { ...params, comps: [...params.comps] };
+        showQuality(r, resultParams);
+        picking.pick(null);
+        generation.done++;
+      },
+      onError: (msg) => notify(`generation failed: ${msg}. The last good crowd stays.`, 'error'),
+      onCancelled: () => {},
     },
-    onError: (msg) => notify(`generation failed: ${msg}. The last good crowd stays.`, 'error'),
-    onCancelled: () => {},
-  });
+  );
 
   const generation = { started: 0, done: 0 };
   const regenerate = () => {
@@ -100,11 +140,13 @@ async function start() {
   let timer: ReturnType<typeof setTimeout> | undefined;
   const update = (next: Params) => {
     // Whatever changes what the worker's Generator is given needs a new run; nothing else does.
-    const needsRun = JSON.stringify(generatorParams(next)) !== JSON.stringify(generatorParams(params));
+    const needsRun =
+      JSON.stringify(generatorParams(next)) !== JSON.stringify(generatorParams(params));
     const moreCharacters = next.crowd !== params.crowd;
     params = next;
     writeUrl(params);
-    scree.draw(); membership.draw();
+    scree.draw();
+    membership.draw();
     if (result) applyLook();
     if (moreCharacters) view.frameCrowd(params.crowd);
     if (!needsRun) return;
@@ -112,10 +154,25 @@ async function start() {
     timer = setTimeout(regenerate, DEBOUNCE_MS);
   };
   const panel = createPanel(document.getElementById('gui') as HTMLElement, params, k, update);
-  createBreaking(method, (change) => { const next = { ...params, comps: [...params.comps], ...change }; crossCheck(next, k); panel.set(next); update(next); });
+  createBreaking(method, (change) => {
+    const next = { ...params, comps: [...params.comps], ...change };
+    crossCheck(next, k);
+    panel.set(next);
+    update(next);
+  });
   view.frameCrowd(params.crowd);
   // Handles for the browser tests and for people poking at the page from the console.
-  Object.assign(window, { eigengait: { view, generation, params: () => params, result: () => result, picking, runner, regenerate } });
+  Object.assign(window, {
+    eigengait: {
+      view,
+      generation,
+      params: () => params,
+      result: () => result,
+      picking,
+      runner,
+      regenerate,
+    },
+  });
   await runner.whenReady();
   regenerate();
 }

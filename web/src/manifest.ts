@@ -6,7 +6,11 @@ import { toQuery } from './params';
 
 /** A file name safe on every desktop system, from any text. */
 export function safeName(text: string, fallback = 'set'): string {
-  const s = text.normalize('NFKD').replace(/[^A-Za-z0-9._-]+/g, '-').replace(/^-+|-+$/g, '').slice(0, 60);
+  const s = text
+    .normalize('NFKD')
+    .replace(/[^A-Za-z0-9._-]+/g, '-')
+    .replace(/^-+|-+$/g, '')
+    .slice(0, 60);
   return s === '' ? fallback : s;
 }
 
@@ -23,13 +27,23 @@ export interface Manifest {
   bvh: { units: string; up: string; forward: string; cycles: number; loop: string };
   credit: string;
   motions: Array<{
-    file: string; params: Member['params']; query: string; seed: number; dims: number;
-    scores: number[]; y: number; sample: number; source: Member['source']; speed_m_per_s: number;
-    gait: string; quality: Member['quality'];
+    file: string;
+    params: Member['params'];
+    query: string;
+    seed: number;
+    dims: number;
+    scores: number[];
+    y: number;
+    sample: number;
+    source: Member['source'];
+    speed_m_per_s: number;
+    gait: string;
+    quality: Member['quality'];
   }>;
 }
 
-export const CMU_CREDIT = 'The data used in this project was obtained from mocap.cs.cmu.edu. The database was created with funding from NSF EIA-0196217.';
+export const CMU_CREDIT =
+  'The data used in this project was obtained from mocap.cs.cmu.edu. The database was created with funding from NSF EIA-0196217.';
 
 export function buildManifest(set: CuratedSet, cycles: number): Manifest {
   return {
@@ -37,14 +51,26 @@ export function buildManifest(set: CuratedSet, cycles: number): Manifest {
     version: 1,
     name: set.name,
     bvh: {
-      units: 'metres', up: '+Y', forward: '+Z', cycles,
+      units: 'metres',
+      up: '+Y',
+      forward: '+Z',
+      cycles,
       loop: 'the last frame leads into the first; root motion is kept (the character travels)',
     },
     credit: CMU_CREDIT,
     motions: set.members.map((m, i) => ({
-      file: motionFileName(m, i), params: m.params, query: toQuery(m.params), seed: m.params.seed,
-      dims: m.scores.length, scores: m.scores, y: m.y, sample: m.sample, source: m.source,
-      speed_m_per_s: m.speed, gait: m.gait, quality: m.quality,
+      file: motionFileName(m, i),
+      params: m.params,
+      query: toQuery(m.params),
+      seed: m.params.seed,
+      dims: m.scores.length,
+      scores: m.scores,
+      y: m.y,
+      sample: m.sample,
+      source: m.source,
+      speed_m_per_s: m.speed,
+      gait: m.gait,
+      quality: m.quality,
     })),
   };
 }

@@ -17,7 +17,10 @@ function numberRange(c: Controller, name: keyof Params, step?: number): Controll
   const s = SPECS[name];
   // A seed is a label, not a quantity: a number box without a slider (still checked on entry).
   if (name === 'seed') return c.step(1);
-  if (s.kind === 'number') c.min(s.min).max(s.max).step(step ?? (s.integer ? 1 : 0.01));
+  if (s.kind === 'number')
+    c.min(s.min)
+      .max(s.max)
+      .step(step ?? (s.integer ? 1 : 0.01));
   return c;
 }
 
@@ -30,7 +33,12 @@ function help(folder: GUI, text: string): void {
 }
 
 /** `onChange` gets a complete, valid parameter set whenever an edit is accepted. */
-export function createPanel(container: HTMLElement, initial: Params, componentCount: number, onChange: (p: Params) => void): Panel {
+export function createPanel(
+  container: HTMLElement,
+  initial: Params,
+  componentCount: number,
+  onChange: (p: Params) => void,
+): Panel {
   let current: Params = { ...initial, comps: [...initial.comps] };
   const ui: Editable = { ...current, comps: current.comps.join(',') };
   const gui = new GUI({ container, title: 'Eigengait controls' });
@@ -59,8 +67,16 @@ export function createPanel(container: HTMLElement, initial: Params, componentCo
     showUsed();
     onChange({ ...current, comps: [...current.comps] });
   };
-  const add = (folder: GUI, name: keyof Params, label: string, options?: Record<string, string>, step?: number) => {
-    const c = options ? folder.add(ui, name, options) : numberRange(folder.add(ui, name), name, step);
+  const add = (
+    folder: GUI,
+    name: keyof Params,
+    label: string,
+    options?: Record<string, string>,
+    step?: number,
+  ) => {
+    const c = options
+      ? folder.add(ui, name, options)
+      : numberRange(folder.add(ui, name), name, step);
     c.name(label);
     // Sliders and text boxes report every keystroke; act when the edit is finished.
     c.onFinishChange(accept(name));
@@ -75,19 +91,34 @@ export function createPanel(container: HTMLElement, initial: Params, componentCo
     controllers[name] = c;
   };
 
-  add(gen, 'method', 'generation mode', { 'fuzzy GA (paper)': 'ga', 'direct sampler': 'direct', 'raw sigma multiples': 'sigma' });
+  add(gen, 'method', 'generation mode', {
+    'fuzzy GA (paper)': 'ga',
+    'direct sampler': 'direct',
+    'raw sigma multiples': 'sigma',
+  });
   add(gen, 'alpha', 'alpha (rule width, sigmas)');
   add(gen, 'threshold', 'selection threshold Y', undefined, 0.001);
   add(gen, 'dims', 'dimensions varied');
   add(gen, 'target', 'target count');
   add(gen, 'seed', 'seed');
-  add(gen, 'gait', 'walk / run', { 'walk and run': 'any', walk: 'walk', run: 'run', 'blend walk-run': 'blend' });
+  add(gen, 'gait', 'walk / run', {
+    'walk and run': 'any',
+    walk: 'walk',
+    run: 'run',
+    'blend walk-run': 'blend',
+  });
   add(gen, 'mix', 'blend (0 walk, 1 run)');
   add(ga, 'population', 'population N');
-  add(ga, 'init', 'generation 0', { 'grouped by rule': 'grouped', 'paper: eq. 12 + samples': 'samples' });
+  add(ga, 'init', 'generation 0', {
+    'grouped by rule': 'grouped',
+    'paper: eq. 12 + samples': 'samples',
+  });
   add(ga, 'mutation', 'mutation', { 'local step': 'local', 'paper: uniform redraw': 'uniform' });
   add(ga, 'reach', 'reach (of alpha·sigma)');
-  help(ga, 'Generation 0 is N draws; grouped ones nearly all pass, so with N at or above the target it fills the crowd alone: lower N to watch generations breed.');
+  help(
+    ga,
+    'Generation 0 is N draws; grouped ones nearly all pass, so with N at or above the target it fills the crowd alone: lower N to watch generations breed.',
+  );
   add(sigma, 'k', 'k (sigmas)', undefined, 0.1);
   add(sigma, 'comps', 'components moved (0-based)');
   add(sigma, 'from', 'start from', { 'the samples': 'samples', 'the mean': 'mean' });

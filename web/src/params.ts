@@ -41,14 +41,41 @@ export interface Params {
 }
 
 export const DEFAULTS: Readonly<Params> = Object.freeze({
-  alpha: 2, threshold: 0.01, dims: 20, target: 500, seed: 1, crowd: 500,
-  gait: 'any', mix: 0.5, method: 'ga', k: 3, comps: [0, 1, 2], from: 'samples',
-  population: 1024, init: 'grouped', mutation: 'local', reach: 0.2, color: 'variety',
+  alpha: 2,
+  threshold: 0.01,
+  dims: 20,
+  target: 500,
+  seed: 1,
+  crowd: 500,
+  gait: 'any',
+  mix: 0.5,
+  method: 'ga',
+  k: 3,
+  comps: [0, 1, 2],
+  from: 'samples',
+  population: 1024,
+  init: 'grouped',
+  mutation: 'local',
+  reach: 0.2,
+  color: 'variety',
 } as Params);
 
-interface NumberSpec { kind: 'number'; min: number; max: number; integer: boolean }
-interface ChoiceSpec { kind: 'choice'; values: readonly string[] }
-interface ListSpec { kind: 'list'; min: number; max: number; maxLength: number }
+interface NumberSpec {
+  kind: 'number';
+  min: number;
+  max: number;
+  integer: boolean;
+}
+interface ChoiceSpec {
+  kind: 'choice';
+  values: readonly string[];
+}
+interface ListSpec {
+  kind: 'list';
+  min: number;
+  max: number;
+  maxLength: number;
+}
 type Spec = NumberSpec | ChoiceSpec | ListSpec;
 
 /** Allowed values of each parameter; the panel uses the same ranges. */
@@ -85,7 +112,10 @@ export function rangeText(name: keyof Params): string {
 }
 
 /** One parameter's outcome: the value to use, and a message when the input was changed or refused. */
-export interface Checked<T> { value: T; message?: string }
+export interface Checked<T> {
+  value: T;
+  message?: string;
+}
 
 /** Clamps a finite number into the parameter's range (rounding integers); refuses anything else. */
 export function checkNumber(name: keyof Params, raw: unknown, fallback: number): Checked<number> {
@@ -93,28 +123,39 @@ export function checkNumber(name: keyof Params, raw: unknown, fallback: number):
   const text = String(raw).trim();
   const x = typeof raw === 'number' ? raw : text === '' ? NaN : Number(text);
   if (!Number.isFinite(x)) {
-    return { value: fallback, message: `${name}="${text}" is not a number (allowed ${rangeText(name)}); kept ${fallback}` };
+    return {
+      value: fallback,
+      message: `${name}="${text}" is not a number (allowed ${rangeText(name)}); kept ${fallback}`,
+    };
   }
   let v = s.integer ? Math.round(x) : x;
   v = Math.min(s.max, Math.max(s.min, v));
-  if (v !== x) return { value: v, message: `${name}=${text} is outside ${rangeText(name)}; using ${v}` };
+  if (v !== x)
+    return { value: v, message: `${name}=${text} is outside ${rangeText(name)}; using ${v}` };
   return { value: v };
 }
 
 function checkChoice(name: keyof Params, raw: string, fallback: string): Checked<string> {
   const s = SPECS[name] as ChoiceSpec;
   if (s.values.includes(raw)) return { value: raw };
-  return { value: fallback, message: `${name}="${raw}" is not allowed (${rangeText(name)}); kept ${fallback}` };
+  return {
+    value: fallback,
+    message: `${name}="${raw}" is not allowed (${rangeText(name)}); kept ${fallback}`,
+  };
 }
 
 /** Parses "0,1,4" or "0-3,7"; refuses the whole list when any part is malformed or out of range. */
 export function checkList(name: keyof Params, raw: string, fallback: number[]): Checked<number[]> {
   const s = SPECS[name] as ListSpec;
   const refuse = (why: string): Checked<number[]> => ({
-    value: fallback, message: `${name}="${raw}" ${why} (allowed ${rangeText(name)}); kept ${fallback.join(',')}`,
+    value: fallback,
+    message: `${name}="${raw}" ${why} (allowed ${rangeText(name)}); kept ${fallback.join(',')}`,
   });
   const out = new Set<number>();
-  for (const part of raw.split(',').map((p) => p.trim()).filter((p) => p !== '')) {
+  for (const part of raw
+    .split(',')
+    .map((p) => p.trim())
+    .filter((p) => p !== '')) {
     const m = /^(\d+)(?:-(\d+))?$/.exec(part);
     if (!m) return refuse(`has "${part}", which is not a whole number or a range a-b`);
     const a = Number(m[1]);
@@ -128,15 +169,23 @@ export function checkList(name: keyof Params, raw: string, fallback: number[]): 
 }
 
 /** Checks one raw value (from the URL or the panel) of one parameter. */
-export function checkParam<K extends keyof Params>(name: K, raw: unknown, fallback: Params[K]): Checked<Params[K]> {
+export function checkParam<K extends keyof Params>(
+  name: K,
+  raw: unknown,
+  fallback: Params[K],
+): Checked<Params[K]> {
   const s = SPECS[name];
   if (s.kind === 'number') return checkNumber(name, raw, fallback as number) as Checked<Params[K]>;
-  if (s.kind === 'choice') return checkChoice(name, String(raw), fallback as string) as Checked<Params[K]>;
+  if (s.kind === 'choice')
+    return checkChoice(name, String(raw), fallback as string) as Checked<Params[K]>;
   const text = Array.isArray(raw) ? raw.join(',') : String(raw);
   return checkList(name, text, fallback as number[]) as Checked<Params[K]>;
 }
 
-export interface Parsed { params: Params; messages: string[] }
+export interface Parsed {
+  params: Params;
+  messages: string[];
+}
 
 /** Reads every parameter from a query string ("?alpha=2&seed=7"); absent ones take defaults. */
 export function parseQuery(query: string, base: Params = DEFAULTS): Parsed {
@@ -161,12 +210,16 @@ export function parseQuery(query: string, base: Params = DEFAULTS): Parsed {
 export function crossCheck(p: Params, componentCount?: number): string[] {
   const out: string[] = [];
   if (componentCount !== undefined && p.dims > componentCount) {
-    out.push(`dims=${p.dims} is more than the model's ${componentCount} components; using ${componentCount}`);
+    out.push(
+      `dims=${p.dims} is more than the model's ${componentCount} components; using ${componentCount}`,
+    );
     p.dims = componentCount;
   }
   const kept = p.comps.filter((c) => c < p.dims);
   if (kept.length < p.comps.length) {
-    out.push(`comps ${p.comps.filter((c) => c >= p.dims).join(',')} are not below dims=${p.dims}; dropped`);
+    out.push(
+      `comps ${p.comps.filter((c) => c >= p.dims).join(',')} are not below dims=${p.dims}; dropped`,
+    );
     p.comps = kept.length > 0 ? kept : [0];
   }
   return out;
@@ -189,8 +242,19 @@ export function toQuery(p: Params): string {
 export function generatorParams(p: Params): Record<string, unknown> {
   const blend = p.gait === 'walk' ? 0 : p.gait === 'run' ? 1 : p.gait === 'blend' ? p.mix : null;
   return {
-    method: p.method, target: p.target, seed: p.seed, alpha: p.alpha, threshold: p.threshold,
-    dims: p.dims, blend, sigma_k: p.k, sigma_components: p.comps, sigma_from: p.from,
-    population: p.population, init: p.init, mutation: p.mutation, reach: p.reach,
+    method: p.method,
+    target: p.target,
+    seed: p.seed,
+    alpha: p.alpha,
+    threshold: p.threshold,
+    dims: p.dims,
+    blend,
+    sigma_k: p.k,
+    sigma_components: p.comps,
+    sigma_from: p.from,
+    population: p.population,
+    init: p.init,
+    mutation: p.mutation,
+    reach: p.reach,
   };
 }

@@ -16,7 +16,11 @@ interface Deps {
   model: GaitModel;
   tables: ModelTables;
   view: View3D;
-  inference: { show(p: { index: number; scores: number[]; y: number; sample: number; speed: number } | null): void };
+  inference: {
+    show(
+      p: { index: number; scores: number[]; y: number; sample: number; speed: number } | null,
+    ): void;
+  };
   membership: { mark(scores: number[] | null, sample: number): void };
   scatter: { pick(p: [number, number] | null): void };
   sets: { add(m: Member): boolean };
@@ -27,7 +31,8 @@ interface Deps {
 /** Forward speed of a gait, metres per second, from the cycle scalars at the end of its features. */
 export function speedOf(features: Float32Array): number {
   const n = features.length;
-  const displacement = features[n - 3], duration = features[n - 2];
+  const displacement = features[n - 3],
+    duration = features[n - 2];
   return duration > 0 ? Math.abs(displacement) / duration : 0;
 }
 
@@ -47,12 +52,25 @@ export function createPicking(deps: Deps) {
     const known = result.qualityPer.find((q) => q.index === i);
     let quality: Record<string, unknown> | null = known ? known.figures : null;
     if (!quality) {
-      try { quality = JSON.parse(deps.model.metricsJson(Float64Array.from(scores), sample, mode)) as Record<string, unknown>; } catch { quality = null; }
+      try {
+        quality = JSON.parse(
+          deps.model.metricsJson(Float64Array.from(scores), sample, mode),
+        ) as Record<string, unknown>;
+      } catch {
+        quality = null;
+      }
     }
     const source = sample >= 0 ? deps.tables.samples[sample] : null;
     return {
-      id: `${Date.now().toString(36)}-${serial++}`, scores, sample, y: result.y[i], speed: speedOf(features),
-      gait: source ? source.gait : 'none', source, params: { ...params, comps: [...params.comps] }, quality,
+      id: `${Date.now().toString(36)}-${serial++}`,
+      scores,
+      sample,
+      y: result.y[i],
+      speed: speedOf(features),
+      gait: source ? source.gait : 'none',
+      source,
+      params: { ...params, comps: [...params.comps] },
+      quality,
     };
   };
 
@@ -60,14 +78,26 @@ export function createPicking(deps: Deps) {
     const cur = deps.current();
     picked = null;
     if (character !== null && cur) {
-      try { picked = { character, member: memberOf(character, cur.result, cur.params) }; } catch (e) { notify(`could not read that character: ${errorText(e)}`, 'error'); }
+      try {
+        picked = { character, member: memberOf(character, cur.result, cur.params) };
+      } catch (e) {
+        notify(`could not read that character: ${errorText(e)}`, 'error');
+      }
     }
     deps.view.crowd.highlight(picked ? picked.character : -1);
-    [addButton, bvhButton, follow].forEach((b) => { b.disabled = picked === null; });
-    if (!picked) { follow.checked = false; deps.view.follow(null); }
-    else if (follow.checked) deps.view.follow(picked.character);
+    [addButton, bvhButton, follow].forEach((b) => {
+      b.disabled = picked === null;
+    });
+    if (!picked) {
+      follow.checked = false;
+      deps.view.follow(null);
+    } else if (follow.checked) deps.view.follow(picked.character);
     const m = picked?.member;
-    deps.inference.show(m && picked ? { index: picked.character, scores: m.scores, y: m.y, sample: m.sample, speed: m.speed } : null);
+    deps.inference.show(
+      m && picked
+        ? { index: picked.character, scores: m.scores, y: m.y, sample: m.sample, speed: m.speed }
+        : null,
+    );
     deps.membership.mark(m ? m.scores : null, m ? m.sample : -1);
     deps.scatter.pick(m && m.scores.length >= 2 ? [m.scores[0], m.scores[1]] : null);
     if (m) deps.showTab('character');
@@ -76,16 +106,27 @@ export function createPicking(deps: Deps) {
   addButton.addEventListener('click', () => {
     if (!picked) return;
     const added = deps.sets.add({ ...picked.member });
-    notify(added ? `character ${picked.character} added to the set` : 'that gait is already in the set', 'info');
+    notify(
+      added ? `character ${picked.character} added to the set` : 'that gait is already in the set',
+      'info',
+    );
   });
   bvhButton.addEventListener('click', () => {
     if (!picked) return;
     const m = picked.member;
     try {
-      download(deps.model.bvh(Float64Array.from(m.scores), m.sample, modeOf(m.sample), EXPORT_CYCLES), motionFileName(m, picked.character), 'text/plain');
-    } catch (e) { notify(`BVH export failed: ${errorText(e)}`, 'error'); }
+      download(
+        deps.model.bvh(Float64Array.from(m.scores), m.sample, modeOf(m.sample), EXPORT_CYCLES),
+        motionFileName(m, picked.character),
+        'text/plain',
+      );
+    } catch (e) {
+      notify(`BVH export failed: ${errorText(e)}`, 'error');
+    }
   });
-  follow.addEventListener('change', () => deps.view.follow(follow.checked && picked ? picked.character : null));
+  follow.addEventListener('change', () =>
+    deps.view.follow(follow.checked && picked ? picked.character : null),
+  );
 
   return { pick, picked: () => picked };
 }

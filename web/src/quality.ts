@@ -16,11 +16,16 @@ function flatten(v: unknown, prefix: string, out: Map<string, number>): void {
 
 /** Mean of every numeric field that all the given figure sets have. */
 export function meanFigures(list: unknown[]): Record<string, number> {
-  const maps = list.map((v) => { const m = new Map<string, number>(); flatten(v, '', m); return m; });
+  const maps = list.map((v) => {
+    const m = new Map<string, number>();
+    flatten(v, '', m);
+    return m;
+  });
   const out: Record<string, number> = {};
   if (maps.length === 0) return out;
   for (const key of maps[0].keys()) {
-    if (maps.every((m) => m.has(key))) out[key] = maps.reduce((s, m) => s + (m.get(key) as number), 0) / maps.length;
+    if (maps.every((m) => m.has(key)))
+      out[key] = maps.reduce((s, m) => s + (m.get(key) as number), 0) / maps.length;
   }
   return out;
 }

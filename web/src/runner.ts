@@ -27,23 +27,39 @@ export class Runner {
 
   private worker!: Worker;
 
-  constructor(private readonly makeWorker: () => Worker, private readonly modelBytes: Uint8Array, private readonly hooks: RunnerHooks) {
+  constructor(
+    private readonly makeWorker: () => Worker,
+    private readonly modelBytes: Uint8Array,
+    private readonly hooks: RunnerHooks,
+  ) {
     let resolveReady: (v: { componentCount: number; sampleCount: number }) => void = () => {};
     let rejectReady: (e: Error) => void = () => {};
-    this.ready = new Promise((res, rej) => { resolveReady = res; rejectReady = rej; });
+    this.ready = new Promise((res, rej) => {
+      resolveReady = res;
+      rejectReady = rej;
+    });
     this.start(resolveReady, rejectReady);
-    (document.getElementById('cancel') as HTMLButtonElement).addEventListener('click', () => this.cancel());
+    (document.getElementById('cancel') as HTMLButtonElement).addEventListener('click', () =>
+      this.cancel(),
+    );
   }
 
   /** A fresh worker with its own copy of the model; messages sent meanwhile wait in its queue. */
-  private start(onReady: (v: { componentCount: number; sampleCount: number }) => void, onFail: (e: Error) => void) {
+  private start(
+    onReady: (v: { componentCount: number; sampleCount: number }) => void,
+    onFail: (e: Error) => void,
+  ) {
     const worker = this.makeWorker();
     this.worker = worker;
     worker.onmessage = (ev: MessageEvent<FromWorker>) => {
       const m = ev.data;
-      if (m.type === 'ready') { this.crashes = 0; onReady(m); }
-      else if (m.type === 'error' && m.id === null) { onFail(new Error(m.message)); this.fail(m.message, null); }
-      else this.handle(m);
+      if (m.type === 'ready') {
+        this.crashes = 0;
+        onReady(m);
+      } else if (m.type === 'error' && m.id === null) {
+        onFail(new Error(m.message));
+        this.fail(m.message, null);
+      } else this.handle(m);
     };
     worker.onerror = (ev) => {
       ev.preventDefault();
@@ -65,16 +81,26 @@ export class Runner {
     this.worker.terminate();
     if (++this.crashes > MAX_RESTARTS) {
       this.stopped = true;
-      this.hooks.onError(`the generation worker failed ${this.crashes} times in a row; generation is off until the page is reloaded`, null);
+      this.hooks.onError(
+        `the generation worker failed ${this.crashes} times in a row; generation is off until the page is reloaded`,
+        null,
+      );
       return;
     }
-    this.start(() => {}, () => {});
+    this.start(
+      () => {},
+      () => {},
+    );
   }
 
   /** Resolves once the worker has its model; rejects when it could not load it. */
-  whenReady() { return this.ready; }
+  whenReady() {
+    return this.ready;
+  }
 
-  get running(): boolean { return this.active !== 0; }
+  get running(): boolean {
+    return this.active !== 0;
+  }
 
   run(params: Record<string, unknown>, qualitySample: number): number {
     this.cancel();

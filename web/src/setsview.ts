@@ -5,22 +5,45 @@ import { errorText, notify } from './errors';
 import { download, zipSet, type BvhOf } from './export';
 import { motionFileName, safeName } from './manifest';
 import {
-  addMember, filterMembers, freeName, loadStore, mergeSets, NO_FILTER, parseSets, removeMember,
-  saveStore, serialize, type Member, type MemberFilter, type SetStore,
+  addMember,
+  filterMembers,
+  freeName,
+  loadStore,
+  mergeSets,
+  NO_FILTER,
+  parseSets,
+  removeMember,
+  saveStore,
+  serialize,
+  type Member,
+  type MemberFilter,
+  type SetStore,
 } from './sets';
 
-function el<K extends keyof HTMLElementTagNameMap>(tag: K, props: Partial<HTMLElementTagNameMap[K]> = {}, ...children: (Node | string)[]) {
+function el<K extends keyof HTMLElementTagNameMap>(
+  tag: K,
+  props: Partial<HTMLElementTagNameMap[K]> = {},
+  ...children: (Node | string)[]
+) {
   const e = document.createElement(tag);
   Object.assign(e, props);
   e.append(...children);
   return e;
 }
 
-function numberInput(id: string, value: number, step: number, onInput: (v: number) => void): HTMLInputElement {
+function numberInput(
+  id: string,
+  value: number,
+  step: number,
+  onInput: (v: number) => void,
+): HTMLInputElement {
   const i = el('input', { id, type: 'number', value: String(value), step: String(step) });
   i.addEventListener('change', () => {
     const v = Number(i.value);
-    if (i.value.trim() === '' || !Number.isFinite(v)) { notify(`filter ${id}="${i.value}" is not a number; kept the previous value`); return; }
+    if (i.value.trim() === '' || !Number.isFinite(v)) {
+      notify(`filter ${id}="${i.value}" is not a number; kept the previous value`);
+      return;
+    }
     onInput(v);
   });
   return i;
@@ -32,43 +55,100 @@ export function createSetsView(parent: HTMLElement, bvhOf: BvhOf, storage: Stora
   let store: SetStore = loaded.store;
   const filter: MemberFilter = { ...NO_FILTER };
   const current = () => store.sets[store.current];
-  const save = () => { try { saveStore(storage, store); } catch (e) { notify(`could not save the sets in local storage: ${errorText(e)}`, 'warn'); } };
+  const save = () => {
+    try {
+      saveStore(storage, store);
+    } catch (e) {
+      notify(`could not save the sets in local storage: ${errorText(e)}`, 'warn');
+    }
+  };
 
   const choose = el('select', { id: 'set-choose' });
   const name = el('input', { id: 'set-name', type: 'text', maxLength: 80 });
   const list = el('ul', { id: 'set-members', className: 'members' });
   const count = el('span', { id: 'set-count' });
-  const gaitSel = el('select', { id: 'filter-gait' }, new Option('walk and run', 'all'), new Option('walk', 'walk'), new Option('run', 'run'));
-  const importInput = el('input', { id: 'sets-import', type: 'file', accept: '.json,application/json' });
+  const gaitSel = el(
+    'select',
+    { id: 'filter-gait' },
+    new Option('walk and run', 'all'),
+    new Option('walk', 'walk'),
+    new Option('run', 'run'),
+  );
+  const importInput = el('input', {
+    id: 'sets-import',
+    type: 'file',
+    accept: '.json,application/json',
+  });
   importInput.hidden = true;
 
   const render = () => {
-    choose.replaceChildren(...store.sets.map((s, i) => new Option(`${s.name} (${s.members.length})`, String(i))));
+    choose.replaceChildren(
+      ...store.sets.map((s, i) => new Option(`${s.name} (${s.members.length})`, String(i))),
+    );
     choose.value = String(store.current);
     name.value = current().name;
     const shown = filterMembers(current(), filter);
     count.textContent = `${shown.length} of ${current().members.length} shown`;
-    list.replaceChildren(...shown.map((m) => {
-      const i = current().members.indexOf(m);
-      const bvh = el('button', { type: 'button', textContent: 'BVH', title: 'download this motion as BVH', className: 'member-bvh' });
-      bvh.addEventListener('click', () => downloadOne(m, i));
-      const remove = el('button', { type: 'button', textContent: '×', title: 'remove from the set' });
-      remove.addEventListener('click', () => { removeMember(current(), m.id); save(); render(); });
-      return el('li', {}, el('span', { textContent: `${m.gait} · Y ${m.y.toFixed(2)} · ${m.speed.toFixed(2)} m/s · seed ${m.params.seed}` }), bvh, remove);
-    }));
+    list.replaceChildren(
+      ...shown.map((m) => {
+        const i = current().members.indexOf(m);
+        const bvh = el('button', {
+          type: 'button',
+          textContent: 'BVH',
+          title: 'download this motion as BVH',
+          className: 'member-bvh',
+        });
+        bvh.addEventListener('click', () => downloadOne(m, i));
+        const remove = el('button', {
+          type: 'button',
+          textContent: '×',
+          title: 'remove from the set',
+        });
+        remove.addEventListener('click', () => {
+          removeMember(current(), m.id);
+          save();
+          render();
+        });
+        return el(
+          'li',
+          {},
+          el('span', {
+            textContent: `${m.gait} · Y ${m.y.toFixed(2)} · ${m.speed.toFixed(2)} m/s · seed ${m.params.seed}`,
+          }),
+          bvh,
+          remove,
+        );
+      }),
+    );
   };
   const downloadOne = (m: Member, i: number) => {
-    try { download(bvhOf(m), motionFileName(m, i), 'text/plain'); } catch (e) { notify(`BVH export failed: ${errorText(e)}`, 'error'); }
+    try {
+      download(bvhOf(m), motionFileName(m, i), 'text/plain');
+    } catch (e) {
+      notify(`BVH export failed: ${errorText(e)}`, 'error');
+    }
   };
 
-  choose.addEventListener('change', () => { store.current = Number(choose.value); save(); render(); });
+  choose.addEventListener('change', () => {
+    store.current = Number(choose.value);
+    save();
+    render();
+  });
   name.addEventListener('change', () => {
     const wanted = name.value.trim();
-    if (wanted === '') { notify('a set needs a name; kept the old one'); render(); return; }
+    if (wanted === '') {
+      notify('a set needs a name; kept the old one');
+      render();
+      return;
+    }
     current().name = wanted === current().name ? wanted : freeName(store, wanted);
-    save(); render();
+    save();
+    render();
   });
-  gaitSel.addEventListener('change', () => { filter.gait = gaitSel.value as MemberFilter['gait']; render(); });
+  gaitSel.addEventListener('change', () => {
+    filter.gait = gaitSel.value as MemberFilter['gait'];
+    render();
+  });
   const button = (text: string, id: string, action: () => void) => {
     const b = el('button', { type: 'button', textContent: text, id });
     b.addEventListener('click', action);
@@ -81,7 +161,8 @@ export function createSetsView(parent: HTMLElement, bvhOf: BvhOf, storage: Stora
     try {
       const sets = parseSets(await file.text());
       store = mergeSets(store, sets);
-      save(); render();
+      save();
+      render();
       notify(`imported ${sets.length} set(s) from ${file.name}`, 'info');
     } catch (e) {
       notify(`could not import ${file.name}: ${errorText(e)}. Your sets are unchanged.`, 'error');
@@ -89,29 +170,86 @@ export function createSetsView(parent: HTMLElement, bvhOf: BvhOf, storage: Stora
   });
 
   parent.append(
-    el('p', { textContent: 'Click a character in the crowd, then "Add to set". Sets are kept in this browser and can be downloaded as BVH files for Blender or any BVH importer (Y up, metres).' }),
-    el('div', { className: 'row' }, el('label', {}, 'set ', choose), button('New set', 'set-new', () => {
-      store.sets.push({ name: freeName(store, 'New set'), members: [] });
-      store.current = store.sets.length - 1; save(); render();
-    })),
-    el('div', { className: 'row' }, el('label', {}, 'name ', name)),
-    el('div', { className: 'row filters' },
-      el('label', {}, 'Y ≥ ', numberInput('filter-ymin', 0, 0.05, (v) => { filter.yMin = v; render(); })),
-      el('label', {}, 'speed ', numberInput('filter-smin', 0, 0.1, (v) => { filter.speedMin = v; render(); })),
-      el('label', {}, '– ', numberInput('filter-smax', 100, 0.1, (v) => { filter.speedMax = v; render(); }), ' m/s'),
-      el('label', {}, gaitSel)),
-    count, list,
-    el('div', { className: 'row' },
-      button('Download set (.zip)', 'set-zip', () => {
-        if (current().members.length === 0) { notify('the set is empty: add characters first'); return; }
-        try { download(zipSet(current(), bvhOf), `${safeName(current().name)}.zip`, 'application/zip'); } catch (e) { notify(`zip export failed: ${errorText(e)}`, 'error'); }
+    el('p', {
+      textContent:
+        'Click a character in the crowd, then "Add to set". Sets are kept in this browser and can be downloaded as BVH files for Blender or any BVH importer (Y up, metres).',
+    }),
+    el(
+      'div',
+      { className: 'row' },
+      el('label', {}, 'set ', choose),
+      button('New set', 'set-new', () => {
+        store.sets.push({ name: freeName(store, 'New set'), members: [] });
+        store.current = store.sets.length - 1;
+        save();
+        render();
       }),
-      button('Export sets (JSON)', 'sets-export', () => download(serialize(store), 'eigengait-sets.json', 'application/json')),
-      button('Import sets…', 'sets-import-button', () => importInput.click()), importInput),
+    ),
+    el('div', { className: 'row' }, el('label', {}, 'name ', name)),
+    el(
+      'div',
+      { className: 'row filters' },
+      el(
+        'label',
+        {},
+        'Y ≥ ',
+        numberInput('filter-ymin', 0, 0.05, (v) => {
+          filter.yMin = v;
+          render();
+        }),
+      ),
+      el(
+        'label',
+        {},
+        'speed ',
+        numberInput('filter-smin', 0, 0.1, (v) => {
+          filter.speedMin = v;
+          render();
+        }),
+      ),
+      el(
+        'label',
+        {},
+        '– ',
+        numberInput('filter-smax', 100, 0.1, (v) => {
+          filter.speedMax = v;
+          render();
+        }),
+        ' m/s',
+      ),
+      el('label', {}, gaitSel),
+    ),
+    count,
+    list,
+    el(
+      'div',
+      { className: 'row' },
+      button('Download set (.zip)', 'set-zip', () => {
+        if (current().members.length === 0) {
+          notify('the set is empty: add characters first');
+          return;
+        }
+        try {
+          download(zipSet(current(), bvhOf), `${safeName(current().name)}.zip`, 'application/zip');
+        } catch (e) {
+          notify(`zip export failed: ${errorText(e)}`, 'error');
+        }
+      }),
+      button('Export sets (JSON)', 'sets-export', () =>
+        download(serialize(store), 'eigengait-sets.json', 'application/json'),
+      ),
+      button('Import sets…', 'sets-import-button', () => importInput.click()),
+      importInput,
+    ),
   );
   render();
   return {
     /** Adds a member to the current set; false when it is already there. */
-    add(m: Member): boolean { const added = addMember(current(), m); save(); render(); return added; },
+    add(m: Member): boolean {
+      const added = addMember(current(), m);
+      save();
+      render();
+      return added;
+    },
   };
 }

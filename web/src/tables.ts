@@ -19,7 +19,11 @@ export interface ModelTables {
 export class SummaryError extends Error {}
 
 function numbers(v: unknown, n: number, what: string): number[] {
-  if (!Array.isArray(v) || v.length !== n || v.some((x) => typeof x !== 'number' || !Number.isFinite(x))) {
+  if (
+    !Array.isArray(v) ||
+    v.length !== n ||
+    v.some((x) => typeof x !== 'number' || !Number.isFinite(x))
+  ) {
     throw new SummaryError(`model summary: ${what} should be ${n} finite numbers`);
   }
   return v as number[];
@@ -32,11 +36,15 @@ export function tablesFromSummary(json: string): ModelTables {
   } catch (e) {
     throw new SummaryError(`model summary is not JSON: ${(e as Error).message}`);
   }
-  const m = Number(s.sample_count), k = Number(s.component_count);
+  const m = Number(s.sample_count),
+    k = Number(s.component_count);
   if (!Number.isInteger(m) || m < 1 || !Number.isInteger(k) || k < 1) {
-    throw new SummaryError(`model summary: sample_count ${String(s.sample_count)} and component_count ${String(s.component_count)} should be whole numbers >= 1`);
+    throw new SummaryError(
+      `model summary: sample_count ${String(s.sample_count)} and component_count ${String(s.component_count)} should be whole numbers >= 1`,
+    );
   }
-  if (!Array.isArray(s.scores) || s.scores.length !== m) throw new SummaryError(`model summary: scores should have ${m} rows`);
+  if (!Array.isArray(s.scores) || s.scores.length !== m)
+    throw new SummaryError(`model summary: scores should have ${m} rows`);
   const scores = new Float64Array(m * k);
   (s.scores as unknown[]).forEach((row, j) => scores.set(numbers(row, k, `scores[${j}]`), j * k));
   const list = Array.isArray(s.samples) ? (s.samples as Array<Record<string, unknown>>) : [];
@@ -47,6 +55,10 @@ export function tablesFromSummary(json: string): ModelTables {
     explained: numbers(s.explained_variance_ratio, k, 'explained_variance_ratio'),
     sigma: Float64Array.from(numbers(s.sigma, k, 'sigma')),
     scores,
-    samples: list.map((o) => ({ file: String(o.source ?? '?'), subject: String(o.subject ?? '?'), gait: String(o.label ?? '?') })),
+    samples: list.map((o) => ({
+      file: String(o.source ?? '?'),
+      subject: String(o.subject ?? '?'),
+      gait: String(o.label ?? '?'),
+    })),
   };
 }

@@ -21,7 +21,11 @@ export interface View3D {
   frameCrowd(count: number): void;
 }
 
-export function createView(stage: HTMLElement, model: CrowdModel, onPick: (i: number | null) => void): View3D {
+export function createView(
+  stage: HTMLElement,
+  model: CrowdModel,
+  onPick: (i: number | null) => void,
+): View3D {
   const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
   renderer.setPixelRatio(Math.min(2, window.devicePixelRatio || 1));
   renderer.domElement.className = 'scene';
@@ -37,7 +41,8 @@ export function createView(stage: HTMLElement, model: CrowdModel, onPick: (i: nu
   const crowd = createCrowd({ renderer, scene, model });
 
   const resize = () => {
-    const w = stage.clientWidth || 640, h = stage.clientHeight || 480;
+    const w = stage.clientWidth || 640,
+      h = stage.clientHeight || 480;
     renderer.setSize(w, h, false);
     camera.aspect = w / h;
     camera.updateProjectionMatrix();
@@ -64,20 +69,34 @@ export function createView(stage: HTMLElement, model: CrowdModel, onPick: (i: nu
 
   // A click picks; a drag (orbiting) does not.
   let down: [number, number] | null = null;
-  renderer.domElement.addEventListener('pointerdown', (e) => { down = [e.clientX, e.clientY]; });
+  renderer.domElement.addEventListener('pointerdown', (e) => {
+    down = [e.clientX, e.clientY];
+  });
   renderer.domElement.addEventListener('pointerup', (e) => {
     if (!down || Math.hypot(e.clientX - down[0], e.clientY - down[1]) > 5) return;
     const r = renderer.domElement.getBoundingClientRect();
-    const hit = crowd.pick(((e.clientX - r.left) / r.width) * 2 - 1, -((e.clientY - r.top) / r.height) * 2 + 1, camera);
+    const hit = crowd.pick(
+      ((e.clientX - r.left) / r.width) * 2 - 1,
+      -((e.clientY - r.top) / r.height) * 2 + 1,
+      camera,
+    );
     onPick(hit < 0 ? null : hit);
   });
 
   return {
-    renderer, camera, crowd, frames: () => frames,
-    follow(i) { follower.follow(i ?? -1); },
+    renderer,
+    camera,
+    crowd,
+    frames: () => frames,
+    follow(i) {
+      follower.follow(i ?? -1);
+    },
     screenOf(i) {
       if (i < 0 || i >= crowd.stats().characters) return null;
-      const v = crowd.worldPosition(i, new THREE.Vector3()).add(new THREE.Vector3(0, 0.25, 0)).project(camera);
+      const v = crowd
+        .worldPosition(i, new THREE.Vector3())
+        .add(new THREE.Vector3(0, 0.25, 0))
+        .project(camera);
       if (v.z > 1 || Math.abs(v.x) > 0.95 || Math.abs(v.y) > 0.95) return null;
       const r = renderer.domElement.getBoundingClientRect();
       return [((v.x + 1) / 2) * r.width, ((1 - v.y) / 2) * r.height];

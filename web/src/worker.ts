@@ -10,14 +10,18 @@ let model: GaitModel | null = null;
 let cancelledId = -1;
 let running: Promise<void> = Promise.resolve();
 
-const post = (msg: FromWorker, transfer: Transferable[] = []) => (self as unknown as Worker).postMessage(msg, transfer);
+const post = (msg: FromWorker, transfer: Transferable[] = []) =>
+  (self as unknown as Worker).postMessage(msg, transfer);
 const message = (e: unknown) => (e instanceof Error ? e.message : String(e));
 // A macrotask, so that a queued 'cancel' message is handled between two batches.
 const pause = () => new Promise<void>((resolve) => setTimeout(resolve, 0));
 
 self.onmessage = (ev: MessageEvent<ToWorker>) => {
   const msg = ev.data;
-  if (msg.type === 'cancel') { cancelledId = msg.id; return; }
+  if (msg.type === 'cancel') {
+    cancelledId = msg.id;
+    return;
+  }
   // Init and runs are serialised: a run waits for the model and for the run before it.
   running = running.then(() => (msg.type === 'init' ? load(msg.model) : generate(msg)));
 };
@@ -28,12 +32,19 @@ async function load(bytes: ArrayBuffer) {
     model = new GaitModel(new Uint8Array(bytes));
     post({ type: 'ready', componentCount: model.componentCount, sampleCount: model.sampleCount });
   } catch (e) {
-    post({ type: 'error', id: null, message: `the worker could not load the model: ${message(e)}` });
+    post({
+      type: 'error',
+      id: null,
+      message: `the worker could not load the model: ${message(e)}`,
+    });
   }
 }
 
 async function generate(req: RunRequest) {
-  if (!model) { post({ type: 'error', id: req.id, message: 'the worker has no model loaded' }); return; }
+  if (!model) {
+    post({ type: 'error', id: req.id, message: 'the worker has no model loaded' });
+    return;
+  }
   let gen: Generator | null = null;
   try {
     gen = new Generator(model, JSON.stringify(req.params));
@@ -42,6 +53,10 @@ async function generate(req: RunRequest) {
     post({ type: 'error', id: req.id, message: message(e) });
   } finally {
     // After a trap even freeing may throw; the page restarts this worker then.
-    try { gen?.free(); } catch { /* nothing more to release */ }
+    try {
+      gen?.free();
+    } catch {
+      /* nothing more to release */
+    }
   }
 }

@@ -19,7 +19,11 @@ export interface BaselineCrowd {
   dispose(): void;
 }
 
-export function createBaselineCrowd(scene: THREE.Scene, model: CrowdModel, seed = 1): BaselineCrowd {
+export function createBaselineCrowd(
+  scene: THREE.Scene,
+  model: CrowdModel,
+  seed = 1,
+): BaselineCrowd {
   const skeleton = parseSkeleton(model.skeletonJson());
   const body = buildMannequin(skeleton);
   const geometry = new THREE.BufferGeometry();
@@ -28,12 +32,20 @@ export function createBaselineCrowd(scene: THREE.Scene, model: CrowdModel, seed 
   geometry.setAttribute('skinIndex', new THREE.BufferAttribute(body.skinIndex, 4));
   geometry.setAttribute('skinWeight', new THREE.BufferAttribute(body.skinWeight, 4));
   geometry.setIndex(new THREE.BufferAttribute(body.index, 1));
-  const materials = Array.from({ length: 8 }, (_, k) => new THREE.MeshStandardMaterial({ color: new THREE.Color().setHSL(k / 8, 0.5, 0.5) }));
+  const materials = Array.from(
+    { length: 8 },
+    (_, k) => new THREE.MeshStandardMaterial({ color: new THREE.Color().setHSL(k / 8, 0.5, 0.5) }),
+  );
   const group = new THREE.Group();
   scene.add(group);
   let basis: Float32Array | null = null;
   let dims = 0;
-  let individuals: { scores: Float64Array; sample: Int32Array; y: Float64Array; dims: number } | null = null;
+  let individuals: {
+    scores: Float64Array;
+    sample: Int32Array;
+    y: Float64Array;
+    dims: number;
+  } | null = null;
   let set: CharacterSet | null = null;
   let meshes: { mesh: THREE.SkinnedMesh; bones: THREE.Bone[] }[] = [];
   let wanted = 500;
@@ -75,7 +87,10 @@ export function createBaselineCrowd(scene: THREE.Scene, model: CrowdModel, seed 
       basis = model.poseBasis(d);
       rebuild();
     },
-    setCount(n) { wanted = n; rebuild(); },
+    setCount(n) {
+      wanted = n;
+      rebuild();
+    },
     update(dt) {
       if (!set || !basis) return;
       time += dt;
@@ -83,22 +98,32 @@ export function createBaselineCrowd(scene: THREE.Scene, model: CrowdModel, seed 
       const meanRow = model.sampleCount;
       for (let c = 0; c < set.count; c++) {
         const u = phaseAt(p.phase0[c], p.cadence[c], time) * FRAMES;
-        const f0 = Math.floor(u) % FRAMES, f1 = (f0 + 1) % FRAMES, a = u - Math.floor(u);
+        const f0 = Math.floor(u) % FRAMES,
+          f1 = (f0 + 1) % FRAMES,
+          a = u - Math.floor(u);
         const { mesh, bones } = meshes[c];
         for (let slot = 0; slot <= JOINT_COUNT; slot++) {
-          let x = 0, y = 0, z = 0;
+          let x = 0,
+            y = 0,
+            z = 0;
           for (let k = -1; k < dims; k++) {
             const row = k < 0 ? p.baseRow[c] : meanRow + 1 + k;
             const w = k < 0 ? 1 : p.scores[c * dims + k];
-            const o0 = row * rowLen + f0 * FLOATS_PER_FRAME + slot * 3, o1 = row * rowLen + f1 * FLOATS_PER_FRAME + slot * 3;
+            const o0 = row * rowLen + f0 * FLOATS_PER_FRAME + slot * 3,
+              o1 = row * rowLen + f1 * FLOATS_PER_FRAME + slot * 3;
             x += w * (basis[o0] + a * (basis[o1] - basis[o0]));
             y += w * (basis[o0 + 1] + a * (basis[o1 + 1] - basis[o0 + 1]));
             z += w * (basis[o0 + 2] + a * (basis[o1 + 2] - basis[o0 + 2]));
           }
-          if (slot === 0) { bones[0].position.set(x, y, z); continue; }
+          if (slot === 0) {
+            bones[0].position.set(x, y, z);
+            continue;
+          }
           v.set(x, y, z);
           const angle = v.length();
-          bones[slot - 1].quaternion.copy(angle < 1e-9 ? q.identity() : q.setFromAxisAngle(v.divideScalar(angle), angle));
+          bones[slot - 1].quaternion.copy(
+            angle < 1e-9 ? q.identity() : q.setFromAxisAngle(v.divideScalar(angle), angle),
+          );
         }
         rootPlace(p.theta0[c], p.radius[c], set.layout.omega, time, place);
         mesh.position.set(place.x, 0, place.z);
@@ -106,7 +131,9 @@ export function createBaselineCrowd(scene: THREE.Scene, model: CrowdModel, seed 
         mesh.scale.setScalar(p.scale[c]);
       }
     },
-    bones(c) { return meshes[c]?.bones ?? []; },
+    bones(c) {
+      return meshes[c]?.bones ?? [];
+    },
     dispose() {
       scene.remove(group);
       geometry.dispose();

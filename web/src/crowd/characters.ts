@@ -26,9 +26,12 @@ export function checkIndividuals(ind: Individuals, sampleCount: number, maxDims:
     throw new Error(`crowd: dims must be an integer in 1..${maxDims}, got ${dims}`);
   }
   const count = y.length;
-  if (sample.length !== count) throw new Error(`crowd: sample has ${sample.length} entries, y has ${count}`);
+  if (sample.length !== count)
+    throw new Error(`crowd: sample has ${sample.length} entries, y has ${count}`);
   if (scores.length !== count * dims) {
-    throw new Error(`crowd: scores has ${scores.length} values, expected count ${count} x dims ${dims}`);
+    throw new Error(
+      `crowd: scores has ${scores.length} values, expected count ${count} x dims ${dims}`,
+    );
   }
   for (let i = 0; i < count; i++) {
     if (sample[i] < -1 || sample[i] >= sampleCount) {
@@ -45,17 +48,24 @@ export function checkIndividuals(ind: Individuals, sampleCount: number, maxDims:
  * Forward displacement (metres) and duration (seconds) of each individual from `scalarBasis(dims)`:
  * base row (its sample, or the mean row m) plus scores times the components' scalars.
  */
-export function gaitScalars(scalar: Float32Array, sampleCount: number, ind: Individuals): { forward: Float64Array; duration: Float64Array } {
+export function gaitScalars(
+  scalar: Float32Array,
+  sampleCount: number,
+  ind: Individuals,
+): { forward: Float64Array; duration: Float64Array } {
   const { dims, scores, sample } = ind;
   if (scalar.length !== (sampleCount + 1 + dims) * 3) {
-    throw new Error(`crowd: scalarBasis has ${scalar.length} values, expected (${sampleCount} + 1 + ${dims}) x 3`);
+    throw new Error(
+      `crowd: scalarBasis has ${scalar.length} values, expected (${sampleCount} + 1 + ${dims}) x 3`,
+    );
   }
   const count = sample.length;
   const forward = new Float64Array(count);
   const duration = new Float64Array(count);
   for (let i = 0; i < count; i++) {
     const base = baseRow(sample[i], sampleCount);
-    let f = scalar[base * 3], d = scalar[base * 3 + 1];
+    let f = scalar[base * 3],
+      d = scalar[base * 3 + 1];
     for (let k = 0; k < dims; k++) {
       const row = sampleCount + 1 + k;
       f += scores[i * dims + k] * scalar[row * 3];
@@ -83,14 +93,25 @@ export interface CharacterSet {
 }
 
 /** Builds `n` characters from the individuals, deterministically from `seed`. */
-export function buildCharacters(n: number, ind: Individuals, gait: { forward: Float64Array; duration: Float64Array },
-  sampleCount: number, seed: number): CharacterSet {
+export function buildCharacters(
+  n: number,
+  ind: Individuals,
+  gait: { forward: Float64Array; duration: Float64Array },
+  sampleCount: number,
+  seed: number,
+): CharacterSet {
   const random = seededRandom(seed);
   const count = ind.y.length;
   const p: InstanceParams = {
-    baseRow: new Int32Array(n), phase0: new Float32Array(n), scale: new Float32Array(n),
-    cadence: new Float32Array(n), theta0: new Float32Array(n), radius: new Float32Array(n),
-    build: new Float32Array(n), scores: new Float64Array(n * ind.dims), dims: ind.dims,
+    baseRow: new Int32Array(n),
+    phase0: new Float32Array(n),
+    scale: new Float32Array(n),
+    cadence: new Float32Array(n),
+    theta0: new Float32Array(n),
+    radius: new Float32Array(n),
+    build: new Float32Array(n),
+    scores: new Float64Array(n * ind.dims),
+    dims: ind.dims,
   };
   const individual = new Int32Array(n);
   const speed = new Float32Array(n);
@@ -113,4 +134,3 @@ export function buildCharacters(n: number, ind: Individuals, gait: { forward: Fl
   p.radius.set(layout.radius);
   return { count: n, params: p, layout, looks, individual, speed };
 }
-

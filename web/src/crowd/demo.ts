@@ -10,25 +10,56 @@ import { createCrowd, type Crowd, type CrowdModel } from './index';
 import { createFollower } from './follow';
 import { syntheticModel } from './synthetic';
 
-async function loadModel(kind: string): Promise<{ model: CrowdModel; individuals: (n: number, dims: number) => { scores: Float64Array; sample: Int32Array; y: Float64Array }; maxDims: number }> {
+async function loadModel(
+  kind: string,
+): Promise<{
+  model: CrowdModel;
+  individuals: (
+    n: number,
+    dims: number,
+  ) => { scores: Float64Array; sample: Int32Array; y: Float64Array };
+  maxDims: number;
+}> {
   if (kind === 'real') {
     // Loaded only for model=real, so the synthetic page works without web/pkg being current.
     const wasm = await import('../../pkg/eigengait_wasm.js');
-    await wasm.default({ module_or_path: (await import('../../pkg/eigengait_wasm_bg.wasm?url')).default });
+    await wasm.default({
+      module_or_path: (await import('../../pkg/eigengait_wasm_bg.wasm?url')).default,
+    });
     const bytes = new Uint8Array(await (await fetch('models/gait.egm')).arrayBuffer());
     const model = new wasm.GaitModel(bytes);
     return {
-      model, maxDims: model.componentCount,
+      model,
+      maxDims: model.componentCount,
       individuals(n, dims) {
-        const gen = new wasm.Generator(model, JSON.stringify({ method: 'direct', target: n, seed: 1, alpha: 2,
-          threshold: 0.3, dims, blend: null, sigma_k: 0, sigma_components: [], sigma_from: 'samples' }));
-        while (!gen.step(100000)) { /* the demo waits; the app runs this in a worker */ }
+        const gen = new wasm.Generator(
+          model,
+          JSON.stringify({
+            method: 'direct',
+            target: n,
+            seed: 1,
+            alpha: 2,
+            threshold: 0.3,
+            dims,
+            blend: null,
+            sigma_k: 0,
+            sigma_components: [],
+            sigma_from: 'samples',
+          }),
+        );
+        while (!gen.step(100000)) {
+          /* the demo waits; the app runs this in a worker */
+        }
         return { scores: gen.scores(), sample: gen.sample(), y: gen.y() };
       },
     };
   }
   const model = syntheticModel();
-  return { model, maxDims: model.componentCount, individuals: (n, dims) => model.randomIndividuals(n, dims, 3) };
+  return {
+    model,
+    maxDims: model.componentCount,
+    individuals: (n, dims) => model.randomIndividuals(n, dims, 3),
+  };
 }
 
 async function main(): Promise<void> {
@@ -62,19 +93,34 @@ async function main(): Promise<void> {
   const follower = createFollower(crowd, camera, controls);
   renderer.domElement.addEventListener('pointerdown', (e) => {
     const rect = renderer.domElement.getBoundingClientRect();
-    const i = crowd.pick(((e.clientX - rect.left) / rect.width) * 2 - 1, -((e.clientY - rect.top) / rect.height) * 2 + 1, camera);
+    const i = crowd.pick(
+      ((e.clientX - rect.left) / rect.width) * 2 - 1,
+      -((e.clientY - rect.top) / rect.height) * 2 + 1,
+      camera,
+    );
     crowd.highlight(i);
     follower.follow(q.has('follow') ? i : -1);
     status.textContent = i >= 0 ? `character ${i} (individual ${crowd.individualOf(i)})` : '';
   });
   const clock = new THREE.Clock();
   const frame = (dt: number) => {
-    if (baseline) baseline.update(dt); else crowd.update(dt);
+    if (baseline) baseline.update(dt);
+    else crowd.update(dt);
     follower.update();
     controls.update();
     renderer.render(scene, camera);
   };
-  (window as unknown as { crowdDemo: unknown }).crowdDemo = { crowd, baseline, dims, renderer, scene, camera, frame, controls, follower };
+  (window as unknown as { crowdDemo: unknown }).crowdDemo = {
+    crowd,
+    baseline,
+    dims,
+    renderer,
+    scene,
+    camera,
+    frame,
+    controls,
+    follower,
+  };
   if (q.get('manual') === '1') return; // the benchmark and screenshots step frames themselves
   renderer.setAnimationLoop(() => frame(clock.getDelta()));
 }

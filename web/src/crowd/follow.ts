@@ -13,12 +13,18 @@ export interface Follower {
   readonly following: number;
 }
 
-export function createFollower(crowd: Crowd, camera: THREE.Camera, controls: OrbitControls): Follower {
+export function createFollower(
+  crowd: Crowd,
+  camera: THREE.Camera,
+  controls: OrbitControls,
+): Follower {
   let target = -1;
   const now = new THREE.Vector3();
   const step = new THREE.Vector3();
   return {
-    get following() { return target; },
+    get following() {
+      return target;
+    },
     follow(i) {
       target = i;
       if (i < 0) return;

@@ -17,15 +17,27 @@ export function floatTexture(data: Float32Array, width: number, height: number):
 
 function floatTarget(g: TexelGrid): THREE.WebGLRenderTarget {
   return new THREE.WebGLRenderTarget(g.width, g.height, {
-    type: THREE.FloatType, format: THREE.RGBAFormat, depthBuffer: false, stencilBuffer: false,
-    minFilter: THREE.NearestFilter, magFilter: THREE.NearestFilter, generateMipmaps: false,
+    type: THREE.FloatType,
+    format: THREE.RGBAFormat,
+    depthBuffer: false,
+    stencilBuffer: false,
+    minFilter: THREE.NearestFilter,
+    magFilter: THREE.NearestFilter,
+    generateMipmaps: false,
   });
 }
 
-function passMaterial(fragmentShader: string, uniforms: Record<string, THREE.IUniform>): THREE.ShaderMaterial {
+function passMaterial(
+  fragmentShader: string,
+  uniforms: Record<string, THREE.IUniform>,
+): THREE.ShaderMaterial {
   return new THREE.ShaderMaterial({
-    vertexShader: passVertex, fragmentShader, uniforms,
-    depthTest: false, depthWrite: false, blending: THREE.NoBlending,
+    vertexShader: passVertex,
+    fragmentShader,
+    uniforms,
+    depthTest: false,
+    depthWrite: false,
+    blending: THREE.NoBlending,
   });
 }
 
@@ -42,15 +54,33 @@ export class PosePasses {
   boneGrid: TexelGrid = texelGrid(1, BONE_TEXELS);
 
   constructor(skeleton: Skeleton) {
-    const common = { uInstances: { value: null }, uInstPerRow: { value: 1 }, uInstTexels: { value: 1 },
-      uCount: { value: 0 }, uTime: { value: 0 } };
-    this.poseUniforms = { ...structuredCloneUniforms(common), uBasis: { value: null }, uOutPerRow: { value: 1 },
-      uDims: { value: 0 }, uMeanRow: { value: 0 } };
-    this.boneUniforms = { ...structuredCloneUniforms(common), uPose: { value: null }, uPosePerRow: { value: 1 },
-      uOutPerRow: { value: 1 }, uHalfTurn: { value: new THREE.Vector2(1, 0) },
+    const common = {
+      uInstances: { value: null },
+      uInstPerRow: { value: 1 },
+      uInstTexels: { value: 1 },
+      uCount: { value: 0 },
+      uTime: { value: 0 },
+    };
+    this.poseUniforms = {
+      ...structuredCloneUniforms(common),
+      uBasis: { value: null },
+      uOutPerRow: { value: 1 },
+      uDims: { value: 0 },
+      uMeanRow: { value: 0 },
+    };
+    this.boneUniforms = {
+      ...structuredCloneUniforms(common),
+      uPose: { value: null },
+      uPosePerRow: { value: 1 },
+      uOutPerRow: { value: 1 },
+      uHalfTurn: { value: new THREE.Vector2(1, 0) },
       uParent: { value: Array.from(skeleton.parents) },
-      uOffset: { value: Array.from({ length: skeleton.parents.length },
-        (_, j) => new THREE.Vector3().fromArray(skeleton.offsets, j * 3)) } };
+      uOffset: {
+        value: Array.from({ length: skeleton.parents.length }, (_, j) =>
+          new THREE.Vector3().fromArray(skeleton.offsets, j * 3),
+        ),
+      },
+    };
     this.poseMaterial = passMaterial(poseFragment, this.poseUniforms);
     this.bonesMaterial = passMaterial(bonesFragment, this.boneUniforms);
     this.quad = new THREE.Mesh(new THREE.PlaneGeometry(2, 2), this.poseMaterial);
@@ -62,7 +92,8 @@ export class PosePasses {
   resize(count: number): THREE.Texture {
     const poseGrid = texelGrid(count, SLOTS);
     this.boneGrid = texelGrid(count, BONE_TEXELS);
-    if (poseGrid.height > MAX_WIDTH * 4) throw new Error(`crowd: ${count} characters do not fit the pose texture`);
+    if (poseGrid.height > MAX_WIDTH * 4)
+      throw new Error(`crowd: ${count} characters do not fit the pose texture`);
     const same = this.poseTarget && this.poseTarget.height >= poseGrid.height;
     if (!same) {
       this.poseTarget?.dispose();
@@ -70,7 +101,10 @@ export class PosePasses {
       // Rounded up so that small changes of the crowd size reuse the targets.
       const rows = Math.ceil(poseGrid.height / 16) * 16;
       this.poseTarget = floatTarget({ ...poseGrid, height: rows });
-      this.boneTarget = floatTarget({ ...this.boneGrid, height: Math.ceil(this.boneGrid.height / 16) * 16 });
+      this.boneTarget = floatTarget({
+        ...this.boneGrid,
+        height: Math.ceil(this.boneGrid.height / 16) * 16,
+      });
     }
     this.poseUniforms.uOutPerRow.value = poseGrid.perRow;
     this.boneUniforms.uPosePerRow.value = poseGrid.perRow;
@@ -107,7 +141,11 @@ export class PosePasses {
     renderer.shadowMap.autoUpdate = shadowAuto;
   }
 
-  private draw(renderer: THREE.WebGLRenderer, material: THREE.ShaderMaterial, target: THREE.WebGLRenderTarget): void {
+  private draw(
+    renderer: THREE.WebGLRenderer,
+    material: THREE.ShaderMaterial,
+    target: THREE.WebGLRenderTarget,
+  ): void {
     this.quad.material = material;
     renderer.setRenderTarget(target);
     renderer.render(this.scene, this.camera);
@@ -118,7 +156,14 @@ export class PosePasses {
     const out = new Float32Array(BONE_TEXELS * 4);
     if (!this.boneTarget) return out;
     const g = this.boneGrid;
-    renderer.readRenderTargetPixels(this.boneTarget, (i % g.perRow) * BONE_TEXELS, Math.floor(i / g.perRow), BONE_TEXELS, 1, out);
+    renderer.readRenderTargetPixels(
+      this.boneTarget,
+      (i % g.perRow) * BONE_TEXELS,
+      Math.floor(i / g.perRow),
+      BONE_TEXELS,
+      1,
+      out,
+    );
     return out;
   }
 
@@ -131,6 +176,8 @@ export class PosePasses {
   }
 }
 
-function structuredCloneUniforms(u: Record<string, THREE.IUniform>): Record<string, THREE.IUniform> {
+function structuredCloneUniforms(
+  u: Record<string, THREE.IUniform>,
+): Record<string, THREE.IUniform> {
   return Object.fromEntries(Object.entries(u).map(([k, v]) => [k, { value: v.value }]));
 }

@@ -28,7 +28,13 @@
 //! Errors are thrown as Error('crowd: ...') naming the parameter and its allowed range.
 
 import * as THREE from 'three';
-import { buildCharacters, checkIndividuals, gaitScalars, type CharacterSet, type Individuals } from './characters';
+import {
+  buildCharacters,
+  checkIndividuals,
+  gaitScalars,
+  type CharacterSet,
+  type Individuals,
+} from './characters';
 import { floatTexture, PosePasses } from './gpuPose';
 import { buildMannequin, type MannequinMesh } from './mannequin';
 import { crowdMaterials, type SkinUniforms } from './material';
@@ -88,7 +94,9 @@ export interface CrowdOptions {
 export function createCrowd(opts: CrowdOptions): Crowd {
   const { renderer, scene, model } = opts;
   if (model.framesPerCycle !== FRAMES || model.jointCount !== JOINT_COUNT) {
-    throw new Error(`crowd: the model has ${model.framesPerCycle} frames and ${model.jointCount} joints; the crowd needs ${FRAMES} and ${JOINT_COUNT}`);
+    throw new Error(
+      `crowd: the model has ${model.framesPerCycle} frames and ${model.jointCount} joints; the crowd needs ${FRAMES} and ${JOINT_COUNT}`,
+    );
   }
   const seed = opts.seed ?? 1;
   const skeleton = parseSkeleton(model.skeletonJson());
@@ -97,8 +105,14 @@ export function createCrowd(opts: CrowdOptions): Crowd {
   const stage: Stage | null = opts.stage === false ? null : createStage(scene, renderer);
   const body = buildMannequin(skeleton);
   const uniforms: SkinUniforms = {
-    uBones: { value: null }, uBonePerRow: { value: 1 }, uHighlight: { value: -1 },
-    uRest: { value: Array.from({ length: JOINT_COUNT }, (_, j) => new THREE.Vector3().fromArray(skeleton.rest, j * 3)) },
+    uBones: { value: null },
+    uBonePerRow: { value: 1 },
+    uHighlight: { value: -1 },
+    uRest: {
+      value: Array.from({ length: JOINT_COUNT }, (_, j) =>
+        new THREE.Vector3().fromArray(skeleton.rest, j * 3),
+      ),
+    },
   };
   const { material, depth } = crowdMaterials(uniforms);
   const geometry = mannequinGeometry(body, 0);
@@ -143,17 +157,28 @@ export function createCrowd(opts: CrowdOptions): Crowd {
     const ensure = (name: string, size: number) => {
       const a = geometry.getAttribute(name) as THREE.InstancedBufferAttribute | undefined;
       if (a && a.count >= n) return a;
-      const created = new THREE.InstancedBufferAttribute(new Float32Array(Math.max(1, n) * size), size);
+      const created = new THREE.InstancedBufferAttribute(
+        new Float32Array(Math.max(1, n) * size),
+        size,
+      );
       geometry.setAttribute(name, created);
       return created;
     };
-    const skin = ensure('aSkin', 3), shirt = ensure('aShirt', 3), trousers = ensure('aTrousers', 3), build = ensure('aBuild', 1);
+    const skin = ensure('aSkin', 3),
+      shirt = ensure('aShirt', 3),
+      trousers = ensure('aTrousers', 3),
+      build = ensure('aBuild', 1);
     for (let c = 0; c < n; c++) {
       const look = characters.looks[c];
       const yc = colourOfY(individuals.y[characters.individual[c]]);
       skin.setXYZ(c, ...look.skin);
       shirt.setXYZ(c, ...(colorMode === 'y' ? yc : look.shirt));
-      trousers.setXYZ(c, ...(colorMode === 'y' ? yc.map((v) => v * 0.6) as [number, number, number] : look.trousers));
+      trousers.setXYZ(
+        c,
+        ...(colorMode === 'y'
+          ? (yc.map((v) => v * 0.6) as [number, number, number])
+          : look.trousers),
+      );
       build.setX(c, characters.params.build[c]);
     }
     for (const a of [skin, shirt, trousers, build]) a.needsUpdate = true;
@@ -166,7 +191,9 @@ export function createCrowd(opts: CrowdOptions): Crowd {
   const hips = hipsHeight(skeleton);
   return {
     mesh,
-    get time() { return time; },
+    get time() {
+      return time;
+    },
     setIndividuals(scores, sample, y, dims) {
       const ind = { scores, sample, y, dims };
       checkIndividuals(ind, sampleCount, MAX_DIMS);
@@ -195,7 +222,8 @@ export function createCrowd(opts: CrowdOptions): Crowd {
       rebuild();
     },
     setColorMode(mode) {
-      if (mode !== 'variety' && mode !== 'y') throw new Error(`crowd: colour mode must be 'variety' or 'y', got ${String(mode)}`);
+      if (mode !== 'variety' && mode !== 'y')
+        throw new Error(`crowd: colour mode must be 'variety' or 'y', got ${String(mode)}`);
       if (mode === colorMode) return;
       colorMode = mode;
       writeColours();
@@ -209,10 +237,18 @@ export function createCrowd(opts: CrowdOptions): Crowd {
     pick(ndcX, ndcY, camera) {
       if (!characters) return -1;
       ray.setFromCamera(pointer.set(ndcX, ndcY), camera);
-      const o = ray.ray.origin, d = ray.ray.direction;
+      const o = ray.ray.origin,
+        d = ray.ray.direction;
       const p = characters.params;
-      return pickCharacter({ origin: [o.x, o.y, o.z], direction: [d.x, d.y, d.z] }, characters.count,
-        p.theta0, p.radius, p.scale, characters.layout.omega, time);
+      return pickCharacter(
+        { origin: [o.x, o.y, o.z], direction: [d.x, d.y, d.z] },
+        characters.count,
+        p.theta0,
+        p.radius,
+        p.scale,
+        characters.layout.omega,
+        time,
+      );
     },
     worldPosition(i, target = new THREE.Vector3()) {
       if (!characters || i < 0 || i >= characters.count) return target.set(0, 0, 0);
@@ -223,14 +259,25 @@ export function createCrowd(opts: CrowdOptions): Crowd {
     individualOf(i) {
       return characters && i >= 0 && i < characters.count ? characters.individual[i] : -1;
     },
-    readBones(i) { return passes.readBones(renderer, i); },
-    highlight(i) { uniforms.uHighlight.value = Number.isInteger(i) ? i : -1; },
-    extent() { return characters?.layout.extent ?? 0; },
+    readBones(i) {
+      return passes.readBones(renderer, i);
+    },
+    highlight(i) {
+      uniforms.uHighlight.value = Number.isInteger(i) ? i : -1;
+    },
+    extent() {
+      return characters?.layout.extent ?? 0;
+    },
     stats() {
       const n = characters?.count ?? 0;
       const meshCalls = n > 0 ? (mesh.castShadow && renderer.shadowMap.enabled ? 2 : 1) : 0;
-      return { drawCalls: (n > 0 ? 2 : 0) + meshCalls, cpuMs, characters: n, triangles: body.index.length / 3,
-        crowded: characters?.layout.crowded ?? 0 };
+      return {
+        drawCalls: (n > 0 ? 2 : 0) + meshCalls,
+        cpuMs,
+        characters: n,
+        triangles: body.index.length / 3,
+        crowded: characters?.layout.crowded ?? 0,
+      };
     },
     dispose() {
       scene.remove(mesh);

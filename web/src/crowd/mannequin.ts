@@ -25,14 +25,25 @@ export interface MannequinMesh {
 
 type Vec3 = [number, number, number];
 type Weights = [joint: number, weight: number][];
-interface Ring { at: Vec3; radius: number; weights: Weights }
-interface Part { rings: Ring[]; zone: number }
+interface Ring {
+  at: Vec3;
+  radius: number;
+  weights: Weights;
+}
+interface Part {
+  rings: Ring[];
+  zone: number;
+}
 
 const sub = (a: Vec3, b: Vec3): Vec3 => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
 const add = (a: Vec3, b: Vec3): Vec3 => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
 const scale = (a: Vec3, s: number): Vec3 => [a[0] * s, a[1] * s, a[2] * s];
 const lerp = (a: Vec3, b: Vec3, t: number): Vec3 => add(a, scale(sub(b, a), t));
-const cross = (a: Vec3, b: Vec3): Vec3 => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+const cross = (a: Vec3, b: Vec3): Vec3 => [
+  a[1] * b[2] - a[2] * b[1],
+  a[2] * b[0] - a[0] * b[2],
+  a[0] * b[1] - a[1] * b[0],
+];
 const norm = (a: Vec3): Vec3 => scale(a, 1 / (Math.hypot(a[0], a[1], a[2]) || 1));
 
 /** The body plan: which joints drive which tube, with radii in metres. */
@@ -45,74 +56,170 @@ function bodyPlan(s: Skeleton): Part[] {
     return add(p(j), scale(norm(sub(p(j), p(s.parents[j]))), 0.08));
   };
   // A limb bone from joint j to its child c: half-and-half weights at both ends close the elbow.
-  const bone = (j: number, to: Vec3, r0: number, r1: number, zone: number, child: number | null): Part => ({
+  const bone = (
+    j: number,
+    to: Vec3,
+    r0: number,
+    r1: number,
+    zone: number,
+    child: number | null,
+  ): Part => ({
     zone,
     rings: [
-      { at: p(j), radius: r0, weights: [[j, 0.5], [s.parents[j], 0.5]] },
+      {
+        at: p(j),
+        radius: r0,
+        weights: [
+          [j, 0.5],
+          [s.parents[j], 0.5],
+        ],
+      },
       { at: lerp(p(j), to, 0.5), radius: (r0 + r1) / 2, weights: [[j, 1]] },
-      { at: to, radius: r1, weights: child === null ? [[j, 1]] : [[j, 0.5], [child, 0.5]] },
+      {
+        at: to,
+        radius: r1,
+        weights:
+          child === null
+            ? [[j, 1]]
+            : [
+                [j, 0.5],
+                [child, 0.5],
+              ],
+      },
     ],
   });
   const parts: Part[] = [];
-  for (const [up, knee, ankle, toe] of [[J.LeftUpLeg, J.LeftLeg, J.LeftFoot, J.LeftToeBase],
-    [J.RightUpLeg, J.RightLeg, J.RightFoot, J.RightToeBase]]) {
+  for (const [up, knee, ankle, toe] of [
+    [J.LeftUpLeg, J.LeftLeg, J.LeftFoot, J.LeftToeBase],
+    [J.RightUpLeg, J.RightLeg, J.RightFoot, J.RightToeBase],
+  ]) {
     parts.push(bone(up, p(knee), 0.085, 0.06, ZONE.trousers, knee));
     parts.push(bone(knee, p(ankle), 0.058, 0.045, ZONE.trousers, ankle));
     parts.push(bone(ankle, p(toe), 0.05, 0.045, ZONE.shoes, toe));
     parts.push(bone(toe, end(toe), 0.045, 0.035, ZONE.shoes, null));
   }
-  for (const [arm, fore, hand] of [[J.LeftArm, J.LeftForeArm, J.LeftHand], [J.RightArm, J.RightForeArm, J.RightHand]]) {
+  for (const [arm, fore, hand] of [
+    [J.LeftArm, J.LeftForeArm, J.LeftHand],
+    [J.RightArm, J.RightForeArm, J.RightHand],
+  ]) {
     parts.push(bone(arm, p(fore), 0.055, 0.045, ZONE.shirt, fore));
     parts.push(bone(fore, p(hand), 0.042, 0.032, ZONE.skin, hand));
     parts.push(bone(hand, end(hand), 0.035, 0.025, ZONE.skin, null));
   }
   // Pelvis across the hip joints, then belly, chest and shoulders up the spine.
-  parts.push({ zone: ZONE.trousers, rings: [
-    { at: p(J.LeftUpLeg), radius: 0.1, weights: [[J.Hips, 1]] },
-    { at: lerp(p(J.LeftUpLeg), p(J.RightUpLeg), 0.5), radius: 0.13, weights: [[J.Hips, 1]] },
-    { at: p(J.RightUpLeg), radius: 0.1, weights: [[J.Hips, 1]] },
-  ] });
+  parts.push({
+    zone: ZONE.trousers,
+    rings: [
+      { at: p(J.LeftUpLeg), radius: 0.1, weights: [[J.Hips, 1]] },
+      { at: lerp(p(J.LeftUpLeg), p(J.RightUpLeg), 0.5), radius: 0.13, weights: [[J.Hips, 1]] },
+      { at: p(J.RightUpLeg), radius: 0.1, weights: [[J.Hips, 1]] },
+    ],
+  });
   const neckBase = p(J.Neck1);
-  parts.push({ zone: ZONE.shirt, rings: [
-    { at: p(J.LowerBack), radius: 0.125, weights: [[J.Hips, 0.5], [J.LowerBack, 0.5]] },
-    { at: p(J.Spine), radius: 0.13, weights: [[J.LowerBack, 0.5], [J.Spine, 0.5]] },
-    { at: p(J.Spine1), radius: 0.14, weights: [[J.Spine, 0.5], [J.Spine1, 0.5]] },
-    { at: lerp(p(J.Spine1), neckBase, 0.6), radius: 0.155, weights: [[J.Spine1, 1]] },
-    { at: neckBase, radius: 0.08, weights: [[J.Spine1, 0.5], [J.Neck, 0.5]] },
-  ] });
-  parts.push({ zone: ZONE.shirt, rings: [
-    { at: p(J.LeftArm), radius: 0.06, weights: [[J.LeftShoulder, 0.5], [J.LeftArm, 0.5]] },
-    { at: lerp(p(J.LeftArm), p(J.RightArm), 0.5), radius: 0.08, weights: [[J.Spine1, 1]] },
-    { at: p(J.RightArm), radius: 0.06, weights: [[J.RightShoulder, 0.5], [J.RightArm, 0.5]] },
-  ] });
+  parts.push({
+    zone: ZONE.shirt,
+    rings: [
+      {
+        at: p(J.LowerBack),
+        radius: 0.125,
+        weights: [
+          [J.Hips, 0.5],
+          [J.LowerBack, 0.5],
+        ],
+      },
+      {
+        at: p(J.Spine),
+        radius: 0.13,
+        weights: [
+          [J.LowerBack, 0.5],
+          [J.Spine, 0.5],
+        ],
+      },
+      {
+        at: p(J.Spine1),
+        radius: 0.14,
+        weights: [
+          [J.Spine, 0.5],
+          [J.Spine1, 0.5],
+        ],
+      },
+      { at: lerp(p(J.Spine1), neckBase, 0.6), radius: 0.155, weights: [[J.Spine1, 1]] },
+      {
+        at: neckBase,
+        radius: 0.08,
+        weights: [
+          [J.Spine1, 0.5],
+          [J.Neck, 0.5],
+        ],
+      },
+    ],
+  });
+  parts.push({
+    zone: ZONE.shirt,
+    rings: [
+      {
+        at: p(J.LeftArm),
+        radius: 0.06,
+        weights: [
+          [J.LeftShoulder, 0.5],
+          [J.LeftArm, 0.5],
+        ],
+      },
+      { at: lerp(p(J.LeftArm), p(J.RightArm), 0.5), radius: 0.08, weights: [[J.Spine1, 1]] },
+      {
+        at: p(J.RightArm),
+        radius: 0.06,
+        weights: [
+          [J.RightShoulder, 0.5],
+          [J.RightArm, 0.5],
+        ],
+      },
+    ],
+  });
   parts.push(bone(J.Neck1, p(J.Head), 0.05, 0.05, ZONE.skin, J.Head));
   const top = end(J.Head);
   const headLen = Math.max(0.18, top[1] - p(J.Head)[1]);
   const h = (t: number): Vec3 => add(p(J.Head), [0, headLen * t, 0.02]);
-  parts.push({ zone: ZONE.skin, rings: [
-    { at: h(0), radius: 0.06, weights: [[J.Head, 1]] },
-    { at: h(0.35), radius: 0.1, weights: [[J.Head, 1]] },
-    { at: h(0.8), radius: 0.095, weights: [[J.Head, 1]] },
-    { at: h(1), radius: 0.05, weights: [[J.Head, 1]] },
-  ] });
+  parts.push({
+    zone: ZONE.skin,
+    rings: [
+      { at: h(0), radius: 0.06, weights: [[J.Head, 1]] },
+      { at: h(0.35), radius: 0.1, weights: [[J.Head, 1]] },
+      { at: h(0.8), radius: 0.095, weights: [[J.Head, 1]] },
+      { at: h(1), radius: 0.05, weights: [[J.Head, 1]] },
+    ],
+  });
   return parts;
 }
 
 /** Builds the mannequin for a skeleton. */
 export function buildMannequin(s: Skeleton): MannequinMesh {
-  const pos: number[] = [], nrm: number[] = [], rad: number[] = [], si: number[] = [], sw: number[] = [], zone: number[] = [];
+  const pos: number[] = [],
+    nrm: number[] = [],
+    rad: number[] = [],
+    si: number[] = [],
+    sw: number[] = [],
+    zone: number[] = [];
   const idx: number[] = [];
   const vertex = (at: Vec3, n: Vec3, centre: Vec3, w: Weights, z: number): number => {
-    pos.push(...at); nrm.push(...n); rad.push(...sub(at, centre)); zone.push(z);
+    pos.push(...at);
+    nrm.push(...n);
+    rad.push(...sub(at, centre));
+    zone.push(z);
     const merged = mergeWeights(w);
-    for (let k = 0; k < INFLUENCES; k++) { si.push(merged[k]?.[0] ?? 0); sw.push(merged[k]?.[1] ?? 0); }
+    for (let k = 0; k < INFLUENCES; k++) {
+      si.push(merged[k]?.[0] ?? 0);
+      sw.push(merged[k]?.[1] ?? 0);
+    }
     return pos.length / 3 - 1;
   };
   for (const part of bodyPlan(s)) {
-    const first = part.rings[0].at, last = part.rings[part.rings.length - 1].at;
+    const first = part.rings[0].at,
+      last = part.rings[part.rings.length - 1].at;
     const axis = norm(sub(last, first));
     const ref: Vec3 = Math.abs(axis[1]) > 0.9 ? [1, 0, 0] : [0, 1, 0];
-    const e1 = norm(cross(axis, ref)), e2 = cross(axis, e1);
+    const e1 = norm(cross(axis, ref)),
+      e2 = cross(axis, e1);
     const ringStart: number[] = [];
     for (const ring of part.rings) {
       ringStart.push(pos.length / 3);
@@ -124,25 +231,35 @@ export function buildMannequin(s: Skeleton): MannequinMesh {
     }
     for (let r = 0; r + 1 < ringStart.length; r++) {
       for (let k = 0; k < SIDES; k++) {
-        const a = ringStart[r] + k, b = ringStart[r] + ((k + 1) % SIDES);
-        const c = ringStart[r + 1] + k, d = ringStart[r + 1] + ((k + 1) % SIDES);
+        const a = ringStart[r] + k,
+          b = ringStart[r] + ((k + 1) % SIDES);
+        const c = ringStart[r + 1] + k,
+          d = ringStart[r + 1] + ((k + 1) % SIDES);
         idx.push(a, b, d, a, d, c);
       }
     }
     // Flat caps close the tube ends (fans; their own vertices so the normals are flat).
-    for (const [ring, n, flip] of [[part.rings[0], scale(axis, -1), true], [part.rings[part.rings.length - 1], axis, false]] as const) {
+    for (const [ring, n, flip] of [
+      [part.rings[0], scale(axis, -1), true],
+      [part.rings[part.rings.length - 1], axis, false],
+    ] as const) {
       const base = pos.length / 3;
       for (let k = 0; k < SIDES; k++) {
         const a = (2 * Math.PI * k) / SIDES;
         const dir = add(scale(e1, Math.cos(a)), scale(e2, Math.sin(a)));
         vertex(add(ring.at, scale(dir, ring.radius)), n, ring.at, ring.weights, part.zone);
       }
-      for (let k = 1; k + 1 < SIDES; k++) idx.push(...(flip ? [base, base + k + 1, base + k] : [base, base + k, base + k + 1]));
+      for (let k = 1; k + 1 < SIDES; k++)
+        idx.push(...(flip ? [base, base + k + 1, base + k] : [base, base + k, base + k + 1]));
     }
   }
   return {
-    positions: new Float32Array(pos), normals: new Float32Array(nrm), radial: new Float32Array(rad),
-    skinIndex: new Uint16Array(si), skinWeight: new Float32Array(sw), zone: new Float32Array(zone),
+    positions: new Float32Array(pos),
+    normals: new Float32Array(nrm),
+    radial: new Float32Array(rad),
+    skinIndex: new Uint16Array(si),
+    skinWeight: new Float32Array(sw),
+    zone: new Float32Array(zone),
     index: new Uint16Array(idx),
   };
 }

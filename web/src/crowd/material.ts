@@ -19,26 +19,45 @@ const zoneColour = /* glsl */ `
   vCrowdHighlight = gl_InstanceID == uHighlight ? 1.0 : 0.0;
 `;
 
-function patch(shader: THREE.WebGLProgramParametersWithUniforms, uniforms: SkinUniforms, colour: boolean): void {
+function patch(
+  shader: THREE.WebGLProgramParametersWithUniforms,
+  uniforms: SkinUniforms,
+  colour: boolean,
+): void {
   Object.assign(shader.uniforms, uniforms);
   const varyings = colour ? 'varying vec3 vCrowdColour;\nvarying float vCrowdHighlight;\n' : '';
   shader.vertexShader = shader.vertexShader
     .replace('#include <common>', `#include <common>\n${skinCommon}\n${varyings}`)
-    .replace('#include <begin_vertex>', colour
-      ? `vec3 transformed = crowdPosition;\n${zoneColour}`
-      : 'vec3 crowdNormal;\nvec3 transformed = crowdSkin(crowdNormal);');
+    .replace(
+      '#include <begin_vertex>',
+      colour
+        ? `vec3 transformed = crowdPosition;\n${zoneColour}`
+        : 'vec3 crowdNormal;\nvec3 transformed = crowdSkin(crowdNormal);',
+    );
   if (colour) {
-    shader.vertexShader = shader.vertexShader.replace('#include <beginnormal_vertex>',
-      'vec3 crowdNormal;\nvec3 crowdPosition = crowdSkin(crowdNormal);\nvec3 objectNormal = crowdNormal;');
+    shader.vertexShader = shader.vertexShader.replace(
+      '#include <beginnormal_vertex>',
+      'vec3 crowdNormal;\nvec3 crowdPosition = crowdSkin(crowdNormal);\nvec3 objectNormal = crowdNormal;',
+    );
     shader.fragmentShader = shader.fragmentShader
       .replace('#include <common>', `#include <common>\n${varyings}`)
       .replace('#include <color_fragment>', 'diffuseColor.rgb *= vCrowdColour;')
-      .replace('#include <emissivemap_fragment>', 'totalEmissiveRadiance += vCrowdHighlight * vec3(0.9, 0.8, 0.2);');
+      .replace(
+        '#include <emissivemap_fragment>',
+        'totalEmissiveRadiance += vCrowdHighlight * vec3(0.9, 0.8, 0.2);',
+      );
   }
 }
 
-export function crowdMaterials(uniforms: SkinUniforms): { material: THREE.MeshStandardMaterial; depth: THREE.MeshDepthMaterial } {
-  const material = new THREE.MeshStandardMaterial({ roughness: 0.75, metalness: 0.0, flatShading: false });
+export function crowdMaterials(uniforms: SkinUniforms): {
+  material: THREE.MeshStandardMaterial;
+  depth: THREE.MeshDepthMaterial;
+} {
+  const material = new THREE.MeshStandardMaterial({
+    roughness: 0.75,
+    metalness: 0.0,
+    flatShading: false,
+  });
   material.onBeforeCompile = (shader) => patch(shader, uniforms, true);
   material.customProgramCacheKey = () => 'eigengait-crowd';
   const depth = new THREE.MeshDepthMaterial({ depthPacking: THREE.RGBADepthPacking });

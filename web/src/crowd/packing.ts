@@ -22,8 +22,14 @@ export const MAX_WIDTH = 2048;
 export const MAX_DIMS = 64;
 
 export const HEADER = {
-  baseRow: 0, phase0: 1, scale: 2, cadence: 3,
-  halfCos: 4, halfSin: 5, radius: 6, build: 7,
+  baseRow: 0,
+  phase0: 1,
+  scale: 2,
+  cadence: 3,
+  halfCos: 4,
+  halfSin: 5,
+  radius: 6,
+  build: 7,
 } as const;
 
 export interface TexelGrid {
@@ -38,7 +44,12 @@ export interface TexelGrid {
 /** How `count` instances of `perInstance` texels each are wrapped into rows of at most MAX_WIDTH. */
 export function texelGrid(count: number, perInstance: number): TexelGrid {
   const perRow = Math.max(1, Math.floor(MAX_WIDTH / perInstance));
-  return { perInstance, perRow, width: perRow * perInstance, height: Math.max(1, Math.ceil(count / perRow)) };
+  return {
+    perInstance,
+    perRow,
+    width: perRow * perInstance,
+    height: Math.max(1, Math.ceil(count / perRow)),
+  };
 }
 
 /** Texel coordinates of instance i's t-th texel. */
@@ -51,10 +62,15 @@ export function instanceTexels(dims: number): number {
 }
 
 /** Repacks `poseBasis(dims)` (rows x F * P floats) into the basis texture's RGBA floats. */
-export function packBasis(basis: Float32Array, rows: number): { data: Float32Array; width: number; height: number } {
+export function packBasis(
+  basis: Float32Array,
+  rows: number,
+): { data: Float32Array; width: number; height: number } {
   const rowLen = FRAMES * FLOATS_PER_FRAME;
   if (basis.length !== rows * rowLen) {
-    throw new Error(`crowd: poseBasis has ${basis.length} floats, expected ${rows} rows x ${rowLen}`);
+    throw new Error(
+      `crowd: poseBasis has ${basis.length} floats, expected ${rows} rows x ${rowLen}`,
+    );
   }
   const width = FRAMES * SLOTS;
   const data = new Float32Array(width * rows * 4);
@@ -87,16 +103,28 @@ export interface InstanceParams {
 }
 
 /** Packs instance parameters into the instance texture's RGBA floats (layout above). */
-export function packInstances(p: InstanceParams, count: number): { data: Float32Array; grid: TexelGrid } {
+export function packInstances(
+  p: InstanceParams,
+  count: number,
+): { data: Float32Array; grid: TexelGrid } {
   const grid = texelGrid(count, instanceTexels(p.dims));
   const data = new Float32Array(grid.width * grid.height * 4);
   for (let i = 0; i < count; i++) {
     const [x, y] = instanceTexel(grid, i, 0);
     const at = (y * grid.width + x) * 4;
-    const header = [p.baseRow[i], p.phase0[i], p.scale[i], p.cadence[i],
-      Math.cos(p.theta0[i] / 2), Math.sin(p.theta0[i] / 2), p.radius[i], p.build[i]];
+    const header = [
+      p.baseRow[i],
+      p.phase0[i],
+      p.scale[i],
+      p.cadence[i],
+      Math.cos(p.theta0[i] / 2),
+      Math.sin(p.theta0[i] / 2),
+      p.radius[i],
+      p.build[i],
+    ];
     for (let h = 0; h < header.length; h++) data[at + h] = header[h];
-    for (let k = 0; k < p.dims; k++) data[at + INSTANCE_HEADER_TEXELS * 4 + k] = p.scores[i * p.dims + k];
+    for (let k = 0; k < p.dims; k++)
+      data[at + INSTANCE_HEADER_TEXELS * 4 + k] = p.scores[i * p.dims + k];
   }
   return { data, grid };
 }

@@ -27,8 +27,13 @@ export interface RootPlace {
  * The formula the pose shader uses too (see shaders.ts): angle, then a point on the circle.
  * Writes into `out` when given, so per-frame callers (follow camera, picking, the baseline) allocate nothing.
  */
-export function rootPlace(theta0: number, radius: number, omega: number, t: number,
-  out: RootPlace = { x: 0, z: 0, yaw: 0 }): RootPlace {
+export function rootPlace(
+  theta0: number,
+  radius: number,
+  omega: number,
+  t: number,
+  out: RootPlace = { x: 0, z: 0, yaw: 0 },
+): RootPlace {
   const theta = theta0 + omega * t;
   out.x = radius * Math.sin(theta);
   out.z = radius * Math.cos(theta);
@@ -60,7 +65,11 @@ export interface PlazaLayout {
  * Gives each character (speed in m/s, height scale) a start angle so that no two stand closer
  * than SPACING times their larger scale. `random` returns numbers in [0, 1).
  */
-export function layoutPlaza(speed: Float32Array, scale: Float32Array, random: () => number): PlazaLayout {
+export function layoutPlaza(
+  speed: Float32Array,
+  scale: Float32Array,
+  random: () => number,
+): PlazaLayout {
   const n = speed.length;
   let vMin = Infinity;
   for (let i = 0; i < n; i++) vMin = Math.min(vMin, clampSpeed(speed[i]));
@@ -74,8 +83,13 @@ export function layoutPlaza(speed: Float32Array, scale: Float32Array, random: ()
   }
 }
 
-function tryPlace(speed: Float32Array, scale: Float32Array, omega: number, random: () => number,
-  mayFail: boolean): PlazaLayout | null {
+function tryPlace(
+  speed: Float32Array,
+  scale: Float32Array,
+  omega: number,
+  random: () => number,
+  mayFail: boolean,
+): PlazaLayout | null {
   const n = speed.length;
   const radius = new Float32Array(n);
   const theta0 = new Float32Array(n);
@@ -106,7 +120,10 @@ function tryPlace(speed: Float32Array, scale: Float32Array, omega: number, rando
             const need = SPACING * Math.max(scale[i], scale[j]);
             const ox = radius[j] * Math.sin(theta0[j]) - x;
             const oz = radius[j] * Math.cos(theta0[j]) - z;
-            if (ox * ox + oz * oz < need * need) { free = false; break; }
+            if (ox * ox + oz * oz < need * need) {
+              free = false;
+              break;
+            }
           }
         }
       }
@@ -115,7 +132,8 @@ function tryPlace(speed: Float32Array, scale: Float32Array, omega: number, rando
         placed = true;
         const k2 = key(cx, cz);
         const list = grid.get(k2);
-        if (list) list.push(i); else grid.set(k2, [i]);
+        if (list) list.push(i);
+        else grid.set(k2, [i]);
       }
     }
     if (!placed) {

@@ -23,17 +23,39 @@ export interface Skeleton {
 
 /** The 23 joints of docs/CONTRACTS.md, by name, for code that needs a particular bone. */
 export const JOINT = {
-  Hips: 0, LeftUpLeg: 1, LeftLeg: 2, LeftFoot: 3, LeftToeBase: 4,
-  RightUpLeg: 5, RightLeg: 6, RightFoot: 7, RightToeBase: 8,
-  LowerBack: 9, Spine: 10, Spine1: 11, Neck: 12, Neck1: 13, Head: 14,
-  LeftShoulder: 15, LeftArm: 16, LeftForeArm: 17, LeftHand: 18,
-  RightShoulder: 19, RightArm: 20, RightForeArm: 21, RightHand: 22,
+  Hips: 0,
+  LeftUpLeg: 1,
+  LeftLeg: 2,
+  LeftFoot: 3,
+  LeftToeBase: 4,
+  RightUpLeg: 5,
+  RightLeg: 6,
+  RightFoot: 7,
+  RightToeBase: 8,
+  LowerBack: 9,
+  Spine: 10,
+  Spine1: 11,
+  Neck: 12,
+  Neck1: 13,
+  Head: 14,
+  LeftShoulder: 15,
+  LeftArm: 16,
+  LeftForeArm: 17,
+  LeftHand: 18,
+  RightShoulder: 19,
+  RightArm: 20,
+  RightForeArm: 21,
+  RightHand: 22,
 } as const;
 
 export const JOINT_COUNT = 23;
 
 function isVec3(v: unknown): v is [number, number, number] {
-  return Array.isArray(v) && v.length === 3 && v.every((x) => typeof x === 'number' && Number.isFinite(x));
+  return (
+    Array.isArray(v) &&
+    v.length === 3 &&
+    v.every((x) => typeof x === 'number' && Number.isFinite(x))
+  );
 }
 
 /** Parses and checks `skeletonJson()`; throws an Error naming the joint and field at fault. */
@@ -46,7 +68,9 @@ export function parseSkeleton(json: string): Skeleton {
   }
   const joints = doc.joints;
   if (!Array.isArray(joints) || joints.length !== JOINT_COUNT) {
-    throw new Error(`crowd: skeletonJson must list ${JOINT_COUNT} joints, got ${Array.isArray(joints) ? joints.length : typeof joints}`);
+    throw new Error(
+      `crowd: skeletonJson must list ${JOINT_COUNT} joints, got ${Array.isArray(joints) ? joints.length : typeof joints}`,
+    );
   }
   const n = joints.length;
   const parents = new Int32Array(n);
@@ -58,11 +82,16 @@ export function parseSkeleton(json: string): Skeleton {
     if (typeof raw?.name !== 'string') throw new Error(`crowd: skeleton joint ${j} has no name`);
     const p = raw.parent;
     if (!Number.isInteger(p) || (j === 0 ? p !== -1 : p < 0 || p >= j)) {
-      throw new Error(`crowd: skeleton joint ${j} (${raw.name}) has parent ${p}; parents must come first`);
+      throw new Error(
+        `crowd: skeleton joint ${j} (${raw.name}) has parent ${p}; parents must come first`,
+      );
     }
-    if (!isVec3(raw.offset)) throw new Error(`crowd: skeleton joint ${j} (${raw.name}) offset is not 3 numbers`);
+    if (!isVec3(raw.offset))
+      throw new Error(`crowd: skeleton joint ${j} (${raw.name}) offset is not 3 numbers`);
     if (raw.end_site !== null && !isVec3(raw.end_site)) {
-      throw new Error(`crowd: skeleton joint ${j} (${raw.name}) end_site is neither null nor 3 numbers`);
+      throw new Error(
+        `crowd: skeleton joint ${j} (${raw.name}) end_site is neither null nor 3 numbers`,
+      );
     }
     names.push(raw.name);
     parents[j] = p;

@@ -20,7 +20,10 @@ export function createStage(scene: THREE.Scene, renderer: THREE.WebGLRenderer): 
   ground.receiveShadow = true;
   group.add(ground);
   // Rings every 5 m so the eye can judge speed and distance.
-  const rings = new THREE.LineSegments(ringsGeometry(20, 5), new THREE.LineBasicMaterial({ color: 0x6f746b }));
+  const rings = new THREE.LineSegments(
+    ringsGeometry(20, 5),
+    new THREE.LineBasicMaterial({ color: 0x6f746b }),
+  );
   rings.position.y = 0.002;
   group.add(rings);
   group.add(new THREE.HemisphereLight(0xdfe8ff, 0x5a5040, 1.2));
@@ -39,8 +42,12 @@ export function createStage(scene: THREE.Scene, renderer: THREE.WebGLRenderer): 
       rings.geometry = ringsGeometry(r, 5);
       sun.position.set(r * 0.5, r * 1.2, r * 0.8);
       const cam = sun.shadow.camera;
-      cam.left = -r; cam.right = r; cam.top = r; cam.bottom = -r;
-      cam.near = 0.1; cam.far = r * 4;
+      cam.left = -r;
+      cam.right = r;
+      cam.top = r;
+      cam.bottom = -r;
+      cam.near = 0.1;
+      cam.far = r * 4;
       cam.updateProjectionMatrix();
     },
     dispose() {
@@ -61,9 +68,13 @@ function ringsGeometry(maxRadius: number, step: number): THREE.BufferGeometry {
   const segments = 128;
   for (let r = step; r <= maxRadius; r += step) {
     for (let k = 0; k < segments; k++) {
-      const a = (2 * Math.PI * k) / segments, b = (2 * Math.PI * (k + 1)) / segments;
+      const a = (2 * Math.PI * k) / segments,
+        b = (2 * Math.PI * (k + 1)) / segments;
       points.push(r * Math.sin(a), 0, r * Math.cos(a), r * Math.sin(b), 0, r * Math.cos(b));
     }
   }
-  return new THREE.BufferGeometry().setAttribute('position', new THREE.Float32BufferAttribute(points, 3));
+  return new THREE.BufferGeometry().setAttribute(
+    'position',
+    new THREE.Float32BufferAttribute(points, 3),
+  );
 }

@@ -19,8 +19,20 @@ export const HEIGHT_SCALE: [number, number] = [0.9, 1.1];
 export const BUILD: [number, number] = [0.85, 1.25];
 
 type Rgb = [number, number, number];
-const SKIN: Rgb[] = [[0.93, 0.72, 0.58], [0.8, 0.56, 0.4], [0.6, 0.4, 0.26], [0.4, 0.25, 0.15], [0.25, 0.15, 0.1]];
-const TROUSERS: Rgb[] = [[0.12, 0.18, 0.35], [0.08, 0.08, 0.09], [0.45, 0.4, 0.3], [0.3, 0.3, 0.32], [0.2, 0.25, 0.15]];
+const SKIN: Rgb[] = [
+  [0.93, 0.72, 0.58],
+  [0.8, 0.56, 0.4],
+  [0.6, 0.4, 0.26],
+  [0.4, 0.25, 0.15],
+  [0.25, 0.15, 0.1],
+];
+const TROUSERS: Rgb[] = [
+  [0.12, 0.18, 0.35],
+  [0.08, 0.08, 0.09],
+  [0.45, 0.4, 0.3],
+  [0.3, 0.3, 0.32],
+  [0.2, 0.25, 0.15],
+];
 
 function hsl(h: number, s: number, l: number): Rgb {
   const f = (n: number) => {
@@ -48,7 +60,9 @@ export function randomLook(random: () => number): Look {
 /** Y = 1 (natural) is teal, 0.5 amber, 0 (broken: no rule fires) red. */
 export function colourOfY(y: number): Rgb {
   const t = Math.min(1, Math.max(0, Number.isFinite(y) ? y : 0));
-  const natural: Rgb = [0.1, 0.6, 0.55], middle: Rgb = [0.95, 0.65, 0.1], broken: Rgb = [0.85, 0.08, 0.06];
+  const natural: Rgb = [0.1, 0.6, 0.55],
+    middle: Rgb = [0.95, 0.65, 0.1],
+    broken: Rgb = [0.85, 0.08, 0.06];
   const [a, b, u] = t >= 0.5 ? [middle, natural, (t - 0.5) * 2] : [broken, middle, t * 2];
   return [a[0] + (b[0] - a[0]) * u, a[1] + (b[1] - a[1]) * u, a[2] + (b[2] - a[2]) * u];
 }

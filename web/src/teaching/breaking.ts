@@ -3,14 +3,18 @@
 
 import type { Params } from '../params';
 
-export function createBreaking(parent: HTMLElement, apply: (change: Partial<Params>) => void): HTMLElement {
+export function createBreaking(
+  parent: HTMLElement,
+  apply: (change: Partial<Params>) => void,
+): HTMLElement {
   const root = document.createElement('section');
   root.className = 'view';
   root.id = 'teaching-breaking';
   const h = document.createElement('h3');
   h.textContent = 'Breaking beyond 3 sigma';
   const p = document.createElement('p');
-  p.textContent = 'The obvious way to make new gaits is to push a real gait\'s scores by a few standard deviations (sigma) along the components. Up to about 2 sigma that works; from 3 sigma on, knees bend backwards and feet sink into the floor. Colour shows Y: teal looks like a real person, red like nothing in the data. The fuzzy GA keeps every character inside the region the real samples cover.';
+  p.textContent =
+    "The obvious way to make new gaits is to push a real gait's scores by a few standard deviations (sigma) along the components. Up to about 2 sigma that works; from 3 sigma on, knees bend backwards and feet sink into the floor. Colour shows Y: teal looks like a real person, red like nothing in the data. The fuzzy GA keeps every character inside the region the real samples cover.";
   const row = document.createElement('div');
   row.className = 'row';
   const button = (text: string, id: string, change: Partial<Params>) => {
@@ -21,7 +25,13 @@ export function createBreaking(parent: HTMLElement, apply: (change: Partial<Para
     b.addEventListener('click', () => apply(change));
     row.appendChild(b);
   };
-  button('Push 4 sigma (breaks)', 'demo-sigma', { method: 'sigma', k: 4, comps: [0, 1, 2, 3, 4, 5], from: 'samples', color: 'y' });
+  button('Push 4 sigma (breaks)', 'demo-sigma', {
+    method: 'sigma',
+    k: 4,
+    comps: [0, 1, 2, 3, 4, 5],
+    from: 'samples',
+    color: 'y',
+  });
   button('Same, with the fuzzy GA', 'demo-ga', { method: 'ga', color: 'y' });
   root.append(h, p, row);
   parent.appendChild(root);

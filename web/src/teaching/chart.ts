@@ -3,8 +3,15 @@
 //! chart, a scatter and a set of triangles, which uPlot's line-series model does not fit well.)
 
 export const COLORS = {
-  walk: '#2f7fd8', run: '#e8772e', other: '#8a8f98', generated: 'rgba(30, 150, 80, 0.75)', bred: 'rgba(10, 80, 40, 0.85)',
-  mark: '#d62f4b', axis: '#444', grid: '#e4e6ea', text: '#222',
+  walk: '#2f7fd8',
+  run: '#e8772e',
+  other: '#8a8f98',
+  generated: 'rgba(30, 150, 80, 0.75)',
+  bred: 'rgba(10, 80, 40, 0.85)',
+  mark: '#d62f4b',
+  axis: '#444',
+  grid: '#e4e6ea',
+  text: '#222',
 };
 
 export function gaitColor(gait: string): string {
@@ -16,11 +23,18 @@ export interface Frame {
   /** Data x to pixel x, data y to pixel y (y up). */
   px(x: number): number;
   py(y: number): number;
-  left: number; right: number; top: number; bottom: number;
+  left: number;
+  right: number;
+  top: number;
+  bottom: number;
 }
 
 /** Resizes the canvas to its CSS box at the device's pixel ratio and returns a cleared context. */
-export function prepare(canvas: HTMLCanvasElement): { ctx: CanvasRenderingContext2D; w: number; h: number } {
+export function prepare(canvas: HTMLCanvasElement): {
+  ctx: CanvasRenderingContext2D;
+  w: number;
+  h: number;
+} {
   const ratio = Math.min(3, window.devicePixelRatio || 1);
   const w = Math.max(200, canvas.clientWidth || 360);
   const h = Math.max(140, canvas.clientHeight || 220);
@@ -38,14 +52,26 @@ function ticks(lo: number, hi: number, n: number): number[] {
   const mag = 10 ** Math.floor(Math.log10(raw || 1));
   const step = [1, 2, 5, 10].map((s) => s * mag).find((s) => s >= raw) ?? mag * 10;
   const out: number[] = [];
-  for (let t = Math.ceil(lo / step) * step; t <= hi + 1e-9 * step; t += step) out.push(+t.toPrecision(12));
+  for (let t = Math.ceil(lo / step) * step; t <= hi + 1e-9 * step; t += step)
+    out.push(+t.toPrecision(12));
   return out;
 }
 
 /** Draws grid, axes, tick labels and axis titles for data ranges [x0, x1] x [y0, y1]. */
-export function frame(canvas: HTMLCanvasElement, x0: number, x1: number, y0: number, y1: number, xTitle: string, yTitle: string): Frame {
+export function frame(
+  canvas: HTMLCanvasElement,
+  x0: number,
+  x1: number,
+  y0: number,
+  y1: number,
+  xTitle: string,
+  yTitle: string,
+): Frame {
   const { ctx, w, h } = prepare(canvas);
-  const left = 48, right = w - 10, top = 10, bottom = h - 36;
+  const left = 48,
+    right = w - 10,
+    top = 10,
+    bottom = h - 36;
   const px = (x: number) => left + ((x - x0) / (x1 - x0 || 1)) * (right - left);
   const py = (y: number) => bottom - ((y - y0) / (y1 - y0 || 1)) * (bottom - top);
   ctx.strokeStyle = COLORS.grid;
@@ -53,12 +79,18 @@ export function frame(canvas: HTMLCanvasElement, x0: number, x1: number, y0: num
   ctx.lineWidth = 1;
   ctx.textAlign = 'center';
   for (const t of ticks(x0, x1, 6)) {
-    ctx.beginPath(); ctx.moveTo(px(t), top); ctx.lineTo(px(t), bottom); ctx.stroke();
+    ctx.beginPath();
+    ctx.moveTo(px(t), top);
+    ctx.lineTo(px(t), bottom);
+    ctx.stroke();
     ctx.fillText(String(t), px(t), bottom + 14);
   }
   ctx.textAlign = 'right';
   for (const t of ticks(y0, y1, 4)) {
-    ctx.beginPath(); ctx.moveTo(left, py(t)); ctx.lineTo(right, py(t)); ctx.stroke();
+    ctx.beginPath();
+    ctx.moveTo(left, py(t));
+    ctx.lineTo(right, py(t));
+    ctx.stroke();
     ctx.fillText(String(t), left - 4, py(t) + 4);
   }
   ctx.strokeStyle = COLORS.axis;
@@ -88,7 +120,12 @@ export function legend(f: Frame, items: Array<[string, string]>): void {
 }
 
 /** Creates a titled section with its explanatory text and a canvas, appended to `parent`. */
-export function section(parent: HTMLElement, title: string, text: string, id: string): { root: HTMLElement; canvas: HTMLCanvasElement; controls: HTMLElement } {
+export function section(
+  parent: HTMLElement,
+  title: string,
+  text: string,
+  id: string,
+): { root: HTMLElement; canvas: HTMLCanvasElement; controls: HTMLElement } {
   const root = document.createElement('section');
   root.className = 'view';
   root.id = id;

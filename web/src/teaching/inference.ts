@@ -15,9 +15,12 @@ export interface Picked {
 }
 
 export function createInference(parent: HTMLElement, t: ModelTables, alpha: () => number) {
-  const v = section(parent, 'Why this character was accepted',
+  const v = section(
+    parent,
+    'Why this character was accepted',
     'Click a character in the crowd. The bars are its membership on each component against the real sample it resembles most; the shortest bar is its fitness mu to that sample, and the best fitness over all samples is its Y. Its remaining, finer components are copied from that sample, which is why it moves like a real person.',
-    'teaching-inference');
+    'teaching-inference',
+  );
   const info = document.createElement('div');
   info.className = 'inference-info';
   info.id = 'inference-info';
@@ -26,33 +29,57 @@ export function createInference(parent: HTMLElement, t: ModelTables, alpha: () =
   let current: Picked | null = null;
 
   const draw = () => {
-    if (!current) { frame(v.canvas, 0.5, 1.5, 0, 1, 'component', 'membership'); return; }
+    if (!current) {
+      frame(v.canvas, 0.5, 1.5, 0, 1, 'component', 'membership');
+      return;
+    }
     const p = current;
     const dims = p.scores.length;
     const r = infer(t, p.scores, alpha(), dims);
-    const f = frame(v.canvas, 0.5, dims + 0.5, 0, 1, 'component (against the winning sample)', 'membership M');
+    const f = frame(
+      v.canvas,
+      0.5,
+      dims + 0.5,
+      0,
+      1,
+      'component (against the winning sample)',
+      'membership M',
+    );
     const bw = Math.max(2, (f.px(1) - f.px(0)) * 0.7);
     let lowest = 0;
-    r.winnerMemberships.forEach((m, i) => { if (m < r.winnerMemberships[lowest]) lowest = i; });
+    r.winnerMemberships.forEach((m, i) => {
+      if (m < r.winnerMemberships[lowest]) lowest = i;
+    });
     r.winnerMemberships.forEach((m, i) => {
       f.ctx.fillStyle = i === lowest ? COLORS.mark : COLORS.walk;
       f.ctx.fillRect(f.px(i + 1) - bw / 2, f.py(m), bw, f.py(0) - f.py(m));
     });
-    const top = [...r.mu.keys()].sort((a, b) => r.mu[b] - r.mu[a]).slice(0, 4).filter((j) => r.mu[j] > 0);
+    const top = [...r.mu.keys()]
+      .sort((a, b) => r.mu[b] - r.mu[a])
+      .slice(0, 4)
+      .filter((j) => r.mu[j] > 0);
     const src = p.sample >= 0 ? t.samples[p.sample] : null;
     const rows: string[] = [
       `<b>Character ${p.index}</b>: Y = <b>${p.y.toFixed(3)}</b>, speed ${p.speed.toFixed(2)} m/s`,
       src
         ? `Winning sample ${p.sample}: <span style="color:${gaitColor(src.gait)}">${src.gait}</span>, trial ${escapeHtml(src.file)}, CMU subject ${escapeHtml(src.subject)}`
-        : 'No winning sample (Y = 0): its finer components are the mean gait\'s.',
+        : "No winning sample (Y = 0): its finer components are the mean gait's.",
       `mu_j of the closest samples: ${top.map((j) => `#${j} ${r.mu[j].toFixed(3)}`).join(', ') || 'none above 0'}`,
       `Weakest component: PC${lowest + 1} (M = ${(r.winnerMemberships[lowest] ?? 0).toFixed(3)})`,
       `Scores: ${p.scores.map((s) => s.toFixed(2)).join(' ')}`,
     ];
-    if (Math.abs(r.y - p.y) > 1e-3) rows.push(`(at the current alpha = ${alpha()} its Y would be ${r.y.toFixed(3)})`);
+    if (Math.abs(r.y - p.y) > 1e-3)
+      rows.push(`(at the current alpha = ${alpha()} its Y would be ${r.y.toFixed(3)})`);
     info.innerHTML = rows.map((x) => `<div>${x}</div>`).join('');
   };
-  return { root: v.root, draw, show(p: Picked | null) { current = p; draw(); } };
+  return {
+    root: v.root,
+    draw,
+    show(p: Picked | null) {
+      current = p;
+      draw();
+    },
+  };
 }
 
 export function escapeHtml(s: string): string {
