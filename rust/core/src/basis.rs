@@ -26,7 +26,7 @@ fn check_dims(model: &Model, dims: usize) -> Result<()> {
 fn rows(model: &Model, dims: usize) -> Result<Vec<Vec<f64>>> {
     check_dims(model, dims)?;
     let (m, k) = (model.sample_count(), model.component_count());
-    let mean: Vec<f64> = model.mean.iter().map(|&v| v as f64).collect();
+    let mean: Vec<f64> = model.mean().iter().map(|&v| v as f64).collect();
     let mut out = Vec::with_capacity(m + 1 + dims);
     for j in 0..m {
         let mut row = mean.clone();

@@ -44,9 +44,9 @@ pub struct Metrics {
 
 pub fn measure(model: &Model, features: &[f32]) -> Result<Metrics> {
     let motion = reconstruct::motion(model, features, 2)?;
-    let world: Vec<_> = motion.frames.iter().map(|p| model.skeleton.world(p).0).collect();
+    let world: Vec<_> = motion.frames.iter().map(|p| model.skeleton().world(p).0).collect();
     let dt = motion.frame_time;
-    let r = &model.ranges;
+    let r = model.ranges();
     let feet = [[LEFT_ANKLE, LEFT_TOE], [RIGHT_ANKLE, RIGHT_TOE]];
     let planted = |j: usize| {
         if j == LEFT_ANKLE || j == RIGHT_ANKLE {

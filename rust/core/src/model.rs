@@ -137,22 +137,47 @@ struct Header {
 /// The PCA gait model: m samples, k = m - 1 components of d = 4611 features.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Model {
-    pub skeleton: Skeleton,
-    pub samples: Vec<Sample>,
-    pub layout: Layout,
-    pub weights: Weights,
-    pub ranges: Ranges,
+    skeleton: Skeleton,
+    samples: Vec<Sample>,
+    layout: Layout,
+    weights: Weights,
+    ranges: Ranges,
     /// d, natural units.
-    pub mean: Vec<f32>,
+    mean: Vec<f32>,
     /// k x d row-major, natural units.
-    pub components: Vec<f32>,
-    pub eigenvalues: Vec<f64>,
-    pub sigma: Vec<f64>,
+    components: Vec<f32>,
+    eigenvalues: Vec<f64>,
+    sigma: Vec<f64>,
     /// m x k row-major.
-    pub scores: Vec<f64>,
+    scores: Vec<f64>,
 }
 
 impl Model {
+    pub fn skeleton(&self) -> &Skeleton {
+        &self.skeleton
+    }
+    pub fn layout(&self) -> &Layout {
+        &self.layout
+    }
+    pub fn weights(&self) -> &Weights {
+        &self.weights
+    }
+    /// Joint rotation ranges and planted foot heights over the samples.
+    pub fn ranges(&self) -> &Ranges {
+        &self.ranges
+    }
+    /// d, natural units.
+    pub fn mean(&self) -> &[f32] {
+        &self.mean
+    }
+    /// k x d row-major, natural units: component i at `i * d..(i + 1) * d`.
+    pub fn components(&self) -> &[f32] {
+        &self.components
+    }
+    /// k eigenvalues, largest first.
+    pub fn eigenvalues(&self) -> &[f64] {
+        &self.eigenvalues
+    }
     pub fn sample_count(&self) -> usize {
         self.samples.len()
     }

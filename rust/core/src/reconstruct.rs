@@ -50,7 +50,7 @@ pub fn features(
             return Err(Error::param("sample", "mode \"sample\" needs a sample (0..m)"))
         }
     };
-    let mut x: Vec<f64> = model.mean.iter().map(|&v| v as f64).collect();
+    let mut x: Vec<f64> = model.mean().iter().map(|&v| v as f64).collect();
     for (i, &a) in scores.iter().chain(higher).enumerate() {
         for (v, &c) in x.iter_mut().zip(model.component(i)) {
             *v += a * c as f64;
@@ -87,7 +87,7 @@ pub fn motion(model: &Model, x: &[f32], cycles: usize) -> Result<Motion> {
             cycle.duration
         )));
     }
-    Ok(features::playback(&cycle, &model.skeleton, cycles))
+    Ok(features::playback(&cycle, model.skeleton(), cycles))
 }
 
 /// A canonical motion as a SourceMotion in metres (joint names and hierarchy of the canonical
@@ -118,8 +118,8 @@ pub fn position_error(model: &Model, a: &[f32], b: &[f32]) -> Result<(f64, f64)>
     let (ma, mb) = (motion(model, a, 1)?, motion(model, b, 1)?);
     let (mut sum, mut worst, mut count) = (0.0, 0.0f64, 0usize);
     for (pa, pb) in ma.frames.iter().zip(&mb.frames) {
-        let (wa, _) = model.skeleton.world(pa);
-        let (wb, _) = model.skeleton.world(pb);
+        let (wa, _) = model.skeleton().world(pa);
+        let (wb, _) = model.skeleton().world(pb);
         for (x, y) in wa.iter().zip(&wb) {
             let e = (*x - *y).length();
             sum += e;

@@ -27,7 +27,7 @@ fn a_sample_own_first_scores_with_its_higher_components_give_the_sample() {
     }
     // All components from the mean is the same sample; none is the mean.
     assert!(max_diff(&sample_from_mean(&m, j, m.component_count()).unwrap(), &full) < 1e-5);
-    assert!(max_diff(&features(&m, &[], None, Mode::Mean).unwrap(), &m.mean) == 0.0);
+    assert!(max_diff(&features(&m, &[], None, Mode::Mean).unwrap(), m.mean()) == 0.0);
     // Moving score 0 by s moves the vector by s * c_0, whatever the other components.
     let mut shifted = m.sample_scores(j)[..20].to_vec();
     shifted[0] += 1.5;
@@ -75,7 +75,7 @@ fn bad_arguments_are_refused_with_their_range() {
         .to_string()
         .contains("needs a sample"));
     assert!(sample_from_mean(&m, 0, k + 1).unwrap_err().to_string().contains("components"));
-    assert!(motion(&m, &m.mean, 0).unwrap_err().to_string().contains("cycles"));
+    assert!(motion(&m, m.mean(), 0).unwrap_err().to_string().contains("cycles"));
 }
 
 #[test]

@@ -28,7 +28,7 @@ impl GaitModel {
     /// {"joints":[{"name","parent","offset","end_site"}]}, metres, parent -1 for the root.
     #[wasm_bindgen(js_name = skeletonJson)]
     pub fn skeleton_json(&self) -> JsResult<String> {
-        serde_json::to_string(&self.model.skeleton).map_err(js)
+        serde_json::to_string(&self.model.skeleton()).map_err(js)
     }
 
     #[wasm_bindgen(getter, js_name = sampleCount)]
@@ -41,11 +41,11 @@ impl GaitModel {
     }
     #[wasm_bindgen(getter, js_name = framesPerCycle)]
     pub fn frames_per_cycle(&self) -> usize {
-        self.model.layout.frames_per_cycle
+        self.model.layout().frames_per_cycle
     }
     #[wasm_bindgen(getter, js_name = jointCount)]
     pub fn joint_count(&self) -> usize {
-        self.model.layout.joint_count
+        self.model.layout().joint_count
     }
 
     /// Feature vector (d values, natural units) of an individual; see `reconstruct::features`.

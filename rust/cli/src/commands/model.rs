@@ -78,8 +78,8 @@ pub fn info(path: &Path, json: bool) -> CmdResult {
         model.sample_count(),
         model.component_count(),
         model.feature_len(),
-        model.layout.frames_per_cycle,
-        model.layout.values_per_frame
+        model.layout().frames_per_cycle,
+        model.layout().values_per_frame
     );
     for ((s, l), n) in by_subject(&model) {
         println!("  subject {s} {l:?}: {n}");
