@@ -66,10 +66,10 @@ fn key(x: &[f64]) -> u64 {
 /// Layout: `scores` is accepted x dims row-major (score units); `y` and `sample` one per individual.
 #[derive(Debug, Clone, Default)]
 pub struct Accepted {
-    pub dims: usize,
-    pub scores: Vec<f64>,
-    pub y: Vec<f64>,
-    pub sample: Vec<Option<usize>>,
+    dims: usize,
+    scores: Vec<f64>,
+    y: Vec<f64>,
+    sample: Vec<Option<usize>>,
     seen: HashMap<u64, u32, BuildHasherDefault<PassHasher>>,
     /// Indices whose key collided with another vector's (practically never used).
     spill: Vec<u32>,
@@ -88,8 +88,24 @@ impl Accepted {
     pub fn is_empty(&self) -> bool {
         self.y.is_empty()
     }
+    pub fn dims(&self) -> usize {
+        self.dims
+    }
+    /// accepted x dims row-major, score units.
+    pub fn scores(&self) -> &[f64] {
+        &self.scores
+    }
+    /// Individual i's scores.
     pub fn row(&self, i: usize) -> &[f64] {
         &self.scores[i * self.dims..(i + 1) * self.dims]
+    }
+    /// Y of each individual, in [0, 1].
+    pub fn y(&self) -> &[f64] {
+        &self.y
+    }
+    /// The sample whose rule won each individual's Y (`None` where Y is 0).
+    pub fn samples(&self) -> &[Option<usize>] {
+        &self.sample
     }
     /// Marks the samples' own score vectors as not to be accepted.
     pub fn ban(&mut self, x: &[f64]) {
@@ -117,10 +133,21 @@ impl Accepted {
         } else {
             self.spill.push(i);
         }
+        self.push(x, e);
+        true
+    }
+
+    /// Appends without the distinctness check: only for the sigma sampler, whose listing is
+    /// a known move per origin, component and sign, so k = 0 lists each origin once per
+    /// component and sign on purpose (it shows the origin's own Y, it does not select).
+    pub(crate) fn push_listed(&mut self, x: &[f64], e: Evaluation) {
+        self.push(x, e);
+    }
+
+    fn push(&mut self, x: &[f64], e: Evaluation) {
         self.scores.extend_from_slice(x);
         self.y.push(e.y);
         self.sample.push(e.sample);
-        true
     }
 }
 

@@ -169,8 +169,8 @@ impl Ga {
             if seeds.accepted.is_empty() {
                 return Err(Error::param("blend", format!("b = {factor}: no individual with Y >= {} in {} proposals; choose b nearer 0 or 1", p.threshold, seeds.evaluations)));
             }
-            pop = seeds.accepted.scores.clone();
-            pop_sample = seeds.accepted.sample.iter().map(|s| s.unwrap_or(0)).collect();
+            pop = seeds.accepted.scores().to_vec();
+            pop_sample = seeds.accepted.samples().iter().map(|s| s.unwrap_or(0)).collect();
             evaluations = seeds.evaluations;
         }
         Ok(Ga {

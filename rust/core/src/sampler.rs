@@ -9,7 +9,7 @@
 
 use crate::accepted::{check_target, Accepted};
 use crate::direct::{Blend, Direct};
-use crate::fuzzy::{Evaluation, Rules, DEFAULT_ALPHA, DEFAULT_DIMS};
+use crate::fuzzy::{Rules, DEFAULT_ALPHA, DEFAULT_DIMS};
 use crate::ga::{
     Ga, GaParams, Init, Mutation, Report, DEFAULT_POPULATION, DEFAULT_REACH, DEFAULT_RHO,
     DEFAULT_THRESHOLD,
@@ -142,7 +142,7 @@ fn sigma_set(rules: &Rules, sigma: &[f64], p: &Params) -> Result<Accepted> {
                 let mut x = o.clone();
                 x[c] += s * p.sigma_k * sigma[c];
                 let e = rules.evaluate(&x)?;
-                set.push(&x, e);
+                set.push_listed(&x, e);
             }
         }
     }
@@ -304,14 +304,5 @@ impl Generator {
             self.evaluations(),
             seconds,
         )
-    }
-}
-
-impl Accepted {
-    /// Appends without the distinctness check (the sigma sampler lists what it is asked for).
-    pub fn push(&mut self, x: &[f64], e: Evaluation) {
-        self.scores.extend_from_slice(x);
-        self.y.push(e.y);
-        self.sample.push(e.sample);
     }
 }

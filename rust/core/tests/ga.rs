@@ -43,7 +43,7 @@ fn accepted_individuals_pass_selection_and_are_distinct() {
             let x = set.row(i);
             let e = g.rules().evaluate(x).unwrap();
             assert!(e.y >= threshold, "individual {i}: Y {} < {threshold}", e.y);
-            assert_eq!((e.y, e.sample), (set.y[i], set.sample[i]), "stored evaluation of {i}");
+            assert_eq!((e.y, e.sample), (set.y()[i], set.samples()[i]), "stored evaluation of {i}");
             assert!(
                 seen.insert(x.iter().map(|v| v.to_bits()).collect::<Vec<_>>()),
                 "duplicate {i}"
@@ -69,14 +69,14 @@ fn same_seed_same_individuals_other_seed_others() {
             run_with(params(3000, 9, 0.01, v)),
             run_with(params(3000, 10, 0.01, v)),
         );
-        assert_eq!(a.set().scores, b.set().scores);
-        assert_eq!(a.set().sample, b.set().sample);
-        assert_ne!(a.set().scores, c.set().scores);
+        assert_eq!(a.set().scores(), b.set().scores());
+        assert_eq!(a.set().samples(), b.set().samples());
+        assert_ne!(a.set().scores(), c.set().scores());
     }
     // The variants are different algorithms, not relabelled ones.
     assert_ne!(
-        run_with(params(3000, 9, 0.01, GROUPED)).set().scores,
-        run_with(params(3000, 9, 0.01, LITERAL)).set().scores
+        run_with(params(3000, 9, 0.01, GROUPED)).set().scores(),
+        run_with(params(3000, 9, 0.01, LITERAL)).set().scores()
     );
 }
 
@@ -93,7 +93,7 @@ fn stepping_in_batches_gives_the_same_run() {
             steps += 1;
         }
         assert!(steps > 2);
-        assert_eq!(g.set().scores, whole.set().scores);
+        assert_eq!(g.set().scores(), whole.set().scores());
         assert_eq!(g.generations(), whole.generations());
     }
 }
@@ -104,12 +104,12 @@ fn naive_closeness(g: &Generator, within: f64) -> (f64, f64) {
     let sigma: Vec<f64> = rules.width().iter().map(|w| w / rules.alpha()).collect();
     let (mut copied, mut dist) = (0, 0.0);
     for r in 0..set.len() {
-        let a = rules.centre(set.sample[r].unwrap());
+        let a = rules.centre(set.samples()[r].unwrap());
         let x = set.row(r);
-        copied += (0..set.dims).filter(|&i| (x[i] - a[i]).abs() <= within * sigma[i]).count();
-        dist += (0..set.dims).map(|i| ((x[i] - a[i]) / sigma[i]).powi(2)).sum::<f64>().sqrt();
+        copied += (0..set.dims()).filter(|&i| (x[i] - a[i]).abs() <= within * sigma[i]).count();
+        dist += (0..set.dims()).map(|i| ((x[i] - a[i]) / sigma[i]).powi(2)).sum::<f64>().sqrt();
     }
-    (copied as f64 / (set.len() * set.dims) as f64, dist / set.len() as f64)
+    (copied as f64 / (set.len() * set.dims()) as f64, dist / set.len() as f64)
 }
 
 #[test]

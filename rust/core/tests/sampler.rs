@@ -41,7 +41,7 @@ fn sigma_moves_one_component_by_k_sigma() {
             // The origin's own rule gives max(0, 1 - k / alpha); Y is at least that.
             let own = g.rules().fitness_all(x).unwrap()[j];
             assert!((own - (1.0f64 - k / 2.0).max(0.0)).abs() < 1e-9, "k {k}: mu_own {own}");
-            assert!(set.y[i] >= own - 1e-12);
+            assert!(set.y()[i] >= own - 1e-12);
         }
     }
     let mean = generate(Params { method: Method::Sigma, sigma_k: 3.0, ..Default::default() });
@@ -90,7 +90,7 @@ fn blend_keeps_only_natural_individuals_and_reports_acceptance() {
             r.acceptance_rate, r.accepted, r.evaluations
         );
         rates.push(r.acceptance_rate);
-        let runs = (0..g.set().len()).filter(|&i| s.is_run[g.set().sample[i].unwrap()]).count();
+        let runs = (0..g.set().len()).filter(|&i| s.is_run[g.set().samples()[i].unwrap()]).count();
         // At the ends the winners are of the blend's own kind.
         if b == 0.0 {
             assert!(runs * 10 < g.set().len(), "b 0: {runs} runs");
@@ -163,10 +163,10 @@ fn from_model_runs_on_the_model_scores_sigma_and_labels() {
     b.run().unwrap();
     assert_eq!(a.set().len(), 300);
     assert_eq!(
-        (&a.set().scores, &a.set().y, &a.set().sample),
-        (&b.set().scores, &b.set().y, &b.set().sample)
+        (&a.set().scores(), &a.set().y(), &a.set().samples()),
+        (&b.set().scores(), &b.set().y(), &b.set().samples())
     );
-    let runs = a.set().sample.iter().filter(|s| model.is_run()[s.unwrap()]).count();
+    let runs = a.set().samples().iter().filter(|s| model.is_run()[s.unwrap()]).count();
     assert!(runs > 0 && runs < 300, "a blend of 0.3 keeps walks and runs ({runs} runs)");
     let e = Generator::from_model(&model, Params { dims: k + 1, ..Default::default() })
         .err()

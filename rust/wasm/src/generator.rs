@@ -65,14 +65,14 @@ impl Generator {
 
     /// accepted x dims, row-major, score units.
     pub fn scores(&self) -> Vec<f64> {
-        self.inner.set().scores.clone()
+        self.inner.set().scores().to_vec()
     }
     pub fn y(&self) -> Vec<f64> {
-        self.inner.set().y.clone()
+        self.inner.set().y().to_vec()
     }
     /// Winning sample per individual, -1 when none.
     pub fn sample(&self) -> Vec<i32> {
-        self.inner.set().sample.iter().map(|s| s.map_or(-1, |j| j as i32)).collect()
+        self.inner.set().samples().iter().map(|s| s.map_or(-1, |j| j as i32)).collect()
     }
 
     /// The same keys as `eigengait generate` prints.

@@ -178,7 +178,11 @@ pub fn set_file(g: &Generator) -> SetFile {
         },
         seed: p.seed,
         individuals: (0..set.len())
-            .map(|i| Individual { scores: set.row(i).to_vec(), y: set.y[i], sample: set.sample[i] })
+            .map(|i| Individual {
+                scores: set.row(i).to_vec(),
+                y: set.y()[i],
+                sample: set.samples()[i],
+            })
             .collect(),
     }
 }

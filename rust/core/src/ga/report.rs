@@ -82,7 +82,7 @@ pub struct Closeness {
 pub fn closeness(rules: &Rules, set: &Accepted, within: f64) -> Closeness {
     let inv_sigma = inv_sigma(rules);
     let (mut copied, mut genes, mut distance, mut counted) = (0usize, 0usize, 0.0, 0usize);
-    for (r, s) in set.sample.iter().enumerate() {
+    for (r, s) in set.samples().iter().enumerate() {
         let Some(j) = *s else { continue };
         let mut d2 = 0.0;
         for ((x, a), is) in set.row(r).iter().zip(rules.centre(j)).zip(&inv_sigma) {
@@ -90,7 +90,7 @@ pub fn closeness(rules: &Rules, set: &Accepted, within: f64) -> Closeness {
             copied += usize::from(t.abs() <= within);
             d2 += t * t;
         }
-        genes += set.dims;
+        genes += set.dims();
         distance += d2.sqrt();
         counted += 1;
     }
