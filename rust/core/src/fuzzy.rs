@@ -22,10 +22,17 @@
 //! grouped in tiles of LANES = 8; `tiles` holds, per tile and per dimension i, the 8 normalised
 //! centres a_ij / w_i side by side (index (tile * dims + i) * 8 + lane; padding lanes hold 1e300).
 //! The inner loop is then one subtract-abs-max over 8 lanes per dimension, which compilers
-//! vectorise (SSE2 natively, simd128 in WebAssembly).
+//! vectorise (SSE2, AVX2 or AVX-512 natively, picked at run time; simd128 in WebAssembly); the
+//! kernels and why they agree bit for bit are in `fuzzy/kernel.rs`.
 
 use crate::model::Model;
 use crate::{Error, Result};
+
+mod kernel;
+mod lanes;
+mod screen;
+use kernel::Goal;
+pub use kernel::Kernel;
 
 /// The paper's default number of dimensions (components) the rules cover.
 pub const DEFAULT_DIMS: usize = 20;
@@ -33,20 +40,9 @@ pub const DEFAULT_DIMS: usize = 20;
 pub const DEFAULT_ALPHA: f64 = 2.0;
 
 /// Samples per tile: one vector of LANES lanes per dimension.
-const LANES: usize = 8;
+pub(crate) const LANES: usize = 8;
 /// Centre value of the padding lanes of the last tile: never within reach of any point.
 const PAD: f64 = 1e300;
-
-/// Lane-wise max(d, |u - c|), written with comparisons (not f64::max) so that it compiles to
-/// vector subtract, and-not (abs) and max instructions.
-#[inline(always)]
-fn lane_max(mut d: [f64; LANES], c: &[f64; LANES], u: f64) -> [f64; LANES] {
-    for l in 0..LANES {
-        let v = (u - c[l]).abs();
-        d[l] = if v > d[l] { v } else { d[l] };
-    }
-    d
-}
 
 /// The result of equations 6-9 for one score vector.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -74,6 +70,10 @@ pub struct Rules {
     /// Sorted row r is sample `order[r]`; sample j is row `rank[j]`.
     order: Vec<usize>,
     rank: Vec<usize>,
+    /// The centres again in f32 for the screening kernels.
+    narrow: screen::Narrow,
+    /// The search kernel (results are the same with every kernel; see `fuzzy/kernel.rs`).
+    kernel: Kernel,
     /// Raw scores a_ij, m rows of `dims`, in sample order (for the teaching view and samplers).
     scores: Vec<f64>,
 }
@@ -158,7 +158,22 @@ impl Rules {
         for (r, &j) in order.iter().enumerate() {
             rank[j] = r;
         }
-        Ok(Rules { m, dims, alpha, width, inv_width, tiles, tile_c0, order, rank, scores: raw })
+        let narrow = screen::Narrow::new(|j, i| raw[j * dims + i] * inv_width[i], m, dims);
+        let kernel = Kernel::best();
+        Ok(Rules {
+            m,
+            dims,
+            alpha,
+            width,
+            inv_width,
+            tiles,
+            tile_c0,
+            order,
+            rank,
+            narrow,
+            kernel,
+            scores: raw,
+        })
     }
 
     /// The rules of a model's samples (its scores and sigma as stored) over `dims` components.
@@ -171,6 +186,26 @@ impl Rules {
             dims,
             alpha,
         )
+    }
+
+    /// The search kernel in use (the fastest this CPU has unless `set_kernel` chose another).
+    pub fn kernel(&self) -> Kernel {
+        self.kernel
+    }
+    /// Chooses the search kernel; refused when this CPU cannot run it. Results do not change.
+    pub fn set_kernel(&mut self, kernel: Kernel) -> Result<()> {
+        if !kernel.available() {
+            return Err(Error::param(
+                "kernel",
+                format!(
+                    "{} is not available on this CPU (available: {})",
+                    kernel.name(),
+                    Kernel::all_available().iter().map(|k| k.name()).collect::<Vec<_>>().join(", ")
+                ),
+            ));
+        }
+        self.kernel = kernel;
+        Ok(())
     }
 
     pub fn sample_count(&self) -> usize {
@@ -209,7 +244,7 @@ impl Rules {
     pub fn evaluate(&self, x: &[f64]) -> Result<Evaluation> {
         self.check(x)?;
         let mut u = vec![0.0; self.dims];
-        Ok(self.judge(x, &mut u, None, 0.0).unwrap_or(Evaluation { y: 0.0, sample: None }))
+        Ok(self.judge(x, &mut u, &[], 0.0).unwrap_or(Evaluation { y: 0.0, sample: None }))
     }
 
     /// Membership M_ij(x_i) of equation 6.
@@ -227,51 +262,28 @@ impl Rules {
 
     /// Fast path for the samplers, on an already checked vector: `None` when Y < `threshold`
     /// (then Y is not computed exactly); otherwise the exact evaluation. `u` is scratch space of
-    /// `dims` values; `hint` is a sample likely to be near (the parent's winner), tried first so
-    /// that the tiles after it can be dropped early.
+    /// `dims` values; `hints` are samples likely to be near (the parents' winners), tried first
+    /// so that the tiles after them can be dropped early.
     pub(crate) fn judge(
         &self,
         x: &[f64],
         u: &mut [f64],
-        hint: Option<usize>,
+        hints: &[usize],
         threshold: f64,
     ) -> Option<Evaluation> {
         self.normalise(x, u);
         // Distances strictly below 1 give Y > 0; a margin of a few ulps keeps the pruning from
         // dropping a sample whose Y rounds to exactly the threshold.
         let limit = if threshold > 0.0 { (1.0 - threshold) * (1.0 + 1e-12) } else { 1.0 };
-        let mut best = limit;
-        let mut best_j = usize::MAX;
-        if let Some(h) = hint.filter(|&h| h < self.m) {
-            let d = self.distance(u, self.rank[h]);
-            if d <= best {
-                best = d;
-                best_j = h;
-            }
-        }
-        for t in 0..self.tile_c0.len() {
-            let Some(d) = self.tile_distances(u, t, best) else {
-                if self.tile_c0[t].0 - u[0] > best {
-                    break; // tiles are sorted on dimension 0: the rest are farther still
-                }
-                continue;
-            };
-            for (l, &dl) in d.iter().enumerate() {
-                let Some(&j) = self.order.get(t * LANES + l) else { break };
-                if j != best_j && (dl < best || (dl == best && j < best_j)) {
-                    best = dl;
-                    best_j = j;
-                }
-            }
-        }
-        if best_j == usize::MAX {
+        let f = self.search(u, hints, limit, Goal::Nearest);
+        if f.j == usize::MAX {
             return None;
         }
-        let y = 1.0 - best;
+        let y = 1.0 - f.d;
         if y <= 0.0 || y < threshold {
             return None;
         }
-        Some(Evaluation { y, sample: Some(best_j) })
+        Some(Evaluation { y, sample: Some(f.j) })
     }
 
     /// The rules whose boxes d_j <= `bound` hold `x` (for the direct sampler): how many, and
@@ -284,20 +296,8 @@ impl Rules {
         bound: f64,
     ) -> (usize, Option<(f64, usize)>) {
         self.normalise(x, u);
-        let (mut count, mut nearest) = (0, None::<(f64, usize)>);
-        for t in 0..self.tile_c0.len() {
-            let Some(d) = self.tile_distances(u, t, bound) else { continue };
-            for (l, &dl) in d.iter().enumerate() {
-                let Some(&j) = self.order.get(t * LANES + l) else { break };
-                if dl <= bound {
-                    count += 1;
-                    if nearest.is_none_or(|(bd, bj)| dl < bd || (dl == bd && j < bj)) {
-                        nearest = Some((dl, j));
-                    }
-                }
-            }
-        }
-        (count, nearest)
+        let f = self.search(u, &[], bound, Goal::Count);
+        (f.count, (f.j != usize::MAX).then_some((f.d, f.j)))
     }
 
     /// Marks in `covered` (sample order) every rule whose support holds `x` (mu_j > 0).
@@ -319,37 +319,5 @@ impl Rules {
         for ((ui, xi), iw) in u.iter_mut().zip(x).zip(&self.inv_width) {
             *ui = xi * iw;
         }
-    }
-
-    /// The Chebyshev distances from `u` to the LANES samples of tile `t`, or `None` once every
-    /// lane exceeds `stop` (checked every 4 dimensions) or the tile's dimension-0 range does.
-    #[inline]
-    fn tile_distances(&self, u: &[f64], t: usize, stop: f64) -> Option<[f64; LANES]> {
-        let (c0min, c0max) = self.tile_c0[t];
-        if c0min - u[0] > stop || u[0] - c0max > stop {
-            return None;
-        }
-        let tile = &self.tiles[t * self.dims * LANES..(t + 1) * self.dims * LANES];
-        let mut d = [0.0f64; LANES];
-        for (block, ub) in tile.chunks(4 * LANES).zip(u.chunks(4)) {
-            for (c, &ui) in block.chunks_exact(LANES).zip(ub) {
-                let c: &[f64; LANES] = c.try_into().expect("tile rows hold LANES values");
-                d = lane_max(d, c, ui);
-            }
-            if d.iter().fold(f64::INFINITY, |a, &b| if b < a { b } else { a }) > stop {
-                return None;
-            }
-        }
-        Some(d)
-    }
-
-    /// The full Chebyshev distance from `u` to sorted row `r`.
-    fn distance(&self, u: &[f64], r: usize) -> f64 {
-        let (t, l) = (r / LANES, r % LANES);
-        let base = t * self.dims * LANES + l;
-        u.iter()
-            .enumerate()
-            .map(|(i, ui)| (ui - self.tiles[base + i * LANES]).abs())
-            .fold(0.0, f64::max)
     }
 }

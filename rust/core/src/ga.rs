@@ -228,9 +228,7 @@ impl Ga {
                 break;
             }
             self.evaluations += 1;
-            let Some(e) =
-                self.rules.judge(c, &mut u, (h != usize::MAX).then_some(h), self.p.threshold)
-            else {
+            let Some(e) = self.rules.judge(c, &mut u, &[h], self.p.threshold) else {
                 continue;
             };
             if self.accepted.insert(c, e) {

@@ -1,0 +1,63 @@
+"""Where generation time goes: reads `perf script -F ip,sym` (dwarf call chains with inlined
+frames) of bench/profile.sh's runs and sorts every sample taken inside `Generator::run` into a
+phase by the innermost frame that names one (inlined frames count, so a random draw inlined into
+crossover is a random draw). Prints one line per phase: share of samples and milliseconds per run.
+Usage: perf script -F ip,sym | python3 bench/profile.py RUN_MS"""
+import re
+import sys
+
+# Innermost frame outwards, the first frame that names a phase decides. Memory frames (copies,
+# vector growth, page faults) are remembered and decide for the duplicate check's store and the
+# generation loop, while a draw or operator keeps its own copies (crossover is a copy).
+RANDOM = re.compile(r"rand_chacha|rand_core|ppv_lite86|\brand::|accepted::(index|shuffle)|^(index|shuffle|draw_u32|unit|uniform|Stream\w*) \(inlined\)|\brng::")
+EVALUATION = re.compile(r"eigengait_core::fuzzy|^(judge|tile_distances|lane_max|distance|boxes_holding|normalise)\b")
+OPERATORS = re.compile(r"ga::Ga>?::(breed|draw_initial)|direct::Direct>?::propose|^(breed|draw_initial|propose_centre|crossover|mutate|propose)\b")
+MEMORY = re.compile(r"mem(cpy|move|set)|realloc|malloc|_int_|finish_grow|page_fault|clear_page|append_elements|spec_extend|raw_vec|do_anonymous|mem_cgroup|rmqueue|alloc_pages")
+DUPLICATE = re.compile(r"accepted::(key|Accepted>?::(insert|known))|hashbrown|^(key|known|insert) \(inlined\)")
+ORDER = ["evaluation", "duplicate check", "random numbers", "operators", "memory", "bookkeeping"]
+
+
+def phase(frames):
+    memory = False
+    for f in frames:
+        if RANDOM.search(f):
+            return "random numbers"
+        if EVALUATION.search(f):
+            return "evaluation"
+        if OPERATORS.search(f):
+            return "operators"
+        if MEMORY.search(f):
+            memory = True
+        elif DUPLICATE.search(f):
+            return "memory" if memory else "duplicate check"
+    return "memory" if memory else "bookkeeping"
+
+
+def samples(lines):
+    frames = []
+    for line in lines:
+        if not line.strip():
+            if frames:
+                yield frames
+            frames = []
+        elif line.startswith((" ", "\t")):
+            parts = line.strip().split(None, 1)
+            frames.append(parts[1] if len(parts) > 1 else "")
+    if frames:
+        yield frames
+
+
+def main():
+    run_ms = float(sys.argv[1])
+    counts = {p: 0 for p in ORDER}
+    for frames in samples(sys.stdin):
+        if not any("Generator>::run" in f or "Generator::run" in f for f in frames):
+            continue
+        counts[phase(frames)] += 1
+    total = sum(counts.values()) or 1
+    for p in ORDER:
+        print(f"{p}\t{counts[p] / total:.3f}\t{counts[p] / total * run_ms:.2f}")
+    print(f"samples\t{total}")
+
+
+main()

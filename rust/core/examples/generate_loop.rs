@@ -1,0 +1,44 @@
+//! Benchmark driver for the generation profile (bench/profile.sh): loads the model once, then
+//! runs one sampler to its target `runs` times, printing each run's wall and CPU milliseconds, so that a
+//! sampling profiler sees generation alone (no model load, no report, no set file).
+//! Usage: `cargo run --release -p eigengait-core --example generate_loop -- MODEL METHOD TARGET RUNS`.
+
+use eigengait_core::model::Model;
+use eigengait_core::sampler::{Generator, Method, Params};
+use std::time::Instant;
+
+/// CPU time this thread has run, ns (Linux's schedstat; 0 elsewhere): steadier than the wall
+/// clock on a machine shared with other work.
+fn cpu_ns() -> u64 {
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()
+        .and_then(|s| s.split_whitespace().next().and_then(|v| v.parse().ok()))
+        .unwrap_or(0)
+}
+
+fn main() {
+    let a: Vec<String> = std::env::args().collect();
+    if a.len() != 5 {
+        eprintln!("usage: generate_loop MODEL ga|direct TARGET RUNS");
+        std::process::exit(2);
+    }
+    let bytes = std::fs::read(&a[1]).unwrap_or_else(|e| panic!("{}: {e}", a[1]));
+    let model = Model::from_bytes(&bytes).unwrap_or_else(|e| panic!("{}: {e}", a[1]));
+    let method = match a[2].as_str() {
+        "ga" => Method::Ga,
+        "direct" => Method::Direct,
+        m => panic!("method must be ga or direct (got {m})"),
+    };
+    let target: usize = a[3].parse().expect("TARGET is a count");
+    let runs: usize = a[4].parse().expect("RUNS is a count");
+    for seed in 1..=runs as u64 {
+        let params = Params { method, target, seed, ..Params::default() };
+        let (start, cpu) = (Instant::now(), cpu_ns());
+        let mut g = Generator::from_model(&model, params).expect("valid parameters");
+        g.run().expect("the run reaches its target");
+        let ms = start.elapsed().as_secs_f64() * 1e3;
+        let cpu_ms = cpu_ns().saturating_sub(cpu) as f64 / 1e6;
+        std::hint::black_box(g.set().len());
+        println!("{ms:.3} {cpu_ms:.3}");
+    }
+}
