@@ -93,16 +93,15 @@ describe('runGeneration', () => {
     for (const m of flat) if (m.type === 'progress') expect(m.firstGeneration).toBeNull();
   });
 
-  it('measures quality on a spread sample with the right mode per winning sample', async () => {
+  it('measures quality on a spread sample, each from its own winning sample', async () => {
     const msgs = await run(40);
     const done = msgs.at(-1);
     if (done?.type !== 'done') throw new Error('no result');
     const idx = spreadIndices(40, 5);
     expect(done.qualityPer.map((q) => q.index)).toEqual(idx);
     expect(model.calls.map((c) => c[0][0])).toEqual(idx);
-    expect(model.calls.map((c) => c[2])).toEqual(
-      idx.map((i) => ((i % 3) - 1 >= 0 ? 'sample' : 'mean')),
-    );
+    // The core picks the base from the winner (-1: the mean); wasm.test.ts checks that.
+    expect(model.calls.map((c) => [c[1], c[2]])).toEqual(idx.map((i) => [(i % 3) - 1, 'winner']));
     expect(done.quality).toEqual({
       'foot_skating.mean_m': idx.reduce((a, b) => a + b, 0) / 5,
       penetration_m: 1,

@@ -149,6 +149,7 @@ describe.skipIf(!ready)('WebAssembly facade against the native CLI', async () =>
     for (const j of [0, m - 1]) {
       const a = Float64Array.from(summary.scores[j].slice(0, dims));
       const want: Float32Array = model.features(a, j, 'sample');
+      expect(model.features(a, j, 'winner')).toEqual(want);
       for (const f of [0, 1234, FP - 1]) {
         let v = pose[j * FP + f];
         for (let i = 0; i < dims; i++) v += a[i] * pose[(m + 1 + i) * FP + f];
@@ -161,6 +162,7 @@ describe.skipIf(!ready)('WebAssembly facade against the native CLI', async () =>
       }
     }
     const mean: Float32Array = model.features(new Float64Array(dims), -1, 'mean');
+    expect(model.features(new Float64Array(dims), -1, 'winner')).toEqual(mean);
     for (const f of [0, 77, FP - 1]) expect(pose[m * FP + f]).toBeCloseTo(mean[f], 5);
   });
 
@@ -177,6 +179,7 @@ describe.skipIf(!ready)('WebAssembly facade against the native CLI', async () =>
       [() => new wasm.Generator(model, '{"threshold": 2}'), /^eigengait: .*threshold.*\(0, 1\)/],
       [() => model.poseBasis(k + 1), /^eigengait: .*dims/],
       [() => model.features(new Float64Array(20), m, 'sample'), /^eigengait: .*sample/],
+      [() => model.features(new Float64Array(20), -2, 'winner'), /^eigengait: .*sample.*-1 or/],
       [() => new wasm.GaitModel(new Uint8Array([1, 2, 3])), /^eigengait: /],
       // An unreachable threshold stops at its evaluation budget instead of running for ever.
       [

@@ -4,9 +4,13 @@
 import type { FromWorker, Result, RunRequest } from './protocol';
 import { meanFigures, spreadIndices } from './quality';
 
+/** Where an individual's higher components come from (the core's reconstruct::Base): 'winner'
+ *  is its winning sample's, or the mean's when it has none (sample -1). */
+export type Base = 'sample' | 'mean' | 'winner';
+
 /** The parts of the wasm GaitModel and Generator that a run uses (docs/CONTRACTS.md). */
 export interface ModelLike {
-  metricsJson(scores: Float64Array, sample: number, mode: 'sample' | 'mean'): string;
+  metricsJson(scores: Float64Array, sample: number, mode: Base): string;
 }
 export interface GeneratorLike {
   step(maxEvaluations: number): boolean;
@@ -32,10 +36,6 @@ export interface RunHooks {
 export const EVALUATIONS_PER_STEP = 4000;
 /** Progress messages are sent at most this often, milliseconds. */
 const PROGRESS_EVERY_MS = 100;
-
-export function modeOf(sample: number): 'sample' | 'mean' {
-  return sample >= 0 ? 'sample' : 'mean';
-}
 
 export async function runGeneration(
   model: ModelLike,
@@ -102,7 +102,7 @@ export async function runGeneration(
       const row = scores.slice(index * dims, (index + 1) * dims);
       return {
         index,
-        figures: JSON.parse(model.metricsJson(row, sample[index], modeOf(sample[index]))) as Record<
+        figures: JSON.parse(model.metricsJson(row, sample[index], 'winner')) as Record<
           string,
           unknown
         >,

@@ -4,7 +4,6 @@
 import { fetchModel, loadModel, BootError } from './boot';
 import { tablesFromSummary } from './tables';
 import { EXPORT_CYCLES } from './export';
-import { modeOf } from './generation';
 import { errorText, notify, showFatal } from './errors';
 import { createPanel } from './panel';
 import { crossCheck, generatorParams, parseQuery, toQuery, type Params } from './params';
@@ -78,7 +77,7 @@ async function start() {
   let resultParams: Params = params;
   const view = createView(stage, model, (i) => picking.pick(i));
   const sets = createSetsView(document.getElementById('tab-set') as HTMLElement, (m) =>
-    model.bvh(Float64Array.from(m.scores), m.sample, modeOf(m.sample), EXPORT_CYCLES),
+    model.bvh(Float64Array.from(m.scores), m.sample, 'winner', EXPORT_CYCLES),
   );
   const picking = createPicking({
     model,

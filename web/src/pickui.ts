@@ -5,7 +5,6 @@ import type { GaitModel } from '../pkg/eigengait_wasm.js';
 import type { ModelTables } from './tables';
 import { errorText, notify } from './errors';
 import { download, EXPORT_CYCLES } from './export';
-import { modeOf } from './generation';
 import { motionFileName } from './manifest';
 import type { Params } from './params';
 import type { Result } from './protocol';
@@ -47,14 +46,13 @@ export function createPicking(deps: Deps) {
     const i = deps.view.crowd.individualOf(character);
     const scores = Array.from(result.scores.subarray(i * result.dims, (i + 1) * result.dims));
     const sample = result.sample[i];
-    const mode = modeOf(sample);
-    const features = deps.model.features(Float64Array.from(scores), sample, mode);
+    const features = deps.model.features(Float64Array.from(scores), sample, 'winner');
     const known = result.qualityPer.find((q) => q.index === i);
     let quality: Record<string, unknown> | null = known ? known.figures : null;
     if (!quality) {
       try {
         quality = JSON.parse(
-          deps.model.metricsJson(Float64Array.from(scores), sample, mode),
+          deps.model.metricsJson(Float64Array.from(scores), sample, 'winner'),
         ) as Record<string, unknown>;
       } catch {
         quality = null;
@@ -116,7 +114,7 @@ export function createPicking(deps: Deps) {
     const m = picked.member;
     try {
       download(
-        deps.model.bvh(Float64Array.from(m.scores), m.sample, modeOf(m.sample), EXPORT_CYCLES),
+        deps.model.bvh(Float64Array.from(m.scores), m.sample, 'winner', EXPORT_CYCLES),
         motionFileName(m, picked.character),
         'text/plain',
       );

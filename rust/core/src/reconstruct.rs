@@ -2,9 +2,9 @@
 //!
 //! With n = scores.len() generated scores x_i, the mean m, components c_i and sample j's
 //! scores a_ij, the feature vector (natural units) is
-//!   Mode::Sample: m + sum_{i<n} x_i c_i + sum_{n<=i<k} a_ij c_i
-//!   Mode::Mean:   m + sum_{i<n} x_i c_i
-//! so Mode::Sample with all k of a sample's own scores gives that sample back, and the paper's
+//!   Base::Sample(j): m + sum_{i<n} x_i c_i + sum_{n<=i<k} a_ij c_i
+//!   Base::Mean:      m + sum_{i<n} x_i c_i
+//! so Base::Sample with all k of a sample's own scores gives that sample back, and the paper's
 //! generated individuals keep the detail (higher components) of the rule that accepted them.
 
 use crate::features;
@@ -14,22 +14,29 @@ use crate::skeleton::Motion;
 use crate::{Error, Result};
 use glam::DVec3;
 
+/// Where the components above the generated scores come from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Mode {
-    /// Higher components from the winning sample.
-    Sample,
+pub enum Base {
+    /// Higher components from sample j (the winning sample, in the paper).
+    Sample(usize),
     /// Higher components left at zero (the mean).
     Mean,
 }
 
-/// The feature vector (d values, natural units) for `scores` on the first components. `sample`
-/// is required in `Mode::Sample` and ignored in `Mode::Mean`.
-pub fn features(
-    model: &Model,
-    scores: &[f64],
-    sample: Option<usize>,
-    mode: Mode,
-) -> Result<Vec<f32>> {
+impl Base {
+    /// An individual's own base: its winning sample's higher components, or the mean where it
+    /// has no winner (Y = 0, which only the sigma sampler keeps).
+    pub fn winner(sample: Option<usize>) -> Base {
+        sample.map_or(Base::Mean, Base::Sample)
+    }
+}
+
+/// The feature vector (d values, natural units) for `scores` on the first components.
+///
+/// # Errors
+/// `Error::Param` when there are more scores than components, a score is not finite, or
+/// `Base::Sample(j)` names no sample.
+pub fn features(model: &Model, scores: &[f64], base: Base) -> Result<Vec<f32>> {
     let (m, k) = (model.sample_count(), model.component_count());
     if scores.len() > k {
         return Err(Error::param(
@@ -40,14 +47,11 @@ pub fn features(
     if let Some(i) = scores.iter().position(|s| !s.is_finite()) {
         return Err(Error::param("scores", format!("score {i} is not finite ({})", scores[i])));
     }
-    let higher: &[f64] = match (mode, sample) {
-        (Mode::Mean, _) => &[],
-        (Mode::Sample, Some(j)) if j < m => &model.sample_scores(j)[scores.len()..],
-        (Mode::Sample, Some(j)) => {
+    let higher: &[f64] = match base {
+        Base::Mean => &[],
+        Base::Sample(j) if j < m => &model.sample_scores(j)[scores.len()..],
+        Base::Sample(j) => {
             return Err(Error::param("sample", format!("must be in 0..{m} (got {j})")))
-        }
-        (Mode::Sample, None) => {
-            return Err(Error::param("sample", "mode \"sample\" needs a sample (0..m)"))
         }
     };
     let mut x: Vec<f64> = model.mean().iter().map(|&v| v as f64).collect();
@@ -72,7 +76,7 @@ pub fn sample_from_mean(model: &Model, j: usize, components: usize) -> Result<Ve
     if components > k {
         return Err(Error::param("components", format!("must be in 0..={k} (got {components})")));
     }
-    features(model, &model.sample_scores(j)[..components], None, Mode::Mean)
+    features(model, &model.sample_scores(j)[..components], Base::Mean)
 }
 
 /// A feature vector as `cycles` loops (64 frames each) on the model's skeleton, root motion included.
@@ -136,7 +140,7 @@ pub fn position_error(model: &Model, a: &[f32], b: &[f32]) -> Result<(f64, f64)>
 pub fn error_from_mean(model: &Model, components: usize) -> Result<(f64, f64)> {
     let (mut sum, mut worst) = (0.0, 0.0f64);
     for j in 0..model.sample_count() {
-        let full = features(model, &[], Some(j), Mode::Sample)?;
+        let full = features(model, &[], Base::Sample(j))?;
         let (mean, max) = position_error(model, &full, &sample_from_mean(model, j, components)?)?;
         sum += mean;
         worst = worst.max(max);

@@ -4,7 +4,7 @@
 use eigengait_core::basis::{pose_basis, scalar_basis};
 use eigengait_core::features::SCALARS_AT;
 use eigengait_core::model::Model;
-use eigengait_core::reconstruct::{features, Mode};
+use eigengait_core::reconstruct::{features, Base};
 
 mod model_support;
 
@@ -32,7 +32,7 @@ fn rows_are_the_matching_individuals() {
         assert_eq!(scalars.len(), (m + 1 + dims) * 3);
         // Sample j's base is the individual with zero first scores and j's higher components.
         for j in [0, m / 2, m - 1] {
-            let want = features(&model, &vec![0.0; dims], Some(j), Mode::Sample).unwrap();
+            let want = features(&model, &vec![0.0; dims], Base::Sample(j)).unwrap();
             for (f, w) in want.iter().enumerate() {
                 let v = value(&pose, &scalars, j, f);
                 assert!(
@@ -41,7 +41,7 @@ fn rows_are_the_matching_individuals() {
                 );
             }
         }
-        let mean = features(&model, &[], None, Mode::Mean).unwrap();
+        let mean = features(&model, &[], Base::Mean).unwrap();
         assert!(
             mean.iter().enumerate().all(|(f, w)| value(&pose, &scalars, m, f) == *w as f64),
             "row m is the mean"
@@ -77,8 +77,8 @@ fn base_plus_scores_rebuild_the_features() {
                 value(&pose, &scalars, base, f)
                     + (0..dims).map(|i| x[i] * value(&pose, &scalars, m + 1 + i, f)).sum::<f64>()
             };
-            let want = features(&model, &x, Some(j), Mode::Sample).unwrap();
-            let mean = features(&model, &x, None, Mode::Mean).unwrap();
+            let want = features(&model, &x, Base::Sample(j)).unwrap();
+            let mean = features(&model, &x, Base::Mean).unwrap();
             for f in [0, 5, 1000, SCALARS_AT - 1, SCALARS_AT, SCALARS_AT + 2] {
                 let tol = |w: f32| 1e-4 * (1.0 + w.abs() as f64);
                 assert!(

@@ -2,7 +2,7 @@
 
 use eigengait_core::metrics::{measure, Metrics};
 use eigengait_core::model::Model;
-use eigengait_core::reconstruct::{features, Mode};
+use eigengait_core::reconstruct::{features, Base};
 
 mod model_support;
 
@@ -24,7 +24,7 @@ fn measured(model: &Model, dims: usize, push: impl Fn(usize, f64, f64) -> f64) -
         .map(|j| {
             let own = model.sample_scores(j);
             let x: Vec<f64> = (0..dims).map(|i| push(i, own[i], model.sigma()[i])).collect();
-            measure(model, &features(model, &x, Some(j), Mode::Sample).unwrap()).unwrap()
+            measure(model, &features(model, &x, Base::Sample(j)).unwrap()).unwrap()
         })
         .collect()
 }

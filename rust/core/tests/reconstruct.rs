@@ -3,7 +3,7 @@
 use eigengait_core::bvh;
 use eigengait_core::model::Model;
 use eigengait_core::reconstruct::{
-    error_from_mean, features, motion, sample_from_mean, to_source, Mode,
+    error_from_mean, features, motion, sample_from_mean, to_source, Base,
 };
 
 mod model_support;
@@ -20,18 +20,18 @@ fn max_diff(a: &[f32], b: &[f32]) -> f32 {
 fn a_sample_own_first_scores_with_its_higher_components_give_the_sample() {
     let m = model();
     let j = 7;
-    let full = features(&m, &[], Some(j), Mode::Sample).unwrap();
+    let full = features(&m, &[], Base::Sample(j)).unwrap();
     for n in [1, 20, m.component_count()] {
-        let x = features(&m, &m.sample_scores(j)[..n], Some(j), Mode::Sample).unwrap();
+        let x = features(&m, &m.sample_scores(j)[..n], Base::Sample(j)).unwrap();
         assert!(max_diff(&x, &full) < 1e-5, "n = {n}");
     }
     // All components from the mean is the same sample; none is the mean.
     assert!(max_diff(&sample_from_mean(&m, j, m.component_count()).unwrap(), &full) < 1e-5);
-    assert!(max_diff(&features(&m, &[], None, Mode::Mean).unwrap(), m.mean()) == 0.0);
+    assert!(max_diff(&features(&m, &[], Base::Mean).unwrap(), m.mean()) == 0.0);
     // Moving score 0 by s moves the vector by s * c_0, whatever the other components.
     let mut shifted = m.sample_scores(j)[..20].to_vec();
     shifted[0] += 1.5;
-    let moved = features(&m, &shifted, Some(j), Mode::Sample).unwrap();
+    let moved = features(&m, &shifted, Base::Sample(j)).unwrap();
     let want: Vec<f32> = full.iter().zip(m.component(0)).map(|(x, c)| x + 1.5 * c).collect();
     assert!(max_diff(&moved, &want) < 1e-4);
 }
@@ -58,22 +58,22 @@ fn bad_arguments_are_refused_with_their_range() {
     let m = model();
     let (n, k) = (m.sample_count(), m.component_count());
     let too_many = vec![0.0; k + 1];
-    assert!(features(&m, &too_many, Some(0), Mode::Sample)
+    assert!(features(&m, &too_many, Base::Sample(0))
         .unwrap_err()
         .to_string()
         .contains(&format!("at most {k}")));
-    assert!(features(&m, &[f64::NAN], Some(0), Mode::Sample)
+    assert!(features(&m, &[f64::NAN], Base::Sample(0))
         .unwrap_err()
         .to_string()
         .contains("not finite"));
-    assert!(features(&m, &[], Some(n), Mode::Sample)
+    assert!(features(&m, &[], Base::Sample(n))
         .unwrap_err()
         .to_string()
         .contains(&format!("0..{n}")));
-    assert!(features(&m, &[], None, Mode::Sample)
-        .unwrap_err()
-        .to_string()
-        .contains("needs a sample"));
+    // "Sample mode without a sample" cannot be written any more; an individual without a
+    // winner is rebuilt from the mean.
+    assert_eq!(Base::winner(None), Base::Mean);
+    assert_eq!(Base::winner(Some(3)), Base::Sample(3));
     assert!(sample_from_mean(&m, 0, k + 1).unwrap_err().to_string().contains("components"));
     assert!(motion(&m, m.mean(), 0).unwrap_err().to_string().contains("cycles"));
 }

@@ -1,9 +1,9 @@
 //! The pure-Rust halves of `GaitModel`'s methods that translate JavaScript arguments (tested
-//! natively): batch evaluation into one interleaved buffer, the `sample` and `mode` pair.
+//! natively): batch evaluation into one interleaved buffer, the `sample` and `mode` pair as a `Base`.
 
 use eigengait_core::fuzzy::Rules;
 use eigengait_core::model::Model;
-use eigengait_core::reconstruct::Mode;
+use eigengait_core::reconstruct::Base;
 use eigengait_core::{Error, Result};
 
 /// Equations 6-9 on `scores` (count x dims): [y0, s0, y1, s1, ...], s = -1 without a winner.
@@ -25,28 +25,22 @@ pub fn evaluate(model: &Model, scores: &[f64], alpha: f64, dims: usize) -> Resul
     Ok(out)
 }
 
-/// `sample` and `mode` as the JavaScript API passes them.
-pub fn mode(model: &Model, sample: i32, mode: &str) -> Result<(Option<usize>, Mode)> {
-    let mode = match mode {
-        "sample" => Mode::Sample,
-        "mean" => Mode::Mean,
-        other => {
-            return Err(Error::param(
-                "mode",
-                format!("must be \"sample\" or \"mean\" (got \"{other}\")"),
-            ))
-        }
-    };
+/// `sample` and `mode` as the JavaScript API passes them: "sample" (sample in 0..m), "mean"
+/// (sample ignored), or "winner" (the individual's winning sample, -1 for none: the mean).
+pub fn base(model: &Model, sample: i32, mode: &str) -> Result<Base> {
     let m = model.sample_count();
-    let sample = match (mode, usize::try_from(sample)) {
-        (_, Ok(j)) if j < m => Some(j),
-        (Mode::Mean, _) => None,
-        _ => {
-            return Err(Error::param(
-                "sample",
-                format!("must be in 0..{m} in mode \"sample\" (got {sample})"),
-            ))
-        }
+    let j = usize::try_from(sample).ok().filter(|&j| j < m);
+    let bad_sample = |want: &str| {
+        Error::param("sample", format!("must be {want} in mode \"{mode}\" (got {sample})"))
     };
-    Ok((sample, mode))
+    match mode {
+        "sample" => j.map(Base::Sample).ok_or_else(|| bad_sample(&format!("in 0..{m}"))),
+        "mean" => Ok(Base::Mean),
+        "winner" if sample == -1 => Ok(Base::Mean),
+        "winner" => j.map(Base::Sample).ok_or_else(|| bad_sample(&format!("-1 or in 0..{m}"))),
+        other => Err(Error::param(
+            "mode",
+            format!("must be \"sample\", \"mean\" or \"winner\" (got \"{other}\")"),
+        )),
+    }
 }

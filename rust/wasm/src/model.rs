@@ -50,8 +50,8 @@ impl GaitModel {
 
     /// Feature vector (d values, natural units) of an individual; see `reconstruct::features`.
     pub fn features(&self, scores: &[f64], sample: i32, mode: &str) -> JsResult<Vec<f32>> {
-        let (sample, mode) = args::mode(&self.model, sample, mode).map_err(js)?;
-        reconstruct::features(&self.model, scores, sample, mode).map_err(js)
+        let base = args::base(&self.model, sample, mode).map_err(js)?;
+        reconstruct::features(&self.model, scores, base).map_err(js)
     }
 
     /// The individual as BVH text: `cycles` loops (1..=1000), root motion included, metres.

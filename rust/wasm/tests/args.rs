@@ -3,7 +3,7 @@
 
 use eigengait_core::fuzzy::Rules;
 use eigengait_core::model::Model;
-use eigengait_core::reconstruct::Mode;
+use eigengait_core::reconstruct::Base;
 use eigengait_wasm::args;
 
 fn model() -> Option<Model> {
@@ -44,12 +44,19 @@ fn evaluate_interleaves_y_and_winner() {
 fn mode_and_sample_are_checked() {
     let Some(model) = model() else { return };
     let m = model.sample_count() as i32;
-    assert_eq!(args::mode(&model, 3, "sample").unwrap(), (Some(3), Mode::Sample));
-    assert_eq!(args::mode(&model, -1, "mean").unwrap(), (None, Mode::Mean));
-    for (s, mode, word) in
-        [(-1, "sample", "sample"), (m, "sample", "sample"), (0, "median", "mode")]
-    {
-        let e = args::mode(&model, s, mode).unwrap_err().to_string();
+    assert_eq!(args::base(&model, 3, "sample").unwrap(), Base::Sample(3));
+    assert_eq!(args::base(&model, 3, "mean").unwrap(), Base::Mean);
+    assert_eq!(args::base(&model, -1, "mean").unwrap(), Base::Mean);
+    assert_eq!(args::base(&model, 3, "winner").unwrap(), Base::Sample(3));
+    assert_eq!(args::base(&model, -1, "winner").unwrap(), Base::Mean);
+    for (s, mode, word) in [
+        (-1, "sample", "sample"),
+        (m, "sample", "sample"),
+        (m, "winner", "sample"),
+        (-2, "winner", "sample"),
+        (0, "median", "mode"),
+    ] {
+        let e = args::base(&model, s, mode).unwrap_err().to_string();
         assert!(e.contains(word), "{e}");
     }
 }

@@ -1,13 +1,13 @@
 //! `eigengait export`: one individual of a set file (from `eigengait generate --out`) as BVH.
 //!
 //! Reconstruction: the individual's scores plus its winning sample's higher components
-//! (`reconstruct::Mode::Sample`); an individual without a winner (Y = 0, sigma sampler) is
+//! (`reconstruct::Base::winner`); an individual without a winner (Y = 0, sigma sampler) is
 //! rebuilt from the mean. One cycle, which loops.
 
 use super::evaluate::load_model;
 use super::generate::SetFile;
 use super::CmdResult;
-use eigengait_core::reconstruct::{self, Mode};
+use eigengait_core::reconstruct::{self, Base};
 use std::path::Path;
 
 pub fn run(model: &Path, set: &Path, index: usize, out: &Path) -> CmdResult {
@@ -19,8 +19,7 @@ pub fn run(model: &Path, set: &Path, index: usize, out: &Path) -> CmdResult {
         format!("parameter index: must be in 0..{n} for {} (got {index})", set.display())
     })?;
     let model = load_model(model)?;
-    let mode = if ind.sample.is_some() { Mode::Sample } else { Mode::Mean };
-    let x = reconstruct::features(&model, &ind.scores, ind.sample, mode)
+    let x = reconstruct::features(&model, &ind.scores, Base::winner(ind.sample))
         .map_err(|e| format!("{} individual {index}: {e}", set.display()))?;
     let motion = reconstruct::motion(&model, &x, 1)?;
     let bvh = eigengait_core::bvh::write(&reconstruct::to_source(

@@ -11,7 +11,7 @@ use super::generate::RuleArgs;
 use super::CmdResult;
 use eigengait_core::ga::MAX_TARGET;
 use eigengait_core::model::Model;
-use eigengait_core::reconstruct::{self, Mode};
+use eigengait_core::reconstruct::{self, Base};
 use eigengait_core::sampler::{Generator, Method, Params, SigmaFrom};
 use serde_json::{Map, Value};
 use std::fmt::Write as _;
@@ -53,8 +53,7 @@ fn sampled(model: &Model, p: Params, count: usize) -> Result<Group, Box<dyn std:
 fn measure(model: &Model, group: &Group) -> Result<Map<String, Value>, Box<dyn std::error::Error>> {
     let mut sums: Vec<(String, f64)> = vec![];
     for (scores, sample, _) in group {
-        let mode = if sample.is_some() { Mode::Sample } else { Mode::Mean };
-        let x = reconstruct::features(model, scores, *sample, mode)?;
+        let x = reconstruct::features(model, scores, Base::winner(*sample))?;
         let Value::Object(fields) =
             serde_json::to_value(eigengait_core::metrics::measure(model, &x)?)?
         else {
