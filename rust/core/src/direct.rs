@@ -15,40 +15,11 @@
 //! proposals skip the 1 / c correction: their centres are a continuum, not m boxes.
 
 use crate::accepted::{check_target, check_threshold, index, Accepted};
+use crate::blend::Blend;
 use crate::fuzzy::{Evaluation, Rules};
 use crate::{Error, Result};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-
-/// Walk and run sample indices for the blend, with the blend factor b in [0, 1].
-#[derive(Debug, Clone)]
-pub struct Blend {
-    pub b: f64,
-    pub walks: Vec<usize>,
-    pub runs: Vec<usize>,
-}
-
-impl Blend {
-    /// `is_run[j]` says whether sample j is a run.
-    pub fn new(b: f64, is_run: &[bool]) -> Result<Blend> {
-        if !(b.is_finite() && (0.0..=1.0).contains(&b)) {
-            return Err(Error::param("blend", format!("must be in [0, 1] (got {b})")));
-        }
-        let walks: Vec<usize> = (0..is_run.len()).filter(|&j| !is_run[j]).collect();
-        let runs: Vec<usize> = (0..is_run.len()).filter(|&j| is_run[j]).collect();
-        if walks.is_empty() || runs.is_empty() {
-            return Err(Error::param(
-                "blend",
-                format!(
-                    "needs walk and run samples (the model has {} walks, {} runs)",
-                    walks.len(),
-                    runs.len()
-                ),
-            ));
-        }
-        Ok(Blend { b, walks, runs })
-    }
-}
 
 /// One run of the direct (or blend) sampler, advanced in batches of proposals.
 pub struct Direct {

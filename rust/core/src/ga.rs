@@ -41,7 +41,8 @@
 //! WebAssembly build and the 64-bit native build make the same draws.
 
 use crate::accepted::{index, shuffle};
-use crate::direct::{Blend, Direct};
+use crate::blend::Blend;
+use crate::direct::Direct;
 use crate::fuzzy::Rules;
 use crate::{Error, Result};
 use rand::{Rng, SeedableRng};

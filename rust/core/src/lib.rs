@@ -5,7 +5,7 @@
 //! motion files (`bvh`, `asf`, found by `dataset`) -> `motion` (one source representation) ->
 //! `skeleton` (canonical skeleton, retargeting, forward kinematics) -> `cycles` (gait cycles,
 //! 64 frames) -> `features` -> `pca` -> `model` (the file in `public/models/`) -> `fuzzy` ->
-//! `ga` / `direct` / `sampler` (sharing `accepted`) -> `reconstruct` (and `basis`, its GPU form)
+//! `ga` / `direct` / `sampler` (sharing `accepted` and `blend`) -> `reconstruct` (and `basis`, its GPU form)
 //! -> `metrics`.
 
 pub mod error;
@@ -23,6 +23,7 @@ pub mod model;
 pub mod pca;
 
 pub mod accepted;
+pub mod blend;
 pub mod direct;
 pub mod fuzzy;
 pub mod ga;

@@ -1,153 +1,21 @@
-//! The sigma-multiplier sampler (paper section 3) and the walk-run blend, and [`Generator`],
-//! the one entry point the CLI and the WebAssembly facade use for every sampler.
-//!
-//! Sigma multiplier: from an origin (the mean, all scores 0, or each sample's scores a_j), one
-//! individual per chosen component i and sign s: x = origin + s k sigma_i e_i, k in [0, 5]
-//! (sigma units). Individuals are listed origin by origin, component by component, + before -,
-//! and each carries its Y, even Y = 0: the sampler shows where evaluation and motion break
-//! down (near 3 sigma in the paper), it does not select.
+//! [`Generator`]: the one entry point the CLI and the WebAssembly facade use for every sampler
+//! (the GA, the direct sampler, the sigma multiplier), advanced in steps so a worker can report
+//! progress and cancel. Its parameters are in `params`, the sigma sampler in `sigma`; the
+//! walk-run blend is in `blend`.
+
+mod params;
+mod sigma;
+
+pub use params::{Method, Params, SigmaFrom, BUDGET_PER_TARGET, DEFAULT_BUDGET};
 
 use crate::accepted::{check_target, Accepted};
-use crate::direct::{Blend, Direct};
-use crate::fuzzy::{Rules, DEFAULT_ALPHA, DEFAULT_DIMS};
-use crate::ga::{
-    Ga, GaParams, Init, Mutation, Report, DEFAULT_POPULATION, DEFAULT_REACH, DEFAULT_RHO,
-    DEFAULT_THRESHOLD,
-};
+use crate::blend::Blend;
+use crate::direct::Direct;
+use crate::fuzzy::Rules;
+use crate::ga::{Ga, GaParams, Report};
 use crate::model::Model;
 use crate::{Error, Result};
-use serde::{Deserialize, Serialize};
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Method {
-    Ga,
-    Direct,
-    Sigma,
-}
-
-impl Method {
-    pub fn name(self) -> &'static str {
-        match self {
-            Method::Ga => "ga",
-            Method::Direct => "direct",
-            Method::Sigma => "sigma",
-        }
-    }
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum SigmaFrom {
-    Mean,
-    Samples,
-}
-
-/// Every sampler's parameters, as the WebAssembly `Generator` takes them in JSON.
-#[derive(Debug, Clone, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct Params {
-    pub method: Method,
-    pub target: usize,
-    pub seed: u64,
-    pub alpha: f64,
-    pub threshold: f64,
-    pub dims: usize,
-    /// Walk-run blend b in [0, 1] (ga and direct; ignored by sigma); `None` for the plain sampler.
-    pub blend: Option<f64>,
-    /// Sigma multiplier k in [0, 5].
-    pub sigma_k: f64,
-    /// Components moved by the sigma sampler; empty means all `dims`.
-    pub sigma_components: Vec<usize>,
-    pub sigma_from: SigmaFrom,
-    /// GA population size N.
-    pub population: usize,
-    /// GA mutation rate rho (paper: 0.1).
-    pub rho: f64,
-    /// GA generation 0: "grouped" by rule (default) or "samples" (literal eq. 12 plus the samples).
-    pub init: Init,
-    /// GA mutation: "local" step (default) or "uniform" redraw in eq. 12's range.
-    pub mutation: Mutation,
-    /// GA reach in (0, 1]: grouped draws and local steps span +- reach alpha sigma_i.
-    pub reach: f64,
-    /// Evaluations after which a run that has not reached its target gives up with an error
-    /// (a threshold near 1 can make the acceptance region too small to hit); `None` means
-    /// `max(DEFAULT_BUDGET, BUDGET_PER_TARGET * target)`.
-    pub max_evaluations: Option<usize>,
-}
-
-/// Evaluations a run may spend before giving up, at the least (about 10 s natively) ...
-pub const DEFAULT_BUDGET: usize = 10_000_000;
-/// ... and per individual asked for (the defaults accept about 99 of 100 candidates).
-pub const BUDGET_PER_TARGET: usize = 200;
-
-impl Default for Params {
-    fn default() -> Params {
-        Params {
-            method: Method::Ga,
-            target: 1000,
-            seed: 1,
-            alpha: DEFAULT_ALPHA,
-            threshold: DEFAULT_THRESHOLD,
-            dims: DEFAULT_DIMS,
-            blend: None,
-            sigma_k: 1.0,
-            sigma_components: vec![],
-            sigma_from: SigmaFrom::Mean,
-            population: DEFAULT_POPULATION,
-            rho: DEFAULT_RHO,
-            init: Init::default(),
-            mutation: Mutation::default(),
-            reach: DEFAULT_REACH,
-            max_evaluations: None,
-        }
-    }
-}
-
-impl Params {
-    /// Parses the JSON form, naming the offending field.
-    pub fn from_json(json: &str) -> Result<Params> {
-        serde_json::from_str(json).map_err(|e| Error::param("params", format!("{e}")))
-    }
-}
-
-/// The sigma-multiplier individuals, all listed up front (they are few: origins x components x 2).
-fn sigma_set(rules: &Rules, sigma: &[f64], p: &Params) -> Result<Accepted> {
-    if !(p.sigma_k.is_finite() && (0.0..=5.0).contains(&p.sigma_k)) {
-        return Err(Error::param("sigma_k", format!("must be in [0, 5] (got {})", p.sigma_k)));
-    }
-    let dims = rules.dims();
-    let components: Vec<usize> = if p.sigma_components.is_empty() {
-        (0..dims).collect()
-    } else {
-        p.sigma_components.clone()
-    };
-    if let Some(&c) = components.iter().find(|&&c| c >= dims) {
-        return Err(Error::param(
-            "sigma_components",
-            format!("each must be in 0..{dims} (got {c})"),
-        ));
-    }
-    let origins: Vec<Vec<f64>> = match p.sigma_from {
-        SigmaFrom::Mean => vec![vec![0.0; dims]],
-        SigmaFrom::Samples => (0..rules.sample_count()).map(|j| rules.centre(j).to_vec()).collect(),
-    };
-    let mut set = Accepted::new(dims);
-    'all: for o in &origins {
-        for &c in &components {
-            for s in [1.0, -1.0] {
-                if set.len() >= p.target {
-                    break 'all;
-                }
-                let mut x = o.clone();
-                x[c] += s * p.sigma_k * sigma[c];
-                let e = rules.evaluate(&x)?;
-                set.push_listed(&x, e);
-            }
-        }
-    }
-    Ok(set)
-}
+use sigma::sigma_set;
 
 enum Inner {
     Ga(Box<Ga>),
