@@ -10,14 +10,16 @@
 //! (inches * 0.45, as the CMU BVH conversion has them: multiply by `CMU_UNITS_TO_METRES`).
 
 mod amc;
-mod skeleton;
+mod bonedata;
+mod read_asf;
 
 pub use amc::{parse_amc, Amc, AmcFrame};
-pub use skeleton::parse_asf;
+pub use read_asf::parse_asf;
 
-use crate::bvh::{text, Channel};
+use crate::bvh::Channel;
 use crate::error::Result;
 use crate::motion::{SourceFrame, SourceJoint, SourceMotion};
+use crate::words;
 use glam::{DQuat, DVec3};
 
 /// CMU captures at 120 frames a second; AMC files do not say so themselves.
@@ -183,5 +185,5 @@ pub fn to_source_motion(asf: &Asf, amc: &Amc) -> SourceMotion {
             SourceFrame { root_position: asf.root.position + translation, rotations }
         })
         .collect();
-    SourceMotion { source: text::file_name(&amc.file), joints, frame_time: AMC_FRAME_TIME, frames }
+    SourceMotion { source: words::file_name(&amc.file), joints, frame_time: AMC_FRAME_TIME, frames }
 }

@@ -6,7 +6,6 @@
 //! files, dropping the converter's T-pose frame; `write` produces a BVH from a `SourceMotion`.
 
 mod parse;
-pub(crate) mod text;
 mod write;
 
 pub use parse::parse;
@@ -14,6 +13,7 @@ pub use write::{write, zyx_degrees};
 
 use crate::error::{Error, Result};
 use crate::motion::{SourceFrame, SourceJoint, SourceMotion};
+use crate::words;
 use glam::{DQuat, DVec3};
 
 /// One BVH channel. Positions are in the file's length unit, rotations in degrees.
@@ -145,7 +145,7 @@ impl Bvh {
             })
             .collect();
         Ok(SourceMotion {
-            source: text::file_name(&self.file),
+            source: words::file_name(&self.file),
             joints,
             frame_time: self.frame_time,
             frames,

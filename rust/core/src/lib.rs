@@ -10,6 +10,7 @@
 
 pub mod error;
 pub mod motion;
+pub(crate) mod words;
 
 pub mod asf;
 pub mod bvh;

@@ -2,8 +2,8 @@
 //! one line per bone holding as many values as the ASF gives that bone degrees of freedom.
 
 use super::Asf;
-use crate::bvh::text;
 use crate::error::{Error, Result};
+use crate::words;
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct AmcFrame {
@@ -26,11 +26,20 @@ pub struct Amc {
 
 /// Parses an AMC file against its skeleton; every frame must give root and every bone that has
 /// degrees of freedom, once each, and frame numbers must count up by one.
+///
+/// # Errors
+/// `Error::Parse` naming the file and line of the first problem: an unknown or late keyword,
+/// a frame number out of sequence, an unknown or repeated bone, a wrong count of values, a
+/// value that is not a finite number, a frame missing root or a bone, or no frames at all.
 pub fn parse_amc(text: &str, file: &str, asf: &Asf) -> Result<Amc> {
-    let mut degrees = asf.degrees;
-    let mut frames: Vec<AmcFrame> = Vec::new();
-    let mut seen: Vec<bool> = Vec::new();
-    let mut root_seen = false;
+    let mut reader = Reader {
+        asf,
+        file,
+        degrees: asf.degrees,
+        frames: Vec::new(),
+        seen: Vec::new(),
+        root_seen: false,
+    };
     let mut last_line = 0;
     for (i, raw) in text.lines().enumerate() {
         let l = i + 1;
@@ -40,50 +49,81 @@ pub fn parse_amc(text: &str, file: &str, asf: &Asf) -> Result<Amc> {
             continue;
         };
         if let Some(keyword) = first.strip_prefix(':') {
-            if !frames.is_empty() {
-                return Err(Error::parse(file, l, format!("`{first}` after the first frame")));
-            }
-            match keyword.to_ascii_uppercase().as_str() {
-                "FULLY-SPECIFIED" => {}
-                "DEGREES" => degrees = true,
-                "RADIANS" => degrees = false,
-                _ => return Err(Error::parse(file, l, format!("unknown AMC keyword `{first}`"))),
-            }
-            continue;
+            reader.keyword(l, first, keyword)?;
+        } else if words.len() == 1 && first.bytes().all(|b| b.is_ascii_digit()) {
+            reader.start_frame(l, first)?;
+        } else {
+            reader.values(l, first, &words[1..])?;
         }
-        if words.len() == 1 && first.bytes().all(|b| b.is_ascii_digit()) {
-            if let Some(prev) = frames.last() {
-                check_complete(prev, &seen, root_seen, asf, file)?;
-            }
-            let number = text::count(file, l, first, "frame number")?;
-            if let Some(prev) = frames.last() {
-                if number != prev.number + 1 {
-                    return Err(Error::parse(
-                        file,
-                        l,
-                        format!(
-                            "frame {number} follows frame {}: expected {}",
-                            prev.number,
-                            prev.number + 1
-                        ),
-                    ));
-                }
-            }
-            frames.push(AmcFrame {
-                number,
-                line: l,
-                root: Vec::new(),
-                bones: vec![Vec::new(); asf.bones.len()],
-            });
-            seen = vec![false; asf.bones.len()];
-            root_seen = false;
-            continue;
+    }
+    reader.finish(last_line)
+}
+
+/// The reader's state between lines: the frames so far and which lines the last one has had.
+struct Reader<'a> {
+    asf: &'a Asf,
+    file: &'a str,
+    degrees: bool,
+    frames: Vec<AmcFrame>,
+    /// Per ASF bone, whether the current frame has given its line.
+    seen: Vec<bool>,
+    root_seen: bool,
+}
+
+impl Reader<'_> {
+    /// A `:KEYWORD` line, allowed only before the first frame.
+    fn keyword(&mut self, l: usize, first: &str, keyword: &str) -> Result<()> {
+        if !self.frames.is_empty() {
+            return Err(Error::parse(self.file, l, format!("`{first}` after the first frame")));
         }
-        let Some(frame) = frames.last_mut() else {
+        match keyword.to_ascii_uppercase().as_str() {
+            "FULLY-SPECIFIED" => {}
+            "DEGREES" => self.degrees = true,
+            "RADIANS" => self.degrees = false,
+            _ => return Err(Error::parse(self.file, l, format!("unknown AMC keyword `{first}`"))),
+        }
+        Ok(())
+    }
+
+    /// A frame number line: closes the previous frame (which must be complete) and opens the next.
+    fn start_frame(&mut self, l: usize, first: &str) -> Result<()> {
+        let (asf, file) = (self.asf, self.file);
+        if let Some(prev) = self.frames.last() {
+            check_complete(prev, &self.seen, self.root_seen, asf, file)?;
+        }
+        let number = words::count(file, l, first, "frame number")?;
+        if let Some(prev) = self.frames.last() {
+            if number != prev.number + 1 {
+                return Err(Error::parse(
+                    file,
+                    l,
+                    format!(
+                        "frame {number} follows frame {}: expected {}",
+                        prev.number,
+                        prev.number + 1
+                    ),
+                ));
+            }
+        }
+        self.frames.push(AmcFrame {
+            number,
+            line: l,
+            root: Vec::new(),
+            bones: vec![Vec::new(); asf.bones.len()],
+        });
+        self.seen = vec![false; asf.bones.len()];
+        self.root_seen = false;
+        Ok(())
+    }
+
+    /// A `root` or bone line of the current frame: its values in the ASF's channel order.
+    fn values(&mut self, l: usize, first: &str, values: &[&str]) -> Result<()> {
+        let (asf, file, degrees) = (self.asf, self.file, self.degrees);
+        let Some(frame) = self.frames.last_mut() else {
             return Err(Error::parse(file, l, format!("expected a frame number, got `{first}`")));
         };
         let (channels, slot) = if first == "root" {
-            if std::mem::replace(&mut root_seen, true) {
+            if std::mem::replace(&mut self.root_seen, true) {
                 return Err(Error::parse(
                     file,
                     l,
@@ -95,7 +135,7 @@ pub fn parse_amc(text: &str, file: &str, asf: &Asf) -> Result<Amc> {
             let b = asf.bones.iter().position(|b| b.name == first).ok_or_else(|| {
                 Error::parse(file, l, format!("bone `{first}` is not in the skeleton {}", asf.file))
             })?;
-            if std::mem::replace(&mut seen[b], true) {
+            if std::mem::replace(&mut self.seen[b], true) {
                 return Err(Error::parse(
                     file,
                     l,
@@ -104,7 +144,6 @@ pub fn parse_amc(text: &str, file: &str, asf: &Asf) -> Result<Amc> {
             }
             (&asf.bones[b].dof, &mut frame.bones[b])
         };
-        let values = &words[1..];
         if values.len() != channels.len() {
             return Err(Error::parse(
                 file,
@@ -118,21 +157,28 @@ pub fn parse_amc(text: &str, file: &str, asf: &Asf) -> Result<Amc> {
             ));
         }
         for (c, w) in channels.iter().zip(values) {
-            let v = text::number(file, l, w, &format!("`{first}` {}", c.name()))?;
+            let v = words::number(file, l, w, &format!("`{first}` {}", c.name()))?;
             slot.push(match (c.is_rotation(), degrees) {
                 (true, true) => v.to_radians(),
                 (true, false) => v,
                 (false, _) => v * asf.length_scale,
             });
         }
+        Ok(())
     }
-    match frames.last() {
-        None => {
-            Err(Error::parse(file, last_line.max(1), "no frames: expected a frame number line"))
-        }
-        Some(prev) => {
-            check_complete(prev, &seen, root_seen, asf, file)?;
-            Ok(Amc { file: file.to_string(), frames })
+
+    /// The end of the file: the last frame must be complete, and there must be one.
+    fn finish(self, last_line: usize) -> Result<Amc> {
+        match self.frames.last() {
+            None => Err(Error::parse(
+                self.file,
+                last_line.max(1),
+                "no frames: expected a frame number line",
+            )),
+            Some(prev) => {
+                check_complete(prev, &self.seen, self.root_seen, self.asf, self.file)?;
+                Ok(Amc { file: self.file.to_string(), frames: self.frames })
+            }
         }
     }
 }

@@ -1,9 +1,9 @@
 //! The BVH text reader: HIERARCHY (word by word, iteratively, so deep nesting cannot overflow
 //! the stack) then MOTION (line by line: one frame a line, one value per channel).
 
-use super::text::{self, NumberedLines, Words};
 use super::{Bvh, BvhJoint, Channel};
 use crate::error::{Error, Result};
+use crate::words::{self, NumberedLines, Words};
 use glam::DVec3;
 
 /// Parses a single-root BVH file. `file` names it in messages (`file:line: what was expected`).
@@ -71,7 +71,7 @@ fn vec3(words: &mut Words, file: &str, what: &str) -> Result<DVec3> {
         let (l, w) = words
             .next()
             .ok_or_else(|| Error::parse(file, words.line(), format!("file ends inside {what}")))?;
-        *slot = text::number(file, l, w, &format!("{what} value {}", k + 1))?;
+        *slot = words::number(file, l, w, &format!("{what} value {}", k + 1))?;
     }
     Ok(DVec3::from_array(v))
 }
@@ -104,7 +104,7 @@ fn read_joint_header(
     let (cl, _) = keyword(words, file, "CHANNELS")?;
     let (nl, nw) =
         words.next().ok_or_else(|| Error::parse(file, cl, "file ends after `CHANNELS`"))?;
-    let n = text::count(file, nl, nw, "channel count")?;
+    let n = words::count(file, nl, nw, "channel count")?;
     if n > 6 {
         return Err(Error::parse(file, nl, format!("channel count must be 0..=6, got {n}")));
     }
@@ -198,7 +198,7 @@ fn read_frames_header(lines: &mut NumberedLines, file: &str) -> Result<(usize, u
         .ok_or_else(|| Error::parse(file, lines.last, "file ends before `Frames:`"))?;
     let words: Vec<&str> = line.split_whitespace().collect();
     match words.as_slice() {
-        [k, n] if k.eq_ignore_ascii_case("Frames:") => Ok((l, text::count(file, l, n, "Frames")?)),
+        [k, n] if k.eq_ignore_ascii_case("Frames:") => Ok((l, words::count(file, l, n, "Frames")?)),
         _ => {
             Err(Error::parse(file, l, format!("expected `Frames: <count>`, got `{}`", line.trim())))
         }
@@ -212,7 +212,7 @@ fn read_frame_time(lines: &mut NumberedLines, file: &str) -> Result<f64> {
     let words: Vec<&str> = line.split_whitespace().collect();
     match words.as_slice() {
         [a, b, t] if a.eq_ignore_ascii_case("Frame") && b.eq_ignore_ascii_case("Time:") => {
-            let dt = text::number(file, l, t, "Frame Time")?;
+            let dt = words::number(file, l, t, "Frame Time")?;
             if dt > 0.0 {
                 Ok(dt)
             } else {
@@ -259,7 +259,7 @@ fn read_frames(
             ));
         }
         for (k, w) in line.split_whitespace().enumerate() {
-            let v = text::number(file, l, w, &format!("frame {}, value {}", f + 1, k + 1))
+            let v = words::number(file, l, w, &format!("frame {}, value {}", f + 1, k + 1))
                 .map_err(|e| name_channel(e, joints, k))?;
             values.push(v);
         }

@@ -1,5 +1,5 @@
-//! Shared text scanning for the motion readers (BVH, ASF, AMC): whitespace tokens tagged with
-//! their 1-based line number, and number parsing that names the file, line and field on failure.
+//! Text scanning shared by the motion readers (BVH, ASF, AMC): whitespace-separated words tagged
+//! with their 1-based line number, and number parsing that names the file, line and field on failure.
 
 use crate::error::{Error, Result};
 use std::iter::Enumerate;

@@ -1,16 +1,18 @@
-//! The ASF skeleton reader: `:units`, `:root`, `:bonedata` and `:hierarchy` of an Acclaim file.
+//! The ASF parser: an Acclaim skeleton file split into `:keyword` sections, then `:units`,
+//! `:root` and `:hierarchy` read here and `:bonedata` in `bonedata`.
 
+use super::bonedata::bonedata;
 use super::{Asf, AsfBone, AsfRoot};
-use crate::bvh::text;
 use crate::bvh::Channel;
 use crate::error::{Error, Result};
+use crate::words;
 use glam::DVec3;
 
 /// Where a section's lines start and which section it is.
-struct Section<'a> {
+pub(super) struct Section<'a> {
     name: &'a str,
-    line: usize,
-    body: Vec<(usize, Vec<&'a str>)>,
+    pub(super) line: usize,
+    pub(super) body: Vec<(usize, Vec<&'a str>)>,
 }
 
 /// Splits the file into `:keyword` sections of tokenised, non-blank, non-comment lines.
@@ -80,7 +82,7 @@ fn units(s: &Section, file: &str) -> Result<(f64, bool)> {
     for (l, w) in s.body.iter().skip(1) {
         match w.as_slice() {
             [k, v] if k.eq_ignore_ascii_case("length") => {
-                let length = text::number(file, *l, v, "units length")?;
+                let length = words::number(file, *l, v, "units length")?;
                 if length <= 0.0 {
                     return Err(Error::parse(
                         file,
@@ -104,7 +106,7 @@ fn units(s: &Section, file: &str) -> Result<(f64, bool)> {
                 }
             }
             [k, v] if k.eq_ignore_ascii_case("mass") => {
-                text::number(file, *l, v, "units mass")?;
+                words::number(file, *l, v, "units mass")?;
             }
             _ => {
                 return Err(Error::parse(
@@ -119,7 +121,12 @@ fn units(s: &Section, file: &str) -> Result<(f64, bool)> {
 }
 
 /// Reads channel names such as `TX` or `rz` (Acclaim spelling) into BVH channels.
-fn acclaim_channels(words: &[&str], file: &str, line: usize, what: &str) -> Result<Vec<Channel>> {
+pub(super) fn acclaim_channels(
+    words: &[&str],
+    file: &str,
+    line: usize,
+    what: &str,
+) -> Result<Vec<Channel>> {
     let mut out = Vec::with_capacity(words.len());
     for w in words {
         let c = match w.to_ascii_lowercase().as_str() {
@@ -146,7 +153,7 @@ fn acclaim_channels(words: &[&str], file: &str, line: usize, what: &str) -> Resu
 }
 
 /// An axis order such as `XYZ` as rotation channels.
-fn axis_order(word: &str, file: &str, line: usize) -> Result<Vec<Channel>> {
+pub(super) fn axis_order(word: &str, file: &str, line: usize) -> Result<Vec<Channel>> {
     let letters: Vec<String> = word.chars().map(|c| format!("r{c}")).collect();
     let refs: Vec<&str> = letters.iter().map(|s| s.as_str()).collect();
     let order = acclaim_channels(&refs, file, line, "axis order")?;
@@ -160,7 +167,7 @@ fn axis_order(word: &str, file: &str, line: usize) -> Result<Vec<Channel>> {
     Ok(order)
 }
 
-fn vec3(words: &[&str], file: &str, line: usize, what: &str) -> Result<DVec3> {
+pub(super) fn vec3(words: &[&str], file: &str, line: usize, what: &str) -> Result<DVec3> {
     if words.len() != 3 {
         return Err(Error::parse(
             file,
@@ -170,7 +177,7 @@ fn vec3(words: &[&str], file: &str, line: usize, what: &str) -> Result<DVec3> {
     }
     let mut v = [0.0; 3];
     for (k, w) in words.iter().enumerate() {
-        v[k] = text::number(file, line, w, what)?;
+        v[k] = words::number(file, line, w, what)?;
     }
     Ok(DVec3::from_array(v))
 }
@@ -197,143 +204,6 @@ fn root(s: &Section, file: &str, scale: f64, angle: &dyn Fn(f64) -> f64) -> Resu
     let order = order.ok_or_else(|| Error::parse(file, s.line, ":root has no `order` line"))?;
     let axis = axis.ok_or_else(|| Error::parse(file, s.line, ":root has no `axis` line"))?;
     Ok(AsfRoot { order, axis, position, orientation, line: s.line })
-}
-
-fn bonedata(
-    s: &Section,
-    file: &str,
-    scale: f64,
-    angle: &dyn Fn(f64) -> f64,
-) -> Result<Vec<AsfBone>> {
-    let mut bones: Vec<AsfBone> = Vec::new();
-    let mut open: Option<(usize, BoneFields)> = None;
-    for (l, w) in s.body.iter().skip(1) {
-        let key = w[0].to_ascii_lowercase();
-        match (&mut open, key.as_str()) {
-            (None, "begin") => open = Some((*l, BoneFields::default())),
-            (None, _) => {
-                return Err(Error::parse(
-                    file,
-                    *l,
-                    format!("expected `begin` in :bonedata, got `{}`", w[0]),
-                ))
-            }
-            (Some(_), "begin") => {
-                return Err(Error::parse(file, *l, "`begin` inside a bone: missing `end`"))
-            }
-            (Some((start, f)), "end") => {
-                let bone = f.finish(file, *start, scale)?;
-                if let Some(other) = bones.iter().find(|b| b.name == bone.name) {
-                    return Err(Error::parse(
-                        file,
-                        *start,
-                        format!("bone `{}` already defined on line {}", bone.name, other.line),
-                    ));
-                }
-                bones.push(bone);
-                open = None;
-            }
-            (Some((_, f)), _) => f.field(w, *l, file, angle)?,
-        }
-    }
-    if let Some((start, _)) = open {
-        return Err(Error::parse(file, start, "bone without `end`"));
-    }
-    Ok(bones)
-}
-
-#[derive(Default)]
-struct BoneFields {
-    name: Option<String>,
-    direction: Option<DVec3>,
-    length: Option<f64>,
-    axis: Option<(DVec3, Vec<Channel>)>,
-    dof: Vec<Channel>,
-    limits: usize,
-}
-
-impl BoneFields {
-    fn field(
-        &mut self,
-        w: &[&str],
-        l: usize,
-        file: &str,
-        angle: &dyn Fn(f64) -> f64,
-    ) -> Result<()> {
-        let rest = &w[1..];
-        match w[0].to_ascii_lowercase().as_str() {
-            "id" | "bodymass" | "cofmass" => {}
-            "name" if rest.len() == 1 => self.name = Some(rest[0].to_string()),
-            "direction" => self.direction = Some(vec3(rest, file, l, "bone direction")?),
-            "length" if rest.len() == 1 => {
-                self.length = Some(text::number(file, l, rest[0], "bone length")?)
-            }
-            "axis" if rest.len() == 4 => {
-                let angles = vec3(&rest[..3], file, l, "bone axis")?.map(angle);
-                self.axis = Some((angles, axis_order(rest[3], file, l)?));
-            }
-            "dof" => {
-                self.dof = acclaim_channels(rest, file, l, "dof")?;
-                if let Some(t) = self.dof.iter().find(|c| !c.is_rotation()) {
-                    return Err(Error::parse(
-                        file,
-                        l,
-                        format!("dof `{}`: translating bones are not supported", t.name()),
-                    ));
-                }
-            }
-            // `limits (lo hi)` then one `(lo hi)` per further dof; only their count is checked.
-            "limits" => self.limits += limit_pair(rest, file, l)?,
-            _ if w[0].starts_with('(') => self.limits += limit_pair(w, file, l)?,
-            _ => {
-                return Err(Error::parse(
-                    file,
-                    l,
-                    format!("unexpected `{}` in a bone", w.join(" ")),
-                ))
-            }
-        }
-        Ok(())
-    }
-
-    fn finish(&mut self, file: &str, start: usize, scale: f64) -> Result<AsfBone> {
-        let missing = |what: &str| Error::parse(file, start, format!("bone without `{what}`"));
-        let name = self.name.take().ok_or_else(|| missing("name"))?;
-        let direction = self.direction.ok_or_else(|| missing("direction"))?;
-        let length = self.length.ok_or_else(|| missing("length"))?;
-        let (axis_angles, axis_order) = self.axis.take().ok_or_else(|| missing("axis"))?;
-        if self.limits != 0 && self.limits != self.dof.len() {
-            return Err(Error::parse(
-                file,
-                start,
-                format!("bone `{name}` has {} limits for {} dof", self.limits, self.dof.len()),
-            ));
-        }
-        Ok(AsfBone {
-            name,
-            vector: direction * length * scale,
-            axis: super::compose(&axis_order, axis_angles.to_array()),
-            dof: std::mem::take(&mut self.dof),
-            parent: None,
-            children: Vec::new(),
-            line: start,
-        })
-    }
-}
-
-/// `(lo hi)` as one or more words; infinite bounds are allowed here (`inf`).
-fn limit_pair(words: &[&str], file: &str, line: usize) -> Result<usize> {
-    let joined = words.join(" ");
-    let inner = joined.trim().strip_prefix('(').and_then(|s| s.strip_suffix(')'));
-    let parts: Vec<&str> = inner.map(|s| s.split_whitespace().collect()).unwrap_or_default();
-    if parts.len() != 2 || parts.iter().any(|p| p.parse::<f64>().map_or(true, |v| v.is_nan())) {
-        return Err(Error::parse(
-            file,
-            line,
-            format!("expected a limit `(min max)`, got `{joined}`"),
-        ));
-    }
-    Ok(1)
 }
 
 /// Links bones to their parents; returns the bones hanging off root, in file order.
