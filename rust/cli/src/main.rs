@@ -2,15 +2,14 @@
 //! this file only parses arguments and reports errors.
 
 mod commands;
+mod model_file;
+mod rule_args;
+mod set_file;
 
 use clap::{Parser, Subcommand};
 use eigengait_core::fuzzy::{DEFAULT_ALPHA, DEFAULT_DIMS};
+use model_file::{model_path, DEFAULT_DATA, DEFAULT_MODEL};
 use std::path::PathBuf;
-
-/// The committed model's path, relative to the project root.
-pub const DEFAULT_MODEL: &str = "public/models/gait.egm";
-/// The raw CMU data, relative to the project root.
-pub const DEFAULT_DATA: &str = "../shared/data/cmu";
 
 #[derive(Parser)]
 #[command(
@@ -88,10 +87,6 @@ enum ModelCommand {
         #[arg(long)]
         json: bool,
     },
-}
-
-fn model_path(p: Option<PathBuf>) -> PathBuf {
-    p.unwrap_or_else(|| PathBuf::from(DEFAULT_MODEL))
 }
 
 fn main() {

@@ -5,16 +5,10 @@
 //! naming its line number; the lines before it have been answered.
 
 use super::CmdResult;
+use crate::model_file::load_model;
 use eigengait_core::fuzzy::Rules;
-use eigengait_core::model::Model;
 use std::io::{BufRead, Write};
 use std::path::Path;
-
-/// Reads a model file, naming the path on failure.
-pub fn load_model(path: &Path) -> Result<Model, Box<dyn std::error::Error>> {
-    let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    Model::from_bytes(&bytes).map_err(|e| format!("{}: {e}", path.display()).into())
-}
 
 pub fn run(model: &Path, alpha: f64, dims: usize) -> CmdResult {
     let model = load_model(model)?;

@@ -4,9 +4,9 @@
 //! (`reconstruct::Base::winner`); an individual without a winner (Y = 0, sigma sampler) is
 //! rebuilt from the mean. One cycle, which loops.
 
-use super::evaluate::load_model;
-use super::generate::SetFile;
 use super::CmdResult;
+use crate::model_file::load_model;
+use crate::set_file::SetFile;
 use eigengait_core::reconstruct::{self, Base};
 use std::path::Path;
 

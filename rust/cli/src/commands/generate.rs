@@ -1,17 +1,13 @@
 //! `eigengait generate`: one sampler run (GA, direct, sigma multiplier; optional walk-run blend)
 //! over the model's scores; prints the run's figures as one JSON object and writes the set.
-//!
-//! The set file: `{"params": {"alpha", "threshold", "dims", "method", "blend"}, "seed",
-//! "individuals": [{"scores": [dims numbers, score units], "y", "sample": j | null}]}`.
+//! The set file's format is in `set_file`.
 
-use super::evaluate::load_model;
 use super::CmdResult;
-use eigengait_core::fuzzy::{DEFAULT_ALPHA, DEFAULT_DIMS};
-use eigengait_core::ga::{
-    Init, Mutation, DEFAULT_POPULATION, DEFAULT_REACH, DEFAULT_RHO, DEFAULT_THRESHOLD,
-};
+use crate::model_file::{load_model, model_path};
+use crate::rule_args::RuleArgs;
+use crate::set_file::set_file;
+use eigengait_core::ga::{DEFAULT_POPULATION, DEFAULT_RHO};
 use eigengait_core::sampler::{Generator, Method, Params, SigmaFrom};
-use serde::{Deserialize, Serialize};
 use std::io::Write;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -46,102 +42,11 @@ pub struct GenerateArgs {
     pub out: Option<PathBuf>,
 }
 
-/// The arguments every sampler shares (`generate` and `metrics`; init and mutation are the GA's).
-#[derive(clap::Args, Clone)]
-pub struct RuleArgs {
-    #[arg(long, default_value_t = 1)]
-    pub seed: u64,
-    /// Membership half-width factor (paper: 2).
-    #[arg(long, default_value_t = DEFAULT_ALPHA)]
-    pub alpha: f64,
-    /// Selection keeps Y >= threshold (paper: 0.01), in (0, 1).
-    #[arg(long, default_value_t = DEFAULT_THRESHOLD)]
-    pub threshold: f64,
-    /// Principal components the rules and individuals cover (paper: 20).
-    #[arg(long, default_value_t = DEFAULT_DIMS)]
-    pub dims: usize,
-    /// GA generation 0: grouped by rule, or the literal eq. 12 draws plus the samples.
-    #[arg(long, value_enum, default_value_t = InitArg::Grouped)]
-    pub init: InitArg,
-    /// GA mutation: local step within alpha sigma, or uniform redraw in eq. 12's range.
-    #[arg(long, value_enum, default_value_t = MutationArg::Local)]
-    pub mutation: MutationArg,
-    /// GA reach in (0, 1]: grouped draws and local steps span +- reach alpha sigma_i.
-    #[arg(long, default_value_t = DEFAULT_REACH)]
-    pub reach: f64,
-    /// Give up with an error after this many evaluations short of the target
-    /// (default: max(10,000,000, 200 x target)).
-    #[arg(long)]
-    pub max_evaluations: Option<usize>,
-}
-
-#[derive(Clone, Copy, clap::ValueEnum)]
-pub enum InitArg {
-    Grouped,
-    Samples,
-}
-
-#[derive(Clone, Copy, clap::ValueEnum)]
-pub enum MutationArg {
-    Local,
-    Uniform,
-}
-
-impl RuleArgs {
-    /// Default parameters with these four set.
-    pub fn params(&self) -> Params {
-        let init = match self.init {
-            InitArg::Grouped => Init::Grouped,
-            InitArg::Samples => Init::Samples,
-        };
-        let mutation = match self.mutation {
-            MutationArg::Local => Mutation::Local,
-            MutationArg::Uniform => Mutation::Uniform,
-        };
-        Params {
-            seed: self.seed,
-            alpha: self.alpha,
-            threshold: self.threshold,
-            dims: self.dims,
-            init,
-            mutation,
-            reach: self.reach,
-            max_evaluations: self.max_evaluations,
-            ..Params::default()
-        }
-    }
-}
-
 #[derive(Clone, Copy, clap::ValueEnum)]
 pub enum MethodArg {
     Ga,
     Direct,
     Sigma,
-}
-
-/// One individual of a set file.
-#[derive(Serialize, Deserialize)]
-pub struct Individual {
-    pub scores: Vec<f64>,
-    pub y: f64,
-    pub sample: Option<usize>,
-}
-
-#[derive(Serialize, Deserialize)]
-pub struct SetParams {
-    pub alpha: f64,
-    pub threshold: f64,
-    pub dims: usize,
-    pub method: String,
-    #[serde(default)]
-    pub blend: Option<f64>,
-}
-
-#[derive(Serialize, Deserialize)]
-pub struct SetFile {
-    pub params: SetParams,
-    pub seed: u64,
-    pub individuals: Vec<Individual>,
 }
 
 impl GenerateArgs {
@@ -164,31 +69,8 @@ impl GenerateArgs {
     }
 }
 
-/// The set file of a finished run.
-pub fn set_file(g: &Generator) -> SetFile {
-    let p = g.params();
-    let set = g.set();
-    SetFile {
-        params: SetParams {
-            alpha: p.alpha,
-            threshold: p.threshold,
-            dims: p.dims,
-            method: p.method.name().into(),
-            blend: p.blend,
-        },
-        seed: p.seed,
-        individuals: (0..set.len())
-            .map(|i| Individual {
-                scores: set.row(i).to_vec(),
-                y: set.y()[i],
-                sample: set.samples()[i],
-            })
-            .collect(),
-    }
-}
-
 pub fn run(args: GenerateArgs) -> CmdResult {
-    let model = load_model(&crate::model_path(args.model.clone()))?;
+    let model = load_model(&model_path(args.model.clone()))?;
     let mut g = Generator::from_model(&model, args.params())?;
     let start = Instant::now();
     g.run()?;

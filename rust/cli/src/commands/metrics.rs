@@ -6,9 +6,9 @@
 //! individuals (so early and late generations both count), reconstructed with their winning
 //! sample's higher components (the mean's when Y = 0). A table, or `--json`.
 
-use super::evaluate::load_model;
-use super::generate::RuleArgs;
 use super::CmdResult;
+use crate::model_file::{load_model, model_path};
+use crate::rule_args::RuleArgs;
 use eigengait_core::ga::MAX_TARGET;
 use eigengait_core::model::Model;
 use eigengait_core::reconstruct::{self, Base};
@@ -77,7 +77,7 @@ fn measure(model: &Model, group: &Group) -> Result<Map<String, Value>, Box<dyn s
 }
 
 pub fn run(args: MetricsArgs) -> CmdResult {
-    let model = load_model(&crate::model_path(args.model.clone()))?;
+    let model = load_model(&model_path(args.model.clone()))?;
     let (m, k) = (model.sample_count(), model.component_count());
     let base = args.rules.params();
     let dims = base.dims;

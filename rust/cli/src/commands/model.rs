@@ -1,7 +1,7 @@
 //! `eigengait model build|info` and `eigengait reconstruct`.
 
-use super::evaluate::load_model;
 use super::CmdResult;
+use crate::model_file::load_model;
 use eigengait_core::dataset::Label;
 use eigengait_core::model::{build::build as build_model, Model};
 use eigengait_core::{bvh, reconstruct};
