@@ -6,22 +6,19 @@
 //! one-point crossover of randomly paired individuals, culling of every individual with
 //! Y < threshold (eq. 13, default 0.01), distinct accepted individuals accumulated until the target.
 //!
-//! What the paper leaves open, and what is chosen here (figures in docs/figures-ga.md):
+//! What the paper leaves open, and what is chosen here (the measurements behind each choice are
+//! in docs/figures-ga.md, section named in brackets):
 //! * First survivors. A literal uniform draw per eq. 12 in 20 dimensions almost never lands
-//!   inside a rule's support: on the CMU model none of 10^6 draws reaches Y > 0 (docs/
-//!   figures-ga.md). Two answers, chosen by `init` ([`Init`]):
+//!   inside a rule's support [The literal reading]. Two answers, chosen by `init` ([`Init`]):
 //!   - `grouped` (default), the paper's own future work ("grouping before drawing the random
 //!     numbers of (12)"): each draw of generation 0 picks a rule j uniformly and draws every
 //!     gene uniformly in a_ij +- reach alpha sigma_i, inside rule j's support and so inside
-//!     eq. 12's range. With the default reach 0.2, about all survive, no gene equals a sample's.
+//!     eq. 12's range; no gene equals a sample's.
 //!   - `samples`, the reading first built: N literal eq. 12 draws plus the m samples' own score
 //!     vectors (Y = 1), which breed but are never counted. Its early generations are samples
-//!     with a few genes swapped: at 1,000 on the CMU model a quarter of all genes are exact
-//!     copies of the winning sample's (`copy_share` in the report).
-//! * Population size N = 1024 by default (`population`): measured (literal variant) from 64 to 16384, the
-//!   evaluations per accepted individual stay 1.07-1.12 up to N = 4096 at 100,000 and spread
-//!   barely moves; small N leaves supports uncovered (75 of 86 at N = 64 after 1,000), large N
-//!   spends evaluations on generation 0 (17,666 for 1,000 at N = 16384).
+//!     with a few genes swapped (`copy_share` in the report) [Copies of the samples].
+//! * Population size N = 1024 by default (`population`): small N leaves supports uncovered,
+//!   large N spends evaluations on generation 0 [Population size N].
 //! * Pairing: the population is shuffled and consecutive individuals are paired, reshuffling
 //!   until N children exist; each pair gives two children cut at one uniform point in 1..dims.
 //! * Mutation: each child, with probability rho, has one gene (uniform i) changed: the reading
@@ -29,10 +26,9 @@
 //!   `local` (default) adds a uniform step in +- reach alpha sigma_i, so the child mostly stays
 //!   in its parent's support; `uniform` redraws the gene in its whole eq. 12 range, which
 //!   usually throws the child out of every support.
-//! * Reach 0.2 (`reach`), not the whole support (1): measured, reach 1 spreads the crowd
-//!   wider than the data but its gaits are about as unnatural as the direct sampler's (joint
-//!   range excess 12 degrees against 1.7); 0.2 keeps the naturalness figures at the literal
-//!   variant's.
+//! * Reach 0.2 (`reach`), not the whole support (1): reach 1 spreads the crowd wider than the
+//!   data but its gaits are about as unnatural as the direct sampler's; 0.2 keeps the
+//!   naturalness figures at the literal variant's [Copies of the samples].
 //! * Next generation: the children that pass eq. 13 and are new, topped up to N with parents
 //!   picked at random (all parents passed eq. 13), so the population never leaves the region.
 //! * Distinct means not bit-for-bit equal to an accepted individual or to a sample.
