@@ -22,16 +22,154 @@ fn line_of(text: &str, start: &str) -> usize {
     text.lines().position(|l| l.trim_start().starts_with(start)).unwrap() + 1
 }
 
-fn expect_error(text: &str, line: usize, says: &str) {
-    let err = match bvh::parse(text, FILE).and_then(|b| b.to_source_motion(0)) {
-        Ok(_) => panic!("accepted; expected an error at line {line} saying `{says}`"),
-        Err(e) => e,
-    };
-    let Error::Parse { at, message } = &err else { panic!("not a parse error: {err}") };
-    assert_eq!(at.file, FILE, "{err}");
-    assert_eq!(at.line, line, "{err}");
-    assert!(message.contains(says), "`{err}` does not say `{says}`");
-    assert!(err.to_string().starts_with(&format!("{FILE}:{line}: ")) || line == 0, "{err}");
+/// One broken input: what it breaks, the text, the line the error must name and what it must say.
+struct Case {
+    what: &'static str,
+    text: String,
+    line: usize,
+    says: String,
+}
+
+fn case(what: &'static str, text: String, line: usize, says: impl Into<String>) -> Case {
+    Case { what, text, line, says: says.into() }
+}
+
+fn cases() -> Vec<Case> {
+    let f = fixture();
+    let lines: Vec<&str> = f.lines().collect();
+    let last = lines.len();
+    let values = line_of(&f, "1.5 -2");
+    let frame_time = line_of(&f, "Frame Time:");
+    let channels = line_of(&f, "CHANNELS 3 Yrotation");
+    let motion = line_of(&f, "MOTION");
+    let frames = line_of(&f, "Frames:");
+    let short = lines[last - 1].rsplit_once(' ').unwrap().0.to_string();
+    let mut out = vec![
+        case(
+            "truncated motion block",
+            lines[..last - 1].join("\n"),
+            last - 1,
+            "file ends after 2 of the 3 frames",
+        ),
+        case(
+            "wrong number of values on a frame line",
+            replace_line(last, &short),
+            last,
+            "frame 3 has 15 values, expected 16",
+        ),
+        case(
+            "non-numeric value",
+            replace_line(values, "1.5 -2 0.25 10 20 x3 -40 50 -60 0.5 70 -80 89 15 -25 35"),
+            values,
+            "value 6: expected a number, got `x3` (Pelvis Zrotation)",
+        ),
+        case(
+            "missing frame time",
+            replace_line(frame_time, ""),
+            frame_time + 1,
+            "expected `Frame Time: <seconds>`",
+        ),
+        case(
+            "frame time must be positive",
+            replace_line(frame_time, "Frame Time: 0"),
+            frame_time,
+            "Frame Time must be > 0",
+        ),
+        case(
+            "unknown channel name",
+            replace_line(channels, "CHANNELS 3 Yrotation Xrotation Wrotation"),
+            channels,
+            "unknown channel `Wrotation`",
+        ),
+        case(
+            "a second root",
+            replace_line(
+                motion,
+                "ROOT Other\n{\n\tOFFSET 0 0 0\n\tCHANNELS 1 Xrotation\n}\nMOTION",
+            ),
+            motion,
+            "a second ROOT",
+        ),
+        // Dropping the root's `}` makes MOTION appear inside the root.
+        case(
+            "missing closing brace",
+            replace_line(motion - 1, ""),
+            motion,
+            "expected `JOINT`, `End Site` or `}` in `Pelvis`, got `MOTION`",
+        ),
+        case(
+            "extra closing brace",
+            replace_line(motion, "}\nMOTION"),
+            motion,
+            "expected `MOTION` after the root's closing `}`, got `}`",
+        ),
+        case(
+            "file ends inside the hierarchy",
+            lines[..9].join("\n"),
+            9,
+            "file ends inside joint `Chest`",
+        ),
+        case(
+            "negative frame count",
+            replace_line(frames, "Frames: -3"),
+            frames,
+            "Frames must be >= 0, got -3",
+        ),
+        case(
+            "more frames than declared",
+            replace_line(frames, "Frames: 2"),
+            last,
+            "more frame lines than the 2 that `Frames:` (line 31) declares",
+        ),
+        case("empty file", String::new(), 1, "empty file: expected `HIERARCHY`"),
+        case("blank file", "\n  \n".into(), 1, "empty file"),
+        case(
+            "not a BVH file",
+            "# a comment\nHIERARCHY\n".into(),
+            1,
+            "expected `HIERARCHY`, got `#`",
+        ),
+        case(
+            "duplicate joint name",
+            replace_line(line_of(&f, "JOINT Leg"), "\tJOINT Chest"),
+            line_of(&f, "JOINT Leg"),
+            "joint `Chest` already defined on line 6",
+        ),
+        case(
+            "bad offset",
+            replace_line(line_of(&f, "OFFSET 0 2 0"), "\t\tOFFSET 0 two 0"),
+            line_of(&f, "OFFSET 0 2 0"),
+            "OFFSET of `Chest` value 2: expected a number, got `two`",
+        ),
+        case(
+            "too many channels",
+            replace_line(channels, "CHANNELS 7 Yrotation"),
+            channels,
+            "channel count must be 0..=6, got 7",
+        ),
+        // Arm's Yposition is the 10th value: 0.5 in the other frames, 0.75 here.
+        case(
+            "varying position on a non-root joint",
+            replace_line(
+                line_of(&f, "-3 4 5"),
+                "-3 4 5 -170 85 100 45 -89.9 45 0.75 179 1 -1 -90 90 -90",
+            ),
+            line_of(&f, "-3 4 5"),
+            "joint `Arm` (line 10) has position channels that change",
+        ),
+    ];
+    for bad in ["nan", "inf", "-infinity", "1e400"] {
+        out.push(case(
+            "a value that is not finite",
+            replace_line(
+                values,
+                &format!("1.5 -2 0.25 10 20 30 -40 50 -60 0.5 70 -80 89 15 {bad} 35"),
+            ),
+            values,
+            format!("`{bad}` is not a finite number (Leg Zrotation)"),
+        ));
+    }
+    out
 }
 
 #[test]
@@ -40,163 +178,21 @@ fn fixture_itself_reads() {
 }
 
 #[test]
-fn truncated_motion_block() {
-    let f = fixture();
-    let text: Vec<&str> = f.lines().collect();
-    let cut = text[..text.len() - 1].join("\n");
-    expect_error(&cut, text.len() - 1, "file ends after 2 of the 3 frames");
-}
-
-#[test]
-fn wrong_number_of_values_on_a_frame_line() {
-    let f = fixture();
-    let last = f.lines().count();
-    let short = f.lines().last().unwrap().rsplit_once(' ').unwrap().0.to_string();
-    expect_error(&replace_line(last, &short), last, "frame 3 has 15 values, expected 16");
-}
-
-#[test]
-fn non_numeric_value() {
-    let n = line_of(&fixture(), "1.5 -2");
-    expect_error(
-        &replace_line(n, "1.5 -2 0.25 10 20 x3 -40 50 -60 0.5 70 -80 89 15 -25 35"),
-        n,
-        "value 6: expected a number, got `x3` (Pelvis Zrotation)",
-    );
-}
-
-#[test]
-fn nan_inf_and_overflow_values() {
-    let n = line_of(&fixture(), "1.5 -2");
-    for bad in ["nan", "inf", "-infinity", "1e400"] {
-        let line = format!("1.5 -2 0.25 10 20 30 -40 50 -60 0.5 70 -80 89 15 {bad} 35");
-        expect_error(
-            &replace_line(n, &line),
-            n,
-            &format!("`{bad}` is not a finite number (Leg Zrotation)"),
+fn every_broken_case_names_the_file_the_line_and_what_was_expected() {
+    for Case { what, text, line, says } in cases() {
+        let err = match bvh::parse(&text, FILE).and_then(|b| b.to_source_motion(0)) {
+            Ok(_) => panic!("{what}: accepted; expected an error at line {line} saying `{says}`"),
+            Err(e) => e,
+        };
+        let Error::Parse { at, message } = &err else { panic!("{what}: not a parse error: {err}") };
+        assert_eq!(at.file, FILE, "{what}: {err}");
+        assert_eq!(at.line, line, "{what}: {err}");
+        assert!(message.contains(&says), "{what}: `{err}` does not say `{says}`");
+        assert!(
+            err.to_string().starts_with(&format!("{FILE}:{line}: ")) || line == 0,
+            "{what}: {err}"
         );
     }
-}
-
-#[test]
-fn missing_frame_time() {
-    let n = line_of(&fixture(), "Frame Time:");
-    expect_error(&replace_line(n, ""), n + 1, "expected `Frame Time: <seconds>`");
-}
-
-#[test]
-fn frame_time_must_be_positive() {
-    let n = line_of(&fixture(), "Frame Time:");
-    expect_error(&replace_line(n, "Frame Time: 0"), n, "Frame Time must be > 0");
-}
-
-#[test]
-fn unknown_channel_name() {
-    let n = line_of(&fixture(), "CHANNELS 3 Yrotation");
-    expect_error(
-        &replace_line(n, "CHANNELS 3 Yrotation Xrotation Wrotation"),
-        n,
-        "unknown channel `Wrotation`",
-    );
-}
-
-#[test]
-fn a_second_root() {
-    let f = fixture();
-    let motion = line_of(&f, "MOTION");
-    let extra = "ROOT Other\n{\n\tOFFSET 0 0 0\n\tCHANNELS 1 Xrotation\n}\nMOTION";
-    expect_error(&replace_line(motion, extra), motion, "a second ROOT");
-}
-
-#[test]
-fn missing_closing_brace() {
-    let f = fixture();
-    let motion = line_of(&f, "MOTION");
-    // Dropping the root's `}` makes MOTION appear inside the root.
-    expect_error(
-        &replace_line(motion - 1, ""),
-        motion,
-        "expected `JOINT`, `End Site` or `}` in `Pelvis`, got `MOTION`",
-    );
-}
-
-#[test]
-fn extra_closing_brace() {
-    let motion = line_of(&fixture(), "MOTION");
-    expect_error(
-        &replace_line(motion, "}\nMOTION"),
-        motion,
-        "expected `MOTION` after the root's closing `}`, got `}`",
-    );
-}
-
-#[test]
-fn file_ends_inside_the_hierarchy() {
-    let f = fixture();
-    let cut: String = f.lines().take(9).collect::<Vec<_>>().join("\n");
-    expect_error(&cut, 9, "file ends inside joint `Chest`");
-}
-
-#[test]
-fn negative_frame_count() {
-    let n = line_of(&fixture(), "Frames:");
-    expect_error(&replace_line(n, "Frames: -3"), n, "Frames must be >= 0, got -3");
-}
-
-#[test]
-fn more_frames_than_declared() {
-    let n = line_of(&fixture(), "Frames:");
-    let last = fixture().lines().count();
-    expect_error(
-        &replace_line(n, "Frames: 2"),
-        last,
-        "more frame lines than the 2 that `Frames:` (line 31) declares",
-    );
-}
-
-#[test]
-fn empty_file() {
-    expect_error("", 1, "empty file: expected `HIERARCHY`");
-    expect_error("\n  \n", 1, "empty file");
-}
-
-#[test]
-fn not_a_bvh_file() {
-    expect_error("# a comment\nHIERARCHY\n", 1, "expected `HIERARCHY`, got `#`");
-}
-
-#[test]
-fn duplicate_joint_name() {
-    let n = line_of(&fixture(), "JOINT Leg");
-    expect_error(&replace_line(n, "\tJOINT Chest"), n, "joint `Chest` already defined on line 6");
-}
-
-#[test]
-fn bad_offset() {
-    let n = line_of(&fixture(), "OFFSET 0 2 0");
-    expect_error(
-        &replace_line(n, "\t\tOFFSET 0 two 0"),
-        n,
-        "OFFSET of `Chest` value 2: expected a number, got `two`",
-    );
-}
-
-#[test]
-fn too_many_channels() {
-    let n = line_of(&fixture(), "CHANNELS 3 Yrotation");
-    expect_error(&replace_line(n, "CHANNELS 7 Yrotation"), n, "channel count must be 0..=6, got 7");
-}
-
-#[test]
-fn varying_position_on_a_non_root_joint() {
-    let f = fixture();
-    let n = line_of(&f, "-3 4 5");
-    // Arm's Yposition is the 10th value: 0.5 in the other frames, 0.75 here.
-    expect_error(
-        &replace_line(n, "-3 4 5 -170 85 100 45 -89.9 45 0.75 179 1 -1 -90 90 -90"),
-        n,
-        "joint `Arm` (line 10) has position channels that change",
-    );
 }
 
 #[test]
