@@ -12,6 +12,9 @@ use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
 
 /// Checks the culling threshold: Y >= t must leave a region of positive volume.
+///
+/// # Errors
+/// `Error::Param` when t is not in (0, 1).
 pub fn check_threshold(t: f64) -> Result<()> {
     if t.is_finite() && t > 0.0 && t < 1.0 {
         Ok(())
@@ -25,6 +28,9 @@ pub fn check_threshold(t: f64) -> Result<()> {
 pub const MAX_TARGET: usize = 1_000_000;
 
 /// Checks a target count.
+///
+/// # Errors
+/// `Error::Param` when n is not in 1..=`MAX_TARGET`.
 pub fn check_target(n: usize) -> Result<()> {
     if (1..=MAX_TARGET).contains(&n) {
         Ok(())

@@ -119,6 +119,9 @@ pub fn compose(order: &[Channel], angles: impl IntoIterator<Item = f64>) -> DQua
 
 /// Reads an ASF skeleton and an AMC motion of it into a `SourceMotion` with BVH joint names
 /// (bones without a CMU name keep their ASF name) in the BVH conversion's joint order.
+///
+/// # Errors
+/// `Error::Parse` naming the file and line from `parse_asf` or `parse_amc`.
 pub fn read(
     asf_text: &str,
     asf_file: &str,

@@ -44,11 +44,17 @@ fn rows(model: &Model, dims: usize) -> Result<Vec<Vec<f64>>> {
 }
 
 /// (m + 1 + dims) x F P values, row r at r F P.
+///
+/// # Errors
+/// `Error::Param` when dims is not in 1..=k.
 pub fn pose_basis(model: &Model, dims: usize) -> Result<Vec<f32>> {
     Ok(rows(model, dims)?.iter().flat_map(|r| r[..SCALARS_AT].iter().map(|&v| v as f32)).collect())
 }
 
 /// (m + 1 + dims) x 3 values, row r at 3 r.
+///
+/// # Errors
+/// `Error::Param` when dims is not in 1..=k.
 pub fn scalar_basis(model: &Model, dims: usize) -> Result<Vec<f32>> {
     Ok(rows(model, dims)?
         .iter()

@@ -14,6 +14,9 @@ pub struct Blend {
 
 impl Blend {
     /// `is_run[j]` says whether sample j is a run.
+    ///
+    /// # Errors
+    /// `Error::Param` when b is not in [0, 1] or the samples are not both walks and runs.
     pub fn new(b: f64, is_run: &[bool]) -> Result<Blend> {
         if !(b.is_finite() && (0.0..=1.0).contains(&b)) {
             return Err(Error::param("blend", format!("must be in [0, 1] (got {b})")));

@@ -110,6 +110,10 @@ impl Bvh {
     /// Position channels of non-root joints can only be kept if they are constant over the kept
     /// frames (they are then added to the joint's offset, as BVHLoader adds them); otherwise
     /// this is an error, since `SourceMotion` has no per-frame joint translation.
+    ///
+    /// # Errors
+    /// `Error::Parse` naming the file and line when no frame is left after `skip_frames`,
+    /// or a non-root joint's position channels change.
     pub fn to_source_motion(&self, skip_frames: usize) -> Result<SourceMotion> {
         let n = self.frame_count();
         if skip_frames >= n {
@@ -194,6 +198,9 @@ fn rotation(j: &BvhJoint, values: &[f64]) -> DQuat {
 }
 
 /// Reads a CMU MotionBuilder-friendly BVH: parse, then drop frame 1 (the converter's T-pose).
+///
+/// # Errors
+/// `Error::Parse` naming the file and line, as `parse` and `Bvh::to_source_motion`.
 pub fn read_cmu(text: &str, file: &str) -> Result<SourceMotion> {
     parse(text, file)?.to_source_motion(1)
 }

@@ -78,6 +78,11 @@ pub struct Contacts {
     pub right: Vec<bool>,
 }
 
+/// Per frame, whether each foot is in contact (its ankle or toe low and slow, near its lowest
+/// height around that frame) and the floor height under it.
+///
+/// # Errors
+/// `Error::Data` when the motion has too few frames for a gait cycle.
 pub fn contacts(motion: &Motion) -> Result<Contacts> {
     let n = motion.frames.len();
     if n < 8 {
@@ -157,6 +162,10 @@ pub fn lift_offs(contact: &[bool]) -> Vec<usize> {
 /// repeats, L..r1 followed by r0..L moved on by one cycle (the rigid motion of the root from
 /// r0 to r1) is a left-to-left cycle; it is taken only when no direct one is clean, and its
 /// `Found::wrapped` says so.
+///
+/// # Errors
+/// `Error::Data` when the motion is too short or blank, or holds no clean cycle (the
+/// message gives the heel strikes found and why each candidate failed).
 pub fn extract(motion: &Motion, all: bool) -> Result<Vec<Found>> {
     // Some captures start with blank frames (every channel 0: 07_12 has one, 09_10 four),
     // which would put the floor a metre low; they are not part of the motion.

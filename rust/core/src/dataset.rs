@@ -42,6 +42,10 @@ pub struct Trial {
 
 impl Trial {
     /// Reads the trial's motion (a BVH's converter T-pose already dropped).
+    ///
+    /// # Errors
+    /// `Error::Io` when a file cannot be read, `Error::Parse` when it is malformed, and
+    /// `Error::Data` for an AMC trial without its ASF skeleton.
     pub fn load(&self) -> Result<SourceMotion> {
         let text = read_text(&self.path)?;
         match (&self.format, &self.skeleton) {
@@ -57,6 +61,10 @@ impl Trial {
 
 /// Every trial under `dir`, each once, sorted by subject then trial. A folder without either
 /// index is an error; a missing `asfamc/` is not.
+///
+/// # Errors
+/// `Error::Io` when `dir` or an index cannot be read, `Error::Parse` naming the index
+/// file and line of a malformed row.
 pub fn list(dir: &Path) -> Result<Vec<Trial>> {
     let main_index = dir.join("INDEX.tsv");
     let amc_dir = dir.join("asfamc");

@@ -35,6 +35,11 @@ pub struct Direct {
 }
 
 impl Direct {
+    /// A run over `rules`; `blend` centres proposals between walks and runs.
+    ///
+    /// # Errors
+    /// `Error::Param` when target or threshold is out of range, or the blend names a sample
+    /// the rules do not have.
     pub fn new(
         rules: Rules,
         target: usize,

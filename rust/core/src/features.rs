@@ -44,6 +44,9 @@ pub fn encode(cycle: &Cycle) -> Vec<f32> {
 }
 
 /// The cycle a feature vector stands for. Errors on a wrong length or non-finite values.
+///
+/// # Errors
+/// `Error::Param` ("features") when `x` is not `LEN` values long or holds a non-finite value.
 pub fn decode(x: &[f32]) -> Result<Cycle> {
     if x.len() != LEN {
         return Err(Error::param("features", format!("must hold {LEN} values (got {})", x.len())));

@@ -90,6 +90,10 @@ pub(crate) fn check_positive(name: &str, x: f64) -> Result<()> {
 impl Rules {
     /// Builds the rules from `scores` (m x k row-major, score units) and `sigma` (k values, the
     /// standard deviation of each component's scores), over the first `dims` components.
+    ///
+    /// # Errors
+    /// `Error::Param` naming the argument: fewer than 2 samples, dims outside
+    /// 1..=min(m - 1, k), arrays of the wrong length, a score that is not finite, alpha not > 0, or a sigma not > 0.
     pub fn new(
         scores: &[f64],
         m: usize,
@@ -162,6 +166,9 @@ impl Rules {
     }
 
     /// The rules of a model's samples (its scores and sigma as stored) over `dims` components.
+    ///
+    /// # Errors
+    /// As `Rules::new`.
     pub fn from_model(model: &Model, dims: usize, alpha: f64) -> Result<Rules> {
         Rules::new(
             model.scores(),
@@ -192,6 +199,9 @@ impl Rules {
     }
 
     /// Refuses a score vector of the wrong length or with a NaN.
+    ///
+    /// # Errors
+    /// `Error::Param` when `x` is not `dims` long or holds a NaN.
     pub fn check(&self, x: &[f64]) -> Result<()> {
         if x.len() != self.dims {
             return Err(Error::param(
@@ -206,6 +216,9 @@ impl Rules {
     }
 
     /// Equations 6-9 on one score vector (`dims` values, score units).
+    ///
+    /// # Errors
+    /// As `check`.
     pub fn evaluate(&self, x: &[f64]) -> Result<Evaluation> {
         self.check(x)?;
         let mut u = vec![0.0; self.dims];
@@ -218,6 +231,9 @@ impl Rules {
     }
 
     /// mu_j of equation 8 for every rule, in sample order (for the teaching view).
+    ///
+    /// # Errors
+    /// As `check`.
     pub fn fitness_all(&self, x: &[f64]) -> Result<Vec<f64>> {
         self.check(x)?;
         Ok((0..self.m)

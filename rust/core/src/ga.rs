@@ -136,6 +136,10 @@ pub struct Ga {
 impl Ga {
     /// With `blend`, the first survivors come from the blend sampler (see `direct`) instead of
     /// the samples, so the population starts between walks and runs.
+    ///
+    /// # Errors
+    /// `Error::Param` naming the parameter out of its range (target, threshold, population,
+    /// rho, reach), or `blend` when its factor leaves no first survivor.
     pub fn new(rules: Rules, p: GaParams, blend: Option<Blend>) -> Result<Ga> {
         check_target(p.target)?;
         check_threshold(p.threshold)?;

@@ -8,6 +8,8 @@
 //! `ga` / `direct` / `sampler` (sharing `accepted` and `blend`) -> `reconstruct` (and `basis`, its GPU form)
 //! -> `metrics`.
 
+#![warn(clippy::missing_errors_doc)]
+
 pub mod error;
 pub mod motion;
 pub(crate) mod words;

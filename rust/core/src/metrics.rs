@@ -42,6 +42,10 @@ pub struct Metrics {
     pub loop_jump_deg: f64,
 }
 
+/// The naturalness figures of a feature vector's motion, over two loops of its cycle.
+///
+/// # Errors
+/// As `reconstruct::motion` on `features`.
 pub fn measure(model: &Model, features: &[f32]) -> Result<Metrics> {
     let motion = reconstruct::motion(model, features, 2)?;
     let world: Vec<_> = motion.frames.iter().map(|p| model.skeleton().world(p).0).collect();

@@ -270,6 +270,11 @@ impl Model {
     }
 
     /// Reads a model written by `to_bytes`, checking everything that later code relies on.
+    ///
+    /// # Errors
+    /// `Error::Model` saying what is wrong: not EGM1, a header that runs past the end or is
+    /// not JSON, another layout or skeleton, array shapes or a length that do not match, a
+    /// non-finite value, or a sigma not > 0.
     pub fn from_bytes(bytes: &[u8]) -> Result<Model> {
         let bad = |m: String| Error::Model(m);
         if bytes.len() < 8 || &bytes[..4] != MAGIC {

@@ -43,6 +43,10 @@ impl Pca {
 }
 
 /// Fits the PCA to `samples` (m rows of d values) under per-feature `weights` (d, > 0).
+///
+/// # Errors
+/// `Error::Data` for fewer than 3 samples or a row not as long as the weights,
+/// `Error::Param` when a weight is not finite and > 0.
 pub fn fit(samples: &[Vec<f64>], weights: &[f64]) -> Result<Pca> {
     let m = samples.len();
     if m < 3 {

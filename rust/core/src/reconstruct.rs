@@ -65,6 +65,9 @@ pub fn features(model: &Model, scores: &[f64], base: Base) -> Result<Vec<f32>> {
 
 /// Sample j rebuilt from its first `components` scores and the mean (no higher components):
 /// the reconstruction that dropping components degrades.
+///
+/// # Errors
+/// `Error::Param` when j is not a sample or components is not in 0..=k.
 pub fn sample_from_mean(model: &Model, j: usize, components: usize) -> Result<Vec<f32>> {
     if j >= model.sample_count() {
         return Err(Error::param(
@@ -80,6 +83,10 @@ pub fn sample_from_mean(model: &Model, j: usize, components: usize) -> Result<Ve
 }
 
 /// A feature vector as `cycles` loops (64 frames each) on the model's skeleton, root motion included.
+///
+/// # Errors
+/// `Error::Param` when cycles is not in 1..=1000 or `x` is not a feature vector (see
+/// `features::decode`), `Error::Data` when its cycle's duration is not > 0.
 pub fn motion(model: &Model, x: &[f32], cycles: usize) -> Result<Motion> {
     if !(1..=1000).contains(&cycles) {
         return Err(Error::param("cycles", format!("must be in 1..=1000 (got {cycles})")));
@@ -118,6 +125,9 @@ pub fn to_source(motion: &Motion, source: &str) -> SourceMotion {
 
 /// Mean and worst joint-position error (metres) between two feature vectors, over every joint
 /// and frame of one cycle on the model's skeleton, root motion included.
+///
+/// # Errors
+/// As `motion`.
 pub fn position_error(model: &Model, a: &[f32], b: &[f32]) -> Result<(f64, f64)> {
     let (ma, mb) = (motion(model, a, 1)?, motion(model, b, 1)?);
     let (mut sum, mut worst, mut count) = (0.0, 0.0f64, 0usize);
@@ -137,6 +147,9 @@ pub fn position_error(model: &Model, a: &[f32], b: &[f32]) -> Result<(f64, f64)>
 /// Joint-position error (metres) of every sample rebuilt from its first `components` scores
 /// and the mean, against the sample itself: (mean over samples of each one's mean, worst
 /// joint and frame of any sample).
+///
+/// # Errors
+/// `Error::Param` when components is not in 0..=k.
 pub fn error_from_mean(model: &Model, components: usize) -> Result<(f64, f64)> {
     let (mut sum, mut worst) = (0.0, 0.0f64);
     for j in 0..model.sample_count() {

@@ -31,6 +31,9 @@ pub struct Generator {
 
 impl Generator {
     /// `scores` m x k row-major and `sigma` k (score units), `is_run[j]` the label of sample j.
+    ///
+    /// # Errors
+    /// `Error::Param` naming the first parameter out of its range (see `Params`).
     pub fn new(
         scores: &[f64],
         m: usize,
@@ -77,6 +80,9 @@ impl Generator {
     }
 
     /// A run over a model's scores, sigma and walk/run labels: what the CLI and the facade use.
+    ///
+    /// # Errors
+    /// As `new`.
     pub fn from_model(model: &Model, params: Params) -> Result<Generator> {
         Generator::new(
             model.scores(),
@@ -95,6 +101,9 @@ impl Generator {
     /// Judges about `max_evaluations` candidates (whole GA generations); `Ok(true)` when
     /// finished, an error once the run's evaluation budget is spent short of the target, so
     /// that an unreachable threshold stops with a message instead of running for ever.
+    ///
+    /// # Errors
+    /// `Error::Data` once the evaluation budget is spent short of the target.
     pub fn step(&mut self, max_evaluations: usize) -> Result<bool> {
         let done = match &mut self.inner {
             Inner::Ga(g) => g.step(max_evaluations),
@@ -126,6 +135,9 @@ impl Generator {
     }
 
     /// Runs to the end.
+    ///
+    /// # Errors
+    /// As `step`.
     pub fn run(&mut self) -> Result<()> {
         while !self.step(1 << 16)? {}
         Ok(())

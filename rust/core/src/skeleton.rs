@@ -106,6 +106,9 @@ impl Skeleton {
     }
 
     /// The joint-wise mean of several skeletons with the canonical hierarchy.
+    ///
+    /// # Errors
+    /// `Error::Data` when there are no skeletons.
     pub fn mean(all: &[Skeleton]) -> Result<Skeleton> {
         let first = all.first().ok_or_else(|| Error::Data("no skeletons to average".into()))?;
         let n = all.len() as f64;
@@ -131,6 +134,10 @@ impl Skeleton {
 /// `motion::CMU_UNITS_TO_METRES`). Joints outside the canonical set are dropped; a dropped
 /// joint between two kept ones (LHipJoint, RHipJoint) is folded into the child's offset, which
 /// is exact only while it does not rotate, so a frame where it does is an error.
+///
+/// # Errors
+/// `Error::Data` naming the source when a canonical joint is missing or out of the
+/// canonical hierarchy, or a folded joint rotates.
 pub fn retarget(src: &SourceMotion, metres_per_unit: f64) -> Result<Motion> {
     let index: Vec<usize> = JOINTS
         .iter()

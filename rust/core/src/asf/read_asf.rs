@@ -40,6 +40,10 @@ fn sections<'a>(text: &'a str, file: &str) -> Result<Vec<Section<'a>>> {
 /// Parses an ASF file. Angles are converted to radians; lengths are kept in CMU's ASF units
 /// (inches * 0.45), i.e. scaled by 0.45 / `:units length` so that a file with another length
 /// scale reads in the same units as the CMU BVH conversion.
+///
+/// # Errors
+/// `Error::Parse` naming the file and line: an empty file, a line outside a section, a
+/// missing or repeated `:root`, `:bonedata` or `:hierarchy`, or a malformed field in one.
 pub fn parse_asf(text: &str, file: &str) -> Result<Asf> {
     let sections = sections(text, file)?;
     // Where a missing section is reported: the end of the file.

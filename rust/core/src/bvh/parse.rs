@@ -7,6 +7,10 @@ use crate::words::{self, NumberedLines, Words};
 use glam::DVec3;
 
 /// Parses a single-root BVH file. `file` names it in messages (`file:line: what was expected`).
+///
+/// # Errors
+/// `Error::Parse` naming the file and line of the first thing that is not BVH: a missing
+/// keyword, a brace, a number, a channel, a second root, a frame count or a short frame line.
 pub fn parse(text: &str, file: &str) -> Result<Bvh> {
     let mut words = Words::new(text);
     let mut joints: Vec<BvhJoint> = Vec::new();

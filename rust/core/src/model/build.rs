@@ -37,6 +37,10 @@ pub struct Built {
 
 /// The cycles of every trial under `dir` (one per trial, or all with `all_cycles`). A file that
 /// cannot be read is an error; a trial without a clean cycle is left out with the reason.
+///
+/// # Errors
+/// What `dataset::list`, `Trial::load` and `skeleton::retarget` return for a file that
+/// cannot be read or retargeted.
 pub fn collect(
     dir: &Path,
     all_cycles: bool,
@@ -66,6 +70,10 @@ pub fn collect(
     Ok((trials, cycles, left_out))
 }
 
+/// The model of every trial under `dir`, with the trials read and those left out.
+///
+/// # Errors
+/// As `collect`, then `fit`.
 pub fn build(dir: &Path, all_cycles: bool) -> Result<Built> {
     let (trials, cycles, left_out) = collect(dir, all_cycles)?;
     let model = fit(&cycles)?;
@@ -73,6 +81,10 @@ pub fn build(dir: &Path, all_cycles: bool) -> Result<Built> {
 }
 
 /// The model of these cycles, with the standard weights.
+///
+/// # Errors
+/// `Error::Data` when there are too few cycles for the PCA (3) or their skeletons cannot
+/// be averaged.
 pub fn fit(cycles: &[SampleCycle]) -> Result<Model> {
     let skeletons: Vec<Skeleton> = cycles.iter().map(|c| c.skeleton.clone()).collect();
     let skeleton = Skeleton::mean(&skeletons)?;

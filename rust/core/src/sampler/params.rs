@@ -97,6 +97,9 @@ impl Default for Params {
 
 impl Params {
     /// Parses the JSON form, naming the offending field.
+    ///
+    /// # Errors
+    /// `Error::Param` ("params") naming the unknown field or the bad value.
     pub fn from_json(json: &str) -> Result<Params> {
         serde_json::from_str(json).map_err(|e| Error::param("params", format!("{e}")))
     }
