@@ -28,12 +28,20 @@ function freePort() {
   });
 }
 
-/** Starts vite (dev) for the repo; resolves to { url, stop }. */
+/** Starts vite (dev) for the demo page (bench/crowd-demo); resolves to { url, stop }. */
 export async function startVite() {
   const port = await freePort();
   const child = spawn(
     'node_modules/.bin/vite',
-    ['--port', String(port), '--strictPort', '--logLevel', 'warn'],
+    [
+      '--config',
+      'bench/crowd-demo/vite.config.mjs',
+      '--port',
+      String(port),
+      '--strictPort',
+      '--logLevel',
+      'warn',
+    ],
     { stdio: ['ignore', 'inherit', 'inherit'] },
   );
   const url = `http://127.0.0.1:${port}/`;
@@ -66,7 +74,7 @@ export async function launch(viewport = { width: 960, height: 600 }) {
 
 /** Opens the demo page with manual frame stepping and waits until the crowd exists. */
 export async function openDemo(page, base, query) {
-  await page.goto(`${base}crowd-demo.html?manual=1&${query}`, {
+  await page.goto(`${base}?manual=1&${query}`, {
     waitUntil: 'domcontentloaded',
     timeout: 120000,
   });

@@ -2,7 +2,7 @@
 import { describe, expect, it } from 'vitest';
 import { buildMannequin, INFLUENCES } from '../../web/src/crowd/mannequin';
 import { parseSkeleton, JOINT_COUNT } from '../../web/src/crowd/skeleton';
-import { syntheticModel } from '../../web/src/crowd/synthetic';
+import { syntheticModel } from './helpers/synthetic-model';
 
 const skeleton = parseSkeleton(syntheticModel().skeletonJson());
 const body = buildMannequin(skeleton);

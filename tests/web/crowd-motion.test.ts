@@ -5,7 +5,7 @@ import { buildCharacters, checkIndividuals, gaitScalars } from '../../web/src/cr
 import { CAPSULE, pickCharacter, rayCapsule } from '../../web/src/crowd/picking';
 import { MAX_SPEED, MIN_SPEED, rootPlace, SPACING, YAW_OFFSET } from '../../web/src/crowd/plaza';
 import { bonesFragment } from '../../web/src/crowd/shaders';
-import { syntheticModel } from '../../web/src/crowd/synthetic';
+import { syntheticModel } from './helpers/synthetic-model';
 
 const model = syntheticModel();
 const dims = 6;

@@ -13,7 +13,7 @@ import {
   texelGrid,
 } from '../../web/src/crowd/packing';
 import { buildCharacters, gaitScalars } from '../../web/src/crowd/characters';
-import { syntheticModel } from '../../web/src/crowd/synthetic';
+import { syntheticModel } from './helpers/synthetic-model';
 
 describe('basis texture', () => {
   const rows = 5;

@@ -1,5 +1,6 @@
 // The page's worker runner: a worker that keeps crashing is not respawned for ever.
-import { afterEach, beforeEach, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
+import type { RunStatus } from '../../web/src/progressbar';
 import { MAX_RESTARTS, Runner } from '../../web/src/runner';
 
 /** A stand-in Worker that fails like a worker script that cannot load: onerror after init. */
@@ -36,17 +37,21 @@ class ReadyThenCrashWorker extends CrashingWorker {
   }
 }
 
-const element = () => ({ hidden: false, value: 0, textContent: '', addEventListener() {} });
+/** A RunStatus that records what it was told, in order. */
+function recorder(): { seen: string[]; make: () => RunStatus } {
+  const seen: string[] = [];
+  return {
+    seen,
+    make: () => ({
+      started: () => seen.push('started'),
+      progress: () => seen.push('progress'),
+      ended: () => seen.push('ended'),
+    }),
+  };
+}
 const settle = () => new Promise((r) => setTimeout(r, 20));
 
 describe('Runner', () => {
-  beforeEach(() => {
-    (globalThis as Record<string, unknown>).document = { getElementById: () => element() };
-  });
-  afterEach(() => {
-    delete (globalThis as Record<string, unknown>).document;
-  });
-
   it('stops restarting a worker that crashes before it is ready, and says so', async () => {
     let made = 0;
     const errors: string[] = [];
@@ -64,6 +69,7 @@ describe('Runner', () => {
           errors.push(m);
         },
       },
+      recorder().make,
     );
     runner.whenReady().catch(() => {});
     await settle();
@@ -76,8 +82,9 @@ describe('Runner', () => {
     expect(runner.running).toBe(false);
   });
 
-  it('keeps restarting a worker that was ready between crashes', async () => {
+  it('keeps restarting a worker that was ready between crashes, ending each run it showed', async () => {
     let made = 0;
+    const status = recorder();
     const runner = new Runner(
       () => {
         made++;
@@ -90,6 +97,7 @@ describe('Runner', () => {
         onCancelled() {},
         onError() {},
       },
+      status.make,
     );
     await runner.whenReady();
     for (let i = 0; i < MAX_RESTARTS + 2; i++) {
@@ -97,5 +105,10 @@ describe('Runner', () => {
       await settle();
     }
     expect(made).toBe(MAX_RESTARTS + 3);
+    expect(status.seen).toEqual(
+      Array(MAX_RESTARTS + 2)
+        .fill(['started', 'ended'])
+        .flat(),
+    );
   });
 });

@@ -10,6 +10,7 @@ import { crossCheck, generatorParams, parseQuery, toQuery, type Params } from '.
 import { createPicking } from './pickui';
 import type { Result } from './protocol';
 import { showQuality } from './qualityview';
+import { createProgressBar } from './progressbar';
 import { Runner } from './runner';
 import { createSetsView } from './setsview';
 import { setupTabs } from './tabs';
@@ -128,6 +129,7 @@ async function start() {
       onError: (msg) => notify(`generation failed: ${msg}. The last good crowd stays.`, 'error'),
       onCancelled: () => {},
     },
+    createProgressBar,
   );
 
   const generation = { started: 0, done: 0 };

@@ -1,7 +1,9 @@
 //! The page's side of the generation worker: starts a run per parameter change (cancelling the
-//! one before), shows its progress bar and cancel button, and hands back only complete results,
-//! so a failed or cancelled run leaves the last good crowd in place.
+//! one before), restarts a worker that crashed (but not for ever), tells its RunStatus (the
+//! progress bar, progressbar.ts) how the run goes, and hands back only complete results, so a
+//! failed or cancelled run leaves the last good crowd in place.
 
+import type { RunStatus } from './progressbar';
 import type { FromWorker, Progress, Result } from './protocol';
 
 export interface RunnerHooks {
@@ -21,9 +23,7 @@ export class Runner {
   private stopped = false;
   private active = 0;
   private readonly ready: Promise<{ componentCount: number; sampleCount: number }>;
-  private readonly status = document.getElementById('status') as HTMLElement;
-  private readonly bar = document.getElementById('progress') as HTMLProgressElement;
-  private readonly text = document.getElementById('status-text') as HTMLElement;
+  private readonly status: RunStatus;
 
   private worker!: Worker;
 
@@ -31,7 +31,10 @@ export class Runner {
     private readonly makeWorker: () => Worker,
     private readonly modelBytes: Uint8Array,
     private readonly hooks: RunnerHooks,
+    /** Builds what shows the run, given the cancel action (the page: createProgressBar). */
+    makeStatus: (cancel: () => void) => RunStatus,
   ) {
+    this.status = makeStatus(() => this.cancel());
     let resolveReady: (v: { componentCount: number; sampleCount: number }) => void = () => {};
     let rejectReady: (e: Error) => void = () => {};
     this.ready = new Promise((res, rej) => {
@@ -39,9 +42,6 @@ export class Runner {
       rejectReady = rej;
     });
     this.start(resolveReady, rejectReady);
-    (document.getElementById('cancel') as HTMLButtonElement).addEventListener('click', () =>
-      this.cancel(),
-    );
   }
 
   /** A fresh worker with its own copy of the model; messages sent meanwhile wait in its queue. */
@@ -110,9 +110,7 @@ export class Runner {
       return id;
     }
     this.active = id;
-    this.bar.value = 0;
-    this.text.textContent = 'generating…';
-    this.status.hidden = false;
+    this.status.started();
     this.worker.postMessage({ type: 'run', id, params, qualitySample });
     return id;
   }
@@ -122,18 +120,17 @@ export class Runner {
     this.worker.postMessage({ type: 'cancel', id: this.active });
     this.hooks.onCancelled(this.active);
     this.active = 0;
-    this.status.hidden = true;
+    this.status.ended();
   }
 
   private handle(m: FromWorker) {
     if (!('id' in m) || m.id !== this.active) return; // a run that was replaced or cancelled
     if (m.type === 'progress') {
-      this.bar.value = m.target > 0 ? m.accepted / m.target : 0;
-      this.text.textContent = `generating: ${m.accepted} of ${m.target} accepted, generation ${m.generations}`;
+      this.status.progress(m);
       this.hooks.onProgress(m);
     } else if (m.type === 'done') {
       this.active = 0;
-      this.status.hidden = true;
+      this.status.ended();
       this.hooks.onResult(m);
     } else if (m.type === 'error') {
       this.fail(m.message, m.id);
@@ -144,7 +141,7 @@ export class Runner {
 
   private fail(message: string, id: number | null) {
     this.active = 0;
-    this.status.hidden = true;
+    this.status.ended();
     this.hooks.onError(message, id);
   }
 }

@@ -104,10 +104,3 @@ export function parseSkeleton(json: string): Skeleton {
   });
   return { names, parents, offsets, endSites, rest };
 }
-
-/** Children of each joint, in joint order. */
-export function childrenOf(s: Skeleton): number[][] {
-  const out: number[][] = s.names.map(() => []);
-  for (let j = 1; j < s.parents.length; j++) out[s.parents[j]].push(j);
-  return out;
-}

@@ -3,12 +3,17 @@
 //! plaza. Only for measuring what the GPU path saves; the app does not use it.
 
 import * as THREE from 'three';
-import { buildCharacters, checkIndividuals, gaitScalars, type CharacterSet } from './characters';
-import type { CrowdModel } from './index';
-import { buildMannequin } from './mannequin';
-import { FLOATS_PER_FRAME, FRAMES, MAX_DIMS } from './packing';
-import { phaseAt, rootPlace } from './plaza';
-import { parseSkeleton, JOINT_COUNT } from './skeleton';
+import {
+  buildCharacters,
+  checkIndividuals,
+  gaitScalars,
+  type CharacterSet,
+} from '../../web/src/crowd/characters';
+import type { CrowdModel } from '../../web/src/crowd/index';
+import { buildMannequin } from '../../web/src/crowd/mannequin';
+import { FLOATS_PER_FRAME, FRAMES, MAX_DIMS } from '../../web/src/crowd/packing';
+import { phaseAt, rootPlace } from '../../web/src/crowd/plaza';
+import { parseSkeleton, JOINT_COUNT } from '../../web/src/crowd/skeleton';
 
 export interface BaselineCrowd {
   setIndividuals(scores: Float64Array, sample: Int32Array, y: Float64Array, dims: number): void;

@@ -1,4 +1,4 @@
-//! The crowd demo page (web/crowd-demo.html): the crowd alone, on the synthetic stand-in or the
+//! The crowd demo page (bench/crowd-demo/index.html): the crowd alone, on the synthetic stand-in or the
 //! real model, with an orbit camera, click to pick and follow. URL: ?n=500&model=synthetic|real
 //! &color=variety|y&dims=N&distinct=1 (one individual per character) &mode=baseline (one SkinnedMesh
 //! per character, posed on the CPU). Also the page the crowd benchmark drives (window.crowdDemo).
@@ -6,13 +6,11 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { createBaselineCrowd } from './baseline';
-import { createCrowd, type Crowd, type CrowdModel } from './index';
-import { createFollower } from './follow';
-import { syntheticModel } from './synthetic';
+import { createCrowd, type Crowd, type CrowdModel } from '../../web/src/crowd/index';
+import { createFollower } from '../../web/src/crowd/follow';
+import { syntheticModel } from '../../tests/web/helpers/synthetic-model';
 
-async function loadModel(
-  kind: string,
-): Promise<{
+async function loadModel(kind: string): Promise<{
   model: CrowdModel;
   individuals: (
     n: number,
@@ -22,9 +20,9 @@ async function loadModel(
 }> {
   if (kind === 'real') {
     // Loaded only for model=real, so the synthetic page works without web/pkg being current.
-    const wasm = await import('../../pkg/eigengait_wasm.js');
+    const wasm = await import('../../web/pkg/eigengait_wasm.js');
     await wasm.default({
-      module_or_path: (await import('../../pkg/eigengait_wasm_bg.wasm?url')).default,
+      module_or_path: (await import('../../web/pkg/eigengait_wasm_bg.wasm?url')).default,
     });
     const bytes = new Uint8Array(await (await fetch('models/gait.egm')).arrayBuffer());
     const model = new wasm.GaitModel(bytes);

@@ -1,12 +1,13 @@
 //! A stand-in for GaitModel with the exact layouts of docs/CONTRACTS.md: a sine-wave walk on a
 //! CMU-sized skeleton, linear in a few parameters (stride, knee lift, arm swing, stride length,
-//! cycle duration, bounce) that play the part of principal components. For the demo page, tests
-//! and the benchmark when the real model is not wanted; it is not data.
+//! cycle duration, bounce) that play the part of principal components. For the tests and
+//! for the crowd benchmark's demo page (bench/crowd-demo) when the real model is not wanted; it is
+//! not data.
 
-import type { CrowdModel } from './index';
-import { FLOATS_PER_FRAME, FRAMES } from './packing';
-import { JOINT as J } from './skeleton';
-import { seededRandom } from './variety';
+import type { CrowdModel } from '../../../web/src/crowd/index';
+import { FLOATS_PER_FRAME, FRAMES } from '../../../web/src/crowd/packing';
+import { JOINT as J } from '../../../web/src/crowd/skeleton';
+import { seededRandom } from '../../../web/src/crowd/variety';
 
 // Offsets of CMU subject 07's skeleton in ASF units, converted to metres below (the CMU FAQ factor).
 const UNIT = ((1 / 0.45) * 2.54) / 100;
