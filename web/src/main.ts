@@ -4,13 +4,13 @@
 import { fetchModel, loadModel, BootError } from './boot';
 import { tablesFromSummary } from './tables';
 import { EXPORT_CYCLES } from './export';
-import { modeOf } from './generation';
 import { errorText, notify, showFatal } from './errors';
 import { createPanel } from './panel';
 import { crossCheck, generatorParams, parseQuery, toQuery, type Params } from './params';
 import { createPicking } from './pickui';
 import type { Result } from './protocol';
 import { showQuality } from './qualityview';
+import { createProgressBar } from './progressbar';
 import { Runner } from './runner';
 import { createSetsView } from './setsview';
 import { setupTabs } from './tabs';
@@ -78,7 +78,7 @@ async function start() {
   let resultParams: Params = params;
   const view = createView(stage, model, (i) => picking.pick(i));
   const sets = createSetsView(document.getElementById('tab-set') as HTMLElement, (m) =>
-    model.bvh(Float64Array.from(m.scores), m.sample, modeOf(m.sample), EXPORT_CYCLES),
+    model.bvh(Float64Array.from(m.scores), m.sample, 'winner', EXPORT_CYCLES),
   );
   const picking = createPicking({
     model,
@@ -129,6 +129,7 @@ async function start() {
       onError: (msg) => notify(`generation failed: ${msg}. The last good crowd stays.`, 'error'),
       onCancelled: () => {},
     },
+    createProgressBar,
   );
 
   const generation = { started: 0, done: 0 };
