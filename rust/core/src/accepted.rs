@@ -60,12 +60,25 @@ impl Hasher for PassHasher {
     }
 }
 
+/// A well-mixed 64-bit key of a vector's bits: four independent lanes (dimension i feeds lane
+/// i % 4) folded at the end, so the chain of dependent multiplies is a quarter as long.
 fn key(x: &[f64]) -> u64 {
-    let mut h = 0x9E37_79B9_7F4A_7C15u64;
-    for v in x {
-        h = (h ^ v.to_bits()).wrapping_mul(0xFF51_AFD7_ED55_8CCD).rotate_left(29);
+    const MUL: u64 = 0xFF51_AFD7_ED55_8CCD;
+    let mut h = [
+        0x9E37_79B9_7F4A_7C15u64,
+        0xC2B2_AE3D_27D4_EB4F,
+        0x1656_67B1_9E37_79F9,
+        0x27D4_EB2F_1656_67C5,
+    ];
+    for (i, v) in x.iter().enumerate() {
+        let l = &mut h[i % 4];
+        *l = (*l ^ v.to_bits()).wrapping_mul(MUL).rotate_left(29);
     }
-    h
+    let mut k = x.len() as u64;
+    for l in h {
+        k = (k ^ l).wrapping_mul(MUL).rotate_left(29);
+    }
+    k ^ (k >> 32)
 }
 
 /// Accepted individuals, distinct bit for bit, in the order they were accepted.
@@ -87,6 +100,17 @@ pub struct Accepted {
 impl Accepted {
     pub fn new(dims: usize) -> Accepted {
         Accepted { dims, ..Default::default() }
+    }
+    /// Room for `n` individuals up front: no copying as the set grows, no rehashing.
+    pub fn with_capacity(dims: usize, n: usize) -> Accepted {
+        Accepted {
+            dims,
+            scores: Vec::with_capacity(n * dims),
+            y: Vec::with_capacity(n),
+            sample: Vec::with_capacity(n),
+            seen: HashMap::with_capacity_and_hasher(n, Default::default()),
+            ..Default::default()
+        }
     }
     pub fn len(&self) -> usize {
         self.y.len()
@@ -120,24 +144,30 @@ impl Accepted {
         let at = self.banned_keys.partition_point(|&b| b < k);
         self.banned_keys.insert(at, k);
     }
-    fn known(&self, x: &[f64], k: u64) -> bool {
-        let same = |i: u32| self.row(i as usize) == x;
-        (self.banned_keys.binary_search(&k).is_ok()
-            && self.banned.chunks_exact(self.dims).any(|b| b == x))
-            || self.seen.get(&k).is_some_and(|&i| same(i))
-            || self.spill.iter().any(|&i| same(i))
-    }
-    /// Adds `x` if it is new; returns whether it was added.
+    /// Adds `x` if it is new; returns whether it was added. One probe of the key table: a
+    /// vector whose key is taken by another (practically never) goes to the spill list.
     pub fn insert(&mut self, x: &[f64], e: Evaluation) -> bool {
         let k = key(x);
-        if self.known(x, k) {
+        let dims = self.dims;
+        let scores = &self.scores;
+        let same = |i: u32| &scores[i as usize * dims..(i as usize + 1) * dims] == x;
+        if (self.banned_keys.binary_search(&k).is_ok()
+            && self.banned.chunks_exact(dims).any(|b| b == x))
+            || self.spill.iter().any(|&i| same(i))
+        {
             return false;
         }
         let i = self.len() as u32;
-        if let std::collections::hash_map::Entry::Vacant(slot) = self.seen.entry(k) {
-            slot.insert(i);
-        } else {
-            self.spill.push(i);
+        match self.seen.entry(k) {
+            std::collections::hash_map::Entry::Occupied(o) => {
+                if same(*o.get()) {
+                    return false;
+                }
+                self.spill.push(i);
+            }
+            std::collections::hash_map::Entry::Vacant(slot) => {
+                slot.insert(i);
+            }
         }
         self.push(x, e);
         true

@@ -13,25 +13,43 @@
 //! 1 it is the direct sampler restricted to walks or runs; in between, acceptance falls as the
 //! box centre leaves every sample's support (measured in docs/figures-ga.md). Blended
 //! proposals skip the 1 / c correction: their centres are a continuum, not m boxes.
+//!
+//! Proposals come in chunks of 1024, chunk c drawn from its own ChaCha8 stream c + 1 of the
+//! seed (see `streams`), so chunks can be proposed on any number of threads and are merged in
+//! order: the same set for the same seed whatever the thread count.
 
 use crate::accepted::{check_target, check_threshold, index, Accepted};
 use crate::blend::Blend;
 use crate::fuzzy::{Evaluation, Rules};
+use crate::streams::{chunk_rng, Workers};
 use crate::{Error, Result};
-use rand::{Rng, SeedableRng};
+use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 
-/// One run of the direct (or blend) sampler, advanced in batches of proposals.
+/// Proposals per chunk: each chunk draws from its own stream (see `streams`).
+const CHUNK: usize = 1024;
+
+/// One run of the direct (or blend) sampler, advanced in chunks of proposals.
 pub struct Direct {
     rules: Rules,
     target: usize,
+    seed: u64,
     threshold: f64,
     blend: Option<Blend>,
     /// Box half-widths (1 - t) alpha sigma_i, shrunk slightly (score units).
     half: Vec<f64>,
-    rng: ChaCha8Rng,
+    /// Chunks proposed so far.
+    chunks: usize,
+    workers: Workers,
     pub accepted: Accepted,
     pub evaluations: usize,
+}
+
+/// A chunk's kept proposals: rows of `dims` with their evaluations and their proposal numbers
+/// inside the chunk (so that a run stopping at its target counts the proposals before it).
+struct Kept {
+    x: Vec<f64>,
+    judged: Vec<(usize, Evaluation)>,
 }
 
 impl Direct {
@@ -58,56 +76,102 @@ impl Direct {
             }
         }
         let half = rules.width().iter().map(|w| (1.0 - threshold) * w * (1.0 - 1e-12)).collect();
-        let mut accepted = Accepted::new(rules.dims());
+        let mut accepted = Accepted::with_capacity(rules.dims(), target);
         for j in 0..rules.sample_count() {
             accepted.ban(rules.centre(j));
         }
-        let rng = ChaCha8Rng::seed_from_u64(seed);
-        Ok(Direct { rules, target, threshold, blend, half, rng, accepted, evaluations: 0 })
+        Ok(Direct {
+            rules,
+            target,
+            seed,
+            threshold,
+            blend,
+            half,
+            chunks: 0,
+            workers: Workers::default(),
+            accepted,
+            evaluations: 0,
+        })
     }
 
     pub fn rules(&self) -> &Rules {
         &self.rules
     }
+    /// The rules, to choose their search kernel (results do not change).
+    pub fn rules_mut(&mut self) -> &mut Rules {
+        &mut self.rules
+    }
+    /// Runs the chunks on `workers` (results do not change).
+    pub fn set_workers(&mut self, workers: Workers) {
+        self.workers = workers;
+    }
     pub fn done(&self) -> bool {
         self.accepted.len() >= self.target
     }
 
-    /// Judges up to `max_evaluations` proposals (at least one); returns whether the run is finished.
+    /// Judges whole chunks of proposals until at least `max_evaluations` were judged in this
+    /// call or the target is reached; returns whether the run is finished. With several
+    /// threads, that many chunks are proposed at once and merged in order.
     pub fn step(&mut self, max_evaluations: usize) -> bool {
-        let dims = self.rules.dims();
-        let (mut x, mut centre, mut u) = (vec![0.0; dims], vec![0.0; dims], vec![0.0; dims]);
-        for _ in 0..max_evaluations.max(1) {
-            if self.done() {
-                break;
-            }
-            self.propose_centre(&mut centre);
-            for i in 0..dims {
-                x[i] = centre[i] + self.rng.gen_range(-self.half[i]..=self.half[i]);
-            }
-            self.evaluations += 1;
-            // The tolerance matches the shrink above: every box that could hold x counts.
-            let (c, nearest) = self.rules.boxes_holding(&x, &mut u, 1.0 - self.threshold);
-            if self.blend.is_none() && c > 1 && index(&mut self.rng, c) != 0 {
-                continue;
-            }
-            if let Some((d, j)) = nearest.filter(|&(d, _)| 1.0 - d >= self.threshold) {
-                self.accepted.insert(&x, Evaluation { y: 1.0 - d, sample: Some(j) });
+        let start = self.evaluations;
+        while !self.done()
+            && (self.evaluations == start || self.evaluations - start < max_evaluations)
+        {
+            let first = self.chunks;
+            let batch = self.workers.threads();
+            let kept = self.workers.map(batch, |c| self.propose(first + c));
+            self.chunks += batch;
+            let dims = self.rules.dims();
+            for k in &kept {
+                let before = self.evaluations;
+                for (x, &(p, e)) in k.x.chunks_exact(dims).zip(&k.judged) {
+                    self.accepted.insert(x, e);
+                    if self.done() {
+                        self.evaluations = before + p + 1;
+                        return true;
+                    }
+                }
+                self.evaluations = before + CHUNK;
             }
         }
         self.done()
     }
 
+    /// Chunk `c`'s CHUNK proposals, from stream c + 1: the ones kept (Y >= threshold, and for
+    /// a point in several boxes, the 1 / count draw won).
+    fn propose(&self, c: usize) -> Kept {
+        let dims = self.rules.dims();
+        let mut rng = chunk_rng(self.seed, c as u64 + 1);
+        let (mut x, mut centre, mut u) = (vec![0.0; dims], vec![0.0; dims], vec![0.0; dims]);
+        let mut kept = Kept { x: Vec::new(), judged: Vec::new() };
+        for p in 0..CHUNK {
+            self.propose_centre(&mut rng, &mut centre);
+            for i in 0..dims {
+                x[i] = centre[i] + rng.gen_range(-self.half[i]..=self.half[i]);
+            }
+            // The tolerance matches the shrink above: every box that could hold x counts.
+            let (count, nearest) = self.rules.boxes_holding(&x, &mut u, 1.0 - self.threshold);
+            if self.blend.is_none() && count > 1 && index(&mut rng, count) != 0 {
+                continue;
+            }
+            if let Some((d, j)) = nearest.filter(|&(d, _)| 1.0 - d >= self.threshold) {
+                kept.x.extend_from_slice(&x);
+                kept.judged.push((p, Evaluation { y: 1.0 - d, sample: Some(j) }));
+            }
+        }
+        kept
+    }
+
     /// Writes the next box centre into `centre`.
-    fn propose_centre(&mut self, centre: &mut [f64]) {
+    fn propose_centre(&self, rng: &mut ChaCha8Rng, centre: &mut [f64]) {
         match &self.blend {
             None => {
-                let j = index(&mut self.rng, self.rules.sample_count());
+                let j = index(rng, self.rules.sample_count());
                 centre.copy_from_slice(self.rules.centre(j));
             }
             Some(bl) => {
-                let w = bl.walks[index(&mut self.rng, bl.walks.len())];
-                let r = bl.runs[index(&mut self.rng, bl.runs.len())];
+                let w = bl.walks[index(rng, bl.walks.len())];
+                let r = bl.runs[index(rng, bl.runs.len())];
                 let (aw, ar) = (self.rules.centre(w), self.rules.centre(r));
                 for i in 0..centre.len() {
                     centre[i] = (1.0 - bl.b) * aw[i] + bl.b * ar[i];

@@ -34,16 +34,22 @@
 //! * Distinct means not bit-for-bit equal to an accepted individual or to a sample.
 //!
 //! Random numbers: ChaCha8 from the seed; every draw uses u32 or f64 so that the 32-bit
-//! WebAssembly build and the 64-bit native build make the same draws.
+//! WebAssembly build and the 64-bit native build make the same draws. The run's own stream
+//! (ChaCha stream 0) pairs the parents and tops the population up; each chunk of 128 children
+//! of a generation is drawn, crossed, mutated and judged from its own stream (`ga/breed.rs`),
+//! so the chunks can run on any number of threads and are merged in order: the same set for
+//! the same seed whatever the thread count, natively and in WebAssembly.
 
 use crate::accepted::{index, shuffle};
 use crate::blend::Blend;
 use crate::direct::Direct;
 use crate::fuzzy::Rules;
+use crate::streams::Workers;
 use crate::{Error, Result};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
+mod breed;
 mod report;
 pub use crate::accepted::{check_target, check_threshold, Accepted, MAX_TARGET};
 pub use report::{closeness, Closeness, Report, ALL_PAIRS_UP_TO, PAIR_SAMPLE};
@@ -127,6 +133,8 @@ pub struct Ga {
     pop: Vec<f64>,
     pop_sample: Vec<usize>,
     pub accepted: Accepted,
+    /// Where the chunks of a generation are bred and judged (see `streams`).
+    workers: Workers,
     pub generations: usize,
     pub evaluations: usize,
     /// Survivors among generation 0's uniform draws (the literal reading's success count).
@@ -156,7 +164,7 @@ impl Ga {
             return Err(Error::param("reach", format!("must be in (0, 1] (got {})", p.reach)));
         }
         let (lo, hi) = initial_range(&rules);
-        let mut accepted = Accepted::new(rules.dims());
+        let mut accepted = Accepted::with_capacity(rules.dims(), p.target);
         for j in 0..rules.sample_count() {
             accepted.ban(rules.centre(j));
         }
@@ -183,6 +191,7 @@ impl Ga {
             pop,
             pop_sample,
             accepted,
+            workers: Workers::default(),
             generations: 0,
             evaluations,
             initial_survivors: 0,
@@ -191,6 +200,14 @@ impl Ga {
 
     pub fn rules(&self) -> &Rules {
         &self.rules
+    }
+    /// The rules, to choose their search kernel (results do not change).
+    pub fn rules_mut(&mut self) -> &mut Rules {
+        &mut self.rules
+    }
+    /// Runs the chunks of each generation on `workers` (results do not change).
+    pub fn set_workers(&mut self, workers: Workers) {
+        self.workers = workers;
     }
     pub fn done(&self) -> bool {
         self.accepted.len() >= self.p.target
@@ -211,33 +228,37 @@ impl Ga {
     fn generation(&mut self) {
         let dims = self.rules.dims();
         let n = self.p.population;
-        let mut u = vec![0.0; dims];
-        let mut children = Vec::with_capacity(n * dims);
-        let mut hints = Vec::with_capacity(n);
         // Generation 0, or a later one when no draw of generation 0 survived (grouped draws
         // at a high threshold): there are no parents yet.
         let initial = self.pop_sample.is_empty();
-        if initial {
-            self.draw_initial(n, &mut children, &mut hints);
-        } else {
-            self.breed(n, &mut children, &mut hints);
-        }
-        let mut next = Vec::with_capacity(n * dims);
-        let mut next_sample = Vec::with_capacity(n);
-        for (c, &h) in children.chunks_exact(dims).zip(&hints) {
-            if self.done() {
-                break;
-            }
-            self.evaluations += 1;
-            let Some(e) = self.rules.judge(c, &mut u, &[h], self.p.threshold) else {
-                continue;
-            };
-            if self.accepted.insert(c, e) {
-                if initial {
-                    self.initial_survivors += 1;
+        let pairs = if initial { vec![] } else { self.pairs(n) };
+        let brood = breed::Brood {
+            rules: &self.rules,
+            p: &self.p,
+            lo: &self.lo,
+            hi: &self.hi,
+            pop: &self.pop,
+            pop_sample: &self.pop_sample,
+            pairs: &pairs,
+            generation: self.generations,
+            n,
+        };
+        let chunks = self.workers.map(n.div_ceil(breed::CHUNK), |k| brood.chunk(k, initial));
+        let (mut next, mut next_sample) = (Vec::with_capacity(n * dims), Vec::with_capacity(n));
+        'merge: for chunk in &chunks {
+            for (c, judged) in chunk.children.chunks_exact(dims).zip(&chunk.judged) {
+                if self.done() {
+                    break 'merge;
                 }
-                next.extend_from_slice(c);
-                next_sample.push(e.sample.unwrap_or(0));
+                self.evaluations += 1;
+                let Some(e) = *judged else { continue };
+                if self.accepted.insert(c, e) {
+                    if initial {
+                        self.initial_survivors += 1;
+                    }
+                    next.extend_from_slice(c);
+                    next_sample.push(e.sample.unwrap_or(0));
+                }
             }
         }
         if initial && self.p.init == Init::Samples {
@@ -258,63 +279,22 @@ impl Ga {
         self.generations += 1;
     }
 
-    /// Generation 0: N draws per eq. 12, literal or grouped by rule (see [`Init`]).
-    fn draw_initial(&mut self, n: usize, children: &mut Vec<f64>, hints: &mut Vec<usize>) {
-        let dims = self.rules.dims();
-        for _ in 0..n {
-            match self.p.init {
-                Init::Samples => {
-                    for i in 0..dims {
-                        children.push(self.rng.gen_range(self.lo[i]..=self.hi[i]));
-                    }
-                    hints.push(usize::MAX);
-                }
-                Init::Grouped => {
-                    let j = index(&mut self.rng, self.rules.sample_count());
-                    let (a, w, r) = (self.rules.centre(j), self.rules.width(), self.p.reach);
-                    for i in 0..dims {
-                        let (lo, hi) =
-                            ((a[i] - r * w[i]).max(self.lo[i]), (a[i] + r * w[i]).min(self.hi[i]));
-                        children.push(self.rng.gen_range(lo..=hi));
-                    }
-                    hints.push(j);
-                }
-            }
-        }
-    }
-
-    /// N children from shuffled pairs of the population, one-point crossover, then mutation.
-    fn breed(&mut self, n: usize, children: &mut Vec<f64>, hints: &mut Vec<usize>) {
-        let dims = self.rules.dims();
+    /// The parent pairs of the next N children, from the run's own stream: the population
+    /// shuffled and taken two by two, reshuffled when it runs out.
+    fn pairs(&mut self, n: usize) -> Vec<(usize, usize)> {
         let size = self.pop_sample.len();
         let mut perm: Vec<usize> = (0..size).collect();
         let mut at = size;
-        while hints.len() < n {
+        let mut pairs = Vec::with_capacity(n.div_ceil(2));
+        while pairs.len() < n.div_ceil(2) {
             if at + 1 >= size {
                 shuffle(&mut self.rng, &mut perm);
                 at = 0;
             }
-            let (a, b) = (perm[at], perm[(at + 1) % size]);
+            pairs.push((perm[at], perm[(at + 1) % size]));
             at += 2;
-            let cut = if dims > 1 { 1 + index(&mut self.rng, dims - 1) } else { 1 };
-            for (first, second) in [(a, b), (b, a)] {
-                if hints.len() == n {
-                    break;
-                }
-                let start = children.len();
-                children.extend_from_slice(&self.pop[first * dims..first * dims + cut]);
-                children.extend_from_slice(&self.pop[second * dims + cut..(second + 1) * dims]);
-                if self.rng.gen::<f64>() < self.p.rho {
-                    let i = index(&mut self.rng, dims);
-                    let w = self.p.reach * self.rules.width()[i];
-                    children[start + i] = match self.p.mutation {
-                        Mutation::Uniform => self.rng.gen_range(self.lo[i]..=self.hi[i]),
-                        Mutation::Local => children[start + i] + self.rng.gen_range(-w..=w),
-                    };
-                }
-                hints.push(self.pop_sample[first]);
-            }
         }
+        pairs
     }
 }
 

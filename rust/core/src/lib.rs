@@ -31,6 +31,7 @@ pub mod direct;
 pub mod fuzzy;
 pub mod ga;
 pub mod sampler;
+pub mod streams;
 
 pub mod basis;
 pub mod metrics;

@@ -11,9 +11,11 @@ pub use params::{Method, Params, SigmaFrom, BUDGET_PER_TARGET, DEFAULT_BUDGET};
 use crate::accepted::{check_target, Accepted};
 use crate::blend::Blend;
 use crate::direct::Direct;
+use crate::fuzzy::Kernel;
 use crate::fuzzy::Rules;
 use crate::ga::{Ga, GaParams, Report};
 use crate::model::Model;
+use crate::streams::Workers;
 use crate::{Error, Result};
 use sigma::sigma_set;
 
@@ -141,6 +143,33 @@ impl Generator {
     pub fn run(&mut self) -> Result<()> {
         while !self.step(1 << 16)? {}
         Ok(())
+    }
+
+    /// Runs the sampler's chunks on `threads` worker threads natively (the sigma sampler has
+    /// none; WebAssembly has one). The set does not depend on it.
+    ///
+    /// # Errors
+    /// `Error::Param` when `threads` is 0 or over 1024, or the threads cannot be started.
+    pub fn set_threads(&mut self, threads: usize) -> Result<()> {
+        match &mut self.inner {
+            Inner::Ga(g) => g.set_workers(Workers::new(threads)?),
+            Inner::Direct(d) => d.set_workers(Workers::new(threads)?),
+            Inner::Sigma { .. } => drop(Workers::new(threads)?),
+        }
+        Ok(())
+    }
+
+    /// Chooses the evaluation's search kernel (for benchmarks and tests: the set does not
+    /// depend on it; the fastest one the CPU has is the default).
+    ///
+    /// # Errors
+    /// `Error::Param` when this CPU cannot run `kernel`.
+    pub fn set_kernel(&mut self, kernel: Kernel) -> Result<()> {
+        match &mut self.inner {
+            Inner::Ga(g) => g.rules_mut().set_kernel(kernel),
+            Inner::Direct(d) => d.rules_mut().set_kernel(kernel),
+            Inner::Sigma { rules, .. } => rules.set_kernel(kernel),
+        }
     }
 
     pub fn rules(&self) -> &Rules {

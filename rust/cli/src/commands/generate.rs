@@ -6,8 +6,10 @@ use super::CmdResult;
 use crate::model_file::{load_model, model_path};
 use crate::rule_args::RuleArgs;
 use crate::set_file::set_file;
+use eigengait_core::fuzzy::Kernel;
 use eigengait_core::ga::{DEFAULT_POPULATION, DEFAULT_RHO};
 use eigengait_core::sampler::{Generator, Method, Params, SigmaFrom};
+use eigengait_core::streams::available_threads;
 use std::io::Write;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -40,6 +42,32 @@ pub struct GenerateArgs {
     /// Write the set here.
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Worker threads (default: every core); the set is the same for any count.
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Evaluation kernel: scalar, tiled, avx2 or avx512 (default: the fastest this CPU has);
+    /// the set is the same with each, only the speed differs.
+    #[arg(long, value_enum)]
+    pub kernel: Option<KernelArg>,
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+pub enum KernelArg {
+    Scalar,
+    Tiled,
+    Avx2,
+    Avx512,
+}
+
+impl KernelArg {
+    pub fn kernel(self) -> Kernel {
+        match self {
+            KernelArg::Scalar => Kernel::Scalar,
+            KernelArg::Tiled => Kernel::Tiled,
+            KernelArg::Avx2 => Kernel::Avx2,
+            KernelArg::Avx512 => Kernel::Avx512,
+        }
+    }
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -72,9 +100,17 @@ impl GenerateArgs {
 pub fn run(args: GenerateArgs) -> CmdResult {
     let model = load_model(&model_path(args.model.clone()))?;
     let mut g = Generator::from_model(&model, args.params())?;
+    let threads = args.threads.unwrap_or_else(available_threads);
+    g.set_threads(threads)?;
+    if let Some(k) = args.kernel {
+        g.set_kernel(k.kernel())?;
+    }
     let start = Instant::now();
     g.run()?;
-    let report = g.report(start.elapsed().as_secs_f64());
+    // The run's figures, and how it ran (threads and kernel change the seconds, not the set).
+    let mut report = serde_json::to_value(g.report(start.elapsed().as_secs_f64()))?;
+    report["threads"] = threads.into();
+    report["kernel"] = g.rules().kernel().name().into();
     if let Some(out) = &args.out {
         let text = serde_json::to_string(&set_file(&g))?;
         std::fs::write(out, text).map_err(|e| format!("{}: {e}", out.display()))?;

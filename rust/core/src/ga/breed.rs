@@ -1,0 +1,118 @@
+//! One chunk of a GA generation: up to CHUNK children drawn (generation 0) or bred from their
+//! parent pairs (one-point crossover, then mutation), each judged by eq. 13, all from the
+//! chunk's own random stream so that chunks can run on any thread (see `streams`).
+
+use super::{GaParams, Init, Mutation};
+use crate::accepted::index;
+use crate::fuzzy::{Evaluation, Rules};
+use crate::streams::chunk_rng;
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
+
+/// Children per chunk (even, so that a pair's two children share a chunk).
+pub(super) const CHUNK: usize = 128;
+
+/// What every chunk of one generation reads.
+pub(super) struct Brood<'a> {
+    pub rules: &'a Rules,
+    pub p: &'a GaParams,
+    pub lo: &'a [f64],
+    pub hi: &'a [f64],
+    pub pop: &'a [f64],
+    pub pop_sample: &'a [usize],
+    /// Parent pairs, child 2q and 2q + 1 from pair q.
+    pub pairs: &'a [(usize, usize)],
+    pub generation: usize,
+    /// Children in the generation (N).
+    pub n: usize,
+}
+
+/// A chunk's children (rows of `dims`, score units) with each one's evaluation, `None` when
+/// it fails eq. 13.
+pub(super) struct Chunk {
+    pub children: Vec<f64>,
+    pub judged: Vec<Option<Evaluation>>,
+}
+
+impl Brood<'_> {
+    /// Chunk `k`: children k CHUNK .. min(N, (k + 1) CHUNK), on stream (generation, k).
+    pub fn chunk(&self, k: usize, initial: bool) -> Chunk {
+        let dims = self.rules.dims();
+        // Stream 0 is the run's own; chunk streams are numbered after it, 2^16 a generation
+        // (N <= 10^6 gives at most 7,813 chunks).
+        let stream = ((self.generation as u64) << 16) + k as u64 + 1;
+        let mut rng = chunk_rng(self.p.seed, stream);
+        let (first, last) = (k * CHUNK, self.n.min((k + 1) * CHUNK));
+        let mut children = Vec::with_capacity((last - first) * dims);
+        let mut hints = Vec::with_capacity(last - first);
+        if initial {
+            for _ in first..last {
+                hints.push(self.draw_initial(&mut rng, &mut children));
+            }
+        } else {
+            for q in first / 2..last.div_ceil(2) {
+                let (a, b) = self.pairs[q];
+                let cut = if dims > 1 { 1 + index(&mut rng, dims - 1) } else { 1 };
+                for (c, (one, other)) in [(a, b), (b, a)].into_iter().enumerate() {
+                    if 2 * q + c < last {
+                        self.cross(&mut rng, one, other, cut, &mut children);
+                        hints.push([self.pop_sample[one], self.pop_sample[other]]);
+                    }
+                }
+            }
+        }
+        let mut u = vec![0.0; dims];
+        let judged = children
+            .chunks_exact(dims)
+            .zip(&hints)
+            .map(|(c, h)| self.rules.judge(c, &mut u, h, self.p.threshold))
+            .collect();
+        Chunk { children, judged }
+    }
+
+    /// One draw per eq. 12, literal or grouped by rule (see [`Init`]); returns its hints.
+    fn draw_initial(&self, rng: &mut ChaCha8Rng, children: &mut Vec<f64>) -> [usize; 2] {
+        let dims = self.rules.dims();
+        match self.p.init {
+            Init::Samples => {
+                for i in 0..dims {
+                    children.push(rng.gen_range(self.lo[i]..=self.hi[i]));
+                }
+                [usize::MAX; 2]
+            }
+            Init::Grouped => {
+                let j = index(rng, self.rules.sample_count());
+                let (a, w, r) = (self.rules.centre(j), self.rules.width(), self.p.reach);
+                for i in 0..dims {
+                    let (lo, hi) =
+                        ((a[i] - r * w[i]).max(self.lo[i]), (a[i] + r * w[i]).min(self.hi[i]));
+                    children.push(rng.gen_range(lo..=hi));
+                }
+                [j, usize::MAX]
+            }
+        }
+    }
+
+    /// The child with genes 0..cut of `one` and cut.. of `other`, then mutated with rate rho.
+    fn cross(
+        &self,
+        rng: &mut ChaCha8Rng,
+        one: usize,
+        other: usize,
+        cut: usize,
+        children: &mut Vec<f64>,
+    ) {
+        let dims = self.rules.dims();
+        let start = children.len();
+        children.extend_from_slice(&self.pop[one * dims..one * dims + cut]);
+        children.extend_from_slice(&self.pop[other * dims + cut..(other + 1) * dims]);
+        if rng.gen::<f64>() < self.p.rho {
+            let i = index(rng, dims);
+            let w = self.p.reach * self.rules.width()[i];
+            children[start + i] = match self.p.mutation {
+                Mutation::Uniform => rng.gen_range(self.lo[i]..=self.hi[i]),
+                Mutation::Local => children[start + i] + rng.gen_range(-w..=w),
+            };
+        }
+    }
+}
