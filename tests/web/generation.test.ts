@@ -13,6 +13,7 @@ function fakeGenerator(
   perStep: number,
   generational = true,
   asked: number[] = [],
+  copies: number[] = [],
 ): GeneratorLike {
   let accepted = 0;
   let steps = 0;
@@ -34,7 +35,11 @@ function fakeGenerator(
     get evaluations() {
       return steps * 1000;
     },
-    scores: () => rows(accepted),
+    scores: () => {
+      copies.push(accepted);
+      return rows(accepted);
+    },
+    scoresSince: (from: number) => rows(accepted).slice(from * dims),
     y: () => Float64Array.from({ length: accepted }, (_, i) => 0.5 + (i % 5) / 10),
     sample: () => Int32Array.from({ length: accepted }, (_, i) => (i % 3) - 1),
     reportJson: () => JSON.stringify({ accepted, generations: steps }),
@@ -79,6 +84,13 @@ describe('runGeneration', () => {
     expect(done.scores).toHaveLength(120);
     expect(done.y).toHaveLength(40);
     expect(done.report).toEqual({ accepted: 40, generations: 6 });
+  });
+
+  it('copies the whole set once, for the result; progress asks only for the new rows', async () => {
+    const copies: number[] = [];
+    const msgs = await run(40, Infinity, fakeGenerator(40, 3, 7, true, [], copies));
+    expect(msgs.filter((m) => m.type === 'progress').length).toBeGreaterThan(1);
+    expect(copies).toEqual([40]);
   });
 
   it('steps generation 0 alone first, and says how many individuals it accepted', async () => {

@@ -24,14 +24,18 @@ describe.skipIf(!ready)('WebAssembly facade against the native CLI', async () =>
   }
 
   // The literal GA (init samples, uniform mutation) copies sample genes, so copy_share is not 0 there.
-  const cases: Array<[string, Record<string, string>]> = [
-    ['ga', {}],
-    ['ga', { reach: '0.5' }],
-    ['ga', { init: 'samples', mutation: 'uniform' }],
-    ['direct', {}],
+  // The CLI runs on every core with the fastest native kernel unless told otherwise; the third
+  // entry pins other thread counts and kernels (WebAssembly has one thread and its own kernel).
+  const cases: Array<[string, Record<string, string>, string[]]> = [
+    ['ga', {}, []],
+    ['ga', {}, ['--threads', '1', '--kernel', 'scalar']],
+    ['ga', { reach: '0.5' }, ['--threads', '3']],
+    ['ga', { init: 'samples', mutation: 'uniform' }, []],
+    ['direct', {}, []],
+    ['direct', {}, ['--threads', '1', '--kernel', 'tiled']],
   ];
-  for (const [method, extra] of cases) {
-    it(`${method} ${JSON.stringify(extra)}: the same individuals as eigengait generate on the same seed`, () => {
+  for (const [method, extra, native] of cases) {
+    it(`${method} ${JSON.stringify(extra)} ${native.join(' ')}: the same individuals as eigengait generate on the same seed`, () => {
       const dir = mkdtempSync(join(tmpdir(), 'eg-'));
       const out = join(dir, 'set.json');
       const flags = Object.entries(extra).flatMap(([key, v]) => [`--${key}`, v]);
@@ -45,6 +49,7 @@ describe.skipIf(!ready)('WebAssembly facade against the native CLI', async () =>
           '--seed',
           '42',
           ...flags,
+          ...native,
           '--out',
           out,
         ]),
@@ -86,6 +91,20 @@ describe.skipIf(!ready)('WebAssembly facade against the native CLI', async () =>
       g.free();
     });
   }
+
+  it('scoresSince gives only the rows accepted after the first `from`, and refuses a `from` past the end', () => {
+    const g = new wasm.Generator(model, JSON.stringify({ target: 2500, seed: 3 }));
+    expect(g.step(1)).toBe(false);
+    const early = g.accepted;
+    while (!g.step(500));
+    const all: Float64Array = g.scores();
+    expect(Array.from(g.scoresSince(early))).toEqual(Array.from(all.slice(early * 20)));
+    expect(g.scoresSince(2500).length).toBe(0);
+    expect(() => g.scoresSince(2501)).toThrow(
+      /^eigengait: parameter from: must be in 0..=2500 \(got 2501\)$/,
+    );
+    g.free();
+  });
 
   it("the app's GA ranges and choices are all accepted by the core, under the contract's keys", () => {
     const edges: Array<Partial<Params>> = [];

@@ -18,6 +18,8 @@ export interface GeneratorLike {
   readonly generations: number;
   readonly evaluations: number;
   scores(): Float64Array;
+  /** The rows accepted since the first `from` (score units), so progress copies only what is new. */
+  scoresSince(from: number): Float64Array;
   y(): Float64Array;
   sample(): Int32Array;
   reportJson(): string;
@@ -55,11 +57,11 @@ export async function runGeneration(
     const accepted = gen.accepted;
     let newPoints = new Float64Array(0);
     if (accepted > sent && dims >= 2) {
-      const all = gen.scores();
+      const fresh = gen.scoresSince(sent);
       newPoints = new Float64Array((accepted - sent) * 2);
-      for (let i = sent; i < accepted; i++) {
-        newPoints[(i - sent) * 2] = all[i * dims];
-        newPoints[(i - sent) * 2 + 1] = all[i * dims + 1];
+      for (let i = 0; i < accepted - sent; i++) {
+        newPoints[i * 2] = fresh[i * dims];
+        newPoints[i * 2 + 1] = fresh[i * dims + 1];
       }
       sent = accepted;
     }

@@ -67,6 +67,19 @@ impl Generator {
     pub fn scores(&self) -> Vec<f64> {
         self.inner.set().scores().to_vec()
     }
+    /// Only the individuals accepted since the first `from`: (accepted - from) x dims,
+    /// row-major, score units. A progress report asks for what is new, not the whole set.
+    #[wasm_bindgen(js_name = scoresSince)]
+    pub fn scores_since(&self, from: usize) -> JsResult<Vec<f64>> {
+        let set = self.inner.set();
+        if from > set.len() {
+            return Err(js(eigengait_core::Error::param(
+                "from",
+                format!("must be in 0..={} (got {from})", set.len()),
+            )));
+        }
+        Ok(set.scores()[from * set.dims()..].to_vec())
+    }
     pub fn y(&self) -> Vec<f64> {
         self.inner.set().y().to_vec()
     }

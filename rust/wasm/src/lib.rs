@@ -12,7 +12,8 @@
 //!   trailing scalars.
 //! * `GaitModel.evaluate(scores, alpha, dims)`: scores is count x dims row-major (score units);
 //!   returns Float64Array of 2 count, [y0, s0, y1, s1, ...], s = winning sample or -1.
-//! * `Generator.scores()` Float64Array accepted x dims row-major; `y()` Float64Array accepted;
+//! * `Generator.scores()` Float64Array accepted x dims row-major (`scoresSince(from)` only the
+//!   rows after the first `from`); `y()` Float64Array accepted;
 //!   `sample()` Int32Array accepted (winning sample, -1 when none).
 //!
 //! Errors become JavaScript `Error`s whose message starts with `eigengait: ` (module `error`).
