@@ -11,49 +11,57 @@ import sys
 # generation loop, while a draw or operator keeps its own copies (crossover is a copy).
 RANDOM = re.compile(r"rand_chacha|rand_core|ppv_lite86|\brand::|accepted::(index|shuffle)|^(index|shuffle|draw_u32|unit|uniform|Stream\w*) \(inlined\)|\brng::")
 EVALUATION = re.compile(r"eigengait_core::fuzzy|^(judge|tile_distances|lane_max|distance|boxes_holding|normalise)\b")
-OPERATORS = re.compile(r"ga::Ga>?::(breed|draw_initial)|direct::Direct>?::propose|^(breed|draw_initial|propose_centre|crossover|mutate|propose)\b")
+OPERATORS = re.compile(r"ga::Ga>?::(breed|draw_initial|pairs)|ga::breed::|direct::Direct>?::propose|^(breed|draw_initial|propose_centre|cross|pairs|propose)\b")
 MEMORY = re.compile(r"mem(cpy|move|set)|realloc|malloc|_int_|finish_grow|page_fault|clear_page|append_elements|spec_extend|raw_vec|do_anonymous|mem_cgroup|rmqueue|alloc_pages")
 DUPLICATE = re.compile(r"accepted::(key|Accepted>?::(insert|known))|hashbrown|^(key|known|insert) \(inlined\)")
 ORDER = ["evaluation", "duplicate check", "random numbers", "operators", "memory", "bookkeeping"]
 
 
-def phase(frames):
+def phase(groups):
+    """groups: the sample's frames grouped by address, innermost first; the frames of one
+    group are one instruction's inline chain, so a group names its phase whatever its order."""
     memory = False
-    for f in frames:
-        if RANDOM.search(f):
-            return "random numbers"
-        if EVALUATION.search(f):
-            return "evaluation"
-        if OPERATORS.search(f):
-            return "operators"
-        if MEMORY.search(f):
+    for group in groups:
+        text = " | ".join(group)
+        for name, rx in (("random numbers", RANDOM), ("evaluation", EVALUATION)):
+            if rx.search(text):
+                return name
+        if any(MEMORY.search(f) for f in group):
             memory = True
-        elif DUPLICATE.search(f):
+        if DUPLICATE.search(text):
             return "memory" if memory else "duplicate check"
+        if OPERATORS.search(text):
+            return "operators"
     return "memory" if memory else "bookkeeping"
 
 
 def samples(lines):
-    frames = []
+    """Yields each sample's frames grouped by instruction address, innermost first."""
+    groups = []
     for line in lines:
         if not line.strip():
-            if frames:
-                yield frames
-            frames = []
+            if groups:
+                yield groups
+            groups = []
         elif line.startswith((" ", "\t")):
             parts = line.strip().split(None, 1)
-            frames.append(parts[1] if len(parts) > 1 else "")
-    if frames:
-        yield frames
+            ip, sym = parts[0], parts[1] if len(parts) > 1 else ""
+            if groups and groups[-1][0] == ip:
+                groups[-1][1].append(sym)
+            else:
+                groups.append((ip, [sym]))
+    if groups:
+        yield groups
 
 
 def main():
     run_ms = float(sys.argv[1])
     counts = {p: 0 for p in ORDER}
-    for frames in samples(sys.stdin):
+    for groups in samples(sys.stdin):
+        frames = [f for _, g in groups for f in g]
         if not any("Generator>::run" in f or "Generator::run" in f for f in frames):
             continue
-        counts[phase(frames)] += 1
+        counts[phase([g for _, g in groups])] += 1
     total = sum(counts.values()) or 1
     for p in ORDER:
         print(f"{p}\t{counts[p] / total:.3f}\t{counts[p] / total * run_ms:.2f}")

@@ -7,7 +7,6 @@
 use crate::fuzzy::Evaluation;
 use crate::{Error, Result};
 use rand::Rng;
-use rand_chacha::ChaCha8Rng;
 use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
 
@@ -41,7 +40,7 @@ pub fn check_target(n: usize) -> Result<()> {
 
 /// A u32-based index draw, identical on 32- and 64-bit targets.
 #[inline]
-pub(crate) fn index(rng: &mut ChaCha8Rng, n: usize) -> usize {
+pub(crate) fn index(rng: &mut impl Rng, n: usize) -> usize {
     rng.gen_range(0..n as u32) as usize
 }
 
@@ -92,9 +91,8 @@ pub struct Accepted {
     seen: HashMap<u64, u32, BuildHasherDefault<PassHasher>>,
     /// Indices whose key collided with another vector's (practically never used).
     spill: Vec<u32>,
-    /// Vectors that are never accepted (the samples' own scores), and their sorted keys.
+    /// Vectors that are never accepted (the samples' own scores).
     banned: Vec<f64>,
-    banned_keys: Vec<u64>,
 }
 
 impl Accepted {
@@ -139,22 +137,34 @@ impl Accepted {
     }
     /// Marks the samples' own score vectors as not to be accepted.
     pub fn ban(&mut self, x: &[f64]) {
+        // In the same key table as the accepted, under indices counted down from u32::MAX, so
+        // that one probe checks both; a key two samples share goes to the spill list.
+        let b = (self.banned.len() / self.dims) as u32;
         self.banned.extend_from_slice(x);
-        let k = key(x);
-        let at = self.banned_keys.partition_point(|&b| b < k);
-        self.banned_keys.insert(at, k);
+        match self.seen.entry(key(x)) {
+            std::collections::hash_map::Entry::Occupied(_) => self.spill.push(u32::MAX - b),
+            std::collections::hash_map::Entry::Vacant(slot) => {
+                slot.insert(u32::MAX - b);
+            }
+        }
     }
-    /// Adds `x` if it is new; returns whether it was added. One probe of the key table: a
-    /// vector whose key is taken by another (practically never) goes to the spill list.
+
+    /// Adds `x` if it is new; returns whether it was added. One probe of the key table (which
+    /// also holds the banned vectors); a vector whose key is taken by another (practically
+    /// never) goes to the spill list.
     pub fn insert(&mut self, x: &[f64], e: Evaluation) -> bool {
         let k = key(x);
         let dims = self.dims;
-        let scores = &self.scores;
-        let same = |i: u32| &scores[i as usize * dims..(i as usize + 1) * dims] == x;
-        if (self.banned_keys.binary_search(&k).is_ok()
-            && self.banned.chunks_exact(dims).any(|b| b == x))
-            || self.spill.iter().any(|&i| same(i))
-        {
+        let (scores, banned) = (&self.scores, &self.banned);
+        let same = |i: u32| {
+            let (rows, r) = if i as usize >= MAX_TARGET {
+                (banned, (u32::MAX - i) as usize)
+            } else {
+                (scores, i as usize)
+            };
+            &rows[r * dims..(r + 1) * dims] == x
+        };
+        if self.spill.iter().any(|&i| same(i)) {
             return false;
         }
         let i = self.len() as u32;
@@ -188,7 +198,7 @@ impl Accepted {
 }
 
 /// Fisher-Yates with u32 draws (the same on every target).
-pub(crate) fn shuffle(rng: &mut ChaCha8Rng, v: &mut [usize]) {
+pub(crate) fn shuffle(rng: &mut impl Rng, v: &mut [usize]) {
     for i in (1..v.len()).rev() {
         v.swap(i, index(rng, i + 1));
     }

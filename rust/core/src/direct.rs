@@ -14,17 +14,16 @@
 //! box centre leaves every sample's support (measured in docs/figures-ga.md). Blended
 //! proposals skip the 1 / c correction: their centres are a continuum, not m boxes.
 //!
-//! Proposals come in chunks of 1024, chunk c drawn from its own ChaCha8 stream c + 1 of the
+//! Proposals come in chunks of 1024, chunk c drawn from its own random stream c + 1 of the
 //! seed (see `streams`), so chunks can be proposed on any number of threads and are merged in
 //! order: the same set for the same seed whatever the thread count.
 
 use crate::accepted::{check_target, check_threshold, index, Accepted};
 use crate::blend::Blend;
 use crate::fuzzy::{Evaluation, Rules};
-use crate::streams::{chunk_rng, Workers};
+use crate::streams::{chunk_rng, Stream, Workers};
 use crate::{Error, Result};
-use rand::Rng;
-use rand_chacha::ChaCha8Rng;
+use rand::distributions::{Distribution, Uniform};
 
 /// Proposals per chunk: each chunk draws from its own stream (see `streams`).
 const CHUNK: usize = 1024;
@@ -36,8 +35,9 @@ pub struct Direct {
     seed: u64,
     threshold: f64,
     blend: Option<Blend>,
-    /// Box half-widths (1 - t) alpha sigma_i, shrunk slightly (score units).
-    half: Vec<f64>,
+    /// Uniform draws in +- the box half-widths (1 - t) alpha sigma_i, shrunk slightly (score
+    /// units), one per dimension, set up once rather than at every draw.
+    half: Vec<Uniform<f64>>,
     /// Chunks proposed so far.
     chunks: usize,
     workers: Workers,
@@ -75,7 +75,12 @@ impl Direct {
                 ));
             }
         }
-        let half = rules.width().iter().map(|w| (1.0 - threshold) * w * (1.0 - 1e-12)).collect();
+        let half = rules
+            .width()
+            .iter()
+            .map(|w| (1.0 - threshold) * w * (1.0 - 1e-12))
+            .map(|h| Uniform::new_inclusive(-h, h))
+            .collect();
         let mut accepted = Accepted::with_capacity(rules.dims(), target);
         for j in 0..rules.sample_count() {
             accepted.ban(rules.centre(j));
@@ -147,7 +152,7 @@ impl Direct {
         for p in 0..CHUNK {
             self.propose_centre(&mut rng, &mut centre);
             for i in 0..dims {
-                x[i] = centre[i] + rng.gen_range(-self.half[i]..=self.half[i]);
+                x[i] = centre[i] + self.half[i].sample(&mut rng);
             }
             // The tolerance matches the shrink above: every box that could hold x counts.
             let (count, nearest) = self.rules.boxes_holding(&x, &mut u, 1.0 - self.threshold);
@@ -163,7 +168,7 @@ impl Direct {
     }
 
     /// Writes the next box centre into `centre`.
-    fn propose_centre(&self, rng: &mut ChaCha8Rng, centre: &mut [f64]) {
+    fn propose_centre(&self, rng: &mut Stream, centre: &mut [f64]) {
         match &self.blend {
             None => {
                 let j = index(rng, self.rules.sample_count());

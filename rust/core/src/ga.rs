@@ -33,9 +33,9 @@
 //!   picked at random (all parents passed eq. 13), so the population never leaves the region.
 //! * Distinct means not bit-for-bit equal to an accepted individual or to a sample.
 //!
-//! Random numbers: ChaCha8 from the seed; every draw uses u32 or f64 so that the 32-bit
-//! WebAssembly build and the 64-bit native build make the same draws. The run's own stream
-//! (ChaCha stream 0) pairs the parents and tops the population up; each chunk of 128 children
+//! Random numbers: xoshiro256++ streams of the seed (`streams`); every draw uses u32 or f64 so
+//! that the 32-bit WebAssembly build and the 64-bit native build make the same draws. The
+//! run's own stream (stream 0) pairs the parents and tops the population up; each chunk of 128 children
 //! of a generation is drawn, crossed, mutated and judged from its own stream (`ga/breed.rs`),
 //! so the chunks can run on any number of threads and are merged in order: the same set for
 //! the same seed whatever the thread count, natively and in WebAssembly.
@@ -44,10 +44,9 @@ use crate::accepted::{index, shuffle};
 use crate::blend::Blend;
 use crate::direct::Direct;
 use crate::fuzzy::Rules;
-use crate::streams::Workers;
+use crate::streams::{chunk_rng, Stream, Workers};
 use crate::{Error, Result};
-use rand::{Rng, SeedableRng};
-use rand_chacha::ChaCha8Rng;
+use rand::Rng;
 
 mod breed;
 mod report;
@@ -128,10 +127,12 @@ pub struct Ga {
     rules: Rules,
     lo: Vec<f64>,
     hi: Vec<f64>,
-    rng: ChaCha8Rng,
+    rng: Stream,
     /// The population: rows of `dims`, with each row's winning sample (the evaluation hint).
     pop: Vec<f64>,
     pop_sample: Vec<usize>,
+    /// The previous population's buffers, for the next one.
+    spare: (Vec<f64>, Vec<usize>),
     pub accepted: Accepted,
     /// Where the chunks of a generation are bred and judged (see `streams`).
     workers: Workers,
@@ -168,7 +169,7 @@ impl Ga {
         for j in 0..rules.sample_count() {
             accepted.ban(rules.centre(j));
         }
-        let mut rng = ChaCha8Rng::seed_from_u64(p.seed);
+        let mut rng = chunk_rng(p.seed, 0);
         let (mut pop, mut pop_sample, mut evaluations) = (vec![], vec![], 0);
         if let Some(b) = blend {
             let factor = b.b;
@@ -190,6 +191,7 @@ impl Ga {
             rng,
             pop,
             pop_sample,
+            spare: (vec![], vec![]),
             accepted,
             workers: Workers::default(),
             generations: 0,
@@ -244,7 +246,10 @@ impl Ga {
             n,
         };
         let chunks = self.workers.map(n.div_ceil(breed::CHUNK), |k| brood.chunk(k, initial));
-        let (mut next, mut next_sample) = (Vec::with_capacity(n * dims), Vec::with_capacity(n));
+        // The last generation's buffers, reused: no fresh pages every generation.
+        let (mut next, mut next_sample) = std::mem::take(&mut self.spare);
+        next.clear();
+        next_sample.clear();
         'merge: for chunk in &chunks {
             for (c, judged) in chunk.children.chunks_exact(dims).zip(&chunk.judged) {
                 if self.done() {
@@ -274,8 +279,10 @@ impl Ga {
             next.extend_from_slice(&self.pop[r * dims..(r + 1) * dims]);
             next_sample.push(self.pop_sample[r]);
         }
-        self.pop = next;
-        self.pop_sample = next_sample;
+        self.spare = (
+            std::mem::replace(&mut self.pop, next),
+            std::mem::replace(&mut self.pop_sample, next_sample),
+        );
         self.generations += 1;
     }
 

@@ -2,19 +2,31 @@
 //! merged in chunk order: how the samplers give the same set for the same seed whatever the
 //! thread count (and in WebAssembly, which runs the chunks one after another).
 //!
-//! A chunk's draws come from ChaCha8 keyed by the run's seed on stream `stream` (ChaCha's
-//! 64-bit stream number), so no chunk's numbers depend on another chunk's or on which thread
-//! ran it; the caller merges the chunks' results in chunk order.
+//! A chunk's draws come from its own xoshiro256++ generator whose state is made from the run's
+//! seed and the chunk's stream number, so no chunk's numbers depend on another chunk's or on
+//! which thread ran it; the caller merges the chunks' results in chunk order. xoshiro256++ (not
+//! ChaCha8, used before) because the samplers draw about 20 numbers an evaluation and it is
+//! several times cheaper, natively and even more in WebAssembly; it is plain 64-bit integer
+//! arithmetic, so 32-bit WebAssembly and 64-bit native builds draw the same numbers.
 
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
+use rand::{RngCore, SeedableRng};
+use rand_xoshiro::{SplitMix64, Xoshiro256PlusPlus};
 
-/// The random stream of one chunk: ChaCha8 keyed by `seed`, on stream `stream` (stream 0 is the
-/// run's own sequential stream).
-pub(crate) fn chunk_rng(seed: u64, stream: u64) -> ChaCha8Rng {
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    rng.set_stream(stream);
-    rng
+/// The samplers' random generator.
+pub(crate) type Stream = Xoshiro256PlusPlus;
+
+/// The random stream `stream` of the run seeded `seed` (stream 0 is the run's own sequential
+/// stream): two state words from SplitMix64 of the seed, two from SplitMix64 of the stream
+/// number, so distinct (seed, stream) pairs give distinct, well-mixed states.
+pub(crate) fn chunk_rng(seed: u64, stream: u64) -> Stream {
+    let mut a = SplitMix64::seed_from_u64(seed);
+    let mut b = SplitMix64::seed_from_u64(stream ^ 0xD1B5_4A32_D192_ED03);
+    let words = [a.next_u64(), a.next_u64(), b.next_u64(), b.next_u64()];
+    let mut bytes = [0u8; 32];
+    for (chunk, w) in bytes.chunks_exact_mut(8).zip(words) {
+        chunk.copy_from_slice(&w.to_le_bytes());
+    }
+    Stream::from_seed(bytes)
 }
 
 /// The cores this machine offers (1 where that cannot be told, and in WebAssembly).

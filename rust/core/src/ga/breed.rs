@@ -5,9 +5,8 @@
 use super::{GaParams, Init, Mutation};
 use crate::accepted::index;
 use crate::fuzzy::{Evaluation, Rules};
-use crate::streams::chunk_rng;
+use crate::streams::{chunk_rng, Stream};
 use rand::Rng;
-use rand_chacha::ChaCha8Rng;
 
 /// Children per chunk (even, so that a pair's two children share a chunk).
 pub(super) const CHUNK: usize = 128;
@@ -71,7 +70,7 @@ impl Brood<'_> {
     }
 
     /// One draw per eq. 12, literal or grouped by rule (see [`Init`]); returns its hints.
-    fn draw_initial(&self, rng: &mut ChaCha8Rng, children: &mut Vec<f64>) -> [usize; 2] {
+    fn draw_initial(&self, rng: &mut Stream, children: &mut Vec<f64>) -> [usize; 2] {
         let dims = self.rules.dims();
         match self.p.init {
             Init::Samples => {
@@ -96,7 +95,7 @@ impl Brood<'_> {
     /// The child with genes 0..cut of `one` and cut.. of `other`, then mutated with rate rho.
     fn cross(
         &self,
-        rng: &mut ChaCha8Rng,
+        rng: &mut Stream,
         one: usize,
         other: usize,
         cut: usize,
