@@ -1,44 +1,48 @@
 // Table 1 of the paper reproduced: generations, evaluations and seconds to reach 1,000 /
 // 10,000 / 100,000 accepted individuals (paper defaults: n 20, alpha 2, threshold 0.01, GA),
-// natively (the release CLI) and in WebAssembly under Node (web/pkg), beside the paper's
-// Pentium M figures; then the direct sampler beside the GA on speed, spread and coverage.
-// Each figure is the best of REPEATS runs on seeds 1..REPEATS. A benchmark, not a test.
-// Usage: node bench/generate.mjs [--repeats R]   (needs web/pkg and rust/target/release/eigengait)
+// natively (the release CLI, one thread and every core) and in WebAssembly under Node
+// (web/pkg, one thread), beside the paper's Pentium M figures and the figures this project
+// printed before issue 12 (docs/figures-ga.md); then the direct sampler beside the GA, and the
+// native thread scaling with a check that every thread count gives the same set.
+// Each figure is the median of REPEATS runs on seeds 1..REPEATS, with the range.
+// A benchmark, not a test. Usage: node bench/generate.mjs [--repeats R]
+//   BASELINE_CLI=path/to/an/older/eigengait BASELINE_PKG=path/to/its/web/pkg: time that build too,
+//   in the same run, side by side (its own seeds' sets, so evaluations may differ).
 import { execFileSync } from 'node:child_process';
-import { readFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync } from 'node:fs';
+import { cpus, loadavg, tmpdir } from 'node:os';
+import { join } from 'node:path';
 import { performance } from 'node:perf_hooks';
 
 const root = new URL('..', import.meta.url);
 const at = (p) => new URL(p, root).pathname;
 const arg = process.argv.indexOf('--repeats');
-const REPEATS = arg > 0 ? Number(process.argv[arg + 1]) : 3;
+const REPEATS = arg > 0 ? Number(process.argv[arg + 1]) : 5;
 const TARGETS = [1000, 10000, 100000];
 const PAPER = { 1000: [77, '34 s'], 10000: [787, '5 min 38 s'], 100000: [7698, '55 min 10 s'] };
+// What docs/figures-ga.md printed before issue 12 (best of 3 seeds, same machine kind).
+const OLD = { 1000: [0.00077, 0.0014], 10000: [0.0091, 0.016], 100000: [0.075, 0.156] };
+const MODEL = at('public/models/gait.egm');
+const CORES = cpus().length;
 
-const wasm = await import(at('web/pkg/eigengait_wasm.js'));
-wasm.initSync({ module: readFileSync(at('web/pkg/eigengait_wasm_bg.wasm')) });
-const model = new wasm.GaitModel(new Uint8Array(readFileSync(at('public/models/gait.egm'))));
+async function loadWasm(dir) {
+  const wasm = await import(join(dir, 'eigengait_wasm.js'));
+  wasm.initSync({ module: readFileSync(join(dir, 'eigengait_wasm_bg.wasm')) });
+  return { wasm, model: new wasm.GaitModel(new Uint8Array(readFileSync(MODEL))) };
+}
+const mine = await loadWasm(at('web/pkg'));
+const base = process.env.BASELINE_PKG ? await loadWasm(process.env.BASELINE_PKG) : null;
+const { wasm, model } = mine;
 
-function native(method, target, seed) {
-  const out = execFileSync(
-    at('rust/target/release/eigengait'),
-    [
-      'generate',
-      '--model',
-      at('public/models/gait.egm'),
-      '--method',
-      method,
-      '--target',
-      String(target),
-      '--seed',
-      String(seed),
-    ],
-    { encoding: 'utf8' },
-  );
-  return JSON.parse(out);
+function native(method, target, seed, threads, cli = at('rust/target/release/eigengait'), out) {
+  const args = ['generate', '--model', MODEL, '--method', method, '--target', String(target)];
+  args.push('--seed', String(seed));
+  if (threads) args.push('--threads', String(threads));
+  if (out) args.push('--out', out);
+  return JSON.parse(execFileSync(cli, args, { encoding: 'utf8' }));
 }
 
-function inWasm(method, target, seed) {
+function inWasm(method, target, seed, { wasm, model } = mine) {
   const t0 = performance.now();
   const g = new wasm.Generator(model, JSON.stringify({ method, target, seed }));
   while (!g.step(1 << 20));
@@ -48,31 +52,36 @@ function inWasm(method, target, seed) {
   return { ...r, seconds };
 }
 
-function best(run, method, target) {
-  let b = null;
-  for (let seed = 1; seed <= REPEATS; seed++) {
-    const r = run(method, target, seed);
-    if (!b || r.seconds < b.seconds) b = r;
-  }
-  return b;
+/** Median run of REPEATS (seeds 1..REPEATS), with the fastest and slowest seconds. */
+function median(run) {
+  const rs = [];
+  for (let seed = 1; seed <= REPEATS; seed++) rs.push(run(seed));
+  rs.sort((a, b) => a.seconds - b.seconds);
+  return { ...rs[Math.floor(rs.length / 2)], min: rs[0].seconds, max: rs.at(-1).seconds };
 }
 
 const pad = (s, n) => String(s).padStart(n);
-const secs = (s) => (s < 0.01 ? `${(s * 1000).toFixed(2)} ms` : `${s.toFixed(3)} s`);
-const rate = (r) => `${(r.evaluations / r.seconds / 1e6).toFixed(2)} M/s`;
+const secs = (s) => (s < 0.1 ? `${(s * 1000).toFixed(1)} ms` : `${s.toFixed(3)} s`);
+const spread = (r) => `${secs(r.seconds)} (${secs(r.min)}-${secs(r.max)})`;
 
 console.log(
-  `Table 1 reproduced (GA, n 20, alpha 2, threshold 0.01; model: ${model.sampleCount} samples; best of ${REPEATS} seeds)`,
+  `Table 1 reproduced (GA, n 20, alpha 2, threshold 0.01; model: ${model.sampleCount} samples; median of ${REPEATS} seeds, range in brackets; ${CORES} cores, load average ${loadavg()[0].toFixed(1)})`,
 );
 console.log(
-  `${pad('target', 8)} | ${pad('paper gens', 10)} ${pad('paper time', 12)} | ${pad('gens', 5)} ${pad('evaluations', 11)} | ${pad('native', 10)} ${pad('evals/s', 10)} | ${pad('wasm', 10)} ${pad('evals/s', 10)} | ${pad('speed-up vs paper (wasm)', 24)}`,
+  `${pad('target', 7)} | ${pad('paper gens', 10)} ${pad('paper time', 11)} | ${pad('gens', 4)} ${pad('evals', 7)} | ${pad('native 1 thread', 26)} ${pad(`native ${CORES} threads`, 26)} | ${pad('wasm', 26)} | ${pad('before: native, wasm', 20)}${base ? ` | ${pad('baseline build: native, wasm (same run)', 44)}` : ''}`,
 );
-const paperSeconds = { 1000: 34, 10000: 338, 100000: 3310 };
 for (const t of TARGETS) {
-  const n = best(native, 'ga', t),
-    w = best(inWasm, 'ga', t);
+  const one = median((s) => native('ga', t, s, 1));
+  const all = median((s) => native('ga', t, s, CORES));
+  const w = median((s) => inWasm('ga', t, s));
+  let b = '';
+  if (base) {
+    const bn = median((s) => native('ga', t, s, 0, process.env.BASELINE_CLI));
+    const bw = median((s) => inWasm('ga', t, s, base));
+    b = ` | ${pad(spread(bn), 22)} ${pad(spread(bw), 21)}`;
+  }
   console.log(
-    `${pad(t, 8)} | ${pad(PAPER[t][0], 10)} ${pad(PAPER[t][1], 12)} | ${pad(n.generations, 5)} ${pad(n.evaluations, 11)} | ${pad(secs(n.seconds), 10)} ${pad(rate(n), 10)} | ${pad(secs(w.seconds), 10)} ${pad(rate(w), 10)} | ${pad(Math.round(paperSeconds[t] / w.seconds).toLocaleString('en'), 24)}`,
+    `${pad(t, 7)} | ${pad(PAPER[t][0], 10)} ${pad(PAPER[t][1], 11)} | ${pad(one.generations, 4)} ${pad(one.evaluations, 7)} | ${pad(spread(one), 26)} ${pad(spread(all), 26)} | ${pad(spread(w), 26)} | ${pad(`${secs(OLD[t][0])}, ${secs(OLD[t][1])}`, 20)}${b}`,
   );
 }
 
@@ -80,18 +89,51 @@ console.log(
   '\nDirect sampler beside the GA (100,000 accepted; spread = mean pairwise distance in sigma units, coverage = supports holding an individual)',
 );
 console.log(
-  `${pad('method', 7)} | ${pad('evaluations', 11)} ${pad('accept', 7)} | ${pad('native', 10)} ${pad('wasm', 10)} | ${pad('spread', 7)} ${pad('covered', 9)}`,
+  `${pad('method', 7)} | ${pad('evals', 7)} ${pad('accept', 6)} | ${pad('native 1 thread', 26)} ${pad('wasm', 26)}${base ? ` | ${pad('baseline build: native, wasm', 44)}` : ''} | ${pad('spread', 6)} ${pad('covered', 7)}`,
 );
 for (const m of ['ga', 'direct']) {
-  const n = best(native, m, 100000),
-    w = best(inWasm, m, 100000);
+  const n = median((s) => native(m, 100000, s, 1)),
+    w = median((s) => inWasm(m, 100000, s));
+  let b = '';
+  if (base) {
+    const bn = median((s) => native(m, 100000, s, 0, process.env.BASELINE_CLI));
+    const bw = median((s) => inWasm(m, 100000, s, base));
+    b = ` | ${pad(spread(bn), 22)} ${pad(spread(bw), 21)}`;
+  }
   console.log(
-    `${pad(m, 7)} | ${pad(n.evaluations, 11)} ${pad(n.acceptance_rate.toFixed(3), 7)} | ${pad(secs(n.seconds), 10)} ${pad(secs(w.seconds), 10)} | ${pad(n.mean_pairwise_distance.toFixed(2), 7)} ${pad(`${n.supports_covered}/${model.sampleCount}`, 9)}`,
+    `${pad(m, 7)} | ${pad(n.evaluations, 7)} ${pad(n.acceptance_rate.toFixed(3), 6)} | ${pad(spread(n), 26)} ${pad(spread(w), 26)}${b} | ${pad(n.mean_pairwise_distance.toFixed(2), 6)} ${pad(`${n.supports_covered}/${model.sampleCount}`, 7)}`,
   );
 }
 console.log(
   '(native seconds: generation only, as the CLI reports; wasm seconds: wall time of constructor + steps)',
 );
+
+// Thread scaling natively: the same seed on 1, 2, ... threads must give the same set file.
+{
+  const dir = mkdtempSync(join(tmpdir(), 'eg-threads-'));
+  const counts = [...new Set([1, 2, 4, CORES])].sort((a, b) => a - b);
+  console.log(
+    `\nThread scaling natively (100,000 accepted, seed 1 for the set check; ${CORES} cores on this machine)`,
+  );
+  console.log(
+    `${pad('method', 7)} | ${counts.map((c) => pad(`${c} thread${c > 1 ? 's' : ''}`, 24)).join(' ')} | same set for every count`,
+  );
+  for (const m of ['ga', 'direct']) {
+    const cells = [];
+    const sets = [];
+    let first = null;
+    for (const c of counts) {
+      const r = median((s) => native(m, 100000, s, c));
+      first ??= r.seconds;
+      cells.push(pad(`${secs(r.seconds)} x${(first / r.seconds).toFixed(2)}`, 24));
+      const out = join(dir, `${m}-${c}.json`);
+      native(m, 100000, 1, c, undefined, out);
+      sets.push(readFileSync(out, 'utf8'));
+    }
+    console.log(`${pad(m, 7)} | ${cells.join(' ')} | ${sets.every((x) => x === sets[0])}`);
+  }
+  console.log('(x: speed-up over 1 thread; more threads than cores only share them)');
+}
 
 // Baseline in the same run: the literal equations 6-9 (every rule, every dimension) in plain
 // JavaScript against GaitModel.evaluate (the tiled search, no hint, no threshold) on the same

@@ -9,7 +9,7 @@ import sys
 # Innermost frame outwards, the first frame that names a phase decides. Memory frames (copies,
 # vector growth, page faults) are remembered and decide for the duplicate check's store and the
 # generation loop, while a draw or operator keeps its own copies (crossover is a copy).
-RANDOM = re.compile(r"rand_chacha|rand_core|ppv_lite86|\brand::|accepted::(index|shuffle)|^(index|shuffle|draw_u32|unit|uniform|Stream\w*) \(inlined\)|\brng::")
+RANDOM = re.compile(r"rand_chacha|rand_core|rand_xoshiro|[Xx]oshiro|SplitMix|ppv_lite86|distributions::uniform|^(next_u64|next_u32|gen_index) \(inlined\)|\brand::|accepted::(index|shuffle)|^(index|shuffle|draw_u32|unit|uniform|Stream\w*) \(inlined\)|\brng::")
 EVALUATION = re.compile(r"eigengait_core::fuzzy|^(judge|tile_distances|lane_max|distance|boxes_holding|normalise)\b")
 OPERATORS = re.compile(r"ga::Ga>?::(breed|draw_initial|pairs)|ga::breed::|direct::Direct>?::propose|^(breed|draw_initial|propose_centre|cross|pairs|propose)\b")
 MEMORY = re.compile(r"mem(cpy|move|set)|realloc|malloc|_int_|finish_grow|page_fault|clear_page|append_elements|spec_extend|raw_vec|do_anonymous|mem_cgroup|rmqueue|alloc_pages")

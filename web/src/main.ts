@@ -11,7 +11,7 @@ import { createPicking } from './pickui';
 import type { Result } from './protocol';
 import { showQuality } from './qualityview';
 import { createProgressBar } from './progressbar';
-import { Runner } from './runner';
+import { Runner, type RunnerHooks } from './runner';
 import { createSetsView } from './setsview';
 import { setupTabs } from './tabs';
 import { createInference } from './teaching/inference';
@@ -33,7 +33,29 @@ const writeUrl = (p: Params) =>
 async function start() {
   const parsed = parseQuery(location.search);
   const bytes = await fetchModel();
+  performance.mark('eigengait:model-fetched');
+  // The worker starts now, so that its module and model load while this thread loads its own
+  // and builds the views (measured: it was half a second of the time to first crowd); its
+  // hooks are filled in once the views exist, before any run is started.
+  const hooks: RunnerHooks = {
+    onProgress: () => {},
+    onResult: () => {},
+    onError: () => {},
+    onCancelled: () => {},
+  };
+  const runner = new Runner(
+    () => new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' }),
+    bytes,
+    {
+      onProgress: (p) => hooks.onProgress(p),
+      onResult: (r) => hooks.onResult(r),
+      onError: (m, id) => hooks.onError(m, id),
+      onCancelled: (id) => hooks.onCancelled(id),
+    },
+    createProgressBar,
+  );
   const model = await loadModel(bytes);
+  performance.mark('eigengait:wasm-ready');
   const k = model.componentCount;
   const tables = tablesFromSummary(model.summaryJson());
   let params: Params = parsed.params;
@@ -41,6 +63,10 @@ async function start() {
   messages.forEach((m) => notify(m, 'warn'));
   // A shared link that needed fixing is replaced by the one that rebuilds what is shown.
   if (messages.length > 0) writeUrl(params);
+  // The first run goes now, so the worker generates while this thread builds the views
+  // (measured: building them was most of the wait before the first result); no result can be
+  // handled before the hooks are filled in, since the views are built without a pause.
+  runner.run(generatorParams(params), QUALITY_SAMPLE);
   document.getElementById('loading')?.remove();
   const walks = tables.samples.filter((x) => x.gait === 'walk').length;
   const what = document.getElementById('what') as HTMLElement;
@@ -96,43 +122,46 @@ async function start() {
     view.crowd.setCount(params.crowd);
     view.crowd.setColorMode(params.color);
   };
-  const runner = new Runner(
-    () => new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' }),
-    bytes,
-    {
-      onProgress: (p) => scatter.add(p),
-      onResult: (r) => {
-        if (r.y.length === 0) {
-          notify(
-            'this run accepted no individuals (try a larger alpha or a lower threshold); the previous crowd stays',
-            'warn',
-          );
-          return;
-        }
-        try {
-          view.crowd.setIndividuals(r.scores, r.sample, r.y, r.dims);
-          applyLook();
-        } catch (e) {
-          notify(
-            `the crowd could not show this result: ${errorText(e)}; the previous crowd stays`,
-            'error',
-          );
-          return;
-        }
-        if (!result) view.frameCrowd(params.crowd);
-        result = r;
-        resultParams = { ...params, comps: [...params.comps] };
-        showQuality(r, resultParams);
-        picking.pick(null);
-        generation.done++;
-      },
-      onError: (msg) => notify(`generation failed: ${msg}. The last good crowd stays.`, 'error'),
-      onCancelled: () => {},
+  Object.assign(hooks, {
+    onProgress: (p) => scatter.add(p),
+    onResult: (r) => {
+      if (r.y.length === 0) {
+        notify(
+          'this run accepted no individuals (try a larger alpha or a lower threshold); the previous crowd stays',
+          'warn',
+        );
+        return;
+      }
+      try {
+        view.crowd.setIndividuals(r.scores, r.sample, r.y, r.dims);
+        applyLook();
+      } catch (e) {
+        notify(
+          `the crowd could not show this result: ${errorText(e)}; the previous crowd stays`,
+          'error',
+        );
+        return;
+      }
+      if (!result) {
+        view.frameCrowd(params.crowd);
+        // Time to first crowd (bench/first-crowd.mjs): the result is in; two frames on, the
+        // first frame that drew it is done.
+        performance.mark('eigengait:first-result');
+        requestAnimationFrame(() =>
+          requestAnimationFrame(() => performance.mark('eigengait:first-frame')),
+        );
+      }
+      result = r;
+      resultParams = { ...params, comps: [...params.comps] };
+      showQuality(r, resultParams);
+      picking.pick(null);
+      generation.done++;
     },
-    createProgressBar,
-  );
+    onError: (msg) => notify(`generation failed: ${msg}. The last good crowd stays.`, 'error'),
+    onCancelled: () => {},
+  } satisfies RunnerHooks);
 
-  const generation = { started: 0, done: 0 };
+  const generation = { started: 1, done: 0 };
   const regenerate = () => {
     scatter.clear();
     runner.run(generatorParams(params), QUALITY_SAMPLE);
@@ -174,8 +203,9 @@ async function start() {
       regenerate,
     },
   });
+  performance.mark('eigengait:views-built');
   await runner.whenReady();
-  regenerate();
+  performance.mark('eigengait:worker-ready');
 }
 
 start().catch((e) => {

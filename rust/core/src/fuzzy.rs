@@ -30,6 +30,7 @@ use crate::{Error, Result};
 
 mod kernel;
 mod lanes;
+#[cfg(target_arch = "x86_64")]
 mod screen;
 use kernel::Goal;
 pub use kernel::Kernel;
@@ -70,7 +71,8 @@ pub struct Rules {
     /// Sorted row r is sample `order[r]`; sample j is row `rank[j]`.
     order: Vec<usize>,
     rank: Vec<usize>,
-    /// The centres again in f32 for the screening kernels.
+    /// The centres again in f32 for the screening kernels (x86-64 only).
+    #[cfg(target_arch = "x86_64")]
     narrow: screen::Narrow,
     /// The search kernel (results are the same with every kernel; see `fuzzy/kernel.rs`).
     kernel: Kernel,
@@ -162,6 +164,7 @@ impl Rules {
         for (r, &j) in order.iter().enumerate() {
             rank[j] = r;
         }
+        #[cfg(target_arch = "x86_64")]
         let narrow = screen::Narrow::new(|j, i| raw[j * dims + i] * inv_width[i], m, dims);
         let kernel = Kernel::best();
         Ok(Rules {
@@ -174,6 +177,7 @@ impl Rules {
             tile_c0,
             order,
             rank,
+            #[cfg(target_arch = "x86_64")]
             narrow,
             kernel,
             scores: raw,

@@ -11,6 +11,7 @@
 //! provably lie farther than the best found so far. Tests compare the kernels on many points.
 
 use super::lanes::{self, Lanes};
+#[cfg(target_arch = "x86_64")]
 use super::screen;
 use super::{Rules, LANES};
 
