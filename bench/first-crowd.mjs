@@ -4,7 +4,8 @@
 // ready on the page, the page had built its views (the first run already going in the worker),
 // the worker was ready, the first generation's result was in and the first
 // frame showing it was drawn, in ms since navigation start. Median of RUNS (range in brackets).
-// Usage: node bench/first-crowd.mjs [runs=5] [query=target=500]   (needs `vite build` first)
+// Usage: node bench/first-crowd.mjs [runs=5] [query=target=500]   (needs `vite build` first;
+// FIRST_CROWD_DIST=dir serves another build, e.g. a baseline's, for a side-by-side run)
 import { spawn } from 'node:child_process';
 import { launch } from './crowd-lib.mjs';
 
@@ -23,7 +24,15 @@ const MARKS = [
 
 const server = spawn(
   'node_modules/.bin/vite',
-  ['preview', '--port', String(PORT), '--strictPort', '--logLevel', 'warn'],
+  [
+    'preview',
+    '--port',
+    String(PORT),
+    '--strictPort',
+    '--logLevel',
+    'warn',
+    ...(process.env.FIRST_CROWD_DIST ? ['--outDir', process.env.FIRST_CROWD_DIST] : []),
+  ],
   { stdio: ['ignore', 'inherit', 'inherit'] },
 );
 const url = `http://127.0.0.1:${PORT}/`;
