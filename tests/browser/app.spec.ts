@@ -119,3 +119,15 @@ test('a malformed value typed into the panel is refused with a message and not u
   await expect(page.locator('.message', { hasText: 'k=7 is outside 0..5; using 5' })).toBeVisible();
   await expect.poll(() => page.evaluate(() => (window as any).eigengait.params().k)).toBe(5);
 });
+
+test('"Push 4 sigma" with fewer than 6 dims says which components it drops', async ({ page }) => {
+  await openApp(page, 'crowd=20&target=40&dims=4');
+  await page.evaluate(() => (document.getElementById('demo-sigma') as HTMLButtonElement).click());
+  await expect(
+    page.locator('.message', { hasText: 'comps 4,5 are not below dims=4; dropped' }),
+  ).toBeVisible();
+  expect(await page.evaluate(() => (window as any).eigengait.params())).toMatchObject({
+    method: 'sigma',
+    comps: [0, 1, 2, 3],
+  });
+});

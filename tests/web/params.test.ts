@@ -8,8 +8,10 @@ import {
   generatorParams,
   parseQuery,
   toQuery,
+  withChange,
   type Params,
 } from '../../web/src/params';
+import { PUSH_SIGMA } from '../../web/src/teaching/breaking';
 
 describe('parseQuery', () => {
   it('gives the defaults for an empty query, without messages', () => {
@@ -127,6 +129,19 @@ describe('toQuery', () => {
       expect(back.messages).toEqual([]);
       expect(back.params).toEqual(p);
     }
+  });
+});
+
+describe('withChange', () => {
+  it('says which of "Push 4 sigma"\'s components a smaller dims drops', () => {
+    const { params, messages } = withChange({ ...DEFAULTS, dims: 4 }, PUSH_SIGMA, 86);
+    expect(params.comps).toEqual([0, 1, 2, 3]);
+    expect(params).toMatchObject({ method: 'sigma', k: 4, dims: 4 });
+    expect(messages).toEqual(['comps 4,5 are not below dims=4; dropped']);
+    // Nothing to say when everything fits; the parameters it started from are left alone.
+    const start = { ...DEFAULTS, dims: 20 };
+    expect(withChange(start, PUSH_SIGMA, 86).messages).toEqual([]);
+    expect(start.comps).toEqual(DEFAULTS.comps);
   });
 });
 

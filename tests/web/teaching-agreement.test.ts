@@ -1,8 +1,9 @@
-// The teaching views explain the core's numbers, so their TypeScript inference must give the
-// same Y and winning sample as GaitModel.evaluate (the real WebAssembly module, in Node).
+// The teaching views explain the core's numbers: what the inference view shows of
+// GaitModel.inferenceJson must be the Y and winning sample that GaitModel.evaluate (what the
+// samplers use) gives, with bars whose lowest is that Y (the real WebAssembly module, in Node).
 import { existsSync, readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { infer } from '../../web/src/fuzzy';
+import { type Inference, inferenceFigures } from '../../web/src/teaching/inference';
 import { tablesFromSummary } from '../../web/src/tables';
 
 const WASM = new URL('../../web/pkg/eigengait_wasm_bg.wasm', import.meta.url);
@@ -19,7 +20,7 @@ describe.skipIf(!ready)('teaching inference agrees with the core', async () => {
   if (wasm) wasm.initSync({ module: readFileSync(WASM) });
   const model = wasm ? new wasm.GaitModel(new Uint8Array(readFileSync(MODEL))) : null;
 
-  it('gives the same Y and winning sample on points near, between and far from the samples', () => {
+  it('shows the Y and winning sample of the core on points near, between and far from the samples', () => {
     const t = tablesFromSummary(model.summaryJson());
     const dims = Math.min(20, t.componentCount);
     let seed = 99;
@@ -37,12 +38,22 @@ describe.skipIf(!ready)('teaching inference agrees with the core', async () => {
       const core: Float64Array = model.evaluate(x, alpha, dims);
       let accepted = 0;
       for (let n = 0; n < count; n++) {
-        const r = infer(t, x.subarray(n * dims, (n + 1) * dims), alpha, dims);
-        expect(r.y).toBeCloseTo(core[2 * n], 9);
+        const r: Inference = JSON.parse(
+          model.inferenceJson(x.subarray(n * dims, (n + 1) * dims), alpha, dims),
+        );
+        const { bars, lowest, closest } = inferenceFigures(r, dims);
+        expect(r.y).toBe(core[2 * n]);
+        expect(r.mu.length).toBe(t.sampleCount);
         if (core[2 * n] > 0) {
           expect(r.winner).toBe(core[2 * n + 1]);
+          expect(bars.length).toBe(dims);
+          expect(bars[lowest]).toBeCloseTo(r.y, 12);
+          expect(r.mu[closest[0]]).toBeCloseTo(r.y, 12);
           accepted++;
-        } else expect(core[2 * n + 1]).toBe(-1);
+        } else {
+          expect(core[2 * n + 1]).toBe(-1);
+          expect([r.winner, bars.length, closest.length]).toEqual([null, 0, 0]);
+        }
       }
       // The point set must exercise both outcomes, or the comparison says little.
       expect(accepted).toBeGreaterThan(10);

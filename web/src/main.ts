@@ -6,7 +6,14 @@ import { tablesFromSummary } from './tables';
 import { EXPORT_CYCLES } from './export';
 import { errorText, notify, showFatal } from './errors';
 import { createPanel } from './panel';
-import { crossCheck, generatorParams, parseQuery, toQuery, type Params } from './params';
+import {
+  crossCheck,
+  generatorParams,
+  parseQuery,
+  toQuery,
+  withChange,
+  type Params,
+} from './params';
 import { createPicking } from './pickui';
 import type { Result } from './protocol';
 import { showQuality } from './qualityview';
@@ -14,7 +21,7 @@ import { createProgressBar } from './progressbar';
 import { Runner } from './runner';
 import { createSetsView } from './setsview';
 import { setupTabs } from './tabs';
-import { createInference } from './teaching/inference';
+import { createInference, type Infer, type Inference } from './teaching/inference';
 import { createMembership } from './teaching/membership';
 import { createScatter } from './teaching/scatter';
 import { createScree } from './teaching/scree';
@@ -53,16 +60,20 @@ async function start() {
   const method = document.getElementById('tab-method') as HTMLElement;
   const scree = createScree(method, tables.explained, () => params.dims);
   const scatter = createScatter(method, tables);
+  const infer: Infer = (x, alpha, dims) =>
+    JSON.parse(model.inferenceJson(Float64Array.from(x), alpha, dims)) as Inference;
   const membership = createMembership(
     method,
     tables,
     () => params.alpha,
     () => params.dims,
+    infer,
   );
   const inference = createInference(
     document.getElementById('tab-character') as HTMLElement,
     tables,
     () => params.alpha,
+    infer,
   );
   const drawViews = () => {
     scree.draw();
@@ -156,8 +167,8 @@ async function start() {
   };
   const panel = createPanel(document.getElementById('gui') as HTMLElement, params, k, update);
   createBreaking(method, (change) => {
-    const next = { ...params, comps: [...params.comps], ...change };
-    crossCheck(next, k);
+    const { params: next, messages } = withChange(params, change, k);
+    for (const m of messages) notify(m, 'warn');
     panel.set(next);
     update(next);
   });

@@ -225,6 +225,17 @@ export function crossCheck(p: Params, componentCount?: number): string[] {
   return out;
 }
 
+/** `p` with `change` applied (a teaching view's button), checked against the model like a
+ *  shared link: the messages say what had to be dropped or clamped. */
+export function withChange(
+  p: Params,
+  change: Partial<Params>,
+  componentCount: number,
+): { params: Params; messages: string[] } {
+  const next = { ...p, comps: [...p.comps], ...change };
+  return { params: next, messages: crossCheck(next, componentCount) };
+}
+
 /** The query string of a parameter set, parameters in a fixed order, defaults left out. */
 export function toQuery(p: Params): string {
   const q = new URLSearchParams();

@@ -3,7 +3,7 @@
 
 import type { Result } from './protocol';
 import type { Params } from './params';
-import { escapeHtml } from './teaching/inference';
+import { escapeHtml } from './html';
 
 function fmt(v: number): string {
   if (v === 0) return '0';

@@ -24,6 +24,10 @@
 //! The inner loop is then one subtract-abs-max over 8 lanes per dimension, which compilers
 //! vectorise (SSE2 natively, simd128 in WebAssembly).
 
+mod inference;
+
+pub use inference::Inference;
+
 use crate::model::Model;
 use crate::{Error, Result};
 

@@ -86,6 +86,39 @@ fn equals_the_literal_equations_on_many_points() {
 }
 
 #[test]
+fn the_whole_inference_is_the_literal_equations_and_evaluate() {
+    let s = support::cmu_sized(5);
+    let mut rng = ChaCha8Rng::seed_from_u64(12);
+    let (dims, alpha) = (6, 2.0);
+    let rules = Rules::new(&s.scores, s.m, s.k, &s.sigma, dims, alpha).unwrap();
+    let mut won = 0;
+    for _ in 0..500 {
+        let j0 = rng.gen_range(0..s.m);
+        let x: Vec<f64> = (0..dims)
+            .map(|i| s.scores[j0 * s.k + i] + rng.gen_range(-1.2..1.2) * alpha * s.sigma[i])
+            .collect();
+        let r = rules.infer(&x).unwrap();
+        assert_eq!((r.memberships.len(), r.mu.len()), (s.m * dims, s.m));
+        for j in 0..s.m {
+            for i in 0..dims {
+                let literal =
+                    (1.0 - (x[i] - s.scores[j * s.k + i]).abs() / (alpha * s.sigma[i])).max(0.0);
+                assert!((r.memberships[j * dims + i] - literal).abs() <= 1e-12, "M_{i}{j}");
+            }
+            let min =
+                r.memberships[j * dims..(j + 1) * dims].iter().fold(1.0, |a, &b| f64::min(a, b));
+            assert_eq!(r.mu[j], min, "mu_{j}");
+        }
+        let e = rules.evaluate(&x).unwrap();
+        assert_eq!((r.y, r.winner), (e.y, e.sample));
+        let max = r.mu.iter().fold(0.0, |a, &b| f64::max(a, b));
+        assert!((r.y - max).abs() <= 1e-12, "Y {} vs max mu {max}", r.y);
+        won += usize::from(r.winner.is_some());
+    }
+    assert!(won > 100 && won < 500, "{won} of 500 points had a winner");
+}
+
+#[test]
 fn known_values() {
     let s = support::cmu_sized(3);
     let rules = Rules::new(&s.scores, s.m, s.k, &s.sigma, 20, 2.0).unwrap();

@@ -1,7 +1,8 @@
 //! The pure-Rust halves of `GaitModel`'s methods that translate JavaScript arguments (tested
-//! natively): batch evaluation into one interleaved buffer, the `sample` and `mode` pair as a `Base`.
+//! natively): batch evaluation into one interleaved buffer, one vector's whole inference, the
+//! `sample` and `mode` pair as a `Base`.
 
-use eigengait_core::fuzzy::Rules;
+use eigengait_core::fuzzy::{Inference, Rules};
 use eigengait_core::model::Model;
 use eigengait_core::reconstruct::Base;
 use eigengait_core::{Error, Result};
@@ -23,6 +24,11 @@ pub fn evaluate(model: &Model, scores: &[f64], alpha: f64, dims: usize) -> Resul
         out.push(e.sample.map_or(-1.0, |j| j as f64));
     }
     Ok(out)
+}
+
+/// Every step of equations 6-9 for one vector of `dims` scores (the teaching views' figures).
+pub fn inference(model: &Model, scores: &[f64], alpha: f64, dims: usize) -> Result<Inference> {
+    Rules::from_model(model, dims, alpha)?.infer(scores)
 }
 
 /// `sample` and `mode` as the JavaScript API passes them: "sample" (sample in 0..m), "mean"

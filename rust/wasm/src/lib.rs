@@ -12,6 +12,8 @@
 //!   trailing scalars.
 //! * `GaitModel.evaluate(scores, alpha, dims)`: scores is count x dims row-major (score units);
 //!   returns Float64Array of 2 count, [y0, s0, y1, s1, ...], s = winning sample or -1.
+//! * `GaitModel.inferenceJson(scores, alpha, dims)`: one vector of dims scores; JSON with
+//!   `memberships` m x dims row-major (rule j at j dims), `mu` m, `y`, `winner` j or null.
 //! * `Generator.scores()` Float64Array accepted x dims row-major; `y()` Float64Array accepted;
 //!   `sample()` Int32Array accepted (winning sample, -1 when none).
 //!

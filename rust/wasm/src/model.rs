@@ -85,4 +85,12 @@ impl GaitModel {
     pub fn evaluate(&self, scores: &[f64], alpha: f64, dims: usize) -> JsResult<Vec<f64>> {
         args::evaluate(&self.model, scores, alpha, dims).map_err(js)
     }
+
+    /// Every step of eqs. 6-9 for one vector of `dims` scores, as JSON (`fuzzy::Inference`):
+    /// `{"memberships": m x dims row-major, "mu": m, "y", "winner": j | null}`.
+    #[wasm_bindgen(js_name = inferenceJson)]
+    pub fn inference_json(&self, scores: &[f64], alpha: f64, dims: usize) -> JsResult<String> {
+        let inference = args::inference(&self.model, scores, alpha, dims).map_err(js)?;
+        serde_json::to_string(&inference).map_err(js)
+    }
 }

@@ -3,6 +3,15 @@
 
 import type { Params } from '../params';
 
+/** The paper's observation: raw sigma multiples at k = 4 on the first six components. */
+export const PUSH_SIGMA: Partial<Params> = {
+  method: 'sigma',
+  k: 4,
+  comps: [0, 1, 2, 3, 4, 5],
+  from: 'samples',
+  color: 'y',
+};
+
 export function createBreaking(
   parent: HTMLElement,
   apply: (change: Partial<Params>) => void,
@@ -25,13 +34,7 @@ export function createBreaking(
     b.addEventListener('click', () => apply(change));
     row.appendChild(b);
   };
-  button('Push 4 sigma (breaks)', 'demo-sigma', {
-    method: 'sigma',
-    k: 4,
-    comps: [0, 1, 2, 3, 4, 5],
-    from: 'samples',
-    color: 'y',
-  });
+  button('Push 4 sigma (breaks)', 'demo-sigma', PUSH_SIGMA);
   button('Same, with the fuzzy GA', 'demo-ga', { method: 'ga', color: 'y' });
   root.append(h, p, row);
   parent.appendChild(root);

@@ -2,14 +2,15 @@
 //! triangle per real sample, with the picked individual's score marked.
 
 import type { ModelTables } from '../tables';
-import { membership } from '../fuzzy';
 import { COLORS, frame, gaitColor, legend, section } from './chart';
+import type { Infer } from './inference';
 
 export function createMembership(
   parent: HTMLElement,
   t: ModelTables,
   alpha: () => number,
   dims: () => number,
+  infer: Infer,
 ) {
   const v = section(
     parent,
@@ -82,8 +83,9 @@ export function createMembership(
       ctx.lineTo(f.px(x), f.py(1.08));
       ctx.stroke();
       ctx.setLineDash([]);
-      if (winner >= 0) {
-        const mv = membership(x, t.scores[winner * t.componentCount + i], alpha(), t.sigma[i]);
+      if (winner >= 0 && i < marked.length) {
+        // The core's M against the winning sample at the current alpha (the triangle drawn).
+        const mv = infer(marked, alpha(), marked.length).memberships[winner * marked.length + i];
         ctx.fillStyle = COLORS.mark;
         ctx.beginPath();
         ctx.arc(f.px(x), f.py(mv), 5, 0, Math.PI * 2);
