@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
-# `npm test`: every test. Rust (cargo test), the model rebuilt from ../shared/data and compared
-# with the committed one, vitest (real WebAssembly under Node), Playwright in Chromium.
+# `npm test`: every test. Formatting and lint first (scripts/lint.sh, fast), then Rust (cargo
+# test), the model rebuilt from ../shared/data and compared with the committed one, vitest (real
+# WebAssembly under Node), Playwright in Chromium.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh --browser
 bash scripts/build-wasm.sh
+
+bash scripts/lint.sh
 
 echo "== cargo test"
 cargo test --release --manifest-path rust/Cargo.toml --workspace 2>&1
@@ -23,9 +26,6 @@ if [ -d ../shared/data/cmu ]; then
 else
   echo "SKIPPED: ../shared/data/cmu is absent, so the committed model was not rebuilt and compared"
 fi
-
-echo "== typescript"
-node_modules/.bin/tsc -p tsconfig.json
 
 echo "== vitest"
 # The wasm-vs-CLI tests run the native binary on the same seed.

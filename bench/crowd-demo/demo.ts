@@ -63,7 +63,7 @@ async function loadModel(kind: string): Promise<{
 async function main(): Promise<void> {
   const q = new URLSearchParams(location.search);
   const n = Math.min(20000, Math.max(0, Number(q.get('n') ?? 500) | 0));
-  const status = document.getElementById('status')!;
+  const status = document.getElementById('status') as HTMLElement;
   const renderer = new THREE.WebGLRenderer({ antialias: q.get('aa') !== '0' });
   renderer.setPixelRatio(Math.min(2, window.devicePixelRatio));
   renderer.setSize(window.innerWidth, window.innerHeight);
@@ -124,6 +124,6 @@ async function main(): Promise<void> {
 }
 
 main().catch((e) => {
-  document.getElementById('status')!.textContent = `Error: ${(e as Error).message}`;
+  (document.getElementById('status') as HTMLElement).textContent = `Error: ${(e as Error).message}`;
   console.error(e);
 });

@@ -13,12 +13,13 @@ import {
   waitForGenerations,
   waitFrames,
 } from './helpers';
+import type { AppHandle } from '../../web/src/handle';
 
 test('loads with no console errors and shows a crowd that moves', async ({ page }) => {
   const errors = collectErrors(page);
   await openApp(page);
   await waitFrames(page, 10);
-  const stats = await page.evaluate(() => (window as any).eigengait.view.crowd.stats());
+  const stats = await page.evaluate(() => (window.eigengait as AppHandle).view.crowd.stats());
   expect(stats.characters).toBe(20);
   const first = await canvasPixels(page);
   // A blank canvas (or only sky and ground) has very few colours; characters add many.
@@ -33,13 +34,13 @@ test('loads with no console errors and shows a crowd that moves', async ({ page 
 
 test('changing alpha in the panel regenerates the crowd and updates the URL', async ({ page }) => {
   await openApp(page);
-  const before = await page.evaluate(() => (window as any).eigengait.generation.done);
+  const before = await page.evaluate(() => (window.eigengait as AppHandle).generation.done);
   const alpha = page.locator('.lil-controller', { hasText: 'alpha' }).locator('input').first();
   await alpha.fill('1.5');
   await alpha.press('Enter');
   await waitForGenerations(page, before + 1);
   expect(page.url()).toContain('alpha=1.5');
-  expect(await page.evaluate(() => (window as any).eigengait.params().alpha)).toBe(1.5);
+  expect(await page.evaluate(() => (window.eigengait as AppHandle).params().alpha)).toBe(1.5);
 });
 
 test('picking a character shows its inference, and its BVH downloads and parses', async ({
@@ -70,7 +71,7 @@ test('bad URL parameters are refused or clamped with a visible message', async (
   await expect(page.locator('.message', { hasText: 'alpha="abc" is not a number' })).toBeVisible();
   await expect(page.locator('.message', { hasText: 'k=9 is outside 0..5' })).toBeVisible();
   await expect(page.locator('.message', { hasText: 'unknown parameter "nonsense"' })).toBeVisible();
-  expect(await page.evaluate(() => (window as any).eigengait.params())).toMatchObject({
+  expect(await page.evaluate(() => (window.eigengait as AppHandle).params())).toMatchObject({
     alpha: 2,
     k: 5,
   });
@@ -79,15 +80,15 @@ test('bad URL parameters are refused or clamped with a visible message', async (
 test('a worker failure shows an error and keeps the last good crowd', async ({ page }) => {
   await openApp(page);
   await page.evaluate(() =>
-    (window as any).eigengait.runner.run({ method: 'no-such-method', target: 10 }, 4),
+    (window.eigengait as AppHandle).runner.run({ method: 'no-such-method', target: 10 }, 4),
   );
   await expect(page.locator('.message.error', { hasText: 'generation failed' })).toBeVisible();
-  expect(await page.evaluate(() => (window as any).eigengait.view.crowd.stats().characters)).toBe(
-    20,
-  );
-  expect(await page.evaluate(() => (window as any).eigengait.result().y.length)).toBe(40);
+  expect(
+    await page.evaluate(() => (window.eigengait as AppHandle).view.crowd.stats().characters),
+  ).toBe(20);
+  expect(await page.evaluate(() => (window.eigengait as AppHandle).result()?.y.length)).toBe(40);
   // The next good run still works.
-  await page.evaluate(() => (window as any).eigengait.regenerate());
+  await page.evaluate(() => (window.eigengait as AppHandle).regenerate());
   await waitForGenerations(page, 2);
 });
 
@@ -106,7 +107,9 @@ test('a malformed value typed into the panel is refused with a message and not u
   await comps.fill('1,x');
   await comps.press('Enter');
   await expect(page.locator('.message', { hasText: 'comps="1,x"' })).toBeVisible();
-  expect(await page.evaluate(() => (window as any).eigengait.params().comps)).toEqual([0, 1, 2]);
+  expect(await page.evaluate(() => (window.eigengait as AppHandle).params().comps)).toEqual([
+    0, 1, 2,
+  ]);
   await expect(comps).toHaveValue('0,1,2');
   const k = page.locator('.lil-controller', { hasText: 'k (sigmas)' }).locator('input');
   await k.fill('abc');
@@ -117,7 +120,7 @@ test('a malformed value typed into the panel is refused with a message and not u
   await k.fill('7');
   await k.press('Enter');
   await expect(page.locator('.message', { hasText: 'k=7 is outside 0..5; using 5' })).toBeVisible();
-  await expect.poll(() => page.evaluate(() => (window as any).eigengait.params().k)).toBe(5);
+  await expect.poll(() => page.evaluate(() => (window.eigengait as AppHandle).params().k)).toBe(5);
 });
 
 test('"Push 4 sigma" with fewer than 6 dims says which components it drops', async ({ page }) => {
@@ -126,7 +129,7 @@ test('"Push 4 sigma" with fewer than 6 dims says which components it drops', asy
   await expect(
     page.locator('.message', { hasText: 'comps 4,5 are not below dims=4; dropped' }),
   ).toBeVisible();
-  expect(await page.evaluate(() => (window as any).eigengait.params())).toMatchObject({
+  expect(await page.evaluate(() => (window.eigengait as AppHandle).params())).toMatchObject({
     method: 'sigma',
     comps: [0, 1, 2, 3],
   });

@@ -9,6 +9,7 @@ import {
   waitForGenerations,
   waitFrames,
 } from './helpers';
+import type { AppHandle } from '../../web/src/handle';
 
 async function setThreshold(page: Page, value: string) {
   const input = page
@@ -23,7 +24,9 @@ test('cancel stops a long run and keeps the last good crowd', async ({ page }) =
   const errors = collectErrors(page);
   await openApp(page);
   const firstScores = () =>
-    page.evaluate(() => Array.from((window as any).eigengait.result().scores.slice(0, 20)));
+    page.evaluate(() =>
+      Array.from((window.eigengait as AppHandle).result()?.scores.slice(0, 20) ?? []),
+    );
   const before = await firstScores();
   // Y >= 0.99 asks for gaits within 1% of a rule's width from a sample on all 20 components: in
   // the browser the GA was still at 0 accepted after 1,500 generations (3 s), so the run is
@@ -34,28 +37,28 @@ test('cancel stops a long run and keeps the last good crowd', async ({ page }) =
   await expect(page.locator('#status-text')).toContainText('generation');
   await page.locator('#cancel').click();
   await expect(status).toBeHidden();
-  expect(await page.evaluate(() => (window as any).eigengait.runner.running)).toBe(false);
+  expect(await page.evaluate(() => (window.eigengait as AppHandle).runner.running)).toBe(false);
   // The crowd from the finished run stays, and keeps moving.
   expect(await firstScores()).toEqual(before);
-  expect(await page.evaluate(() => (window as any).eigengait.view.crowd.stats().characters)).toBe(
-    20,
-  );
+  expect(
+    await page.evaluate(() => (window.eigengait as AppHandle).view.crowd.stats().characters),
+  ).toBe(20);
   const a = await canvasPixels(page);
   await waitFrames(page, 10);
   expect(meanAbsDiff(a, await canvasPixels(page))).toBeGreaterThan(0.05);
   await expect(page.locator('.message.error')).toHaveCount(0);
   // The next change runs once the cancelled run has stopped.
   const done = await page.evaluate(() => {
-    const eg = (window as any).eigengait;
-    eg.kept = eg.result();
+    const eg = window.eigengait as AppHandle;
+    (window as { kept?: unknown }).kept = eg.result();
     return eg.generation.done;
   });
   await setThreshold(page, '0.01');
   await waitForGenerations(page, done + 1);
   expect(
     await page.evaluate(() => {
-      const eg = (window as any).eigengait;
-      return eg.result() !== eg.kept && eg.result().y.length === 40;
+      const eg = window.eigengait as AppHandle;
+      return eg.result() !== (window as { kept?: unknown }).kept && eg.result()?.y.length === 40;
     }),
   ).toBe(true);
   expect(page.url()).not.toContain('threshold');

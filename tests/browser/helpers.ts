@@ -1,6 +1,7 @@
 // Shared steps of the browser tests: open the app with a small crowd, wait for generations and
 // frames (never for a frame rate), read the canvas, collect console errors.
 import type { Page } from '@playwright/test';
+import type { AppHandle } from '../../web/src/handle';
 
 /** A small scene for software WebGL: 20 characters from 40 generated gaits. */
 export const SMALL = 'crowd=20&target=40';
@@ -20,14 +21,14 @@ export async function openApp(page: Page, query = SMALL): Promise<void> {
 }
 
 export async function waitForGenerations(page: Page, n: number): Promise<void> {
-  await page.waitForFunction((k) => (window as any).eigengait?.generation.done >= k, n, {
+  await page.waitForFunction((k) => (window.eigengait?.generation.done ?? 0) >= k, n, {
     timeout: 60000,
   });
 }
 
 export async function waitFrames(page: Page, n: number): Promise<void> {
-  const start = await page.evaluate(() => (window as any).eigengait.view.frames());
-  await page.waitForFunction((s) => (window as any).eigengait.view.frames() >= s, start + n, {
+  const start = await page.evaluate(() => (window.eigengait as AppHandle).view.frames());
+  await page.waitForFunction((s) => (window.eigengait as AppHandle).view.frames() >= s, start + n, {
     timeout: 60000,
   });
 }
@@ -61,20 +62,21 @@ export function meanAbsDiff(a: number[], b: number[]): number {
 /** Clicks the characters that are on screen, one after another, until one is picked. */
 export async function pickSomeone(page: Page, count: number): Promise<boolean> {
   const box = await page.locator('canvas.scene').boundingBox();
+  if (!box) throw new Error('the scene canvas is not on the page');
   // The crowd keeps walking between finding a character on screen and the click landing, and at
   // some moments most of a small crowd is behind the panels: try again a few frames later.
   for (let round = 0; round < 6; round++) {
     for (let i = 0; i < count; i++) {
-      const at = await page.evaluate((k) => (window as any).eigengait.view.screenOf(k), i);
+      const at = await page.evaluate((k) => (window.eigengait as AppHandle).view.screenOf(k), i);
       if (!at) continue;
       // Skip characters hidden behind the panel, the quality box or a message.
       const free = await page.evaluate(
         ([x, y]) => document.elementFromPoint(x, y)?.classList.contains('scene') ?? false,
-        [box!.x + at[0], box!.y + at[1]],
+        [box.x + at[0], box.y + at[1]],
       );
       if (!free) continue;
-      await page.mouse.click(box!.x + at[0], box!.y + at[1]);
-      if (await page.evaluate(() => (window as any).eigengait.picking.picked() !== null))
+      await page.mouse.click(box.x + at[0], box.y + at[1]);
+      if (await page.evaluate(() => (window.eigengait as AppHandle).picking.picked() !== null))
         return true;
     }
     await waitFrames(page, 15);

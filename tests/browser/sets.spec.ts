@@ -4,6 +4,7 @@ import { expect, test } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { strFromU8, unzipSync } from 'fflate';
 import { openApp, pickSomeone } from './helpers';
+import type { AppHandle } from '../../web/src/handle';
 
 test('a picked character goes into a set that survives a reload and downloads as a zip', async ({
   page,
@@ -17,7 +18,7 @@ test('a picked character goes into a set that survives a reload and downloads as
   await expect(page.locator('#set-members li')).toHaveCount(1);
 
   await page.reload();
-  await page.waitForFunction(() => (window as any).eigengait?.generation.done >= 1);
+  await page.waitForFunction(() => (window.eigengait?.generation.done ?? 0) >= 1);
   await page.locator('#tabs [data-tab="set"]').click();
   await expect(page.locator('#set-name')).toHaveValue('Classroom walkers');
   await expect(page.locator('#set-members li')).toHaveCount(1);
@@ -43,13 +44,11 @@ test('a bad import file gets a message naming the field and keeps the current se
   await openApp(page);
   await page.locator('#tabs [data-tab="set"]').click();
   const before = await page.locator('#set-choose option').count();
-  await page
-    .locator('#sets-import')
-    .setInputFiles({
-      name: 'broken.json',
-      mimeType: 'application/json',
-      buffer: Buffer.from('{"version":1,"sets":[{"name":"x","members":[{"id":"a"}]}]}'),
-    });
+  await page.locator('#sets-import').setInputFiles({
+    name: 'broken.json',
+    mimeType: 'application/json',
+    buffer: Buffer.from('{"version":1,"sets":[{"name":"x","members":[{"id":"a"}]}]}'),
+  });
   await expect(
     page.locator('.message.error', { hasText: 'sets[0].members[0].scores' }),
   ).toBeVisible();
@@ -60,10 +59,10 @@ test('a bad import file gets a message naming the field and keeps the current se
 test('the same URL rebuilds exactly the same crowd', async ({ page }) => {
   const fingerprint = () =>
     page.evaluate(() => {
-      const r = (window as any).eigengait.result();
+      const r = (window.eigengait as AppHandle).result();
       return {
-        scores: Array.from(r.scores as Float64Array),
-        sample: Array.from(r.sample as Int32Array),
+        scores: Array.from(r?.scores ?? []),
+        sample: Array.from(r?.sample ?? []),
       };
     });
   await openApp(page, 'crowd=20&target=40&seed=7&alpha=1.8');

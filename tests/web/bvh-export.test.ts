@@ -6,6 +6,7 @@ import { describe, expect, it } from 'vitest';
 import { Quaternion, Vector3 } from 'three';
 import { BVHLoader } from 'three/examples/jsm/loaders/BVHLoader.js';
 import { tablesFromSummary } from '../../web/src/tables';
+import { defined } from './helpers/defined';
 
 const WASM = new URL('../../web/pkg/eigengait_wasm_bg.wasm', import.meta.url);
 const JS = new URL('../../web/pkg/eigengait_wasm.js', import.meta.url);
@@ -63,16 +64,20 @@ describe.skipIf(!ready)('BVH export round-trips through three.js BVHLoader', asy
       expect(skeleton.bones.map((b) => b.name).slice(0, 1)).toEqual(['Hips']);
       for (const n of names) expect(skeleton.bones.some((b) => b.name === n)).toBe(true);
 
-      const hipsPos = clip.tracks.find((t) => t.name === 'Hips.position');
-      expect(hipsPos).toBeDefined();
-      const times = hipsPos!.times;
+      const hipsPos = defined(
+        clip.tracks.find((t) => t.name === 'Hips.position'),
+        'the Hips.position track',
+      );
+      const times = hipsPos.times;
       expect(times.length === CYCLES * F || times.length === CYCLES * F + 1).toBe(true);
       expect(times[1] - times[0]).toBeCloseTo(duration / F, 5);
 
       let worst = 0;
       for (let j = 1; j < J; j++) {
-        const track = clip.tracks.find((t) => t.name === `${names[j]}.quaternion`);
-        expect(track, names[j]).toBeDefined();
+        const track = defined(
+          clip.tracks.find((t) => t.name === `${names[j]}.quaternion`),
+          `the ${names[j]}.quaternion track`,
+        );
         for (let f = 0; f < times.length; f++) {
           const base = (f % F) * P + 6 + 3 * (j - 1);
           const want = quatOfRotationVector([
@@ -80,14 +85,14 @@ describe.skipIf(!ready)('BVH export round-trips through three.js BVHLoader', asy
             features[base + 1],
             features[base + 2],
           ]);
-          const got = new Quaternion().fromArray(track!.values as unknown as number[], f * 4);
+          const got = new Quaternion().fromArray(track.values as unknown as number[], f * 4);
           worst = Math.max(worst, 2 * Math.acos(Math.min(1, Math.abs(want.dot(got)))));
         }
       }
       // Radians; BVH text rounds the Euler angles, and the loop repeats the cycle's frames exactly.
       expect(worst).toBeLessThan(2e-3);
 
-      const pos = hipsPos!.values;
+      const pos = hipsPos.values;
       const y0 = pos[1];
       expect(y0).toBeGreaterThan(0.5); // metres: a person's hips, not centimetres or ASF units
       expect(y0).toBeLessThan(1.4);

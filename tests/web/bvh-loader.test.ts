@@ -3,7 +3,8 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it, vi } from 'vitest';
 import { BVHLoader } from 'three/examples/jsm/loaders/BVHLoader.js';
-import { Quaternion, QuaternionKeyframeTrack, VectorKeyframeTrack } from 'three';
+import { Quaternion, type QuaternionKeyframeTrack, type VectorKeyframeTrack } from 'three';
+import { defined } from './helpers/defined';
 
 interface Sidecar {
   frame_time: number;
@@ -40,7 +41,10 @@ describe('golden BVH in three.js BVHLoader', () => {
   });
 
   it('keeps the frame count and frame time', () => {
-    const track = clip.tracks.find((t) => t.name === 'Hips.quaternion')!;
+    const track = defined(
+      clip.tracks.find((t) => t.name === 'Hips.quaternion'),
+      'the Hips.quaternion track',
+    );
     expect(track.times.length).toBe(expected.frames.length);
     for (let f = 0; f < expected.frames.length; f++) {
       expect(track.times[f]).toBeCloseTo(f * expected.frame_time, 6); // times are float32

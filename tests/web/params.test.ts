@@ -108,7 +108,10 @@ describe('toQuery', () => {
 
   it('round-trips random valid parameter sets exactly', () => {
     let s = 12345;
-    const rnd = () => (s = (s * 1103515245 + 12345) % 2147483648) / 2147483648;
+    const rnd = () => {
+      s = (s * 1103515245 + 12345) % 2147483648;
+      return s / 2147483648;
+    };
     for (let trial = 0; trial < 200; trial++) {
       const p: Params = { ...DEFAULTS, comps: [] };
       for (const name of PARAM_NAMES) {

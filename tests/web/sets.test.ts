@@ -89,75 +89,64 @@ describe('parseSets (import validation)', () => {
     ]);
   });
 
-  const cases: Array<[string, (f: any) => void, RegExp]> = [
-    [
-      'wrong version',
-      (f) => {
-        f.version = 2;
-      },
-      /file\.version: expected 1, got 2/,
-    ],
-    [
-      'no sets array',
-      (f) => {
-        f.sets = {};
-      },
-      /file\.sets: expected an array/,
-    ],
+  /** Sets (or, given undefined, deletes) the field at `path` of a parsed file. */
+  const spoil = (file: unknown, path: Array<string | number>, value: unknown) => {
+    let at = file as Record<string | number, unknown>;
+    for (const key of path.slice(0, -1)) at = at[key] as Record<string | number, unknown>;
+    const last = path[path.length - 1];
+    if (value === undefined) delete at[last];
+    else at[last] = value;
+  };
+  const cases: Array<[string, Array<string | number>, unknown, RegExp]> = [
+    ['wrong version', ['version'], 2, /file\.version: expected 1, got 2/],
+    ['no sets array', ['sets'], {}, /file\.sets: expected an array/],
     [
       'Y out of range',
-      (f) => {
-        f.sets[0].members[1].y = 1.5;
-      },
+      ['sets', 0, 'members', 1, 'y'],
+      1.5,
       /sets\[0\]\.members\[1\]\.y: expected a number 0\.\.1, got 1\.5/,
     ],
     [
       'score not a number',
-      (f) => {
-        f.sets[0].members[0].scores[2] = 'x';
-      },
+      ['sets', 0, 'members', 0, 'scores', 2],
+      'x',
       /sets\[0\]\.members\[0\]\.scores\[2\]: expected a number/,
     ],
     [
       'fractional sample',
-      (f) => {
-        f.sets[0].members[0].sample = 1.5;
-      },
+      ['sets', 0, 'members', 0, 'sample'],
+      1.5,
       /members\[0\]\.sample: expected a whole number/,
     ],
     [
       'missing parameter',
-      (f) => {
-        delete f.sets[0].members[0].params.alpha;
-      },
+      ['sets', 0, 'members', 0, 'params', 'alpha'],
+      undefined,
       /members\[0\]\.params\.alpha: expected a value/,
     ],
     [
       'parameter out of range',
-      (f) => {
-        f.sets[0].members[0].params.k = 9;
-      },
+      ['sets', 0, 'members', 0, 'params', 'k'],
+      9,
       /members\[0\]\.params\.k: k=9 is outside 0\.\.5/,
     ],
     [
       'bad method',
-      (f) => {
-        f.sets[0].members[0].params.method = 'x';
-      },
+      ['sets', 0, 'members', 0, 'params', 'method'],
+      'x',
       /params\.method: method="x" is not allowed/,
     ],
     [
       'member not an object',
-      (f) => {
-        f.sets[0].members[0] = 7;
-      },
+      ['sets', 0, 'members', 0],
+      7,
       /members\[0\]: expected an object, got 7/,
     ],
   ];
-  for (const [what, spoil, message] of cases) {
+  for (const [what, path, value, message] of cases) {
     it(`refuses ${what}, naming the field`, () => {
       const f = good();
-      spoil(f);
+      spoil(f, path, value);
       expect(() => parseSets(JSON.stringify(f))).toThrow(SetFormatError);
       expect(() => parseSets(JSON.stringify(f))).toThrow(message);
     });

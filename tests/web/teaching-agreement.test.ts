@@ -24,7 +24,10 @@ describe.skipIf(!ready)('teaching inference agrees with the core', async () => {
     const t = tablesFromSummary(model.summaryJson());
     const dims = Math.min(20, t.componentCount);
     let seed = 99;
-    const rnd = () => (seed = (seed * 1664525 + 1013904223) % 4294967296) / 4294967296;
+    const rnd = () => {
+      seed = (seed * 1664525 + 1013904223) % 4294967296;
+      return seed / 4294967296;
+    };
     const count = 300;
     const x = new Float64Array(count * dims);
     for (let n = 0; n < count; n++) {

@@ -10,7 +10,7 @@ import { cli, load, ready, skipNote } from './wasm-native';
 skipNote('wasm-cli');
 
 describe.skipIf(!ready)('CLI export and metrics', async () => {
-  const { wasm, model } = await load();
+  const { model } = await load();
 
   it('eigengait export writes the BVH that GaitModel.bvh gives', () => {
     const dir = mkdtempSync(join(tmpdir(), 'eg-'));

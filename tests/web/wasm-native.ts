@@ -26,11 +26,13 @@ export function cli(args: string[], input?: string): string {
   });
 }
 
-/** The initialised wasm module and a GaitModel of the committed model (null when not ready). */
-// eslint-disable-next-line @typescript-eslint/no-explicit-any
-export async function load(): Promise<{ wasm: any; model: any }> {
-  if (!ready) return { wasm: null, model: null };
-  const wasm = await import(/* @vite-ignore */ JS.href);
+type Wasm = typeof import('../../web/pkg/eigengait_wasm.js');
+
+/** The initialised wasm module and a GaitModel of the committed model. Called inside
+ *  `describe.skipIf(!ready)`, whose tests never run when not ready: then both are null. */
+export async function load(): Promise<{ wasm: Wasm; model: InstanceType<Wasm['GaitModel']> }> {
+  if (!ready) return { wasm: null, model: null } as unknown as Awaited<ReturnType<typeof load>>;
+  const wasm: Wasm = await import(/* @vite-ignore */ JS.href);
   wasm.initSync({ module: readFileSync(WASM) });
   return { wasm, model: new wasm.GaitModel(new Uint8Array(readFileSync(MODEL))) };
 }

@@ -2,6 +2,7 @@
 //! regenerates the crowd in a worker whenever a parameter changes (debounced, URL kept in step).
 
 import { fetchModel, loadModel, BootError } from './boot';
+import type { AppHandle } from './handle';
 import { tablesFromSummary } from './tables';
 import { EXPORT_CYCLES } from './export';
 import { errorText, notify, showFatal } from './errors';
@@ -45,13 +46,13 @@ async function start() {
   const tables = tablesFromSummary(model.summaryJson());
   let params: Params = parsed.params;
   const messages = [...parsed.messages, ...crossCheck(params, k)];
-  messages.forEach((m) => notify(m, 'warn'));
+  for (const m of messages) notify(m, 'warn');
   // A shared link that needed fixing is replaced by the one that rebuilds what is shown.
   if (messages.length > 0) writeUrl(params);
   document.getElementById('loading')?.remove();
   const walks = tables.samples.filter((x) => x.gait === 'walk').length;
   const what = document.getElementById('what') as HTMLElement;
-  what.textContent = what.textContent!.replace(
+  what.textContent = (what.textContent ?? '').replace(
     'a few dozen real CMU walks and runs',
     `${walks} real CMU walks and ${tables.sampleCount - walks} runs`,
   );
@@ -174,17 +175,16 @@ async function start() {
   });
   view.frameCrowd(params.crowd);
   // Handles for the browser tests and for people poking at the page from the console.
-  Object.assign(window, {
-    eigengait: {
-      view,
-      generation,
-      params: () => params,
-      result: () => result,
-      picking,
-      runner,
-      regenerate,
-    },
-  });
+  const handle: AppHandle = {
+    view,
+    generation,
+    params: () => params,
+    result: () => result,
+    picking,
+    runner,
+    regenerate,
+  };
+  window.eigengait = handle;
   await runner.whenReady();
   regenerate();
 }

@@ -61,7 +61,7 @@ export function createPanel(
     if (name === 'method' && r.value === 'sigma' && current.method !== 'sigma') next.color = 'y';
     const messages = r.message ? [r.message] : [];
     messages.push(...crossCheck(next, componentCount));
-    messages.forEach((m) => notify(m, 'warn'));
+    for (const m of messages) notify(m, 'warn');
     current = next;
     panel.set(current);
     showUsed();

@@ -46,7 +46,9 @@ export function tablesFromSummary(json: string): ModelTables {
   if (!Array.isArray(s.scores) || s.scores.length !== m)
     throw new SummaryError(`model summary: scores should have ${m} rows`);
   const scores = new Float64Array(m * k);
-  (s.scores as unknown[]).forEach((row, j) => scores.set(numbers(row, k, `scores[${j}]`), j * k));
+  (s.scores as unknown[]).forEach((row, j) => {
+    scores.set(numbers(row, k, `scores[${j}]`), j * k);
+  });
   const list = Array.isArray(s.samples) ? (s.samples as Array<Record<string, unknown>>) : [];
   if (list.length !== m) throw new SummaryError(`model summary: samples should list ${m} trials`);
   return {

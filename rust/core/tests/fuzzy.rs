@@ -100,9 +100,9 @@ fn the_whole_inference_is_the_literal_equations_and_evaluate() {
         let r = rules.infer(&x).unwrap();
         assert_eq!((r.memberships.len(), r.mu.len()), (s.m * dims, s.m));
         for j in 0..s.m {
-            for i in 0..dims {
+            for (i, &x_i) in x.iter().enumerate() {
                 let literal =
-                    (1.0 - (x[i] - s.scores[j * s.k + i]).abs() / (alpha * s.sigma[i])).max(0.0);
+                    (1.0 - (x_i - s.scores[j * s.k + i]).abs() / (alpha * s.sigma[i])).max(0.0);
                 assert!((r.memberships[j * dims + i] - literal).abs() <= 1e-12, "M_{i}{j}");
             }
             let min =

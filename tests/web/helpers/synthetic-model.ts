@@ -84,7 +84,9 @@ function frameOf(amounts: number[], phase: number, withRest: boolean): Float32Ar
     rot(f, J.LeftForeArm, 1, 0.25);
     rot(f, J.RightForeArm, 1, -0.25);
   }
-  amounts.forEach((a, i) => PATTERNS[i](f, phase, a));
+  amounts.forEach((a, i) => {
+    PATTERNS[i](f, phase, a);
+  });
   return f;
 }
 
@@ -145,7 +147,9 @@ export function syntheticModel(sampleCount = 8, seed = 7): SyntheticModel {
       rows.push(row(MEAN, true));
       for (let i = 0; i < dims; i++) rows.push(row(unit(i), false));
       const out = new Float32Array(rows.length * FRAMES * FLOATS_PER_FRAME);
-      rows.forEach((r, k) => out.set(r, k * r.length));
+      rows.forEach((r, k) => {
+        out.set(r, k * r.length);
+      });
       return out;
     },
     scalarBasis(dims) {

@@ -2,7 +2,7 @@
 //! with its own phase, height, build and look, and a place on the plaza that its own gait's
 //! speed decides. Pure data, no three.js.
 
-import { type InstanceParams } from './packing';
+import type { InstanceParams } from './packing';
 import { clampSpeed, layoutPlaza, type PlazaLayout } from './plaza';
 import { between, BUILD, HEIGHT_SCALE, randomLook, seededRandom, type Look } from './variety';
 

@@ -94,24 +94,27 @@ export class PosePasses {
     this.boneGrid = texelGrid(count, BONE_TEXELS);
     if (poseGrid.height > MAX_WIDTH * 4)
       throw new Error(`crowd: ${count} characters do not fit the pose texture`);
-    const same = this.poseTarget && this.poseTarget.height >= poseGrid.height;
-    if (!same) {
-      this.poseTarget?.dispose();
-      this.boneTarget?.dispose();
+    let pose = this.poseTarget;
+    let bone = this.boneTarget;
+    if (!pose || !bone || pose.height < poseGrid.height) {
+      pose?.dispose();
+      bone?.dispose();
       // Rounded up so that small changes of the crowd size reuse the targets.
       const rows = Math.ceil(poseGrid.height / 16) * 16;
-      this.poseTarget = floatTarget({ ...poseGrid, height: rows });
-      this.boneTarget = floatTarget({
+      pose = floatTarget({ ...poseGrid, height: rows });
+      bone = floatTarget({
         ...this.boneGrid,
         height: Math.ceil(this.boneGrid.height / 16) * 16,
       });
+      this.poseTarget = pose;
+      this.boneTarget = bone;
     }
     this.poseUniforms.uOutPerRow.value = poseGrid.perRow;
     this.boneUniforms.uPosePerRow.value = poseGrid.perRow;
     this.boneUniforms.uOutPerRow.value = this.boneGrid.perRow;
-    this.boneUniforms.uPose.value = this.poseTarget!.texture;
+    this.boneUniforms.uPose.value = pose.texture;
     for (const u of [this.poseUniforms, this.boneUniforms]) u.uCount.value = count;
-    return this.boneTarget!.texture;
+    return bone.texture;
   }
 
   setInstances(texture: THREE.Texture, grid: TexelGrid): void {

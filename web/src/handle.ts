@@ -1,0 +1,27 @@
+//! The page's handle on `window.eigengait`: what the browser tests (and people poking at the page
+//! from the console) reach into. main.ts fills it once the app has started.
+
+import type { Params } from './params';
+import type { createPicking } from './pickui';
+import type { Result } from './protocol';
+import type { Runner } from './runner';
+import type { createView } from './view3d';
+
+export interface AppHandle {
+  view: ReturnType<typeof createView>;
+  /** Runs started and results shown so far. */
+  generation: { started: number; done: number };
+  params(): Params;
+  /** The result the crowd shows, null before the first. */
+  result(): Result | null;
+  picking: ReturnType<typeof createPicking>;
+  runner: Runner;
+  regenerate(): void;
+}
+
+declare global {
+  interface Window {
+    /** Set once the app has started (main.ts); absent before. */
+    eigengait?: AppHandle;
+  }
+}
