@@ -49,6 +49,69 @@ function numberInput(
   return i;
 }
 
+/** One member's line: what it is, its BVH download and its remove button. */
+function memberItem(m: Member, onBvh: () => void, onRemove: () => void): HTMLLIElement {
+  const bvh = el('button', {
+    type: 'button',
+    textContent: 'BVH',
+    title: 'download this motion as BVH',
+    className: 'member-bvh',
+  });
+  bvh.addEventListener('click', onBvh);
+  const remove = el('button', { type: 'button', textContent: '×', title: 'remove from the set' });
+  remove.addEventListener('click', onRemove);
+  const text = `${m.gait} · Y ${m.y.toFixed(2)} · ${m.speed.toFixed(2)} m/s · seed ${m.params.seed}`;
+  return el('li', {}, el('span', { textContent: text }), bvh, remove);
+}
+
+/** The filter controls (Y, speed range, gait); each change updates `filter`, then `changed`. */
+function filterRow(filter: MemberFilter, changed: () => void): HTMLDivElement {
+  const gait = el(
+    'select',
+    { id: 'filter-gait' },
+    new Option('walk and run', 'all'),
+    new Option('walk', 'walk'),
+    new Option('run', 'run'),
+  );
+  gait.addEventListener('change', () => {
+    filter.gait = gait.value as MemberFilter['gait'];
+    changed();
+  });
+  return el(
+    'div',
+    { className: 'row filters' },
+    el(
+      'label',
+      {},
+      'Y ≥ ',
+      numberInput('filter-ymin', 0, 0.05, (v) => {
+        filter.yMin = v;
+        changed();
+      }),
+    ),
+    el(
+      'label',
+      {},
+      'speed ',
+      numberInput('filter-smin', 0, 0.1, (v) => {
+        filter.speedMin = v;
+        changed();
+      }),
+    ),
+    el(
+      'label',
+      {},
+      '– ',
+      numberInput('filter-smax', 100, 0.1, (v) => {
+        filter.speedMax = v;
+        changed();
+      }),
+      ' m/s',
+    ),
+    el('label', {}, gait),
+  );
+}
+
 export function createSetsView(parent: HTMLElement, bvhOf: BvhOf, storage: Storage = localStorage) {
   const loaded = loadStore(storage);
   if (loaded.problem) notify(loaded.problem, 'warn');
@@ -67,13 +130,6 @@ export function createSetsView(parent: HTMLElement, bvhOf: BvhOf, storage: Stora
   const name = el('input', { id: 'set-name', type: 'text', maxLength: 80 });
   const list = el('ul', { id: 'set-members', className: 'members' });
   const count = el('span', { id: 'set-count' });
-  const gaitSel = el(
-    'select',
-    { id: 'filter-gait' },
-    new Option('walk and run', 'all'),
-    new Option('walk', 'walk'),
-    new Option('run', 'run'),
-  );
   const importInput = el('input', {
     id: 'sets-import',
     type: 'file',
@@ -92,31 +148,14 @@ export function createSetsView(parent: HTMLElement, bvhOf: BvhOf, storage: Stora
     list.replaceChildren(
       ...shown.map((m) => {
         const i = current().members.indexOf(m);
-        const bvh = el('button', {
-          type: 'button',
-          textContent: 'BVH',
-          title: 'download this motion as BVH',
-          className: 'member-bvh',
-        });
-        bvh.addEventListener('click', () => downloadOne(m, i));
-        const remove = el('button', {
-          type: 'button',
-          textContent: '×',
-          title: 'remove from the set',
-        });
-        remove.addEventListener('click', () => {
-          removeMember(current(), m.id);
-          save();
-          render();
-        });
-        return el(
-          'li',
-          {},
-          el('span', {
-            textContent: `${m.gait} · Y ${m.y.toFixed(2)} · ${m.speed.toFixed(2)} m/s · seed ${m.params.seed}`,
-          }),
-          bvh,
-          remove,
+        return memberItem(
+          m,
+          () => downloadOne(m, i),
+          () => {
+            removeMember(current(), m.id);
+            save();
+            render();
+          },
         );
       }),
     );
@@ -143,10 +182,6 @@ export function createSetsView(parent: HTMLElement, bvhOf: BvhOf, storage: Stora
     }
     current().name = wanted === current().name ? wanted : freeName(store, wanted);
     save();
-    render();
-  });
-  gaitSel.addEventListener('change', () => {
-    filter.gait = gaitSel.value as MemberFilter['gait'];
     render();
   });
   const button = (text: string, id: string, action: () => void) => {
@@ -186,39 +221,7 @@ export function createSetsView(parent: HTMLElement, bvhOf: BvhOf, storage: Stora
       }),
     ),
     el('div', { className: 'row' }, el('label', {}, 'name ', name)),
-    el(
-      'div',
-      { className: 'row filters' },
-      el(
-        'label',
-        {},
-        'Y ≥ ',
-        numberInput('filter-ymin', 0, 0.05, (v) => {
-          filter.yMin = v;
-          render();
-        }),
-      ),
-      el(
-        'label',
-        {},
-        'speed ',
-        numberInput('filter-smin', 0, 0.1, (v) => {
-          filter.speedMin = v;
-          render();
-        }),
-      ),
-      el(
-        'label',
-        {},
-        '– ',
-        numberInput('filter-smax', 100, 0.1, (v) => {
-          filter.speedMax = v;
-          render();
-        }),
-        ' m/s',
-      ),
-      el('label', {}, gaitSel),
-    ),
+    filterRow(filter, render),
     count,
     list,
     el(

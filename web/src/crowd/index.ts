@@ -35,15 +35,13 @@ import {
   type CharacterSet,
   type Individuals,
 } from './characters';
+import { createCrowdMesh, writeColours } from './crowdMesh';
 import { floatTexture, PosePasses } from './gpuPose';
-import { buildMannequin, type MannequinMesh } from './mannequin';
-import { crowdMaterials, type SkinUniforms } from './material';
 import { FRAMES, MAX_DIMS, packBasis, packInstances } from './packing';
 import { pickCharacter } from './picking';
 import { rootPlace } from './plaza';
 import { parseSkeleton, JOINT_COUNT, type Skeleton } from './skeleton';
 import { createStage, type Stage } from './stage';
-import { colourOfY } from './variety';
 
 export const MAX_CHARACTERS = 20000;
 
@@ -103,25 +101,7 @@ export function createCrowd(opts: CrowdOptions): Crowd {
   const sampleCount = model.sampleCount;
   const passes = new PosePasses(skeleton);
   const stage: Stage | null = opts.stage === false ? null : createStage(scene, renderer);
-  const body = buildMannequin(skeleton);
-  const uniforms: SkinUniforms = {
-    uBones: { value: null },
-    uBonePerRow: { value: 1 },
-    uHighlight: { value: -1 },
-    uRest: {
-      value: Array.from({ length: JOINT_COUNT }, (_, j) =>
-        new THREE.Vector3().fromArray(skeleton.rest, j * 3),
-      ),
-    },
-  };
-  const { material, depth } = crowdMaterials(uniforms);
-  const geometry = mannequinGeometry(body, 0);
-  const mesh = new THREE.Mesh(geometry, material);
-  mesh.name = 'crowd';
-  mesh.customDepthMaterial = depth;
-  mesh.castShadow = true;
-  mesh.receiveShadow = true;
-  mesh.frustumCulled = false; // the poses exist only on the GPU; three cannot bound them
+  const { body, uniforms, material, depth, geometry, mesh } = createCrowdMesh(skeleton);
   scene.add(mesh);
 
   let individuals: Individuals | null = null;
@@ -146,42 +126,9 @@ export function createCrowd(opts: CrowdOptions): Crowd {
     uniforms.uBonePerRow.value = passes.boneGrid.perRow;
     passes.setInstances(instanceTexture, packed.grid);
     passes.omega = characters.layout.omega;
-    writeColours();
+    writeColours(geometry, characters, individuals.y, colorMode);
     geometry.instanceCount = n;
     stage?.fit(characters.layout.extent);
-  }
-
-  function writeColours(): void {
-    if (!characters || !individuals) return;
-    const n = characters.count;
-    const ensure = (name: string, size: number) => {
-      const a = geometry.getAttribute(name) as THREE.InstancedBufferAttribute | undefined;
-      if (a && a.count >= n) return a;
-      const created = new THREE.InstancedBufferAttribute(
-        new Float32Array(Math.max(1, n) * size),
-        size,
-      );
-      geometry.setAttribute(name, created);
-      return created;
-    };
-    const skin = ensure('aSkin', 3),
-      shirt = ensure('aShirt', 3),
-      trousers = ensure('aTrousers', 3),
-      build = ensure('aBuild', 1);
-    for (let c = 0; c < n; c++) {
-      const look = characters.looks[c];
-      const yc = colourOfY(individuals.y[characters.individual[c]]);
-      skin.setXYZ(c, ...look.skin);
-      shirt.setXYZ(c, ...(colorMode === 'y' ? yc : look.shirt));
-      trousers.setXYZ(
-        c,
-        ...(colorMode === 'y'
-          ? (yc.map((v) => v * 0.6) as [number, number, number])
-          : look.trousers),
-      );
-      build.setX(c, characters.params.build[c]);
-    }
-    for (const a of [skin, shirt, trousers, build]) a.needsUpdate = true;
   }
 
   const ray = new THREE.Raycaster();
@@ -200,12 +147,8 @@ export function createCrowd(opts: CrowdOptions): Crowd {
       const scalar = model.scalarBasis(dims);
       const g = gaitScalars(scalar, sampleCount, ind);
       if (dims !== basisDims) {
-        const packed = packBasis(model.poseBasis(dims), sampleCount + 1 + dims);
         basisTexture?.dispose();
-        basisTexture = floatTexture(packed.data, packed.width, packed.height);
-        passes.poseUniforms.uBasis.value = basisTexture;
-        passes.poseUniforms.uDims.value = dims;
-        passes.poseUniforms.uMeanRow.value = sampleCount;
+        basisTexture = uploadBasis(passes, model, dims);
         basisDims = dims;
       }
       individuals = ind;
@@ -226,7 +169,7 @@ export function createCrowd(opts: CrowdOptions): Crowd {
         throw new Error(`crowd: colour mode must be 'variety' or 'y', got ${String(mode)}`);
       if (mode === colorMode) return;
       colorMode = mode;
-      writeColours();
+      if (characters && individuals) writeColours(geometry, characters, individuals.y, colorMode);
     },
     update(dt) {
       const start = performance.now();
@@ -237,18 +180,7 @@ export function createCrowd(opts: CrowdOptions): Crowd {
     pick(ndcX, ndcY, camera) {
       if (!characters) return -1;
       ray.setFromCamera(pointer.set(ndcX, ndcY), camera);
-      const o = ray.ray.origin,
-        d = ray.ray.direction;
-      const p = characters.params;
-      return pickCharacter(
-        { origin: [o.x, o.y, o.z], direction: [d.x, d.y, d.z] },
-        characters.count,
-        p.theta0,
-        p.radius,
-        p.scale,
-        characters.layout.omega,
-        time,
-      );
+      return pickOnPlaza(characters, ray.ray, time);
     },
     worldPosition(i, target = new THREE.Vector3()) {
       if (!characters || i < 0 || i >= characters.count) return target.set(0, 0, 0);
@@ -271,13 +203,9 @@ export function createCrowd(opts: CrowdOptions): Crowd {
     stats() {
       const n = characters?.count ?? 0;
       const meshCalls = n > 0 ? (mesh.castShadow && renderer.shadowMap.enabled ? 2 : 1) : 0;
-      return {
-        drawCalls: (n > 0 ? 2 : 0) + meshCalls,
-        cpuMs,
-        characters: n,
-        triangles: body.index.length / 3,
-        crowded: characters?.layout.crowded ?? 0,
-      };
+      const triangles = body.index.length / 3;
+      const crowded = characters?.layout.crowded ?? 0;
+      return { drawCalls: (n > 0 ? 2 : 0) + meshCalls, cpuMs, characters: n, triangles, crowded };
     },
     dispose() {
       scene.remove(mesh);
@@ -292,22 +220,35 @@ export function createCrowd(opts: CrowdOptions): Crowd {
   };
 }
 
+/** The character a ray hits at `time` (the plaza's circles, on the CPU), or -1. */
+function pickOnPlaza(characters: CharacterSet, ray: THREE.Ray, time: number): number {
+  const { origin: o, direction: d } = ray;
+  const p = characters.params;
+  return pickCharacter(
+    { origin: [o.x, o.y, o.z], direction: [d.x, d.y, d.z] },
+    characters.count,
+    p.theta0,
+    p.radius,
+    p.scale,
+    characters.layout.omega,
+    time,
+  );
+}
+
+/** The PCA pose basis for `dims` components as the pose pass's texture (rows: the per-sample
+ *  bases, the mean, the components). */
+function uploadBasis(passes: PosePasses, model: CrowdModel, dims: number): THREE.DataTexture {
+  const packed = packBasis(model.poseBasis(dims), model.sampleCount + 1 + dims);
+  const texture = floatTexture(packed.data, packed.width, packed.height);
+  passes.poseUniforms.uBasis.value = texture;
+  passes.poseUniforms.uDims.value = dims;
+  passes.poseUniforms.uMeanRow.value = model.sampleCount;
+  return texture;
+}
+
 /** Hips height of the rest skeleton above the feet's lowest end, metres. */
 function hipsHeight(s: Skeleton): number {
   let low = 0;
   for (let j = 0; j < s.parents.length; j++) low = Math.min(low, s.rest[j * 3 + 1]);
   return -low;
-}
-
-function mannequinGeometry(body: MannequinMesh, count: number): THREE.InstancedBufferGeometry {
-  const g = new THREE.InstancedBufferGeometry();
-  g.setAttribute('position', new THREE.BufferAttribute(body.positions, 3));
-  g.setAttribute('normal', new THREE.BufferAttribute(body.normals, 3));
-  g.setAttribute('aRadial', new THREE.BufferAttribute(body.radial, 3));
-  g.setAttribute('aZone', new THREE.BufferAttribute(body.zone, 1));
-  g.setAttribute('skinIndex', new THREE.BufferAttribute(body.skinIndex, 4));
-  g.setAttribute('skinWeight', new THREE.BufferAttribute(body.skinWeight, 4));
-  g.setIndex(new THREE.BufferAttribute(body.index, 1));
-  g.instanceCount = count;
-  return g;
 }
