@@ -1,9 +1,10 @@
 //! Entry point: loads the model and WebAssembly, builds the scene, panel and teaching views, and
 //! regenerates the crowd in a worker whenever a parameter changes (debounced, URL kept in step).
 
+import type { GaitModel } from '../pkg/eigengait_wasm.js';
 import { fetchModel, loadModel, BootError } from './boot';
 import type { AppHandle } from './handle';
-import { tablesFromSummary } from './tables';
+import { tablesFromSummary, type ModelTables } from './tables';
 import { EXPORT_CYCLES } from './export';
 import { errorText, notify, showFatal } from './errors';
 import { createPanel } from './panel';
@@ -38,44 +39,39 @@ const DEBOUNCE_MS = 350;
 const writeUrl = (p: Params) =>
   history.replaceState(null, '', `${location.pathname}${toQuery(p)}${location.hash}`);
 
-async function start() {
+/** The parameters of the address bar, checked against the model; what had to be fixed is said,
+ *  and a shared link that needed fixing is replaced by the one that rebuilds what is shown. */
+function paramsFromUrl(componentCount: number): Params {
   const parsed = parseQuery(location.search);
-  const bytes = await fetchModel();
-  const model = await loadModel(bytes);
-  const k = model.componentCount;
-  const tables = tablesFromSummary(model.summaryJson());
-  let params: Params = parsed.params;
-  const messages = [...parsed.messages, ...crossCheck(params, k)];
+  const params = parsed.params;
+  const messages = [...parsed.messages, ...crossCheck(params, componentCount)];
   for (const m of messages) notify(m, 'warn');
-  // A shared link that needed fixing is replaced by the one that rebuilds what is shown.
   if (messages.length > 0) writeUrl(params);
-  document.getElementById('loading')?.remove();
+  return params;
+}
+
+/** The page's one-line description, with the model's own walk and run counts. */
+function showSampleCounts(tables: ModelTables): void {
   const walks = tables.samples.filter((x) => x.gait === 'walk').length;
   const what = document.getElementById('what') as HTMLElement;
   what.textContent = (what.textContent ?? '').replace(
     'a few dozen real CMU walks and runs',
     `${walks} real CMU walks and ${tables.sampleCount - walks} runs`,
   );
+}
 
-  const stage = document.getElementById('stage') as HTMLElement;
+/** The teaching views (scree, scatter, memberships, inference) and the tabs that hold them,
+ *  redrawn on a tab change and a resize; `params` gives the current alpha and dims. */
+function createTeachingViews(model: GaitModel, tables: ModelTables, params: () => Params) {
   const method = document.getElementById('tab-method') as HTMLElement;
-  const scree = createScree(method, tables.explained, () => params.dims);
-  const scatter = createScatter(method, tables);
   const infer: Infer = (x, alpha, dims) =>
     JSON.parse(model.inferenceJson(Float64Array.from(x), alpha, dims)) as Inference;
-  const membership = createMembership(
-    method,
-    tables,
-    () => params.alpha,
-    () => params.dims,
-    infer,
-  );
-  const inference = createInference(
-    document.getElementById('tab-character') as HTMLElement,
-    tables,
-    () => params.alpha,
-    infer,
-  );
+  const alpha = () => params().alpha;
+  const scree = createScree(method, tables.explained, () => params().dims);
+  const scatter = createScatter(method, tables);
+  const membership = createMembership(method, tables, alpha, () => params().dims, infer);
+  const character = document.getElementById('tab-character') as HTMLElement;
+  const inference = createInference(character, tables, alpha, infer);
   const drawViews = () => {
     scree.draw();
     scatter.draw();
@@ -85,52 +81,68 @@ async function start() {
   const showTab = setupTabs(drawViews);
   requestAnimationFrame(drawViews);
   window.addEventListener('resize', () => requestAnimationFrame(drawViews));
+  return { method, scree, scatter, membership, inference, showTab };
+}
+
+/** Puts a finished run on the crowd; false (with a message) when it cannot, so the last good
+ *  crowd stays. */
+function showOnCrowd(view: ReturnType<typeof createView>, r: Result, p: Params): boolean {
+  if (r.y.length === 0) {
+    notify(
+      'this run accepted no individuals (try a larger alpha or a lower threshold); the previous crowd stays',
+      'warn',
+    );
+    return false;
+  }
+  try {
+    view.crowd.setIndividuals(r.scores, r.sample, r.y, r.dims);
+    view.crowd.setCount(p.crowd);
+    view.crowd.setColorMode(p.color);
+  } catch (e) {
+    notify(
+      `the crowd could not show this result: ${errorText(e)}; the previous crowd stays`,
+      'error',
+    );
+    return false;
+  }
+  return true;
+}
+
+async function start() {
+  const bytes = await fetchModel();
+  const model = await loadModel(bytes);
+  const k = model.componentCount;
+  const tables = tablesFromSummary(model.summaryJson());
+  let params: Params = paramsFromUrl(k);
+  document.getElementById('loading')?.remove();
+  showSampleCounts(tables);
+  const views = createTeachingViews(model, tables, () => params);
+  const { scree, scatter, membership } = views;
 
   let result: Result | null = null;
   let resultParams: Params = params;
+  const stage = document.getElementById('stage') as HTMLElement;
   const view = createView(stage, model, (i) => picking.pick(i));
   const sets = createSetsView(document.getElementById('tab-set') as HTMLElement, (m) =>
     model.bvh(Float64Array.from(m.scores), m.sample, 'winner', EXPORT_CYCLES),
   );
   const picking = createPicking({
+    ...views,
     model,
     tables,
     view,
-    inference,
-    membership,
-    scatter,
     sets,
     current: () => (result ? { result, params: resultParams } : null),
-    showTab,
   });
 
-  const applyLook = () => {
-    view.crowd.setCount(params.crowd);
-    view.crowd.setColorMode(params.color);
-  };
+  const generation = { started: 0, done: 0 };
   const runner = new Runner(
     () => new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' }),
     bytes,
     {
       onProgress: (p) => scatter.add(p),
       onResult: (r) => {
-        if (r.y.length === 0) {
-          notify(
-            'this run accepted no individuals (try a larger alpha or a lower threshold); the previous crowd stays',
-            'warn',
-          );
-          return;
-        }
-        try {
-          view.crowd.setIndividuals(r.scores, r.sample, r.y, r.dims);
-          applyLook();
-        } catch (e) {
-          notify(
-            `the crowd could not show this result: ${errorText(e)}; the previous crowd stays`,
-            'error',
-          );
-          return;
-        }
+        if (!showOnCrowd(view, r, params)) return;
         if (!result) view.frameCrowd(params.crowd);
         result = r;
         resultParams = { ...params, comps: [...params.comps] };
@@ -143,8 +155,6 @@ async function start() {
     },
     createProgressBar,
   );
-
-  const generation = { started: 0, done: 0 };
   const regenerate = () => {
     scatter.clear();
     runner.run(generatorParams(params), QUALITY_SAMPLE);
@@ -160,14 +170,17 @@ async function start() {
     writeUrl(params);
     scree.draw();
     membership.draw();
-    if (result) applyLook();
+    if (result) {
+      view.crowd.setCount(params.crowd);
+      view.crowd.setColorMode(params.color);
+    }
     if (moreCharacters) view.frameCrowd(params.crowd);
     if (!needsRun) return;
     clearTimeout(timer);
     timer = setTimeout(regenerate, DEBOUNCE_MS);
   };
   const panel = createPanel(document.getElementById('gui') as HTMLElement, params, k, update);
-  createBreaking(method, (change) => {
+  createBreaking(views.method, (change) => {
     const { params: next, messages } = withChange(params, change, k);
     for (const m of messages) notify(m, 'warn');
     panel.set(next);
