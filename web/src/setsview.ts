@@ -112,6 +112,39 @@ function filterRow(filter: MemberFilter, changed: () => void): HTMLDivElement {
   );
 }
 
+/** The hidden file input of "Import sets…": a file that parses is handed to `imported`; one
+ *  that does not leaves the sets unchanged, with a message naming the field. */
+function importPicker(imported: (sets: SetStore['sets']) => void): HTMLInputElement {
+  const input = el('input', { id: 'sets-import', type: 'file', accept: '.json,application/json' });
+  input.hidden = true;
+  input.addEventListener('change', async () => {
+    const file = input.files?.[0];
+    input.value = '';
+    if (!file) return;
+    try {
+      const sets = parseSets(await file.text());
+      imported(sets);
+      notify(`imported ${sets.length} set(s) from ${file.name}`, 'info');
+    } catch (e) {
+      notify(`could not import ${file.name}: ${errorText(e)}. Your sets are unchanged.`, 'error');
+    }
+  });
+  return input;
+}
+
+/** One set as a .zip of BVH files and its manifest. */
+function downloadZip(set: SetStore['sets'][number], bvhOf: BvhOf): void {
+  if (set.members.length === 0) {
+    notify('the set is empty: add characters first');
+    return;
+  }
+  try {
+    download(zipSet(set, bvhOf), `${safeName(set.name)}.zip`, 'application/zip');
+  } catch (e) {
+    notify(`zip export failed: ${errorText(e)}`, 'error');
+  }
+}
+
 export function createSetsView(parent: HTMLElement, bvhOf: BvhOf, storage: Storage = localStorage) {
   const loaded = loadStore(storage);
   if (loaded.problem) notify(loaded.problem, 'warn');
@@ -130,12 +163,6 @@ export function createSetsView(parent: HTMLElement, bvhOf: BvhOf, storage: Stora
   const name = el('input', { id: 'set-name', type: 'text', maxLength: 80 });
   const list = el('ul', { id: 'set-members', className: 'members' });
   const count = el('span', { id: 'set-count' });
-  const importInput = el('input', {
-    id: 'sets-import',
-    type: 'file',
-    accept: '.json,application/json',
-  });
-  importInput.hidden = true;
 
   const render = () => {
     choose.replaceChildren(
@@ -189,19 +216,10 @@ export function createSetsView(parent: HTMLElement, bvhOf: BvhOf, storage: Stora
     b.addEventListener('click', action);
     return b;
   };
-  importInput.addEventListener('change', async () => {
-    const file = importInput.files?.[0];
-    importInput.value = '';
-    if (!file) return;
-    try {
-      const sets = parseSets(await file.text());
-      store = mergeSets(store, sets);
-      save();
-      render();
-      notify(`imported ${sets.length} set(s) from ${file.name}`, 'info');
-    } catch (e) {
-      notify(`could not import ${file.name}: ${errorText(e)}. Your sets are unchanged.`, 'error');
-    }
+  const importInput = importPicker((sets) => {
+    store = mergeSets(store, sets);
+    save();
+    render();
   });
 
   parent.append(
@@ -227,17 +245,7 @@ export function createSetsView(parent: HTMLElement, bvhOf: BvhOf, storage: Stora
     el(
       'div',
       { className: 'row' },
-      button('Download set (.zip)', 'set-zip', () => {
-        if (current().members.length === 0) {
-          notify('the set is empty: add characters first');
-          return;
-        }
-        try {
-          download(zipSet(current(), bvhOf), `${safeName(current().name)}.zip`, 'application/zip');
-        } catch (e) {
-          notify(`zip export failed: ${errorText(e)}`, 'error');
-        }
-      }),
+      button('Download set (.zip)', 'set-zip', () => downloadZip(current(), bvhOf)),
       button('Export sets (JSON)', 'sets-export', () =>
         download(serialize(store), 'eigengait-sets.json', 'application/json'),
       ),
