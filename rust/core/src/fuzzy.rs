@@ -25,6 +25,10 @@
 //! vectorise (SSE2, AVX2 or AVX-512 natively, picked at run time; simd128 in WebAssembly); the
 //! kernels and why they agree bit for bit are in `fuzzy/kernel.rs`.
 
+mod inference;
+
+pub use inference::Inference;
+
 use crate::model::Model;
 use crate::{Error, Result};
 
