@@ -208,6 +208,9 @@ impl Rules {
         self.kernel
     }
     /// Chooses the search kernel; refused when this CPU cannot run it. Results do not change.
+    ///
+    /// # Errors
+    /// `Error::Param` naming the kernel and the ones this CPU has, when it cannot run `kernel`.
     pub fn set_kernel(&mut self, kernel: Kernel) -> Result<()> {
         if !kernel.available() {
             return Err(Error::param(

@@ -76,7 +76,8 @@ impl Rules {
             mu = if a > mu { a } else { mu };
             *v = ui as f32;
         }
-        if blocks > MAX_BLOCKS || dims > MAX_DIMS || !(mu < 1e6) {
+        // `mu` is never NaN (the vector was checked); 1e6 keeps the f32 error bound small.
+        if blocks > MAX_BLOCKS || dims > MAX_DIMS || mu >= 1e6 {
             return self.search_tiled::<super::lanes::Portable>(u, &[], limit, goal);
         }
         let e = 4.0 * (mu + nw.max_abs) * f64::powi(2.0, -24) + 1e-30;
