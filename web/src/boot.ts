@@ -2,7 +2,7 @@
 //! relative URL, so the app works under any base path) and the WebAssembly module.
 
 import init, { GaitModel } from '../pkg/eigengait_wasm.js';
-import wasmUrl from '../pkg/eigengait_wasm_bg.wasm?url';
+import { wasmUrl } from './wasmurl';
 import { errorText } from './errors';
 
 export const MODEL_URL = 'models/gait.egm';

@@ -2,7 +2,7 @@
 //! keeps animating while the GA works. Protocol in web/src/protocol.ts.
 
 import init, { GaitModel, Generator } from '../pkg/eigengait_wasm.js';
-import wasmUrl from '../pkg/eigengait_wasm_bg.wasm?url';
+import { wasmUrl } from './wasmurl';
 import { runGeneration } from './generation';
 import type { FromWorker, RunRequest, ToWorker } from './protocol';
 
