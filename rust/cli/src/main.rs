@@ -79,6 +79,8 @@ enum ModelCommand {
         /// Take every complete gait cycle of each trial instead of one.
         #[arg(long)]
         all_cycles: bool,
+        #[command(flatten)]
+        features: commands::model::FeatureArgs,
     },
     /// Print the model's summary.
     Info {
@@ -97,8 +99,8 @@ fn model_path(p: Option<PathBuf>) -> PathBuf {
 fn main() {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Model { command: ModelCommand::Build { data, out, all_cycles } } => {
-            commands::model::build(&data, &out, all_cycles)
+        Command::Model { command: ModelCommand::Build { data, out, all_cycles, features } } => {
+            commands::model::build(&data, &out, all_cycles, &features)
         }
         Command::Model { command: ModelCommand::Info { model, json } } => {
             commands::model::info(&model_path(model), json)

@@ -9,6 +9,12 @@ use crate::skeleton::{Motion, Pose, Skeleton, JOINT_COUNT};
 use crate::{Error, Result};
 use glam::{DQuat, DVec3};
 
+pub mod fourier;
+mod kind;
+pub mod wavelet;
+
+pub use kind::{FeatureKind, Transform};
+
 // Defined upstream (cycles resample to FRAMES; skeleton owns rotation math) so that those
 // modules need nothing from this one; re-exported because the layout is stated in their terms.
 pub use crate::cycles::FRAMES;
@@ -71,6 +77,37 @@ pub fn decode(x: &[f32]) -> Result<Cycle> {
     })
 }
 
+/// The cycle of a feature vector at `frames` frames (>= 2) instead of 64: each channel's
+/// Fourier series (all 64 coefficients) evaluated between the frames. For a Fourier model with
+/// fewer than 32 harmonics that series is the model's own continuous cycle, so the frames are
+/// exact at any frame rate; for the others it is the band-limited interpolation of the frames.
+/// At 64 frames it gives `decode` back (to rounding).
+pub fn decode_frames(x: &[f32], frames: usize) -> Result<Cycle> {
+    let mut cycle = decode(x)?;
+    if !(2..=100_000).contains(&frames) {
+        return Err(Error::param("frames", format!("must be in 2..=100000 (got {frames})")));
+    }
+    let series = fourier::Fourier::new();
+    let coefficients: Vec<Vec<f64>> = (0..PER_FRAME)
+        .map(|c| {
+            series.analyse(&(0..FRAMES).map(|f| x[f * PER_FRAME + c] as f64).collect::<Vec<_>>())
+        })
+        .collect();
+    let forward = cycle.forward_displacement;
+    cycle.frames = (0..frames)
+        .map(|f| {
+            let u = f as f64 * FRAMES as f64 / frames as f64;
+            let v: Vec<f64> = coefficients.iter().map(|c| fourier::evaluate(c, u)).collect();
+            let v3 = |i: usize| DVec3::new(v[i], v[i + 1], v[i + 2]);
+            let mut root_position = v3(0);
+            root_position.z += forward * f as f64 / frames as f64;
+            let rotations = (0..JOINT_COUNT).map(|j| from_rotation_vector(v3(3 + 3 * j))).collect();
+            Pose { root_position, rotations }
+        })
+        .collect();
+    Ok(cycle)
+}
+
 /// `cycles` loops of a cycle on `skeleton`, each starting where the last one ended and turned
 /// by the heading change, so a character walks by its own root motion. The first cycle is in
 /// the cycle's frame (starting at the origin, facing +Z).
@@ -87,5 +124,6 @@ pub fn playback(cycle: &Cycle, skeleton: &Skeleton, cycles: usize) -> Motion {
         origin += heading * DVec3::new(0.0, 0.0, cycle.forward_displacement);
         heading = DQuat::from_rotation_y(cycle.heading_change) * heading;
     }
-    Motion { skeleton: skeleton.clone(), frame_time: cycle.duration / FRAMES as f64, frames }
+    let frame_time = cycle.duration / cycle.frames.len().max(1) as f64;
+    Motion { skeleton: skeleton.clone(), frame_time, frames }
 }

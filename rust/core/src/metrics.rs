@@ -120,3 +120,31 @@ pub fn second_difference(motion: &Motion, world: &[Vec<DVec3>], f: usize) -> (f6
         .fold(0.0, f64::max);
     (100.0 * cm, deg.to_degrees())
 }
+
+/// The loop seam of one cycle against the frames inside it, each (cm, degrees) as
+/// `second_difference` measures them.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SeamProfile {
+    /// At frame 63 (62, 63 -> the next loop's 0) and at frame 64 (63 -> 0, 1).
+    pub seam: [(f64, f64); 2],
+    /// Mean and worst over frames 1..=62.
+    pub inside_mean: (f64, f64),
+    pub inside_worst: (f64, f64),
+}
+
+/// The seam profile of a feature vector played twice on the model's skeleton.
+pub fn seam_profile(model: &Model, features: &[f32]) -> Result<SeamProfile> {
+    let motion = reconstruct::motion(model, features, 2)?;
+    let world: Vec<_> = motion.frames.iter().map(|p| model.skeleton().world(p).0).collect();
+    let d: Vec<(f64, f64)> = (1..=FRAMES).map(|f| second_difference(&motion, &world, f)).collect();
+    let inside = &d[..FRAMES - 2];
+    let n = inside.len() as f64;
+    Ok(SeamProfile {
+        seam: [d[FRAMES - 2], d[FRAMES - 1]],
+        inside_mean: (
+            inside.iter().map(|x| x.0).sum::<f64>() / n,
+            inside.iter().map(|x| x.1).sum::<f64>() / n,
+        ),
+        inside_worst: inside.iter().fold((0.0, 0.0), |w, x| (w.0.max(x.0), w.1.max(x.1))),
+    })
+}

@@ -5,9 +5,14 @@
 //! `Header::arrays` lists them: mean (d), components (k x d, row-major, natural units),
 //! eigenvalues (k), sigma (k), scores (m x k, row-major). The bytes depend only on the data:
 //! serde writes struct fields in declaration order and floats in their shortest form.
+//!
+//! A Fourier or wavelet model (header `features`, absent for the time domain) stores its mean
+//! and components as coefficients (d = `FeatureKind::len`, layout in `features::FeatureKind`),
+//! a quarter of the size or less; loading maps them back to the time-domain layout, so every
+//! reader of `mean()` and `component(i)` sees the same 4,611 values per vector whatever the kind.
 
 use crate::dataset::Label;
-use crate::features::{FRAMES, LEN, PER_FRAME};
+use crate::features::{FeatureKind, Transform, FRAMES, LEN, PER_FRAME};
 use crate::skeleton::{Skeleton, JOINTS, JOINT_COUNT};
 use crate::{Error, Result};
 use serde::{Deserialize, Serialize};
@@ -104,6 +109,10 @@ pub struct Ranges {
 /// What `Model::summary` gives; `scores` has one row of k scores per sample.
 #[derive(Debug, Clone, Serialize)]
 pub struct Summary<'a> {
+    /// What the PCA ran on, with its parameters.
+    pub features: FeatureKind,
+    /// Values per mean or component in the file (4,611 for the time domain).
+    pub stored_feature_len: usize,
     pub frames_per_cycle: usize,
     pub joint_count: usize,
     pub feature_len: usize,
@@ -127,6 +136,8 @@ pub struct ArrayShape {
 struct Header {
     format: String,
     layout: Layout,
+    #[serde(default, skip_serializing_if = "FeatureKind::is_time")]
+    features: FeatureKind,
     skeleton: Skeleton,
     samples: Vec<Sample>,
     weights: Weights,
@@ -140,8 +151,11 @@ pub struct Model {
     skeleton: Skeleton,
     samples: Vec<Sample>,
     layout: Layout,
+    features: FeatureKind,
     weights: Weights,
     ranges: Ranges,
+    /// The file's mean and components where they are coefficients (not the time domain).
+    stored: Option<Stored>,
     /// d, natural units.
     mean: Vec<f32>,
     /// k x d row-major, natural units.
@@ -152,7 +166,45 @@ pub struct Model {
     scores: Vec<f64>,
 }
 
+/// A frequency-domain model's mean (d_c) and components (k x d_c), as its file holds them.
+#[derive(Debug, Clone, PartialEq)]
+struct Stored {
+    mean: Vec<f32>,
+    components: Vec<f32>,
+}
+
+/// The file's arrays as the model keeps them: (what to write back, time-domain mean,
+/// time-domain components). Coefficients are mapped in f64 and rounded to f32 once, the same
+/// at build and at load, so that a loaded model equals the built one.
+fn unpack(features: FeatureKind, file: Stored) -> (Option<Stored>, Vec<f32>, Vec<f32>) {
+    if features.is_time() {
+        return (None, file.mean, file.components);
+    }
+    let (mean, components) = to_time(features, &file);
+    (Some(file), mean, components)
+}
+
+fn to_time(features: FeatureKind, stored: &Stored) -> (Vec<f32>, Vec<f32>) {
+    let transform = Transform::new(features);
+    let map = |v: &[f32]| {
+        let wide: Vec<f64> = v.iter().map(|&x| x as f64).collect();
+        transform.inverse(&wide).into_iter().map(|x| x as f32)
+    };
+    let d = features.len();
+    let mean = map(&stored.mean).collect();
+    let components = stored.components.chunks(d).flat_map(map).collect();
+    (mean, components)
+}
+
 impl Model {
+    /// What the PCA ran on (time domain, Fourier or wavelet coefficients) and its parameters.
+    pub fn features(&self) -> FeatureKind {
+        self.features
+    }
+    /// Values per mean or component in the model file (`FeatureKind::len`).
+    pub fn stored_feature_len(&self) -> usize {
+        self.features.len()
+    }
     pub fn skeleton(&self) -> &Skeleton {
         &self.skeleton
     }
@@ -220,6 +272,8 @@ impl Model {
     pub fn summary(&self) -> Summary<'_> {
         let k = self.component_count().max(1);
         Summary {
+            features: self.features,
+            stored_feature_len: self.stored_feature_len(),
             frames_per_cycle: self.layout.frames_per_cycle,
             joint_count: self.layout.joint_count,
             feature_len: self.layout.feature_len,
@@ -235,11 +289,16 @@ impl Model {
     }
 
     pub fn to_bytes(&self) -> Vec<u8> {
-        let (m, k, d) = (self.sample_count(), self.component_count(), self.feature_len());
+        let (m, k, d) = (self.sample_count(), self.component_count(), self.stored_feature_len());
+        let (mean, components) = match &self.stored {
+            Some(s) => (&s.mean, &s.components),
+            None => (&self.mean, &self.components),
+        };
         let shape = |name: &str, shape: Vec<usize>| ArrayShape { name: name.into(), shape };
         let header = Header {
             format: "EGM1".into(),
             layout: self.layout.clone(),
+            features: self.features,
             skeleton: self.skeleton.clone(),
             samples: self.samples.clone(),
             weights: self.weights.clone(),
@@ -261,8 +320,8 @@ impl Model {
             out.push(0);
         }
         let mut put = |v: f32| out.extend_from_slice(&v.to_le_bytes());
-        self.mean.iter().for_each(|&v| put(v));
-        self.components.iter().for_each(|&v| put(v));
+        mean.iter().for_each(|&v| put(v));
+        components.iter().for_each(|&v| put(v));
         for v in self.eigenvalues.iter().chain(&self.sigma).chain(&self.scores) {
             put(*v as f32);
         }
@@ -294,7 +353,9 @@ impl Model {
             )));
         }
         check_skeleton(&header.skeleton)?;
-        let (m, d) = (header.samples.len(), layout.feature_len);
+        let features = header.features;
+        features.validate().map_err(|e| bad(format!("features {features:?}: {e}")))?;
+        let (m, d) = (header.samples.len(), features.len());
         let k = header
             .arrays
             .iter()
@@ -353,14 +414,18 @@ impl Model {
             return Err(bad(format!("sigma[{i}] = {} must be > 0", sigma[i])));
         }
         let wide = |v: &[f32]| v.iter().map(|&x| x as f64).collect::<Vec<f64>>();
+        let file = Stored { mean: mean.to_vec(), components: components.to_vec() };
+        let (stored, mean, components) = unpack(features, file);
         Ok(Model {
             skeleton: header.skeleton,
             samples: header.samples,
             layout,
+            features,
             weights: header.weights,
             ranges: header.ranges,
-            mean: mean.to_vec(),
-            components: components.to_vec(),
+            stored,
+            mean,
+            components,
             eigenvalues: wide(eigenvalues),
             sigma: wide(sigma),
             scores: wide(scores),

@@ -3,7 +3,8 @@
 use super::evaluate::load_model;
 use super::CmdResult;
 use eigengait_core::dataset::Label;
-use eigengait_core::model::{build::build as build_model, Model};
+use eigengait_core::features::{fourier, wavelet, FeatureKind};
+use eigengait_core::model::{build::build_features, Model};
 use eigengait_core::{bvh, reconstruct};
 use std::collections::BTreeMap;
 use std::io::Write;
@@ -26,8 +27,72 @@ fn by_subject(model: &Model) -> BTreeMap<(String, Label), usize> {
     count
 }
 
-pub fn build(data: &Path, out: &Path, all: bool) -> CmdResult {
-    let built = build_model(data, all)?;
+/// `model build`'s choice of features.
+#[derive(clap::Args, Debug)]
+pub struct FeatureArgs {
+    /// What the PCA runs on: time (the 64 frames), fourier (each channel's Fourier series) or
+    /// wavelet (each channel's periodic wavelet transform).
+    #[arg(long, default_value = "time")]
+    features: String,
+    /// Fourier: harmonics kept, 1..=32 (2H + 1 coefficients a channel).
+    #[arg(long)]
+    harmonics: Option<usize>,
+    /// Wavelet: coarsest levels kept, 1..=6 (2^L coefficients a channel).
+    #[arg(long)]
+    levels: Option<usize>,
+    /// Wavelet family: haar or db2.
+    #[arg(long)]
+    wavelet: Option<String>,
+}
+
+impl FeatureArgs {
+    /// The kind, refusing parameters that belong to another kind and values out of range.
+    pub fn kind(&self) -> Result<FeatureKind, String> {
+        let only = |flag: &str, set: bool, kind: &str| {
+            if set && self.features != kind {
+                Err(format!(
+                    "--{flag} applies to --features {kind} (got --features {})",
+                    self.features
+                ))
+            } else {
+                Ok(())
+            }
+        };
+        only("harmonics", self.harmonics.is_some(), "fourier")?;
+        only("levels", self.levels.is_some(), "wavelet")?;
+        only("wavelet", self.wavelet.is_some(), "wavelet")?;
+        let kind = match self.features.as_str() {
+            "time" => FeatureKind::Time,
+            "fourier" => FeatureKind::Fourier {
+                harmonics: self.harmonics.unwrap_or(fourier::DEFAULT_HARMONICS),
+            },
+            "wavelet" => {
+                let name = self.wavelet.as_deref().unwrap_or("db2");
+                let wavelet = wavelet::Wavelet::parse(name).ok_or_else(|| {
+                    format!("--wavelet must be one of {} (got {name})", wavelet::Wavelet::NAMES)
+                })?;
+                FeatureKind::Wavelet {
+                    wavelet,
+                    levels: self.levels.unwrap_or(wavelet::DEFAULT_LEVELS),
+                }
+            }
+            other => {
+                return Err(format!(
+                    "--features must be one of {} (got {other})",
+                    FeatureKind::NAMES
+                ))
+            }
+        };
+        kind.validate().map_err(|e| e.to_string())?;
+        Ok(kind)
+    }
+}
+
+pub fn build(data: &Path, out: &Path, all: bool, features: &FeatureArgs) -> CmdResult {
+    let kind = features.kind()?;
+    let started = std::time::Instant::now();
+    let built = build_features(data, all, kind)?;
+    let seconds = started.elapsed().as_secs_f64();
     let model = &built.model;
     for l in &built.left_out {
         eprintln!("left out {}: {}", l.source, l.reason);
@@ -53,7 +118,9 @@ pub fn build(data: &Path, out: &Path, all: bool) -> CmdResult {
         by_subject(model).iter().map(|((s, l), n)| format!("{s} {l:?} {n}")).collect();
     println!("by subject: {} (the paper used 64 walk and 20 run CMU files)", per.join(", "));
     println!(
-        "{} components; wrote {} ({} bytes)",
+        "features: {} ({} values a vector); {} components; built in {seconds:.2} s; wrote {} ({} bytes)",
+        kind.describe(),
+        model.stored_feature_len(),
         model.component_count(),
         out.display(),
         bytes.len()
@@ -80,6 +147,11 @@ pub fn info(path: &Path, json: bool) -> CmdResult {
         model.feature_len(),
         model.layout().frames_per_cycle,
         model.layout().values_per_frame
+    );
+    println!(
+        "  features: {} ({} values per mean or component in the file)",
+        model.features().describe(),
+        model.stored_feature_len()
     );
     for ((s, l), n) in by_subject(&model) {
         println!("  subject {s} {l:?}: {n}");

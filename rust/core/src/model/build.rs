@@ -4,10 +4,10 @@
 //! root translation (and forward displacement) is scaled by mean leg length / the subject's,
 //! so that the model's skeleton keeps its feet on the floor when it replays the cycle.
 
-use super::{Layout, Model, Ranges, Sample, Weights};
+use super::{unpack, Layout, Model, Ranges, Sample, Stored, Weights};
 use crate::cycles::{self, Cycle};
 use crate::dataset::{self, Trial};
-use crate::features::{self, FRAMES, PER_FRAME};
+use crate::features::{self, FeatureKind, Transform, FRAMES, PER_FRAME};
 use crate::motion::CMU_UNITS_TO_METRES;
 use crate::skeleton::{self, Skeleton, JOINT_COUNT, LEFT_ANKLE, LEFT_TOE, RIGHT_ANKLE, RIGHT_TOE};
 use crate::{pca, Result};
@@ -66,17 +66,32 @@ pub fn collect(
     Ok((trials, cycles, left_out))
 }
 
+/// The time-domain model of the trials under `dir`.
 pub fn build(dir: &Path, all_cycles: bool) -> Result<Built> {
+    build_features(dir, all_cycles, FeatureKind::Time)
+}
+
+/// The model of the trials under `dir` on `features` (checked before anything is read).
+pub fn build_features(dir: &Path, all_cycles: bool, features: FeatureKind) -> Result<Built> {
+    features.validate()?;
     let (trials, cycles, left_out) = collect(dir, all_cycles)?;
-    let model = fit(&cycles)?;
+    let model = fit_features(&cycles, features)?;
     Ok(Built { model, trials, left_out })
 }
 
-/// The model of these cycles, with the standard weights.
+/// The time-domain model of these cycles, with the standard weights.
 pub fn fit(cycles: &[SampleCycle]) -> Result<Model> {
+    fit_features(cycles, FeatureKind::Time)
+}
+
+/// The model of these cycles on `features`, with the standard weights. The PCA runs on the
+/// coefficients (fewer values, so faster); the joint ranges come from the cycles themselves,
+/// so every kind is measured against the same data.
+pub fn fit_features(cycles: &[SampleCycle], features: FeatureKind) -> Result<Model> {
+    features.validate()?;
     let skeletons: Vec<Skeleton> = cycles.iter().map(|c| c.skeleton.clone()).collect();
     let skeleton = Skeleton::mean(&skeletons)?;
-    let features: Vec<Vec<f64>> = cycles
+    let time: Vec<Vec<f64>> = cycles
         .iter()
         .map(|c| {
             let scale = skeleton.leg_length() / c.skeleton.leg_length();
@@ -84,17 +99,23 @@ pub fn fit(cycles: &[SampleCycle]) -> Result<Model> {
         })
         .collect();
     let weights = Weights::standard();
-    let p = pca::fit(&features, &weights.per_feature())?;
-    let ranges = ranges(&features, &skeleton)?;
+    let ranges = ranges(&time, &skeleton)?;
+    let transform = Transform::new(features);
+    let coefficients: Vec<Vec<f64>> = time.iter().map(|x| transform.forward(x)).collect();
+    let p = pca::fit(&coefficients, &features.weights(&weights.per_feature()))?;
     let narrow = |v: &[f64]| v.iter().map(|&x| x as f32).collect::<Vec<f32>>();
+    let file = Stored { mean: narrow(&p.mean), components: narrow(&p.components) };
+    let (stored, mean, components) = unpack(features, file);
     Ok(Model {
         skeleton,
         samples: cycles.iter().map(|c| c.sample.clone()).collect(),
         layout: Layout::current(),
+        features,
         weights,
         ranges,
-        mean: narrow(&p.mean),
-        components: narrow(&p.components),
+        stored,
+        mean,
+        components,
         eigenvalues: p.eigenvalues,
         sigma: p.sigma,
         scores: p.scores,

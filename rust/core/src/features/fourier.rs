@@ -1,0 +1,110 @@
+//! One closed 64-frame channel as a real Fourier series, in an orthonormal basis (realfft).
+//!
+//! With N = 64 frames and x[f] the channel at frame f, the coefficients are, in this order,
+//!   c_0        = sum_f x[f] / sqrt(N)                       (mean level)
+//!   a_h, b_h   = sqrt(2/N) sum_f x[f] cos(2 pi h f / N), ... sin(...)   for h = 1..N/2-1
+//!   c_N/2      = sum_f x[f] (-1)^f / sqrt(N)                (Nyquist; only with all harmonics)
+//! so that x[f] = c_0 / sqrt(N) + sum_h sqrt(2/N) (a_h cos + b_h sin) + c_N/2 (-1)^f / sqrt(N).
+//! The basis is orthonormal, so a PCA of the coefficients under per-channel weights is the PCA
+//! of the low-passed channels, and keeping the first 2H + 1 coefficients keeps harmonics 1..H.
+//! The series is a continuous periodic function of the phase: `evaluate` samples it anywhere.
+
+use super::FRAMES;
+use realfft::num_complex::Complex;
+use realfft::{ComplexToReal, RealFftPlanner, RealToComplex};
+use std::f64::consts::PI;
+use std::sync::Arc;
+
+/// Harmonics of a 64-frame cycle: 1..=32 (32 keeps every coefficient, Nyquist included).
+pub const MAX_HARMONICS: usize = FRAMES / 2;
+
+/// `model build --features fourier` without `--harmonics` (chosen in docs/figures-model.md).
+pub const DEFAULT_HARMONICS: usize = 8;
+
+/// Coefficients per channel when harmonics 1..=h are kept.
+pub fn coefficient_count(h: usize) -> usize {
+    (2 * h + 1).min(FRAMES)
+}
+
+/// The planned forward and inverse real FFTs of one channel (N = 64).
+pub struct Fourier {
+    forward: Arc<dyn RealToComplex<f64>>,
+    inverse: Arc<dyn ComplexToReal<f64>>,
+}
+
+impl Default for Fourier {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Fourier {
+    pub fn new() -> Fourier {
+        let mut planner = RealFftPlanner::<f64>::new();
+        Fourier {
+            forward: planner.plan_fft_forward(FRAMES),
+            inverse: planner.plan_fft_inverse(FRAMES),
+        }
+    }
+
+    /// All N orthonormal coefficients of a channel of N frames, in the order of the module doc.
+    pub fn analyse(&self, channel: &[f64]) -> Vec<f64> {
+        let mut input = channel.to_vec();
+        let mut spectrum = self.forward.make_output_vec();
+        self.forward.process(&mut input, &mut spectrum).expect("N = 64 input and output");
+        let n = FRAMES as f64;
+        let (edge, pair) = (1.0 / n.sqrt(), (2.0 / n).sqrt());
+        let mut c = Vec::with_capacity(FRAMES);
+        c.push(spectrum[0].re * edge);
+        for s in &spectrum[1..MAX_HARMONICS] {
+            c.extend([s.re * pair, -s.im * pair]);
+        }
+        c.push(spectrum[MAX_HARMONICS].re * edge);
+        c
+    }
+
+    /// The channel (N frames) of the first `coefficients.len()` coefficients, the rest zero.
+    pub fn synthesise(&self, coefficients: &[f64]) -> Vec<f64> {
+        let n = FRAMES as f64;
+        let at = |i: usize| coefficients.get(i).copied().unwrap_or(0.0);
+        // Undo the scaling: the unnormalised inverse sums the full spectrum, hence the 1 / N.
+        let (edge, pair) = (n.sqrt() / n, (n / 2.0).sqrt() / n);
+        let mut spectrum = self.inverse.make_input_vec();
+        spectrum[0] = Complex::new(at(0) * edge, 0.0);
+        for (h, s) in spectrum.iter_mut().enumerate().take(MAX_HARMONICS).skip(1) {
+            *s = Complex::new(at(2 * h - 1) * pair, -at(2 * h) * pair);
+        }
+        spectrum[MAX_HARMONICS] = Complex::new(at(FRAMES - 1) * edge, 0.0);
+        let mut out = self.inverse.make_output_vec();
+        self.inverse.process(&mut spectrum, &mut out).expect("DC and Nyquist are real");
+        out
+    }
+}
+
+/// The series of `coefficients` (module order) at phase `u` in frames (any real number;
+/// period N): exact between frames, which is what resampling to any frame rate needs.
+pub fn evaluate(coefficients: &[f64], u: f64) -> f64 {
+    let n = FRAMES as f64;
+    let (edge, pair) = (1.0 / n.sqrt(), (2.0 / n).sqrt());
+    let mut x = coefficients.first().map_or(0.0, |c| c * edge);
+    for h in 1..MAX_HARMONICS {
+        let (Some(a), b) = (coefficients.get(2 * h - 1), coefficients.get(2 * h)) else { break };
+        let (s, c) = (2.0 * PI * h as f64 * u / n).sin_cos();
+        x += pair * (a * c + b.copied().unwrap_or(0.0) * s);
+    }
+    if let Some(c) = coefficients.get(FRAMES - 1) {
+        x += edge * c * (PI * u).cos();
+    }
+    x
+}
+
+/// Amplitude of harmonic h (0 = mean level) of one channel, in the channel's units: the
+/// size of the sinusoid it adds to the cycle.
+pub fn amplitudes(coefficients: &[f64]) -> Vec<f64> {
+    let n = FRAMES as f64;
+    let at = |i: usize| coefficients.get(i).copied().unwrap_or(0.0);
+    let mut out = vec![at(0).abs() / n.sqrt()];
+    out.extend((1..MAX_HARMONICS).map(|h| (2.0 / n).sqrt() * at(2 * h - 1).hypot(at(2 * h))));
+    out.push(at(FRAMES - 1).abs() / n.sqrt());
+    out
+}
