@@ -12,16 +12,22 @@ cargo test --release --manifest-path rust/Cargo.toml --workspace 2>&1
 echo "== model rebuilt from the raw data"
 if [ -d ../shared/data/cmu ]; then
   tmp=$(mktemp -d)
-  cargo run --quiet --release --manifest-path rust/Cargo.toml --bin eigengait -- \
-    model build --data ../shared/data/cmu --out "$tmp/model.egm"
-  if ! cmp -s "$tmp/model.egm" public/models/gait.egm; then
-    echo "FAIL: the model rebuilt from ../shared/data/cmu differs from public/models/gait.egm;"
-    echo "      run: cargo run --release --manifest-path rust/Cargo.toml --bin eigengait -- model build"
-    exit 1
-  fi
-  echo "model: rebuilt model is byte-identical to public/models/gait.egm"
+  # The three model kinds the app offers (docs/figures-model.md says why these parameters).
+  for kind in "gait:--features time" "gait-fourier:--features fourier --harmonics 8" \
+    "gait-wavelet:--features wavelet --wavelet db2 --levels 5"; do
+    name=${kind%%:*}
+    # shellcheck disable=SC2086 # the flags are meant to split
+    cargo run --quiet --release --manifest-path rust/Cargo.toml --bin eigengait -- \
+      model build --data ../shared/data/cmu --out "$tmp/$name.egm" ${kind#*:} > /dev/null
+    if ! cmp -s "$tmp/$name.egm" "public/models/$name.egm"; then
+      echo "FAIL: the model rebuilt from ../shared/data/cmu differs from public/models/$name.egm;"
+      echo "      run: cargo run --release --manifest-path rust/Cargo.toml --bin eigengait -- model build --out public/models/$name.egm ${kind#*:}"
+      exit 1
+    fi
+    echo "model: rebuilt model is byte-identical to public/models/$name.egm"
+  done
 else
-  echo "SKIPPED: ../shared/data/cmu is absent, so the committed model was not rebuilt and compared"
+  echo "SKIPPED: ../shared/data/cmu is absent, so the committed models were not rebuilt and compared"
 fi
 
 echo "== typescript"

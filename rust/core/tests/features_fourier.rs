@@ -68,3 +68,25 @@ fn evaluation_at_the_frames_matches_synthesis_and_between_them_the_sinusoids() {
         assert!((fourier::evaluate(&p[..7], u) - want).abs() < 1e-13, "phase {u}");
     }
 }
+
+#[test]
+fn a_channels_harmonics_add_up_to_the_channel() {
+    use eigengait_core::features::{LEN, PER_FRAME};
+    let noise = rough(11);
+    let x: Vec<f32> = (0..LEN).map(|i| noise[i % FRAMES] as f32 + (i % PER_FRAME) as f32).collect();
+    let s = fourier::spectrum(&x, 9, MAX_HARMONICS + 1).unwrap_err().to_string();
+    assert!(s.contains("first: must be in 0..=32"), "{s}");
+    let s = fourier::spectrum(&x, 9, MAX_HARMONICS).unwrap();
+    assert_eq!(s.amplitudes.len(), MAX_HARMONICS + 1);
+    assert!((s.amplitudes[0] - s.values.iter().sum::<f64>() / FRAMES as f64).abs() < 1e-12);
+    // Harmonics 0..31 and the Nyquist remainder: add the last one back from the full series.
+    let nyquist =
+        s.values.iter().enumerate().map(|(f, v)| if f % 2 == 0 { *v } else { -v }).sum::<f64>()
+            / FRAMES as f64;
+    for f in 0..FRAMES {
+        let sum: f64 = s.harmonics.iter().map(|h| h[f]).sum::<f64>()
+            + nyquist * if f % 2 == 0 { 1.0 } else { -1.0 };
+        assert!((sum - s.values[f]).abs() < 1e-12, "frame {f}: {sum} vs {}", s.values[f]);
+    }
+    assert!(fourier::spectrum(&x, PER_FRAME, 3).unwrap_err().to_string().contains("channel"));
+}

@@ -152,3 +152,29 @@ fn a_header_with_bad_feature_parameters_is_refused_by_name() {
     let err = build::fit_features(cycles, FeatureKind::Fourier { harmonics: 33 }).unwrap_err();
     assert!(err.to_string().contains("harmonics: must be in 1..=32 (got 33)"), "{err}");
 }
+
+#[test]
+fn a_fourier_cycle_resampled_between_frames_passes_through_its_frames() {
+    use eigengait_core::features::{decode, decode_frames};
+    let Some(cycles) = cycles() else { return };
+    let model = build::fit_features(cycles, FeatureKind::Fourier { harmonics: 8 }).unwrap();
+    let x = reconstruct::features(&model, &[], Base::Sample(5)).unwrap();
+    let at64 = decode(&x).unwrap();
+    // 30 fps of a ~1.1 s cycle, and twice the model's rate: every second frame is a model frame.
+    let double = decode_frames(&x, 2 * FRAMES).unwrap();
+    assert_eq!(double.frames.len(), 2 * FRAMES);
+    for (f, pose) in at64.frames.iter().enumerate() {
+        let other = &double.frames[2 * f];
+        assert!((pose.root_position - other.root_position).length() < 1e-5, "frame {f}");
+        for (a, b) in pose.rotations.iter().zip(&other.rotations) {
+            assert!(a.angle_between(*b) < 1e-5, "frame {f}");
+        }
+    }
+    let odd = decode_frames(&x, 33).unwrap();
+    assert_eq!(odd.frames.len(), 33);
+    assert_eq!(odd.duration, at64.duration);
+    assert!(decode_frames(&x, 1)
+        .unwrap_err()
+        .to_string()
+        .contains("frames: must be in 2..=100000"));
+}

@@ -2,6 +2,7 @@
 
 use crate::args;
 use crate::error::{js, JsResult};
+use eigengait_core::features::fourier;
 use eigengait_core::model::Model;
 use eigengait_core::{basis, bvh, metrics, reconstruct};
 use wasm_bindgen::prelude::*;
@@ -79,6 +80,28 @@ impl GaitModel {
     #[wasm_bindgen(js_name = scalarBasis)]
     pub fn scalar_basis(&self, dims: usize) -> JsResult<Vec<f32>> {
         basis::scalar_basis(&self.model, dims).map_err(js)
+    }
+
+    /// One channel of an individual's cycle with its first harmonics (`features::fourier::
+    /// spectrum` as JSON, plus `kind` and `kept`: the model's features and the harmonics it
+    /// holds, null for a wavelet model).
+    #[wasm_bindgen(js_name = spectrumJson)]
+    pub fn spectrum_json(
+        &self,
+        scores: &[f64],
+        sample: i32,
+        mode: &str,
+        channel: usize,
+        first: usize,
+    ) -> JsResult<String> {
+        let x = self.features(scores, sample, mode)?;
+        let s = fourier::spectrum(&x, channel, first).map_err(js)?;
+        let kind = self.model.features();
+        let out = serde_json::json!({
+            "values": s.values, "amplitudes": s.amplitudes, "harmonics": s.harmonics,
+            "kind": kind.describe(), "kept": kind.harmonics_kept(),
+        });
+        Ok(out.to_string())
     }
 
     /// Paper eqs. 6-9 on count x dims scores: [y0, s0, y1, s1, ...], s = -1 when Y = 0.

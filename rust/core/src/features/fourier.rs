@@ -9,9 +9,11 @@
 //! of the low-passed channels, and keeping the first 2H + 1 coefficients keeps harmonics 1..H.
 //! The series is a continuous periodic function of the phase: `evaluate` samples it anywhere.
 
-use super::FRAMES;
+use super::{FRAMES, LEN, PER_FRAME};
+use crate::{Error, Result};
 use realfft::num_complex::Complex;
 use realfft::{ComplexToReal, RealFftPlanner, RealToComplex};
+use serde::Serialize;
 use std::f64::consts::PI;
 use std::sync::Arc;
 
@@ -107,4 +109,47 @@ pub fn amplitudes(coefficients: &[f64]) -> Vec<f64> {
     out.extend((1..MAX_HARMONICS).map(|h| (2.0 / n).sqrt() * at(2 * h - 1).hypot(at(2 * h))));
     out.push(at(FRAMES - 1).abs() / n.sqrt());
     out
+}
+
+/// One channel of a cycle taken apart into harmonics, for the teaching view.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Spectrum {
+    /// The channel over the 64 frames (radians, or metres for the root position).
+    pub values: Vec<f64>,
+    /// Amplitude of harmonics 0 (mean level) to 32, same units.
+    pub amplitudes: Vec<f64>,
+    /// Harmonics 0..`first` alone, each as 64 values (harmonic 0 is the mean level).
+    pub harmonics: Vec<Vec<f64>>,
+}
+
+/// Channel `channel` (0..PER_FRAME: value `channel` of each frame's block) of the time-domain
+/// feature vector `x`, with its first `first` harmonics (0..=32) apart.
+pub fn spectrum(x: &[f32], channel: usize, first: usize) -> Result<Spectrum> {
+    if x.len() != LEN {
+        return Err(Error::param("features", format!("must hold {LEN} values (got {})", x.len())));
+    }
+    if channel >= PER_FRAME {
+        return Err(Error::param("channel", format!("must be in 0..{PER_FRAME} (got {channel})")));
+    }
+    if first > MAX_HARMONICS {
+        return Err(Error::param("first", format!("must be in 0..={MAX_HARMONICS} (got {first})")));
+    }
+    let values: Vec<f64> = (0..FRAMES).map(|f| x[f * PER_FRAME + channel] as f64).collect();
+    let series = Fourier::new();
+    let c = series.analyse(&values);
+    let harmonics = (0..first)
+        .map(|h| {
+            let mut only = vec![0.0; FRAMES];
+            let at = if h == 0 {
+                0..1
+            } else if h == MAX_HARMONICS {
+                FRAMES - 1..FRAMES
+            } else {
+                2 * h - 1..2 * h + 1
+            };
+            only[at.clone()].copy_from_slice(&c[at]);
+            series.synthesise(&only)
+        })
+        .collect();
+    Ok(Spectrum { values, amplitudes: amplitudes(&c), harmonics })
 }

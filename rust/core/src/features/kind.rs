@@ -71,6 +71,16 @@ impl FeatureKind {
         }
     }
 
+    /// Harmonics the model's cycles can hold: 32 in the time domain (64 frames), H for a
+    /// Fourier model; None for a wavelet model, whose levels are not a harmonic cut.
+    pub fn harmonics_kept(&self) -> Option<usize> {
+        match *self {
+            FeatureKind::Time => Some(MAX_HARMONICS),
+            FeatureKind::Fourier { harmonics } => Some(harmonics),
+            FeatureKind::Wavelet { .. } => None,
+        }
+    }
+
     /// Length of the vector the PCA runs on (and the model file stores).
     pub fn len(&self) -> usize {
         PER_FRAME * self.per_channel() + (LEN - SCALARS_AT)
