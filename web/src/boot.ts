@@ -4,8 +4,15 @@
 import init, { GaitModel } from '../pkg/eigengait_wasm.js';
 import wasmUrl from '../pkg/eigengait_wasm_bg.wasm?url';
 import { errorText } from './errors';
+import type { ModelKind } from './params';
 
 export const MODEL_URL = 'models/gait.egm';
+/** The model file of each kind (built by `eigengait model build --features ...`; README). */
+export const MODEL_FILES: Readonly<Record<ModelKind, string>> = {
+  time: MODEL_URL,
+  fourier: 'models/gait-fourier.egm',
+  wavelet: 'models/gait-wavelet.egm',
+};
 
 /** An error with a short headline for the page and the detail underneath. */
 export class BootError extends Error {
@@ -38,7 +45,7 @@ export async function fetchModel(url = MODEL_URL): Promise<Uint8Array> {
   return bytes;
 }
 
-export async function loadModel(bytes: Uint8Array): Promise<GaitModel> {
+export async function loadModel(bytes: Uint8Array, url = MODEL_URL): Promise<GaitModel> {
   try {
     await init({ module_or_path: wasmUrl });
   } catch (e) {
@@ -50,6 +57,6 @@ export async function loadModel(bytes: Uint8Array): Promise<GaitModel> {
   try {
     return new GaitModel(bytes);
   } catch (e) {
-    throw new BootError('The gait model file is not valid', `${MODEL_URL}: ${errorText(e)}`);
+    throw new BootError('The gait model file is not valid', `${url}: ${errorText(e)}`);
   }
 }

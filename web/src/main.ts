@@ -1,7 +1,7 @@
 //! Entry point: loads the model and WebAssembly, builds the scene, panel and teaching views, and
 //! regenerates the crowd in a worker whenever a parameter changes (debounced, URL kept in step).
 
-import { fetchModel, loadModel, BootError } from './boot';
+import { fetchModel, loadModel, BootError, MODEL_FILES } from './boot';
 import { tablesFromSummary } from './tables';
 import { EXPORT_CYCLES } from './export';
 import { errorText, notify, showFatal } from './errors';
@@ -18,6 +18,7 @@ import { createMembership } from './teaching/membership';
 import { createScatter } from './teaching/scatter';
 import { createScree } from './teaching/scree';
 import { createBreaking } from './teaching/breaking';
+import { createHarmonics } from './teaching/harmonics';
 import { createView } from './view3d';
 
 /** Individuals whose quality figures are computed after each run. */
@@ -31,8 +32,9 @@ const writeUrl = (p: Params) =>
 
 async function start() {
   const parsed = parseQuery(location.search);
-  const bytes = await fetchModel();
-  const model = await loadModel(bytes);
+  const modelUrl = MODEL_FILES[parsed.params.model];
+  const bytes = await fetchModel(modelUrl);
+  const model = await loadModel(bytes, modelUrl);
   const k = model.componentCount;
   const tables = tablesFromSummary(model.summaryJson());
   let params: Params = parsed.params;
@@ -63,7 +65,14 @@ async function start() {
     tables,
     () => params.alpha,
   );
+  const joints = (JSON.parse(model.skeletonJson()) as { joints: { name: string }[] }).joints.map(
+    (j) => j.name,
+  );
+  const harmonics = createHarmonics(method, joints, (channel, first) =>
+    model.spectrumJson(new Float64Array(0), -1, 'mean', channel, first),
+  );
   const drawViews = () => {
+    harmonics.draw();
     scree.draw();
     scatter.draw();
     membership.draw();
@@ -138,6 +147,12 @@ async function start() {
   };
   let timer: ReturnType<typeof setTimeout> | undefined;
   const update = (next: Params) => {
+    // Everything (worker, crowd bases, tables) stands on the model: another one is a reload.
+    if (next.model !== params.model) {
+      writeUrl(next);
+      location.reload();
+      return;
+    }
     // Whatever changes what the worker's Generator is given needs a new run; nothing else does.
     const needsRun =
       JSON.stringify(generatorParams(next)) !== JSON.stringify(generatorParams(params));
@@ -170,6 +185,8 @@ async function start() {
       picking,
       runner,
       regenerate,
+      /** The loaded model's features, as its file states them. */
+      features: () => (JSON.parse(model.summaryJson()) as { features: unknown }).features,
     },
   });
   await runner.whenReady();

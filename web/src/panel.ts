@@ -42,6 +42,7 @@ export function createPanel(
   let current: Params = { ...initial, comps: [...initial.comps] };
   const ui: Editable = { ...current, comps: current.comps.join(',') };
   const gui = new GUI({ container, title: 'Eigengait controls' });
+  const modelFolder = gui.addFolder('Model');
   const gen = gui.addFolder('Generation');
   const ga = gui.addFolder('GA');
   const sigma = gui.addFolder('Sigma-multiplier sampler');
@@ -91,6 +92,15 @@ export function createPanel(
     controllers[name] = c;
   };
 
+  add(modelFolder, 'model', 'PCA of', {
+    'time frames (default)': 'time',
+    'Fourier series (H = 8)': 'fourier',
+    'wavelets (db2, 5 levels)': 'wavelet',
+  });
+  help(
+    modelFolder,
+    "Which model the page loads: the PCA of the 64 frames, or of each channel's Fourier or wavelet coefficients. Changing it reloads the page with the same parameters.",
+  );
   add(gen, 'method', 'generation mode', {
     'fuzzy GA (paper)': 'ga',
     'direct sampler': 'direct',

@@ -7,6 +7,8 @@ export type ColorMode = 'variety' | 'y';
 export type SigmaFrom = 'mean' | 'samples';
 export type Init = 'grouped' | 'samples';
 export type Mutation = 'local' | 'uniform';
+/** Which model file: PCA of the time-domain frames, of Fourier or of wavelet coefficients. */
+export type ModelKind = 'time' | 'fourier' | 'wavelet';
 
 export interface Params {
   /** Width of the membership triangles, in multiples of each component's sigma. */
@@ -38,6 +40,8 @@ export interface Params {
   /** GA reach: how far inside a rule's support grouped draws and local steps go, as a share of alpha * sigma_i. */
   reach: number;
   color: ColorMode;
+  /** The model the page loads (`MODEL_FILES` in boot.ts); changing it reloads the page. */
+  model: ModelKind;
 }
 
 export const DEFAULTS: Readonly<Params> = Object.freeze({
@@ -58,6 +62,7 @@ export const DEFAULTS: Readonly<Params> = Object.freeze({
   mutation: 'local',
   reach: 0.2,
   color: 'variety',
+  model: 'time',
 } as Params);
 
 interface NumberSpec {
@@ -100,6 +105,7 @@ export const SPECS: Readonly<Record<keyof Params, Spec>> = {
   // The core takes any reach in (0, 1]; the app's floor is one slider step, so clamping has a closed range.
   reach: { kind: 'number', min: 0.01, max: 1, integer: false },
   color: { kind: 'choice', values: ['variety', 'y'] },
+  model: { kind: 'choice', values: ['time', 'fourier', 'wavelet'] },
 };
 
 export const PARAM_NAMES = Object.keys(SPECS) as (keyof Params)[];

@@ -1,0 +1,56 @@
+// The app on each model kind (time, Fourier, wavelet): it loads the file the URL names, shows a
+// moving crowd and the harmonics view, and the panel's model selector reloads onto another kind.
+import { expect, test } from '@playwright/test';
+import {
+  canvasPixels,
+  collectErrors,
+  distinctColours,
+  openApp,
+  SMALL,
+  waitFrames,
+} from './helpers';
+
+for (const kind of ['time', 'fourier', 'wavelet']) {
+  test(`runs on the ${kind} model`, async ({ page }) => {
+    const errors = collectErrors(page);
+    await openApp(page, `${SMALL}&model=${kind}`);
+    await waitFrames(page, 10);
+    const loaded = await page.evaluate(() => (window as any).eigengait.features());
+    expect(loaded.kind).toBe(kind);
+    const stats = await page.evaluate(() => (window as any).eigengait.view.crowd.stats());
+    expect(stats.characters).toBe(20);
+    expect(distinctColours(await canvasPixels(page))).toBeGreaterThan(40);
+    const kept = page.locator('#harmonics-kept');
+    await expect(kept).toContainText(
+      kind === 'time' ? 'harmonics 1-32' : kind === 'fourier' ? 'harmonics 1-8' : 'wavelet levels',
+    );
+    expect(errors).toEqual([]);
+  });
+}
+
+test('the panel model selector reloads the page onto the chosen model', async ({ page }) => {
+  await openApp(page);
+  const select = page.locator('.lil-controller', { hasText: 'PCA of' }).locator('select');
+  await Promise.all([
+    page.waitForEvent('load'),
+    select.selectOption({ label: 'Fourier series (H = 8)' }),
+  ]);
+  await page.waitForFunction(() => (window as any).eigengait?.generation.done >= 1, null, {
+    timeout: 60000,
+  });
+  expect(page.url()).toContain('model=fourier');
+  expect(await page.evaluate(() => (window as any).eigengait.features().kind)).toBe('fourier');
+});
+
+test('the harmonics view, for a look', async ({ page }) => {
+  test.skip(
+    !process.env.SCREENSHOTS,
+    'SCREENSHOTS=1 writes docs/screenshots/teaching-harmonics.png',
+  );
+  await page.setViewportSize({ width: 1400, height: 1000 });
+  await openApp(page, `${SMALL}&model=fourier`);
+  await page.locator('#teaching-harmonics').scrollIntoViewIfNeeded();
+  await page
+    .locator('#teaching-harmonics')
+    .screenshot({ path: 'docs/screenshots/teaching-harmonics.png' });
+});
