@@ -141,3 +141,14 @@ export function section(
   parent.appendChild(root);
   return { root, canvas, controls };
 }
+
+/** A labelled <select> in a view's control row ("component [PC1 v]"); options are the caller's. */
+export function labelledSelect(controls: HTMLElement, text: string, id: string): HTMLSelectElement {
+  const label = document.createElement('label');
+  label.textContent = `${text} `;
+  const select = document.createElement('select');
+  select.id = id;
+  label.appendChild(select);
+  controls.appendChild(label);
+  return select;
+}

@@ -2,7 +2,7 @@
 //! how many harmonics the loaded model keeps (a Fourier model keeps H, the time model all 32).
 //! The numbers come from the core (GaitModel.spectrumJson); this file only draws them.
 
-import { COLORS, frame, legend, section } from './chart';
+import { COLORS, frame, labelledSelect, legend, section } from './chart';
 
 /** Harmonics drawn as separate curves (0 is the mean level). */
 const FIRST = 4;
@@ -38,19 +38,15 @@ export function createHarmonics(
     'A gait cycle repeats, so each joint angle over the cycle is a periodic curve, and any periodic curve is a sum of sine waves: a mean level, one wave per cycle (harmonic 1), two per cycle (harmonic 2), and so on. The top plot shows one channel of the mean gait (black) and its first harmonics; the bars show how big each harmonic is. A Fourier model keeps only the first H harmonics of every channel and runs the PCA on their coefficients: fewer numbers, loops that close by construction, and a cycle that can be sampled at any frame rate.',
     'teaching-harmonics',
   );
-  const label = document.createElement('label');
-  label.textContent = 'channel ';
-  const select = document.createElement('select');
-  select.id = 'harmonics-channel';
+  const select = labelledSelect(v.controls, 'channel', 'harmonics-channel');
   const names = channelNames(joints);
   select.replaceChildren(...names.map((n, i) => new Option(n, String(i))));
   // The left knee's flexion: a large, clearly two-humped curve.
   const knee = names.indexOf('LeftLeg rotation x (rad)');
   select.value = String(Math.max(knee, 0));
-  label.appendChild(select);
   const kept = document.createElement('p');
   kept.id = 'harmonics-kept';
-  v.controls.append(label, kept);
+  v.controls.append(kept);
   const bars = document.createElement('canvas');
   bars.className = 'plot';
   v.root.appendChild(bars);

@@ -3,7 +3,7 @@
 
 import type { ModelTables } from '../tables';
 import { membership } from '../fuzzy';
-import { COLORS, frame, gaitColor, legend, section } from './chart';
+import { COLORS, frame, gaitColor, labelledSelect, legend, section } from './chart';
 
 export function createMembership(
   parent: HTMLElement,
@@ -17,12 +17,7 @@ export function createMembership(
     'Each real sample becomes a rule: "a new gait is like this sample if every score is close to the sample\'s". On one component, "close" is a triangle centred on the sample\'s score, alpha standard deviations wide on each side. A new gait\'s fitness to a sample is its smallest membership over all components, and its Y is its best fitness over all samples. Raising alpha widens the triangles and lets more unusual gaits in.',
     'teaching-membership',
   );
-  const label = document.createElement('label');
-  label.textContent = 'component ';
-  const select = document.createElement('select');
-  select.id = 'membership-dim';
-  label.appendChild(select);
-  v.controls.appendChild(label);
+  const select = labelledSelect(v.controls, 'component', 'membership-dim');
   let marked: number[] | null = null;
   let winner = -1;
 
