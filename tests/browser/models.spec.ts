@@ -1,6 +1,7 @@
 // The app on each model kind (time, Fourier, wavelet): it loads the file the URL names, shows a
 // moving crowd and the harmonics view, and the panel's model selector reloads onto another kind.
 import { expect, test } from '@playwright/test';
+import type { AppHandle } from '../../web/src/handle';
 import {
   canvasPixels,
   collectErrors,
@@ -15,9 +16,9 @@ for (const kind of ['time', 'fourier', 'wavelet']) {
     const errors = collectErrors(page);
     await openApp(page, `${SMALL}&model=${kind}`);
     await waitFrames(page, 10);
-    const loaded = await page.evaluate(() => (window as any).eigengait.features());
+    const loaded = await page.evaluate(() => (window.eigengait as AppHandle).features());
     expect(loaded.kind).toBe(kind);
-    const stats = await page.evaluate(() => (window as any).eigengait.view.crowd.stats());
+    const stats = await page.evaluate(() => (window.eigengait as AppHandle).view.crowd.stats());
     expect(stats.characters).toBe(20);
     expect(distinctColours(await canvasPixels(page))).toBeGreaterThan(40);
     const kept = page.locator('#harmonics-kept');
@@ -35,11 +36,13 @@ test('the panel model selector reloads the page onto the chosen model', async ({
     page.waitForEvent('load'),
     select.selectOption({ label: 'Fourier series (H = 8)' }),
   ]);
-  await page.waitForFunction(() => (window as any).eigengait?.generation.done >= 1, null, {
+  await page.waitForFunction(() => (window.eigengait?.generation.done ?? 0) >= 1, null, {
     timeout: 60000,
   });
   expect(page.url()).toContain('model=fourier');
-  expect(await page.evaluate(() => (window as any).eigengait.features().kind)).toBe('fourier');
+  expect(await page.evaluate(() => (window.eigengait as AppHandle).features().kind)).toBe(
+    'fourier',
+  );
 });
 
 test('the harmonics view, for a look', async ({ page }) => {

@@ -50,6 +50,9 @@ pub fn encode(cycle: &Cycle) -> Vec<f32> {
 }
 
 /// The cycle a feature vector stands for. Errors on a wrong length or non-finite values.
+///
+/// # Errors
+/// `Error::Param` ("features") when `x` is not `LEN` values long or holds a non-finite value.
 pub fn decode(x: &[f32]) -> Result<Cycle> {
     if x.len() != LEN {
         return Err(Error::param("features", format!("must hold {LEN} values (got {})", x.len())));
@@ -82,11 +85,14 @@ pub fn decode(x: &[f32]) -> Result<Cycle> {
 /// fewer than 32 harmonics that series is the model's own continuous cycle, so the frames are
 /// exact at any frame rate; for the others it is the band-limited interpolation of the frames.
 /// At 64 frames it gives `decode` back (to rounding).
+///
+/// # Errors
+/// As `decode`, and `Error::Param` when `frames` is not in 2..=100000.
 pub fn decode_frames(x: &[f32], frames: usize) -> Result<Cycle> {
-    let mut cycle = decode(x)?;
     if !(2..=100_000).contains(&frames) {
         return Err(Error::param("frames", format!("must be in 2..=100000 (got {frames})")));
     }
+    let mut cycle = decode(x)?;
     let series = fourier::Fourier::new();
     let coefficients: Vec<Vec<f64>> = (0..PER_FRAME)
         .map(|c| {

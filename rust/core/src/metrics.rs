@@ -42,6 +42,10 @@ pub struct Metrics {
     pub loop_jump_deg: f64,
 }
 
+/// The naturalness figures of a feature vector's motion, over two loops of its cycle.
+///
+/// # Errors
+/// As `reconstruct::motion` on `features`.
 pub fn measure(model: &Model, features: &[f32]) -> Result<Metrics> {
     let motion = reconstruct::motion(model, features, 2)?;
     let world: Vec<_> = motion.frames.iter().map(|p| model.skeleton().world(p).0).collect();
@@ -133,6 +137,9 @@ pub struct SeamProfile {
 }
 
 /// The seam profile of a feature vector played twice on the model's skeleton.
+///
+/// # Errors
+/// As `reconstruct::motion` (a bad feature vector or a duration that is not > 0).
 pub fn seam_profile(model: &Model, features: &[f32]) -> Result<SeamProfile> {
     let motion = reconstruct::motion(model, features, 2)?;
     let world: Vec<_> = motion.frames.iter().map(|p| model.skeleton().world(p).0).collect();

@@ -124,6 +124,9 @@ pub struct Spectrum {
 
 /// Channel `channel` (0..PER_FRAME: value `channel` of each frame's block) of the time-domain
 /// feature vector `x`, with its first `first` harmonics (0..=32) apart.
+///
+/// # Errors
+/// `Error::Param` when `x` is not 4,611 values, `channel` is not in 0..72 or `first` is above 32.
 pub fn spectrum(x: &[f32], channel: usize, first: usize) -> Result<Spectrum> {
     if x.len() != LEN {
         return Err(Error::param("features", format!("must hold {LEN} values (got {})", x.len())));

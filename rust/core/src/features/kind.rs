@@ -45,7 +45,10 @@ impl FeatureKind {
         }
     }
 
-    /// Errors name the parameter and its range.
+    /// Checks the parameters.
+    ///
+    /// # Errors
+    /// `Error::Param` naming `harmonics` (1..=32) or `levels` (1..=6) when out of range.
     pub fn validate(&self) -> Result<()> {
         match *self {
             FeatureKind::Time => Ok(()),

@@ -37,6 +37,10 @@ pub struct Built {
 
 /// The cycles of every trial under `dir` (one per trial, or all with `all_cycles`). A file that
 /// cannot be read is an error; a trial without a clean cycle is left out with the reason.
+///
+/// # Errors
+/// What `dataset::list`, `Trial::load` and `skeleton::retarget` return for a file that
+/// cannot be read or retargeted.
 pub fn collect(
     dir: &Path,
     all_cycles: bool,
@@ -66,12 +70,18 @@ pub fn collect(
     Ok((trials, cycles, left_out))
 }
 
-/// The time-domain model of the trials under `dir`.
+/// The time-domain model of every trial under `dir`, with the trials read and those left out.
+///
+/// # Errors
+/// As `collect`, then `fit`.
 pub fn build(dir: &Path, all_cycles: bool) -> Result<Built> {
     build_features(dir, all_cycles, FeatureKind::Time)
 }
 
 /// The model of the trials under `dir` on `features` (checked before anything is read).
+///
+/// # Errors
+/// `Error::Param` for feature parameters out of range, then as `collect` and `fit`.
 pub fn build_features(dir: &Path, all_cycles: bool, features: FeatureKind) -> Result<Built> {
     features.validate()?;
     let (trials, cycles, left_out) = collect(dir, all_cycles)?;
@@ -80,6 +90,10 @@ pub fn build_features(dir: &Path, all_cycles: bool, features: FeatureKind) -> Re
 }
 
 /// The time-domain model of these cycles, with the standard weights.
+///
+/// # Errors
+/// `Error::Data` when there are too few cycles for the PCA (3) or their skeletons cannot
+/// be averaged.
 pub fn fit(cycles: &[SampleCycle]) -> Result<Model> {
     fit_features(cycles, FeatureKind::Time)
 }
@@ -87,6 +101,9 @@ pub fn fit(cycles: &[SampleCycle]) -> Result<Model> {
 /// The model of these cycles on `features`, with the standard weights. The PCA runs on the
 /// coefficients (fewer values, so faster); the joint ranges come from the cycles themselves,
 /// so every kind is measured against the same data.
+///
+/// # Errors
+/// `Error::Param` for feature parameters out of range, then as `fit`.
 pub fn fit_features(cycles: &[SampleCycle], features: FeatureKind) -> Result<Model> {
     features.validate()?;
     let skeletons: Vec<Skeleton> = cycles.iter().map(|c| c.skeleton.clone()).collect();
