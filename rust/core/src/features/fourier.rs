@@ -1,4 +1,4 @@
-//! One closed 64-frame channel as a real Fourier series, in an orthonormal basis (realfft).
+//! One closed 64-frame channel as a real Fourier series, in an orthonormal basis (rustfft).
 //!
 //! With N = 64 frames and x[f] the channel at frame f, the coefficients are, in this order,
 //!   c_0        = sum_f x[f] / sqrt(N)                       (mean level)
@@ -11,11 +11,11 @@
 
 use super::{FRAMES, LEN, PER_FRAME};
 use crate::{Error, Result};
-use realfft::num_complex::Complex;
-use realfft::{ComplexToReal, RealFftPlanner, RealToComplex};
+use rustfft::algorithm::Radix4;
+use rustfft::num_complex::Complex;
+use rustfft::{Fft, FftDirection};
 use serde::Serialize;
 use std::f64::consts::PI;
-use std::sync::Arc;
 
 /// Harmonics of a 64-frame cycle: 1..=32 (32 keeps every coefficient, Nyquist included).
 pub const MAX_HARMONICS: usize = FRAMES / 2;
@@ -28,10 +28,12 @@ pub fn coefficient_count(h: usize) -> usize {
     (2 * h + 1).min(FRAMES)
 }
 
-/// The planned forward and inverse real FFTs of one channel (N = 64).
+/// The forward and inverse FFTs of one channel (N = 64, a power of 4: rustfft's Radix4).
+/// A complex FFT of the real channel: at N = 64 the halving a real FFT saves is not worth the
+/// planner that rustfft's real-FFT companion crate links into the WebAssembly module.
 pub struct Fourier {
-    forward: Arc<dyn RealToComplex<f64>>,
-    inverse: Arc<dyn ComplexToReal<f64>>,
+    forward: Radix4<f64>,
+    inverse: Radix4<f64>,
 }
 
 impl Default for Fourier {
@@ -42,18 +44,17 @@ impl Default for Fourier {
 
 impl Fourier {
     pub fn new() -> Fourier {
-        let mut planner = RealFftPlanner::<f64>::new();
         Fourier {
-            forward: planner.plan_fft_forward(FRAMES),
-            inverse: planner.plan_fft_inverse(FRAMES),
+            forward: Radix4::new(FRAMES, FftDirection::Forward),
+            inverse: Radix4::new(FRAMES, FftDirection::Inverse),
         }
     }
 
     /// All N orthonormal coefficients of a channel of N frames, in the order of the module doc.
     pub fn analyse(&self, channel: &[f64]) -> Vec<f64> {
-        let mut input = channel.to_vec();
-        let mut spectrum = self.forward.make_output_vec();
-        self.forward.process(&mut input, &mut spectrum).expect("N = 64 input and output");
+        let mut spectrum: Vec<Complex<f64>> =
+            channel.iter().map(|&x| Complex::new(x, 0.0)).collect();
+        self.forward.process(&mut spectrum);
         let n = FRAMES as f64;
         let (edge, pair) = (1.0 / n.sqrt(), (2.0 / n).sqrt());
         let mut c = Vec::with_capacity(FRAMES);
@@ -71,15 +72,16 @@ impl Fourier {
         let at = |i: usize| coefficients.get(i).copied().unwrap_or(0.0);
         // Undo the scaling: the unnormalised inverse sums the full spectrum, hence the 1 / N.
         let (edge, pair) = (n.sqrt() / n, (n / 2.0).sqrt() / n);
-        let mut spectrum = self.inverse.make_input_vec();
+        let mut spectrum = vec![Complex::new(0.0, 0.0); FRAMES];
         spectrum[0] = Complex::new(at(0) * edge, 0.0);
-        for (h, s) in spectrum.iter_mut().enumerate().take(MAX_HARMONICS).skip(1) {
-            *s = Complex::new(at(2 * h - 1) * pair, -at(2 * h) * pair);
+        for h in 1..MAX_HARMONICS {
+            let x = Complex::new(at(2 * h - 1) * pair, -at(2 * h) * pair);
+            spectrum[h] = x;
+            spectrum[FRAMES - h] = x.conj();
         }
         spectrum[MAX_HARMONICS] = Complex::new(at(FRAMES - 1) * edge, 0.0);
-        let mut out = self.inverse.make_output_vec();
-        self.inverse.process(&mut spectrum, &mut out).expect("DC and Nyquist are real");
-        out
+        self.inverse.process(&mut spectrum);
+        spectrum.iter().map(|x| x.re).collect()
     }
 }
 
