@@ -1,6 +1,7 @@
 // Load time of the committed model in WebAssembly under Node (the bar: under 50 ms), beside a
 // baseline that only copies the file's bytes into wasm-sized memory. A benchmark, not a test.
-// Usage: node bench/model-wasm.mjs   (needs web/pkg from scripts/build-wasm.sh)
+// Usage: node bench/model-wasm.mjs [MODEL]   (default public/models/gait.egm; needs web/pkg from
+// scripts/build-wasm.sh). A Fourier or wavelet model maps its coefficients back on load.
 import { readFileSync } from 'node:fs';
 import { performance } from 'node:perf_hooks';
 
@@ -8,7 +9,7 @@ const root = new URL('..', import.meta.url);
 const at = (p) => new URL(p, root).pathname;
 const wasm = await import(at('web/pkg/eigengait_wasm.js'));
 wasm.initSync({ module: readFileSync(at('web/pkg/eigengait_wasm_bg.wasm')) });
-const bytes = new Uint8Array(readFileSync(at('public/models/gait.egm')));
+const bytes = new Uint8Array(readFileSync(process.argv[2] ?? at('public/models/gait.egm')));
 
 const RUNS = 30;
 const median = (xs) => xs.sort((a, b) => a - b)[xs.length >> 1];

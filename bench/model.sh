@@ -24,5 +24,10 @@ echo "baseline, reading every raw file once: $(secs "$t0" "$t1") s"
 echo "eigengait model build (run 1): $(secs "$t1" "$t2") s"
 echo "eigengait model build (run 2): $(secs "$t2" "$t3") s"
 tail -n 2 "$tmp/build.log"
+# The frequency-domain kinds the app ships, timed the same way (docs/figures-model.md).
+t4=$(now); "$bin" model build --data "$data" --out "$tmp/f.egm" --features fourier --harmonics 8 > /dev/null 2>&1; t5=$(now)
+"$bin" model build --data "$data" --out "$tmp/w.egm" --features wavelet --levels 5 > /dev/null 2>&1; t6=$(now)
+echo "eigengait model build --features fourier --harmonics 8: $(secs "$t4" "$t5") s, $(wc -c < "$tmp/f.egm") bytes"
+echo "eigengait model build --features wavelet --levels 5: $(secs "$t5" "$t6") s, $(wc -c < "$tmp/w.egm") bytes"
 cmp -s "$tmp/model.egm" "$tmp/model2.egm" && echo "both builds byte-identical" || echo "WARNING: the two builds differ"
 rust/target/release/examples/model_load "$tmp/model.egm"
