@@ -7,6 +7,7 @@ import {
   collectErrors,
   distinctColours,
   openApp,
+  pickSomeone,
   SMALL,
   waitFrames,
 } from './helpers';
@@ -28,6 +29,20 @@ for (const kind of ['time', 'fourier', 'wavelet']) {
     expect(errors).toEqual([]);
   });
 }
+
+test('the harmonics view follows a picked character on a Fourier model', async ({ page }) => {
+  const errors = collectErrors(page);
+  await openApp(page, `${SMALL}&model=fourier`);
+  const view = page.locator('#teaching-harmonics');
+  await expect(view).toHaveAttribute('data-showing', 'mean');
+  expect(await pickSomeone(page, 20)).toBe(true);
+  await expect(view).toHaveAttribute('data-showing', 'picked');
+  // Picking opens the character's tab; the view is on the method tab.
+  await page.locator('button[data-tab="method"]').click();
+  await page.locator('#harmonics-channel').selectOption({ label: 'RightArm rotation x (rad)' });
+  await expect(page.locator('#harmonics-kept')).toContainText('harmonics 1-8');
+  expect(errors).toEqual([]);
+});
 
 test('the panel model selector reloads the page onto the chosen model', async ({ page }) => {
   await openApp(page);

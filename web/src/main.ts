@@ -76,9 +76,19 @@ function createTeachingViews(model: GaitModel, tables: ModelTables, params: () =
   const joints = (JSON.parse(model.skeletonJson()) as { joints: { name: string }[] }).joints.map(
     (j) => j.name,
   );
-  const harmonics = createHarmonics(method, joints, (channel, first) =>
-    model.spectrumJson(new Float64Array(0), -1, 'mean', channel, first),
+  const harmonics = createHarmonics(method, joints, (channel, first, who) =>
+    who
+      ? model.spectrumJson(Float64Array.from(who.scores), who.sample, 'winner', channel, first)
+      : model.spectrumJson(new Float64Array(0), -1, 'mean', channel, first),
   );
+  // The picked character is marked on the memberships and followed by the harmonics view.
+  const marked = {
+    draw: () => membership.draw(),
+    mark: (scores: number[] | null, sample: number) => {
+      membership.mark(scores, sample);
+      harmonics.mark(scores, sample);
+    },
+  };
   const drawViews = () => {
     harmonics.draw();
     scree.draw();
@@ -89,7 +99,7 @@ function createTeachingViews(model: GaitModel, tables: ModelTables, params: () =
   const showTab = setupTabs(drawViews);
   requestAnimationFrame(drawViews);
   window.addEventListener('resize', () => requestAnimationFrame(drawViews));
-  return { method, scree, scatter, membership, inference, showTab };
+  return { method, scree, scatter, membership: marked, inference, showTab };
 }
 
 /** Puts a finished run on the crowd; false (with a message) when it cannot, so the last good

@@ -27,15 +27,19 @@ function channelNames(joints: string[]): string[] {
   return out;
 }
 
-export function createHarmonics(
-  parent: HTMLElement,
-  joints: string[],
-  spectrum: (channel: number, first: number) => string,
-) {
+/** `spectrum(channel, first, individual)`: the core's JSON for the mean gait (individual null)
+ *  or a picked individual's cycle (its scores and winning sample, -1 for none). */
+export type SpectrumOf = (
+  channel: number,
+  first: number,
+  individual: { scores: number[]; sample: number } | null,
+) => string;
+
+export function createHarmonics(parent: HTMLElement, joints: string[], spectrum: SpectrumOf) {
   const v = section(
     parent,
     'A gait cycle as a sum of waves',
-    'A gait cycle repeats, so each joint angle over the cycle is a periodic curve, and any periodic curve is a sum of sine waves: a mean level, one wave per cycle (harmonic 1), two per cycle (harmonic 2), and so on. The top plot shows one channel of the mean gait (black) and its first harmonics; the bars show how big each harmonic is. A Fourier model keeps only the first H harmonics of every channel and runs the PCA on their coefficients: fewer numbers, loops that close by construction, and a cycle that can be sampled at any frame rate.',
+    'A gait cycle repeats, so each joint angle over the cycle is a periodic curve, and any periodic curve is a sum of sine waves: a mean level, one wave per cycle (harmonic 1), two per cycle (harmonic 2), and so on. The top plot shows one channel of the mean gait, or of the picked character (black), and its first harmonics; the bars show how big each harmonic is. A Fourier model keeps only the first H harmonics of every channel and runs the PCA on their coefficients: fewer numbers, loops that close by construction, and a cycle that can be sampled at any frame rate.',
     'teaching-harmonics',
   );
   const select = labelledSelect(v.controls, 'channel', 'harmonics-channel');
@@ -51,8 +55,10 @@ export function createHarmonics(
   bars.className = 'plot';
   v.root.appendChild(bars);
 
+  let picked: { scores: number[]; sample: number } | null = null;
   const draw = () => {
-    const s = JSON.parse(spectrum(Number(select.value), FIRST)) as Spectrum;
+    const s = JSON.parse(spectrum(Number(select.value), FIRST, picked)) as Spectrum;
+    v.root.dataset.showing = picked ? 'picked' : 'mean';
     kept.textContent =
       s.kept === null
         ? `Loaded model: ${s.kind}. It keeps wavelet levels, not harmonics: each level halves the time scale it can hold.`
@@ -77,7 +83,7 @@ export function createHarmonics(
     });
     curve(s.values, COLORS.text, 2.5);
     legend(f, [
-      ['channel', COLORS.text],
+      [picked ? 'picked' : 'mean gait', COLORS.text],
       ...s.harmonics.map((_, i): [string, string] => [
         i === 0 ? 'mean' : `h${i}`,
         CURVE_COLORS[i % CURVE_COLORS.length],
@@ -108,5 +114,10 @@ export function createHarmonics(
     ]);
   };
   select.addEventListener('change', draw);
-  return { draw, root: v.root };
+  /** Follows a picked character (its scores and winning sample), or the mean gait for null. */
+  const mark = (scores: number[] | null, sample: number) => {
+    picked = scores ? { scores, sample } : null;
+    draw();
+  };
+  return { draw, mark, root: v.root };
 }
