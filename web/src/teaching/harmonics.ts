@@ -85,7 +85,7 @@ export function createHarmonics(parent: HTMLElement, joints: string[], spectrum:
     legend(f, [
       [picked ? 'picked' : 'mean gait', COLORS.text],
       ...s.harmonics.map((_, i): [string, string] => [
-        i === 0 ? 'mean' : `h${i}`,
+        i === 0 ? 'level' : `h${i}`,
         CURVE_COLORS[i % CURVE_COLORS.length],
       ]),
     ]);
