@@ -32,7 +32,13 @@
 //! * Reach 0.2 (`reach`), not the whole support (1): measured, reach 1 spreads the crowd
 //!   wider than the data but its gaits are about as unnatural as the direct sampler's (joint
 //!   range excess 12 degrees against 1.7); 0.2 keeps the naturalness figures at the literal
-//!   variant's.
+//!   variant's. A reach wider than the acceptance box (1 - threshold) is narrowed to it: at a
+//!   threshold near 1 the region is a small box round each sample, and draws spanning 0.2 of
+//!   the support would almost never land in it (at 0.99, none in 10^7 on 20 dimensions).
+//! * Walk-run blend: generation 0 is grouped by a blended rule: each draw picks a walk W and a
+//!   run R and draws every gene in (1 - b) a_W + b a_R +- reach alpha sigma_i, so walk (b = 0)
+//!   and run (b = 1) are the grouped start restricted to walks or runs, not the direct
+//!   sampler's whole boxes (which gave walks a Y mean of 0.08 against the default's 0.81).
 //! * Next generation: the children that pass eq. 13 and are new, topped up to N with parents
 //!   picked at random (all parents passed eq. 13), so the population never leaves the region.
 //! * Distinct means not bit-for-bit equal to an accepted individual or to a sample.
@@ -41,7 +47,7 @@
 //! WebAssembly build and the 64-bit native build make the same draws.
 
 use crate::accepted::{index, shuffle};
-use crate::direct::{Blend, Direct};
+use crate::direct::Blend;
 use crate::fuzzy::Rules;
 use crate::{Error, Result};
 use rand::{Rng, SeedableRng};
@@ -61,9 +67,6 @@ pub const DEFAULT_POPULATION: usize = 1024;
 /// Default reach (see [`GaParams::reach`]), chosen by measurement (docs/figures-ga.md): 0.2
 /// keeps the naturalness figures at the literal variant's while no gene is a sample's copy.
 pub const DEFAULT_REACH: f64 = 0.2;
-
-/// With a blend, how many proposals per population slot the first survivors may take.
-const BLEND_TRIES: usize = 100;
 
 /// Parameters of one GA run (validated by [`Ga::new`]).
 #[derive(Debug, Clone, Copy)]
@@ -129,6 +132,8 @@ pub struct Ga {
     /// The population: rows of `dims`, with each row's winning sample (the evaluation hint).
     pop: Vec<f64>,
     pop_sample: Vec<usize>,
+    /// Walk-run blend of generation 0's rules, if any.
+    blend: Option<Blend>,
     pub accepted: Accepted,
     pub generations: usize,
     pub evaluations: usize,
@@ -137,8 +142,8 @@ pub struct Ga {
 }
 
 impl Ga {
-    /// With `blend`, the first survivors come from the blend sampler (see `direct`) instead of
-    /// the samples, so the population starts between walks and runs.
+    /// With `blend`, generation 0 is grouped round blended rules (module docs), so the
+    /// population starts between walks and runs.
     pub fn new(rules: Rules, p: GaParams, blend: Option<Blend>) -> Result<Ga> {
         check_target(p.target)?;
         check_threshold(p.threshold)?;
@@ -159,31 +164,27 @@ impl Ga {
         for j in 0..rules.sample_count() {
             accepted.ban(rules.centre(j));
         }
-        let mut rng = ChaCha8Rng::seed_from_u64(p.seed);
-        let (mut pop, mut pop_sample, mut evaluations) = (vec![], vec![], 0);
-        if let Some(b) = blend {
-            let factor = b.b;
-            let mut seeds =
-                Direct::new(rules.clone(), p.population, rng.gen(), p.threshold, Some(b))?;
-            seeds.step(BLEND_TRIES * p.population);
-            if seeds.accepted.is_empty() {
-                return Err(Error::param("blend", format!("b = {factor}: no individual with Y >= {} in {} proposals; choose b nearer 0 or 1", p.threshold, seeds.evaluations)));
+        if let Some(b) = &blend {
+            if let Some(&j) = b.walks.iter().chain(&b.runs).find(|&&j| j >= rules.sample_count()) {
+                return Err(Error::param(
+                    "blend",
+                    format!("sample {j} is out of range 0..{}", rules.sample_count()),
+                ));
             }
-            pop = seeds.accepted.scores.clone();
-            pop_sample = seeds.accepted.sample.iter().map(|s| s.unwrap_or(0)).collect();
-            evaluations = seeds.evaluations;
         }
+        let rng = ChaCha8Rng::seed_from_u64(p.seed);
         Ok(Ga {
             p,
             rules,
             lo,
             hi,
             rng,
-            pop,
-            pop_sample,
+            pop: vec![],
+            pop_sample: vec![],
+            blend,
             accepted,
             generations: 0,
-            evaluations,
+            evaluations: 0,
             initial_survivors: 0,
         })
     }
@@ -193,6 +194,11 @@ impl Ga {
     }
     pub fn done(&self) -> bool {
         self.accepted.len() >= self.p.target
+    }
+
+    /// The reach used: `reach`, narrowed to the acceptance box's 1 - threshold (module docs).
+    pub fn reach(&self) -> f64 {
+        self.p.reach.min(1.0 - self.p.threshold)
     }
 
     /// Runs whole generations until at least `max_evaluations` candidates were judged in this
@@ -259,9 +265,25 @@ impl Ga {
         self.generations += 1;
     }
 
-    /// Generation 0: N draws per eq. 12, literal or grouped by rule (see [`Init`]).
+    /// Generation 0: N draws per eq. 12, literal or grouped by rule (see [`Init`]), or grouped
+    /// by blended rule with a blend.
     fn draw_initial(&mut self, n: usize, children: &mut Vec<f64>, hints: &mut Vec<usize>) {
         let dims = self.rules.dims();
+        let r = self.reach();
+        if let Some(bl) = &self.blend {
+            for _ in 0..n {
+                let wi = bl.walks[index(&mut self.rng, bl.walks.len())];
+                let ri = bl.runs[index(&mut self.rng, bl.runs.len())];
+                let (aw, ar, w) =
+                    (self.rules.centre(wi), self.rules.centre(ri), self.rules.width());
+                for i in 0..dims {
+                    let c = (1.0 - bl.b) * aw[i] + bl.b * ar[i];
+                    children.push(self.rng.gen_range(c - r * w[i]..=c + r * w[i]));
+                }
+                hints.push(if bl.b < 0.5 { wi } else { ri });
+            }
+            return;
+        }
         for _ in 0..n {
             match self.p.init {
                 Init::Samples => {
@@ -272,7 +294,7 @@ impl Ga {
                 }
                 Init::Grouped => {
                     let j = index(&mut self.rng, self.rules.sample_count());
-                    let (a, w, r) = (self.rules.centre(j), self.rules.width(), self.p.reach);
+                    let (a, w) = (self.rules.centre(j), self.rules.width());
                     for i in 0..dims {
                         let (lo, hi) =
                             ((a[i] - r * w[i]).max(self.lo[i]), (a[i] + r * w[i]).min(self.hi[i]));
@@ -307,7 +329,7 @@ impl Ga {
                 children.extend_from_slice(&self.pop[second * dims + cut..(second + 1) * dims]);
                 if self.rng.gen::<f64>() < self.p.rho {
                     let i = index(&mut self.rng, dims);
-                    let w = self.p.reach * self.rules.width()[i];
+                    let w = self.reach() * self.rules.width()[i];
                     children[start + i] = match self.p.mutation {
                         Mutation::Uniform => self.rng.gen_range(self.lo[i]..=self.hi[i]),
                         Mutation::Local => children[start + i] + self.rng.gen_range(-w..=w),

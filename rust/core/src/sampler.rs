@@ -6,6 +6,11 @@
 //! (sigma units). Individuals are listed origin by origin, component by component, + before -,
 //! and each carries its Y, even Y = 0: the sampler shows where evaluation and motion break
 //! down (near 3 sigma in the paper), it does not select.
+//!
+//! From the samples, an individual's `sample` is its origin j, not the rule that wins its
+//! evaluation: it is rebuilt on j's own higher components, so that only the pushed direction
+//! changes (with the winner, a Y = 0 individual fell back to the mean's higher components and
+//! mixed "pushed" with "lost detail"). From the mean it is `None`: the mean is the origin.
 
 use crate::accepted::{check_target, Accepted};
 use crate::direct::{Blend, Direct};
@@ -128,12 +133,14 @@ fn sigma_set(rules: &Rules, sigma: &[f64], p: &Params) -> Result<Accepted> {
             format!("each must be in 0..{dims} (got {c})"),
         ));
     }
-    let origins: Vec<Vec<f64>> = match p.sigma_from {
-        SigmaFrom::Mean => vec![vec![0.0; dims]],
-        SigmaFrom::Samples => (0..rules.sample_count()).map(|j| rules.centre(j).to_vec()).collect(),
+    let origins: Vec<(Option<usize>, Vec<f64>)> = match p.sigma_from {
+        SigmaFrom::Mean => vec![(None, vec![0.0; dims])],
+        SigmaFrom::Samples => {
+            (0..rules.sample_count()).map(|j| (Some(j), rules.centre(j).to_vec())).collect()
+        }
     };
     let mut set = Accepted::new(dims);
-    'all: for o in &origins {
+    'all: for (origin, o) in &origins {
         for &c in &components {
             for s in [1.0, -1.0] {
                 if set.len() >= p.target {
@@ -142,7 +149,7 @@ fn sigma_set(rules: &Rules, sigma: &[f64], p: &Params) -> Result<Accepted> {
                 let mut x = o.clone();
                 x[c] += s * p.sigma_k * sigma[c];
                 let e = rules.evaluate(&x)?;
-                set.push(&x, e);
+                set.push(&x, Evaluation { y: e.y, sample: *origin });
             }
         }
     }

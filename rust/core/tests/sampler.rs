@@ -42,6 +42,8 @@ fn sigma_moves_one_component_by_k_sigma() {
             let own = g.rules().fitness_all(x).unwrap()[j];
             assert!((own - (1.0f64 - k / 2.0).max(0.0)).abs() < 1e-9, "k {k}: mu_own {own}");
             assert!(set.y[i] >= own - 1e-12);
+            // Rebuilt on its origin's higher components, whatever Y's winner (even at Y = 0).
+            assert_eq!(set.sample[i], Some(j), "k {k}: individual {i}");
         }
     }
     let mean = generate(Params { method: Method::Sigma, sigma_k: 3.0, ..Default::default() });
@@ -113,10 +115,12 @@ fn blend_keeps_only_natural_individuals_and_reports_acceptance() {
 #[test]
 fn an_unreachable_threshold_gives_up_with_a_message_instead_of_running_for_ever() {
     let s = support::cmu_sized(7);
+    // Halfway between walks and runs, no draw comes within 1% of a rule's width of a sample.
     let p = Params {
         method: Method::Ga,
         target: 40,
         threshold: 0.99,
+        blend: Some(0.5),
         max_evaluations: Some(200_000),
         ..Default::default()
     };
@@ -173,4 +177,47 @@ fn from_model_runs_on_the_model_scores_sigma_and_labels() {
         .expect("refused")
         .to_string();
     assert!(e.contains("dims"), "{e}");
+}
+
+#[test]
+fn a_threshold_near_1_is_reached_by_narrowing_the_reach_to_the_acceptance_box() {
+    for t in [0.9, 0.99, 0.999] {
+        let g = generate(Params {
+            method: Method::Ga,
+            target: 200,
+            threshold: t,
+            ..Default::default()
+        });
+        assert_eq!(g.set().len(), 200, "threshold {t}");
+        assert!(g.set().y.iter().all(|&y| y >= t), "threshold {t}");
+        assert!(g.evaluations() < 2000, "threshold {t}: {} evaluations", g.evaluations());
+    }
+}
+
+#[test]
+fn walk_and_run_use_the_grouped_start_of_the_plain_ga() {
+    let s = support::cmu_sized(7);
+    let mean_y = |g: &Generator| g.set().y.iter().sum::<f64>() / g.set().len() as f64;
+    for population in [128, 1024] {
+        let plain =
+            generate(Params { method: Method::Ga, target: 500, population, ..Default::default() });
+        for (b, run) in [(0.0, false), (1.0, true)] {
+            let g = generate(Params {
+                method: Method::Ga,
+                target: 500,
+                population,
+                blend: Some(b),
+                ..Default::default()
+            });
+            let (yp, yb) = (mean_y(&plain), mean_y(&g));
+            assert!((yp - yb).abs() < 0.1, "N {population} b {b}: Y mean {yb} against {yp}");
+            let own = g.set().sample.iter().filter(|j| s.is_run[j.unwrap()] == run).count();
+            // Generation 0 is of its kind; bred children may cross into the other kind's rules.
+            assert!(
+                own * 4 >= g.set().len() * 3,
+                "b {b}: {own} of {} winners of its kind",
+                g.set().len()
+            );
+        }
+    }
 }
