@@ -6,6 +6,7 @@ import {
   collectErrors,
   meanAbsDiff,
   openApp,
+  SMALL,
   waitForGenerations,
   waitFrames,
 } from './helpers';
@@ -21,13 +22,14 @@ async function setThreshold(page: Page, value: string) {
 
 test('cancel stops a long run and keeps the last good crowd', async ({ page }) => {
   const errors = collectErrors(page);
-  await openApp(page);
+  // Halfway between walk and run the GA starts between the samples.
+  await openApp(page, `${SMALL}&gait=blend&mix=0.5`);
   const firstScores = () =>
     page.evaluate(() => Array.from((window as any).eigengait.result().scores.slice(0, 20)));
   const before = await firstScores();
-  // Y >= 0.99 asks for gaits within 1% of a rule's width from a sample on all 20 components: in
-  // the browser the GA was still at 0 accepted after 1,500 generations (3 s), so the run is
-  // certainly going when cancel is clicked (a default run takes about 0.2 s).
+  // Y >= 0.99 asks for gaits within 1% of a rule's width from a sample on all 20 components,
+  // and a blend of 0.5 draws halfway between a walk and a run: no draw gets there (natively
+  // none in 2,000,000), so the run is certainly going when cancel is clicked.
   await setThreshold(page, '0.99');
   const status = page.locator('#status');
   await expect(status).toBeVisible();

@@ -9,8 +9,8 @@ test('the GA folder sets the population, and the quality box counts the generati
   const errors = collectErrors(page);
   await openApp(page);
   const quality = page.locator('#quality-body');
-  // The default N = 1024 is more than the 40 asked for: generation 0 is the whole run.
-  await expect(quality).toContainText('all from generation 0 (its N = 1024 draws');
+  // The default N = 128 is more than the 40 asked for: generation 0 is the whole run.
+  await expect(quality).toContainText('all from generation 0 (its N = 128 draws');
   await expect(quality).toContainText('% of genes copied');
   const population = page
     .locator('.lil-controller', { hasText: 'population N' })

@@ -57,8 +57,10 @@ export function createPanel(
   const accept = (name: keyof Params) => (value: unknown) => {
     const r = checkParam(name, value, current[name]);
     const next: Params = { ...current, comps: [...current.comps], [name]: r.value };
-    // Breaking beyond 3 sigma is shown by colour, so switching to the sigma sampler colours by Y.
-    if (name === 'method' && r.value === 'sigma' && current.method !== 'sigma') next.color = 'y';
+    // Breaking beyond 3 sigma is shown by colour, so switching to the sigma sampler colours by
+    // a measured figure (Y would be red from k = alpha on, whether or not the motion breaks).
+    if (name === 'method' && r.value === 'sigma' && current.method !== 'sigma')
+      next.color = 'range';
     const messages = r.message ? [r.message] : [];
     messages.push(...crossCheck(next, componentCount));
     messages.forEach((m) => notify(m, 'warn'));
@@ -117,13 +119,19 @@ export function createPanel(
   add(ga, 'reach', 'reach (of alpha·sigma)');
   help(
     ga,
-    'Generation 0 is N draws; grouped ones nearly all pass, so with N at or above the target it fills the crowd alone: lower N to watch generations breed.',
+    'Generation 0 is N draws; grouped ones nearly all pass, so N at or above the target fills the crowd alone. The default N = 128 is below the target, so the GA breeds for several generations and alpha changes how far they wander.',
   );
   add(sigma, 'k', 'k (sigmas)', undefined, 0.1);
   add(sigma, 'comps', 'components moved (0-based)');
   add(sigma, 'from', 'start from', { 'the samples': 'samples', 'the mean': 'mean' });
   add(crowd, 'crowd', 'crowd size');
-  add(crowd, 'color', 'colour by', { variety: 'variety', 'Y (natural → broken)': 'y' });
+  add(crowd, 'color', 'colour by', {
+    variety: 'variety',
+    'Y (fuzzy inference)': 'y',
+    'joint-range excess (measured)': 'range',
+    'ground penetration (measured)': 'penetration',
+    'foot sliding (measured)': 'sliding',
+  });
   // On a small screen the panel starts folded so that the crowd stays visible.
   if (container.parentElement && container.parentElement.clientWidth < 560) gui.close();
   controllers.dims?.max(Math.min(componentCount, (SPECS.dims as { max: number }).max));

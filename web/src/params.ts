@@ -3,7 +3,10 @@
 
 export type Method = 'ga' | 'direct' | 'sigma';
 export type Gait = 'any' | 'walk' | 'run' | 'blend';
-export type ColorMode = 'variety' | 'y';
+/** Clothes by random look, by Y, or by a measured naturalness figure (views/naturalness.ts). */
+export type ColorMode = 'variety' | 'y' | 'range' | 'penetration' | 'sliding';
+/** The crowd, one picked character alone, or the picked character beside its real sample. */
+export type ViewName = 'crowd' | 'solo' | 'compare';
 export type SigmaFrom = 'mean' | 'samples';
 export type Init = 'grouped' | 'samples';
 export type Mutation = 'local' | 'uniform';
@@ -38,6 +41,13 @@ export interface Params {
   /** GA reach: how far inside a rule's support grouped draws and local steps go, as a share of alpha * sigma_i. */
   reach: number;
   color: ColorMode;
+  view: ViewName;
+  /** Picked individual (index into the generated set), -1 for none. */
+  pick: number;
+  /** Playback speed, 0 = paused, else 0.1..2 times real time. */
+  speed: number;
+  /** Presentation mode (1): full-screen scene, panels folded away, larger text. */
+  present: number;
 }
 
 export const DEFAULTS: Readonly<Params> = Object.freeze({
@@ -53,11 +63,16 @@ export const DEFAULTS: Readonly<Params> = Object.freeze({
   k: 3,
   comps: [0, 1, 2],
   from: 'samples',
-  population: 1024,
+  // Below the target, so the GA visibly breeds and alpha visibly matters (docs/figures-ga.md).
+  population: 128,
   init: 'grouped',
   mutation: 'local',
   reach: 0.2,
   color: 'variety',
+  view: 'crowd',
+  pick: -1,
+  speed: 1,
+  present: 0,
 } as Params);
 
 interface NumberSpec {
@@ -81,7 +96,8 @@ type Spec = NumberSpec | ChoiceSpec | ListSpec;
 /** Allowed values of each parameter; the panel uses the same ranges. */
 export const SPECS: Readonly<Record<keyof Params, Spec>> = {
   alpha: { kind: 'number', min: 0.1, max: 6, integer: false },
-  threshold: { kind: 'number', min: 0.001, max: 1, integer: false },
+  // The core takes 0 < threshold < 1 (Y >= 1 would leave no region); one panel step inside it.
+  threshold: { kind: 'number', min: 0.001, max: 0.999, integer: false },
   dims: { kind: 'number', min: 1, max: 64, integer: true },
   target: { kind: 'number', min: 1, max: 20000, integer: true },
   seed: { kind: 'number', min: 0, max: 4294967295, integer: true },
@@ -99,7 +115,12 @@ export const SPECS: Readonly<Record<keyof Params, Spec>> = {
   mutation: { kind: 'choice', values: ['local', 'uniform'] },
   // The core takes any reach in (0, 1]; the app's floor is one slider step, so clamping has a closed range.
   reach: { kind: 'number', min: 0.01, max: 1, integer: false },
-  color: { kind: 'choice', values: ['variety', 'y'] },
+  color: { kind: 'choice', values: ['variety', 'y', 'range', 'penetration', 'sliding'] },
+  view: { kind: 'choice', values: ['crowd', 'solo', 'compare'] },
+  pick: { kind: 'number', min: -1, max: 1000000, integer: true },
+  // 0 is paused; between 0 and 0.1 crossCheck rounds up to the slowest speed.
+  speed: { kind: 'number', min: 0, max: 2, integer: false },
+  present: { kind: 'number', min: 0, max: 1, integer: true },
 };
 
 export const PARAM_NAMES = Object.keys(SPECS) as (keyof Params)[];
@@ -130,9 +151,13 @@ export function checkNumber(name: keyof Params, raw: unknown, fallback: number):
   }
   let v = s.integer ? Math.round(x) : x;
   v = Math.min(s.max, Math.max(s.min, v));
-  if (v !== x)
-    return { value: v, message: `${name}=${text} is outside ${rangeText(name)}; using ${v}` };
-  return { value: v };
+  if (v === x) return { value: v };
+  const inside = x >= s.min && x <= s.max;
+  const why = inside ? 'is not a whole number' : 'is outside';
+  return {
+    value: v,
+    message: `${name}=${text} ${why} ${inside ? `(allowed ${rangeText(name)})` : rangeText(name)}; using ${v}`,
+  };
 }
 
 function checkChoice(name: keyof Params, raw: string, fallback: string): Checked<string> {
@@ -160,7 +185,8 @@ export function checkList(name: keyof Params, raw: string, fallback: number[]): 
     if (!m) return refuse(`has "${part}", which is not a whole number or a range a-b`);
     const a = Number(m[1]);
     const b = m[2] === undefined ? a : Number(m[2]);
-    if (a > b || a < s.min || b > s.max) return refuse(`has "${part}" outside ${s.min}..${s.max}`);
+    if (a > b) return refuse(`has "${part}", a range written backwards (write ${b}-${a})`);
+    if (a < s.min || b > s.max) return refuse(`has "${part}" outside ${s.min}..${s.max}`);
     for (let i = a; i <= b; i++) out.add(i);
   }
   if (out.size === 0) return refuse('is empty');
@@ -198,6 +224,14 @@ export function parseQuery(query: string, base: Params = DEFAULTS): Parsed {
       continue;
     }
     const name = key as keyof Params;
+    const given = q.getAll(key);
+    // Two values in one link is a mistake whichever is meant; refuse both, keep the default.
+    if (given.length > 1) {
+      messages.push(
+        `${key} is given ${given.length} times (${given.map((v) => `${key}=${v}`).join(', ')}); give it once. Kept ${String(params[name])}`,
+      );
+      continue;
+    }
     const r = checkParam(name, q.get(key) ?? '', params[name]);
     (params as unknown as Record<string, unknown>)[name] = r.value;
     if (r.message) messages.push(r.message);
@@ -221,6 +255,10 @@ export function crossCheck(p: Params, componentCount?: number): string[] {
       `comps ${p.comps.filter((c) => c >= p.dims).join(',')} are not below dims=${p.dims}; dropped`,
     );
     p.comps = kept.length > 0 ? kept : [0];
+  }
+  if (p.speed > 0 && p.speed < 0.1) {
+    out.push(`speed=${p.speed} is below the slowest 0.1 (0 pauses); using 0.1`);
+    p.speed = 0.1;
   }
   return out;
 }
