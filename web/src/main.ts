@@ -20,6 +20,10 @@ import { createScatter } from './teaching/scatter';
 import { createScree } from './teaching/scree';
 import { createBreaking } from './teaching/breaking';
 import { createView } from './view3d';
+import { Generator } from '../pkg/eigengait_wasm.js';
+import { createBreakdown } from './teaching/breakdown';
+import { createViews } from './views/index';
+import { crowdNote, firstCrowdFailed } from './views/notes';
 
 /** Individuals whose quality figures are computed after each run. */
 const QUALITY_SAMPLE = 32;
@@ -64,7 +68,25 @@ async function start() {
     tables,
     () => params.alpha,
   );
+  const breakdown = createBreakdown(
+    method,
+    {
+      metricsJson: (scores, sample, mode) => model.metricsJson(scores, sample, mode),
+      sigmaRun: (p) => {
+        const g = new Generator(model, JSON.stringify(p));
+        try {
+          g.step(1);
+          return { scores: g.scores(), sample: g.sample(), y: g.y() };
+        } finally {
+          g.free();
+        }
+      },
+    },
+    () => views.bands(),
+    () => params,
+  );
   const drawViews = () => {
+    breakdown.draw();
     scree.draw();
     scatter.draw();
     membership.draw();
@@ -76,7 +98,7 @@ async function start() {
 
   let result: Result | null = null;
   let resultParams: Params = params;
-  const view = createView(stage, model, (i) => picking.pick(i));
+  const view = createView(stage, model, (i) => views.pickCharacter(i));
   const sets = createSetsView(document.getElementById('tab-set') as HTMLElement, (m) =>
     model.bvh(Float64Array.from(m.scores), m.sample, modeOf(m.sample), EXPORT_CYCLES),
   );
@@ -93,8 +115,11 @@ async function start() {
   });
 
   const applyLook = () => {
+    const before = view.crowd.stats().characters;
     view.crowd.setCount(params.crowd);
-    view.crowd.setColorMode(params.color);
+    if (view.crowd.stats().characters !== before) view.frameCrowd(params.crowd);
+    if (result) crowdNote(params.crowd, result.y.length);
+    views.applyColour(params.color);
   };
   const runner = new Runner(
     () => new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' }),
@@ -103,6 +128,10 @@ async function start() {
       onProgress: (p) => scatter.add(p),
       onResult: (r) => {
         if (r.y.length === 0) {
+          if (!result)
+            firstCrowdFailed(
+              'this run accepted no individuals (try a larger alpha or a lower threshold)',
+            );
           notify(
             'this run accepted no individuals (try a larger alpha or a lower threshold); the previous crowd stays',
             'warn',
@@ -111,7 +140,7 @@ async function start() {
         }
         try {
           view.crowd.setIndividuals(r.scores, r.sample, r.y, r.dims);
-          applyLook();
+          view.crowd.setCount(params.crowd);
         } catch (e) {
           notify(
             `the crowd could not show this result: ${errorText(e)}; the previous crowd stays`,
@@ -123,10 +152,20 @@ async function start() {
         result = r;
         resultParams = { ...params, comps: [...params.comps] };
         showQuality(r, resultParams);
-        picking.pick(null);
+        firstCrowdFailed(null);
+        applyLook();
+        views.afterResult(r);
         generation.done++;
       },
-      onError: (msg) => notify(`generation failed: ${msg}. The last good crowd stays.`, 'error'),
+      onError: (msg) => {
+        if (!result) firstCrowdFailed(`generation failed: ${msg}`);
+        notify(
+          result
+            ? `generation failed: ${msg}. The last good crowd stays.`
+            : `generation failed: ${msg}. There is no crowd yet: change the parameter named above to try again.`,
+          'error',
+        );
+      },
       onCancelled: () => {},
     },
   );
@@ -147,19 +186,38 @@ async function start() {
     writeUrl(params);
     scree.draw();
     membership.draw();
+    breakdown.draw();
     if (result) applyLook();
-    if (moreCharacters) view.frameCrowd(params.crowd);
+    if (moreCharacters && !result) view.frameCrowd(params.crowd);
     if (!needsRun) return;
     clearTimeout(timer);
     timer = setTimeout(regenerate, DEBOUNCE_MS);
   };
   const panel = createPanel(document.getElementById('gui') as HTMLElement, params, k, update);
+  const change = (c: Partial<Params>) => {
+    const next = { ...params, comps: [...params.comps], ...c };
+    panel.set(next);
+    update(next);
+  };
+  const views = createViews({
+    model,
+    tables,
+    view,
+    stage,
+    picking,
+    foldPanel: (folded) => (folded ? panel.gui.close() : panel.gui.open()),
+    params: () => params,
+    change,
+    current: () => (result ? { result, params: resultParams } : null),
+  });
   createBreaking(method, (change) => {
     const next = { ...params, comps: [...params.comps], ...change };
     crossCheck(next, k);
     panel.set(next);
     update(next);
   });
+  // The measured breakdown reads best after the demonstration's buttons.
+  method.appendChild(breakdown.root);
   view.frameCrowd(params.crowd);
   // Handles for the browser tests and for people poking at the page from the console.
   Object.assign(window, {
@@ -171,6 +229,7 @@ async function start() {
       picking,
       runner,
       regenerate,
+      views,
     },
   });
   await runner.whenReady();

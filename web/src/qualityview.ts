@@ -69,8 +69,8 @@ export function showQuality(r: Result, p: Params): void {
     `<div>${escapeHtml(runSummary(r.y.length, r.report, p))}</div>` +
     closenessLine(r.report) +
     `<div>Y mean ${yMean.toFixed(2)}, lowest ${yMin.toFixed(2)} (0: unlike any real gait)</div>` +
-    (p.color === 'y'
-      ? '<div class="y-legend">colour: red Y 0 <span class="swatch"></span> teal Y 1</div>'
+    (p.color !== 'variety'
+      ? '<div class="y-legend">red <span class="swatch"></span> teal</div>'
       : '') +
     (r.qualityError
       ? `<div class="bad">quality figures unavailable: ${escapeHtml(r.qualityError)}</div>`

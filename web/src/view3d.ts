@@ -19,6 +19,15 @@ export interface View3D {
   screenOf(i: number): [number, number] | null;
   /** Makes the default camera frame a crowd of this many characters. */
   frameCrowd(count: number): void;
+  /** Hands the clock and, when `draw` returns true, the picture to another view (views/). */
+  setDriver(d: Driver | null): void;
+}
+
+export interface Driver {
+  /** Animation seconds for `dt` real seconds (playback speed, pauses and frame steps). */
+  advance(dt: number): number;
+  /** Draws the frame instead of the crowd (solo and compare); false lets the crowd draw. */
+  draw(): boolean;
 }
 
 export function createView(
@@ -51,6 +60,7 @@ export function createView(
   resize();
 
   const follower = createFollower(crowd, camera, controls);
+  let driver: Driver | null = null;
   let frames = 0;
   let last = performance.now();
   const tick = () => {
@@ -58,10 +68,14 @@ export function createView(
     // Long pauses (a hidden tab) should not make everyone jump ahead.
     const dt = Math.min(0.1, (now - last) / 1000);
     last = now;
-    crowd.update(dt);
-    follower.update();
-    controls.update();
-    renderer.render(scene, camera);
+    if (!driver) crowd.update(dt);
+    const step = driver ? driver.advance(dt) : 0;
+    if (!driver?.draw()) {
+      if (driver) crowd.setTime(crowd.time + step);
+      follower.update();
+      controls.update();
+      renderer.render(scene, camera);
+    }
     frames++;
     requestAnimationFrame(tick);
   };
@@ -88,6 +102,9 @@ export function createView(
     camera,
     crowd,
     frames: () => frames,
+    setDriver(d) {
+      driver = d;
+    },
     follow(i) {
       follower.follow(i ?? -1);
     },

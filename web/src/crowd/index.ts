@@ -11,6 +11,10 @@
 //!     sample: Int32Array (winning sample or -1), y: Float64Array (Y per individual, 0..1).
 //!   crowd.setCount(n)             characters (0..MAX_CHARACTERS); they reuse individuals cyclically.
 //!   crowd.setColorMode('variety' | 'y')   clothes by random look, or by Y (teal natural -> red broken).
+//!   crowd.setColourValues(v | null)  per individual 0..1 (1 natural) to colour by instead of Y.
+//!   crowd.setTime(t)              sets the clock (seconds) instead of advancing it.
+//!   inPlace (option): every character walks on the spot at the origin facing +X, phase 0 at
+//!     t = 0, height scale 1 (the solo and compare views; see inplace.ts).
 //!   crowd.update(dt)              advances time by dt seconds and runs the pose passes;
 //!                                 call it before renderer.render(scene, camera).
 //!   crowd.pick(ndcX, ndcY, camera) -> character index or -1 (CPU, no GPU read-back).
@@ -44,6 +48,7 @@ import { rootPlace } from './plaza';
 import { parseSkeleton, JOINT_COUNT, type Skeleton } from './skeleton';
 import { createStage, type Stage } from './stage';
 import { colourOfY } from './variety';
+import { holdInPlace } from './inplace';
 
 export const MAX_CHARACTERS = 20000;
 
@@ -70,7 +75,9 @@ export interface Crowd {
   setIndividuals(scores: Float64Array, sample: Int32Array, y: Float64Array, dims: number): void;
   setCount(n: number): void;
   setColorMode(mode: ColorMode): void;
+  setColourValues(values: Float64Array | null): void;
   update(dtSeconds: number): void;
+  setTime(t: number): void;
   pick(ndcX: number, ndcY: number, camera: THREE.Camera): number;
   worldPosition(i: number, target?: THREE.Vector3): THREE.Vector3;
   individualOf(i: number): number;
@@ -89,6 +96,7 @@ export interface CrowdOptions {
   model: CrowdModel;
   seed?: number;
   stage?: boolean;
+  inPlace?: boolean;
 }
 
 export function createCrowd(opts: CrowdOptions): Crowd {
@@ -132,6 +140,7 @@ export function createCrowd(opts: CrowdOptions): Crowd {
   let basisDims = -1;
   let wanted = 500;
   let colorMode: ColorMode = 'variety';
+  let colourValues: Float64Array | null = null;
   let time = 0;
   let cpuMs = 0;
 
@@ -139,6 +148,7 @@ export function createCrowd(opts: CrowdOptions): Crowd {
     if (!individuals || !gait) return;
     const n = individuals.y.length === 0 ? 0 : wanted;
     characters = buildCharacters(n, individuals, gait, sampleCount, seed);
+    if (opts.inPlace) holdInPlace(characters);
     const packed = packInstances(characters.params, n);
     instanceTexture?.dispose();
     instanceTexture = floatTexture(packed.data, packed.grid.width, packed.grid.height);
@@ -170,7 +180,7 @@ export function createCrowd(opts: CrowdOptions): Crowd {
       build = ensure('aBuild', 1);
     for (let c = 0; c < n; c++) {
       const look = characters.looks[c];
-      const yc = colourOfY(individuals.y[characters.individual[c]]);
+      const yc = colourOfY((colourValues ?? individuals.y)[characters.individual[c]] ?? 0);
       skin.setXYZ(c, ...look.skin);
       shirt.setXYZ(c, ...(colorMode === 'y' ? yc : look.shirt));
       trousers.setXYZ(
@@ -227,6 +237,14 @@ export function createCrowd(opts: CrowdOptions): Crowd {
       if (mode === colorMode) return;
       colorMode = mode;
       writeColours();
+    },
+    setColourValues(values) {
+      colourValues = values;
+      writeColours();
+    },
+    setTime(t) {
+      if (Number.isFinite(t)) time = t;
+      passes.run(renderer, time);
     },
     update(dt) {
       const start = performance.now();

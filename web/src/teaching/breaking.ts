@@ -14,7 +14,7 @@ export function createBreaking(
   h.textContent = 'Breaking beyond 3 sigma';
   const p = document.createElement('p');
   p.textContent =
-    "The obvious way to make new gaits is to push a real gait's scores by a few standard deviations (sigma) along the components. Up to about 2 sigma that works; from 3 sigma on, knees bend backwards and feet sink into the floor. Colour shows Y: teal looks like a real person, red like nothing in the data. The fuzzy GA keeps every character inside the region the real samples cover.";
+    "The obvious way to make new gaits is to push a real gait's scores by k standard deviations (sigma) along a few components, keeping everything else of that gait. The first button pushes every real sample 4 sigma along PC1-PC6; the second makes the fuzzy GA's crowd at the same settings. Both colour the crowd by a measured figure, joint-range excess (teal: inside what real people do), not by Y: the plot below shows why Y alone would mislead.";
   const row = document.createElement('div');
   row.className = 'row';
   const button = (text: string, id: string, change: Partial<Params>) => {
@@ -30,9 +30,9 @@ export function createBreaking(
     k: 4,
     comps: [0, 1, 2, 3, 4, 5],
     from: 'samples',
-    color: 'y',
+    color: 'range',
   });
-  button('Same, with the fuzzy GA', 'demo-ga', { method: 'ga', color: 'y' });
+  button('Same, with the fuzzy GA', 'demo-ga', { method: 'ga', color: 'range' });
   root.append(h, p, row);
   parent.appendChild(root);
   return root;
