@@ -23,10 +23,10 @@ test('crowd and teaching views', async ({ page }) => {
 });
 
 test('breaking beyond 3 sigma, then the fuzzy GA at the same settings', async ({ page }) => {
-  await openApp(page, 'crowd=200&target=200&method=sigma&k=4&comps=0-5&color=y');
+  await openApp(page, 'crowd=200&target=200&method=sigma&k=4&comps=0-5&color=range');
   await waitFrames(page, 40);
   await page.screenshot({ path: `${OUT}/sigma-k4.png` });
-  await openApp(page, 'crowd=200&target=200&method=ga&k=4&comps=0-5&color=y');
+  await openApp(page, 'crowd=200&target=200&method=ga&k=4&comps=0-5&color=range');
   await waitFrames(page, 40);
   await page.screenshot({ path: `${OUT}/ga-same-settings.png` });
 });

@@ -60,6 +60,37 @@ describe('parseQuery', () => {
     expect(text).toMatch(/unknown parameter "bogus"/);
   });
 
+  it('names a fraction for a whole number, a reversed range and a repeated parameter', () => {
+    const seed = parseQuery('seed=1.5');
+    expect(seed.params.seed).toBe(2);
+    expect(seed.messages[0]).toBe(
+      'seed=1.5 is not a whole number (allowed a whole number 0..4294967295); using 2',
+    );
+    const comps = parseQuery('comps=5-2');
+    expect(comps.params.comps).toEqual(DEFAULTS.comps);
+    expect(comps.messages[0]).toMatch(
+      /comps="5-2" has "5-2", a range written backwards \(write 2-5\)/,
+    );
+    const twice = parseQuery('alpha=1&alpha=3');
+    expect(twice.params.alpha).toBe(DEFAULTS.alpha);
+    expect(twice.messages[0]).toMatch(/alpha is given 2 times \(alpha=1, alpha=3\); give it once/);
+  });
+
+  it('keeps threshold inside the core range and reads the view parameters', () => {
+    const t = parseQuery('threshold=1');
+    expect(t.params.threshold).toBe(0.999);
+    expect(t.messages[0]).toMatch(/threshold=1 is outside 0\.001\.\.0\.999/);
+    const v = parseQuery('view=solo&pick=3&speed=0&present=1');
+    expect(v.messages).toEqual([]);
+    expect(v.params).toMatchObject({ view: 'solo', pick: 3, speed: 0, present: 1 });
+    expect(toQuery(v.params)).toBe('?view=solo&pick=3&speed=0&present=1');
+    const slow = parseQuery('speed=0.05');
+    expect(slow.params.speed).toBe(0.1);
+    expect(slow.messages[0]).toMatch(/speed=0.05 is below the slowest 0.1/);
+    // None of them starts a run.
+    expect(generatorParams(v.params)).toEqual(generatorParams(DEFAULTS));
+  });
+
   it('refuses reversed and out-of-range component ranges', () => {
     expect(parseQuery('comps=3-1').messages[0]).toMatch(/comps="3-1"/);
     expect(parseQuery('comps=0,99').messages[0]).toMatch(/outside 0\.\.63/);
@@ -119,6 +150,8 @@ describe('toQuery', () => {
           rec[name] = spec.values[Math.floor(rnd() * spec.values.length)];
         }
       }
+      // speed has a hole: 0 pauses, and the slowest playing speed is 0.1.
+      if (p.speed < 0.1) p.speed = 0;
       p.comps = [0, Math.floor(rnd() * p.dims)]
         .filter((c, i, a) => a.indexOf(c) === i)
         .sort((a, b) => a - b);

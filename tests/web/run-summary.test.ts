@@ -2,12 +2,12 @@
 // the GA took and why, and how many individuals came from generation 0.
 import { describe, expect, it } from 'vitest';
 import { DEFAULTS } from '../../web/src/params';
-import { runSummary } from '../../web/src/qualityview';
+import { runSummary, titleLine } from '../../web/src/qualityview';
 import { generatedLegend } from '../../web/src/teaching/scatter';
 
 describe('runSummary', () => {
   it('says a GA run that ended in generation 0 did so because N covered the target', () => {
-    expect(runSummary(40, { generations: 1 }, DEFAULTS)).toBe(
+    expect(runSummary(40, { generations: 1 }, { ...DEFAULTS, population: 1024 })).toBe(
       'fuzzy GA: 40 gaits, all from generation 0 (its N = 1024 draws were enough for the target)',
     );
   });
@@ -16,6 +16,13 @@ describe('runSummary', () => {
       'fuzzy GA: 500 gaits over 76 generations (N = 8)',
     );
     expect(runSummary(500, {}, DEFAULTS)).toBe('fuzzy GA: 500 gaits');
+  });
+  it('keeps the run in view when the quality box is folded: its title line', () => {
+    expect(titleLine({ generations: 5 }, DEFAULTS)).toBe('Crowd quality · GA, 5 generations');
+    expect(titleLine({ generations: 1 }, DEFAULTS)).toBe('Crowd quality · GA, 1 generation');
+    expect(titleLine({}, { ...DEFAULTS, method: 'sigma', k: 4 })).toBe(
+      'Crowd quality · sigma k = 4',
+    );
   });
   it('claims no generations for the samplers that have none', () => {
     expect(runSummary(40, { generations: 0 }, { ...DEFAULTS, method: 'direct' })).toMatch(

@@ -180,7 +180,7 @@ describe.skipIf(!ready)('WebAssembly facade against the native CLI', async () =>
       [() => new wasm.GaitModel(new Uint8Array([1, 2, 3])), /^eigengait: /],
       // An unreachable threshold stops at its evaluation budget instead of running for ever.
       [
-        () => run({ target: 40, threshold: 0.99, max_evaluations: 20000 }),
+        () => run({ target: 40, threshold: 0.99, blend: 0.5, max_evaluations: 20000 }),
         /^eigengait: .*gave up.*threshold 0.99/,
       ],
     ];

@@ -58,7 +58,19 @@ function closenessLine(report: Record<string, unknown>): string {
   return `<div>from their winning real gait: ${d.toFixed(2)} σ on average, ${(100 * c).toFixed(1)}% of genes copied</div>`;
 }
 
+/** The quality box's title line, which stays in view when the box is folded (presentation). */
+export function titleLine(report: Record<string, unknown>, p: Params): string {
+  const g = Number(report.generations);
+  if (p.method === 'sigma') return `Crowd quality · sigma k = ${p.k}`;
+  if (p.method === 'direct') return 'Crowd quality · direct sampler';
+  return Number.isFinite(g)
+    ? `Crowd quality · GA, ${g} generation${g === 1 ? '' : 's'}`
+    : 'Crowd quality';
+}
+
 export function showQuality(r: Result, p: Params): void {
+  const title = document.querySelector('#quality summary');
+  if (title) title.textContent = titleLine(r.report, p);
   const body = document.getElementById('quality-body') as HTMLElement;
   const rows = Object.entries(r.quality).map(
     ([k, v]) => `<tr><td>${figureLabel(k)}</td><td class="v">${fmt(v)}</td></tr>`,

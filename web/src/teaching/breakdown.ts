@@ -100,15 +100,14 @@ export function describe(curve: Curve[], bands: Record<FigureName, Band>, p: Par
   const out: string[] = [
     `Measured on ${PER_K} real gaits pushed along component${p.comps.length > 1 ? 's' : ''} ${p.comps.map((c) => c + 1).join(', ')} at each k: the ${range.label} grows smoothly, ${steps} ${range.unit} for k = 1..5 (the real samples: up to ${bands.range[1].toFixed(1)} ${range.unit}).`,
   ];
-  const left = NAMES.map((n) => [n, leavesBand(curve, n, bands[n])] as const).filter(
-    (x): x is readonly [FigureName, number] => x[1] !== null,
-  );
-  if (left.length > 0) {
-    const [n, k] = left.reduce((a, b) => (b[1] < a[1] ? b : a));
-    out.push(
-      `The first figure to leave the real samples' band is ${FIGURES[n].label}, at k = ${k}.`,
-    );
-  }
+  // Where each figure's mean first leaves the band of the real samples (5th-95th percentile).
+  const where = NAMES.map((n) => {
+    const k = leavesBand(curve, n, bands[n]);
+    return k === null
+      ? `${FIGURES[n].label} stays inside it up to k = 5`
+      : `${FIGURES[n].label} at k = ${k}`;
+  });
+  out.push(`Leaving the real samples' band: ${where.join('; ')}.`);
   out.push(
     yZero !== undefined
       ? `Y is near 0 from k = ${yZero}: at alpha = ${p.alpha} a rule's membership falls as 1 − k/alpha, so Y reports "unlike every sample", not where the motion breaks; colour by a measured figure to see that.`
@@ -153,7 +152,7 @@ export function createBreakdown(
     const panels: Array<{ title: string; v: (c: Curve) => number; band: Band; unit: string }> = [
       { title: 'Y', v: (c) => c.y, band: [1, 1], unit: '' },
       ...NAMES.map((n) => ({
-        title: FIGURES[n].label,
+        title: FIGURES[n].short,
         v: (c: Curve) => c.figures[n],
         band: (bandValues as Record<FigureName, Band>)[n],
         unit: FIGURES[n].unit,

@@ -152,9 +152,19 @@ export function createViews(d: Deps) {
     screen.phase = phase;
   });
 
+  const quality = document.getElementById('quality') as HTMLDetailsElement | null;
+  let qualityWasOpen = quality?.open ?? false;
   const presentation = createPresentation(
     presentButton,
-    (folded) => d.foldPanel(folded || view !== 'crowd'),
+    (folded) => {
+      d.foldPanel(folded || view !== 'crowd');
+      // The quality box folds to its title line too, and opens again as it was.
+      if (!quality) return;
+      if (folded) {
+        qualityWasOpen = quality.open;
+        quality.open = false;
+      } else quality.open = qualityWasOpen;
+    },
     (on) => d.change({ present: on ? 1 : 0 }),
   );
 

@@ -9,6 +9,7 @@ export const FIGURES = {
   range: {
     key: 'range_excess_deg',
     label: 'joint-range excess',
+    short: 'range excess',
     unit: '°',
     about: 'how far a joint turns beyond anything in the real data',
     redBeyond: 15,
@@ -16,6 +17,7 @@ export const FIGURES = {
   penetration: {
     key: 'penetration_cm',
     label: 'ground penetration',
+    short: 'penetration',
     unit: 'cm',
     about: 'how deep a foot sinks below where real feet plant',
     redBeyond: 3,
@@ -23,6 +25,7 @@ export const FIGURES = {
   sliding: {
     key: 'sliding_cm',
     label: 'foot sliding',
+    short: 'sliding',
     unit: 'cm',
     about: 'how far planted feet slide over one cycle',
     redBeyond: 40,

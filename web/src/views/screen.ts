@@ -34,10 +34,11 @@ function ortho(position: THREE.Vector3): THREE.OrthographicCamera {
 }
 
 function perspective(): THREE.PerspectiveCamera {
-  const c = new THREE.PerspectiveCamera(40, 1, 0.1, 60);
-  // Three-quarter view from the walker's front left, a little above hip height.
-  c.position.set(1.85, 1.1, 1.85);
-  c.lookAt(0, 0.95, 0);
+  // A narrow lens from 4.3 m: little foreshortening of the near foot; the 1.8 m walker fills
+  // about four fifths of the view's height, with headroom for the title.
+  const c = new THREE.PerspectiveCamera(30, 1, 0.1, 60);
+  c.position.set(3.0, 1.55, 3.0);
+  c.lookAt(0, 0.98, 0);
   return c;
 }
 
