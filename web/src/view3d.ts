@@ -121,7 +121,11 @@ export function createView(
     frameCrowd(count) {
       // Close enough that people read as people: the plaza itself can be much larger (fast,
       // broken gaits spread it to 100 m and more), and the user can orbit and zoom out.
-      const d = Math.min(35, Math.max(8, Math.sqrt(count) * 1.6));
+      // Past 500 characters the plaza widens; the camera backs off with the square root of the count.
+      const d = Math.min(
+        35 * Math.max(1, Math.sqrt(count / 500)),
+        Math.max(8, Math.sqrt(count) * 1.6),
+      );
       camera.position.set(d * 0.55, d * 0.5 + 1, d * 0.8);
       controls.target.set(0, 0.9, 0);
       controls.update();

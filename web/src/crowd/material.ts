@@ -44,7 +44,8 @@ function patch(
       .replace('#include <color_fragment>', 'diffuseColor.rgb *= vCrowdColour;')
       .replace(
         '#include <emissivemap_fragment>',
-        'totalEmissiveRadiance += vCrowdHighlight * vec3(0.9, 0.8, 0.2);',
+        // A warm tint, not a flood: the picked body keeps its shading, so its gait stays readable.
+        'totalEmissiveRadiance += vCrowdHighlight * vec3(0.32, 0.26, 0.05);',
       );
   }
 }
