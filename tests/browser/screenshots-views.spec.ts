@@ -22,7 +22,15 @@ test('solo, compare and presentation views', async ({ page }) => {
 });
 
 test('the crowd coloured by a measured figure, and the measured breakdown', async ({ page }) => {
-  await shot(page, 'method=sigma&k=4&comps=0-5&color=range', 'view-colour-range');
+  await openApp(page, 'crowd=300&target=300&method=sigma&k=4&comps=0-5&color=range');
+  // Every individual's figure is measured before the colours are set.
+  await page.waitForFunction(
+    () => document.getElementById('colour-key')?.textContent?.includes('Teal: inside'),
+    null,
+    { timeout: 120000 },
+  );
+  await waitFrames(page, 10);
+  await page.screenshot({ path: `${OUT}/view-colour-range.png` });
   const text = page.locator('#breakdown-text');
   await text.scrollIntoViewIfNeeded();
   await page.waitForFunction(
@@ -30,5 +38,9 @@ test('the crowd coloured by a measured figure, and the measured breakdown', asyn
     null,
     { timeout: 120000 },
   );
+  // Tall enough that the whole section shows below the side panel's sticky tabs.
+  await page.setViewportSize({ width: 1024, height: 1600 });
+  await page.locator('#teaching-breakdown').evaluate((el) => el.scrollIntoView({ block: 'end' }));
+  await waitFrames(page, 3);
   await page.locator('#teaching-breakdown').screenshot({ path: `${OUT}/teaching-breakdown.png` });
 });

@@ -139,7 +139,11 @@ export function createBreakdown(
     grid.appendChild(c);
     return c;
   });
-  root.append(h, text, grid);
+  const caption = document.createElement('p');
+  caption.className = 'muted';
+  caption.textContent =
+    "Red: the pushed gaits' mean at each k. Shaded: the real samples' own band (5th to 95th percentile). Dashed: the k set in the panel.";
+  root.append(h, text, grid, caption);
   parent.appendChild(root);
   let curve: Curve[] | null = null;
   let bandValues: Record<FigureName, Band> | null = null;

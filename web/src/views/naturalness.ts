@@ -40,8 +40,8 @@ export interface MetricsModel {
 /** The middle 90% of the real samples' values of one figure, [5th, 95th percentile]. */
 export type Band = [number, number];
 
-/** Gaits measured per slice of work (about 4 ms each). */
-const SLICE = 6;
+/** Milliseconds of measuring (about 4 ms a gait) before the page gets a turn to draw. */
+const SLICE_MS = 40;
 const nextSlice = () => new Promise<void>((r) => setTimeout(r, 0));
 
 export function measureOne(
@@ -64,11 +64,13 @@ export async function measureMany(
   progress: (done: number) => void = () => {},
 ): Promise<Array<Record<string, number>> | null> {
   const out: Array<Record<string, number>> = [];
+  let slice = performance.now();
   for (let i = 0; i < count; i++) {
-    if (i % SLICE === 0 && i > 0) {
+    if (performance.now() - slice > SLICE_MS) {
       progress(i);
       await nextSlice();
       if (stale()) return null;
+      slice = performance.now();
     }
     const r = row(i);
     out.push(measureOne(model, r.scores, r.sample));
