@@ -59,10 +59,13 @@ export function createInference(parent: HTMLElement, t: ModelTables, alpha: () =
       .slice(0, 4)
       .filter((j) => r.mu[j] > 0);
     const src = p.sample >= 0 ? t.samples[p.sample] : null;
+    // The sigma sampler rebuilds a pushed gait on the sample it was pushed from, whichever rule wins.
+    const winner = r.mu.reduce((b, m, j) => (m > 0 && (b < 0 || m > r.mu[b]) ? j : b), -1);
+    const origin = src !== null && winner !== p.sample;
     const rows: string[] = [
       `<b>Character ${p.index}</b>: Y = <b>${p.y.toFixed(3)}</b>, speed ${p.speed.toFixed(2)} m/s`,
       src
-        ? `Winning sample ${p.sample}: <span style="color:${gaitColor(src.gait)}">${src.gait}</span>, trial ${escapeHtml(src.file)}, CMU subject ${escapeHtml(src.subject)}`
+        ? `${origin ? 'Pushed from sample' : 'Winning sample'} ${p.sample}: <span style="color:${gaitColor(src.gait)}">${src.gait}</span>, trial ${escapeHtml(src.file)}, CMU subject ${escapeHtml(src.subject)}${origin ? ` (its finer components; the winning rule is ${winner >= 0 ? `#${winner}` : 'none, Y = 0'})` : ''}`
         : "No winning sample (Y = 0): its finer components are the mean gait's.",
       `mu_j of the closest samples: ${top.map((j) => `#${j} ${r.mu[j].toFixed(3)}`).join(', ') || 'none above 0'}`,
       `Weakest component: PC${lowest + 1} (M = ${(r.winnerMemberships[lowest] ?? 0).toFixed(3)})`,

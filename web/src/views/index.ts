@@ -212,6 +212,8 @@ export function createViews(d: Deps) {
     const name = mode as FigureName;
     const r = cur.result;
     const n = r.y.length;
+    // Until every figure is in, plain looks: Y's colours would say something the figure does not.
+    d.view.crowd.setColorMode('variety');
     key.textContent = `colour: ${FIGURES[name].label}, measuring…`;
     void (async () => {
       const band = (await bands())[name];
@@ -229,6 +231,7 @@ export function createViews(d: Deps) {
       d.view.crowd.setColourValues(
         Float64Array.from(figs, (f) => naturalness(name, f[FIGURES[name].key], band)),
       );
+      d.view.crowd.setColorMode('y');
       key.textContent = colourKey(name, band);
     })();
   };
