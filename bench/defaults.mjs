@@ -24,7 +24,15 @@ console.log(
 console.log('|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|');
 for (const population of populations) {
   for (const alpha of alphas) {
-    const params = { method: 'ga', target: TARGET, seed: 1, alpha, threshold: 0.01, dims: 20, population };
+    const params = {
+      method: 'ga',
+      target: TARGET,
+      seed: 1,
+      alpha,
+      threshold: 0.01,
+      dims: 20,
+      population,
+    };
     const gen = new wasm.Generator(model, JSON.stringify(params));
     // The first step is generation 0 alone, as the app's worker does it.
     gen.step(1);

@@ -160,7 +160,7 @@ test('presentation mode hides the panels and enlarges the text; P leaves it', as
   const size = () => page.evaluate(() => parseFloat(getComputedStyle(document.body).fontSize));
   expect(await size()).toBeGreaterThanOrEqual(20);
   const box = await page.locator('canvas.scene').boundingBox();
-  expect(box!.width).toBeGreaterThan(900);
+  expect(box?.width ?? 0).toBeGreaterThan(900);
   await page.keyboard.press('p');
   await expect(page.locator('#side')).toBeVisible();
   expect(page.url()).not.toContain('present=');

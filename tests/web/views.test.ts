@@ -3,7 +3,7 @@
 import { describe, expect, it } from 'vitest';
 import { DEFAULTS } from '../../web/src/params';
 import {
-  describe as describeCurve,
+  describeBreakdown as describeCurve,
   leavesBand,
   type Curve,
 } from '../../web/src/teaching/breakdown';

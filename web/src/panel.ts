@@ -63,7 +63,7 @@ export function createPanel(
       next.color = 'range';
     const messages = r.message ? [r.message] : [];
     messages.push(...crossCheck(next, componentCount));
-    messages.forEach((m) => notify(m, 'warn'));
+    for (const m of messages) notify(m, 'warn');
     current = next;
     panel.set(current);
     showUsed();

@@ -41,9 +41,9 @@ fn sigma_moves_one_component_by_k_sigma() {
             // The origin's own rule gives max(0, 1 - k / alpha); Y is at least that.
             let own = g.rules().fitness_all(x).unwrap()[j];
             assert!((own - (1.0f64 - k / 2.0).max(0.0)).abs() < 1e-9, "k {k}: mu_own {own}");
-            assert!(set.y[i] >= own - 1e-12);
+            assert!(set.y()[i] >= own - 1e-12);
             // Rebuilt on its origin's higher components, whatever Y's winner (even at Y = 0).
-            assert_eq!(set.sample[i], Some(j), "k {k}: individual {i}");
+            assert_eq!(set.samples()[i], Some(j), "k {k}: individual {i}");
         }
     }
     let mean = generate(Params { method: Method::Sigma, sigma_k: 3.0, ..Default::default() });
@@ -92,7 +92,7 @@ fn blend_keeps_only_natural_individuals_and_reports_acceptance() {
             r.acceptance_rate, r.accepted, r.evaluations
         );
         rates.push(r.acceptance_rate);
-        let runs = (0..g.set().len()).filter(|&i| s.is_run[g.set().sample[i].unwrap()]).count();
+        let runs = (0..g.set().len()).filter(|&i| s.is_run[g.set().samples()[i].unwrap()]).count();
         // At the ends the winners are of the blend's own kind.
         if b == 0.0 {
             assert!(runs * 10 < g.set().len(), "b 0: {runs} runs");
@@ -167,10 +167,10 @@ fn from_model_runs_on_the_model_scores_sigma_and_labels() {
     b.run().unwrap();
     assert_eq!(a.set().len(), 300);
     assert_eq!(
-        (&a.set().scores, &a.set().y, &a.set().sample),
-        (&b.set().scores, &b.set().y, &b.set().sample)
+        (&a.set().scores(), &a.set().y(), &a.set().samples()),
+        (&b.set().scores(), &b.set().y(), &b.set().samples())
     );
-    let runs = a.set().sample.iter().filter(|s| model.is_run()[s.unwrap()]).count();
+    let runs = a.set().samples().iter().filter(|s| model.is_run()[s.unwrap()]).count();
     assert!(runs > 0 && runs < 300, "a blend of 0.3 keeps walks and runs ({runs} runs)");
     let e = Generator::from_model(&model, Params { dims: k + 1, ..Default::default() })
         .err()
@@ -189,7 +189,7 @@ fn a_threshold_near_1_is_reached_by_narrowing_the_reach_to_the_acceptance_box() 
             ..Default::default()
         });
         assert_eq!(g.set().len(), 200, "threshold {t}");
-        assert!(g.set().y.iter().all(|&y| y >= t), "threshold {t}");
+        assert!(g.set().y().iter().all(|&y| y >= t), "threshold {t}");
         assert!(g.evaluations() < 2000, "threshold {t}: {} evaluations", g.evaluations());
     }
 }
@@ -197,7 +197,7 @@ fn a_threshold_near_1_is_reached_by_narrowing_the_reach_to_the_acceptance_box() 
 #[test]
 fn walk_and_run_use_the_grouped_start_of_the_plain_ga() {
     let s = support::cmu_sized(7);
-    let mean_y = |g: &Generator| g.set().y.iter().sum::<f64>() / g.set().len() as f64;
+    let mean_y = |g: &Generator| g.set().y().iter().sum::<f64>() / g.set().len() as f64;
     for population in [128, 1024] {
         let plain =
             generate(Params { method: Method::Ga, target: 500, population, ..Default::default() });
@@ -211,7 +211,7 @@ fn walk_and_run_use_the_grouped_start_of_the_plain_ga() {
             });
             let (yp, yb) = (mean_y(&plain), mean_y(&g));
             assert!((yp - yb).abs() < 0.1, "N {population} b {b}: Y mean {yb} against {yp}");
-            let own = g.set().sample.iter().filter(|j| s.is_run[j.unwrap()] == run).count();
+            let own = g.set().samples().iter().filter(|j| s.is_run[j.unwrap()] == run).count();
             // Generation 0 is of its kind; bred children may cross into the other kind's rules.
             assert!(
                 own * 4 >= g.set().len() * 3,

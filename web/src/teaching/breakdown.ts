@@ -88,7 +88,11 @@ export function leavesBand(curve: Curve[], name: FigureName, band: Band): number
 }
 
 /** Plain sentences of what the measured curve shows. */
-export function describe(curve: Curve[], bands: Record<FigureName, Band>, p: Params): string {
+export function describeBreakdown(
+  curve: Curve[],
+  bands: Record<FigureName, Band>,
+  p: Params,
+): string {
   const at = (k: number) => curve.find((c) => c.k === k);
   const range = FIGURES.range;
   const steps = [1, 2, 3, 4, 5]
@@ -180,11 +184,10 @@ export function createBreakdown(
       f.ctx.strokeStyle = COLORS.mark;
       f.ctx.lineWidth = 2;
       f.ctx.beginPath();
-      c0.forEach((c, j) =>
-        j === 0
-          ? f.ctx.moveTo(f.px(c.k), f.py(panel.v(c)))
-          : f.ctx.lineTo(f.px(c.k), f.py(panel.v(c))),
-      );
+      c0.forEach((c, j) => {
+        if (j === 0) f.ctx.moveTo(f.px(c.k), f.py(panel.v(c)));
+        else f.ctx.lineTo(f.px(c.k), f.py(panel.v(c)));
+      });
       f.ctx.stroke();
       const k = params().k;
       f.ctx.strokeStyle = COLORS.walk;
@@ -212,7 +215,7 @@ export function createBreakdown(
       const c = await measureCurve(model, p, () => mine !== serial);
       if (!c || mine !== serial) return;
       curve = c;
-      text.textContent = describe(c, bandValues, p);
+      text.textContent = describeBreakdown(c, bandValues, p);
       draw();
     })().catch((e: unknown) => {
       text.textContent = `The breakdown could not be measured: ${e instanceof Error ? e.message : String(e)}`;

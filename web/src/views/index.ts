@@ -197,8 +197,12 @@ export function createViews(d: Deps) {
   const key = document.createElement('div');
   key.id = 'colour-key';
   document.getElementById('quality')?.appendChild(key);
+  let coloured: { result: Result | null; mode: ColorMode } = { result: null, mode: 'variety' };
   const applyColour = (mode: ColorMode) => {
     const cur = d.current();
+    // Every parameter change calls this; only a new crowd or a new mode needs new colours.
+    if (cur && coloured.result === cur.result && coloured.mode === mode) return;
+    coloured = { result: cur?.result ?? null, mode };
     const mine = ++colourSerial;
     d.view.crowd.setColorMode(mode === 'variety' ? 'variety' : 'y');
     if (mode === 'variety' || mode === 'y' || !cur) {

@@ -68,7 +68,9 @@ export class Screen {
   show(shown: Shown[]): void {
     while (this.lanes.length < shown.length)
       this.lanes.push(new Lane(this.renderer, this.model, this.seed));
-    shown.forEach((s, i) => this.lanes[i].show(s.gait));
+    shown.forEach((s, i) => {
+      this.lanes[i].show(s.gait);
+    });
     this.titles = shown.map((s) => s.title);
     this.viewports = shown.length === 1 ? soloLayout() : compareLayout(shown.length);
     this.labels.hidden = false;
