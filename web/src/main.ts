@@ -216,18 +216,8 @@ async function start() {
     panel.set(next);
     update(next);
   };
-  const screens = createViews({
-    model,
-    tables,
-    view,
-    stage,
-    picking,
-    foldPanel: (folded) => (folded ? panel.gui.close() : panel.gui.open()),
-    params: () => params,
-    change,
-    current: () => (result ? { result, params: resultParams } : null),
-  });
-  // After the demonstration's buttons: where the motion breaks, measured on the main thread's model.
+  // After the demonstration's buttons: where the motion breaks, measured on the main thread's
+  // model. Made before the views, whose URL state (present=1) already runs update().
   const breakdown = createBreakdown(
     views.method,
     {
@@ -245,6 +235,17 @@ async function start() {
     () => screens.bands(),
     () => params,
   );
+  const screens = createViews({
+    model,
+    tables,
+    view,
+    stage,
+    picking,
+    foldPanel: (folded) => (folded ? panel.gui.close() : panel.gui.open()),
+    params: () => params,
+    change,
+    current: () => (result ? { result, params: resultParams } : null),
+  });
   requestAnimationFrame(() => breakdown.draw());
   window.addEventListener('resize', () => requestAnimationFrame(() => breakdown.draw()));
   for (const tab of document.querySelectorAll('#tabs button'))
