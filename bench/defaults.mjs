@@ -3,6 +3,7 @@
 // spread, and the naturalness figures of 32 individuals spread through the set (as the app's
 // quality box measures them). A measurement, not a test; results in docs/figures-ga.md.
 // Usage: node bench/defaults.mjs [N,N,...] [alpha,alpha,...]   (needs web/pkg)
+//        node bench/defaults.mjs blend   the walk-run blend's GA start (target 2,000) instead
 import { readFileSync } from 'node:fs';
 
 const root = new URL('..', import.meta.url);
@@ -10,6 +11,32 @@ const at = (p) => new URL(p, root).pathname;
 const wasm = await import(at('web/pkg/eigengait_wasm.js'));
 wasm.initSync({ module: readFileSync(at('web/pkg/eigengait_wasm_bg.wasm')) });
 const model = new wasm.GaitModel(new Uint8Array(readFileSync(at('public/models/gait.egm'))));
+
+if (process.argv[2] === 'blend') {
+  // Y mean and share of run winners of the GA with a blend, beside the plain GA, per N.
+  const runs = JSON.parse(model.summaryJson()).samples.map((x) => x.label === 'run');
+  console.log('| N | b | generations | evaluations | Y mean | run winners |');
+  console.log('| ---: | ---: | ---: | ---: | ---: | ---: |');
+  for (const population of [1024, 128]) {
+    for (const blend of [null, 0, 0.5, 1]) {
+      const gen = new wasm.Generator(
+        model,
+        JSON.stringify({ target: 2000, seed: 1, blend, population }),
+      );
+      while (!gen.step(4000)) {}
+      const y = gen.y();
+      const sample = gen.sample();
+      const r = JSON.parse(gen.reportJson());
+      const mean = y.reduce((s, v) => s + v, 0) / y.length;
+      const run = [...sample].filter((j) => runs[j]).length / sample.length;
+      console.log(
+        `| ${population} | ${blend ?? 'none'} | ${r.generations} | ${r.evaluations} | ${mean.toFixed(2)} | ${run.toFixed(2)} |`,
+      );
+      gen.free();
+    }
+  }
+  process.exit(0);
+}
 
 const list = (s, d) => (s ? s.split(',').map(Number) : d);
 const populations = list(process.argv[2], [64, 128, 256, 512, 1024]);
