@@ -20,6 +20,16 @@ export interface AppHandle {
   regenerate(): void;
   /** The teacher's views: solo, compare, playback, presentation (views/index.ts). */
   views: ReturnType<typeof createViews>;
+  /** The loaded model's features as its file states them (`features` of summaryJson). */
+  features(): ModelFeatures;
+}
+
+/** What the PCA of the loaded model ran on: `kind` time, fourier or wavelet, and its parameters. */
+export interface ModelFeatures {
+  kind: 'time' | 'fourier' | 'wavelet';
+  harmonics?: number;
+  wavelet?: 'haar' | 'db2';
+  levels?: number;
 }
 
 declare global {

@@ -10,6 +10,8 @@ export type ViewName = 'crowd' | 'solo' | 'compare';
 export type SigmaFrom = 'mean' | 'samples';
 export type Init = 'grouped' | 'samples';
 export type Mutation = 'local' | 'uniform';
+/** Which model file: PCA of the time-domain frames, of Fourier or of wavelet coefficients. */
+export type ModelKind = 'time' | 'fourier' | 'wavelet';
 
 export interface Params {
   /** Width of the membership triangles, in multiples of each component's sigma. */
@@ -48,6 +50,8 @@ export interface Params {
   speed: number;
   /** Presentation mode (1): full-screen scene, panels folded away, larger text. */
   present: number;
+  /** The model the page loads (`MODEL_FILES` in boot.ts); changing it reloads the page. */
+  model: ModelKind;
 }
 
 export const DEFAULTS: Readonly<Params> = Object.freeze({
@@ -73,6 +77,7 @@ export const DEFAULTS: Readonly<Params> = Object.freeze({
   pick: -1,
   speed: 1,
   present: 0,
+  model: 'time',
 } as Params);
 
 interface NumberSpec {
@@ -116,6 +121,7 @@ export const SPECS: Readonly<Record<keyof Params, Spec>> = {
   // The core takes any reach in (0, 1]; the app's floor is one slider step, so clamping has a closed range.
   reach: { kind: 'number', min: 0.01, max: 1, integer: false },
   color: { kind: 'choice', values: ['variety', 'y', 'range', 'penetration', 'sliding'] },
+  model: { kind: 'choice', values: ['time', 'fourier', 'wavelet'] },
   view: { kind: 'choice', values: ['crowd', 'solo', 'compare'] },
   pick: { kind: 'number', min: -1, max: 1000000, integer: true },
   // 0 is paused; between 0 and 0.1 crossCheck rounds up to the slowest speed.
