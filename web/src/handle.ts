@@ -6,6 +6,7 @@ import type { createPicking } from './pickui';
 import type { Result } from './protocol';
 import type { Runner } from './runner';
 import type { createView } from './view3d';
+import type { createViews } from './views/index';
 
 export interface AppHandle {
   view: ReturnType<typeof createView>;
@@ -17,6 +18,8 @@ export interface AppHandle {
   picking: ReturnType<typeof createPicking>;
   runner: Runner;
   regenerate(): void;
+  /** The teacher's views: solo, compare, playback, presentation (views/index.ts). */
+  views: ReturnType<typeof createViews>;
   /** The loaded model's features as its file states them (`features` of summaryJson). */
   features(): ModelFeatures;
 }

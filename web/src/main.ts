@@ -30,6 +30,10 @@ import { createScree } from './teaching/scree';
 import { createBreaking } from './teaching/breaking';
 import { createHarmonics } from './teaching/harmonics';
 import { createView } from './view3d';
+import { Generator } from '../pkg/eigengait_wasm.js';
+import { createBreakdown } from './teaching/breakdown';
+import { createViews } from './views/index';
+import { crowdNote, firstCrowdFailed } from './views/notes';
 
 /** Individuals whose quality figures are computed after each run. */
 const QUALITY_SAMPLE = 32;
@@ -115,7 +119,8 @@ function showOnCrowd(view: ReturnType<typeof createView>, r: Result, p: Params):
   try {
     view.crowd.setIndividuals(r.scores, r.sample, r.y, r.dims);
     view.crowd.setCount(p.crowd);
-    view.crowd.setColorMode(p.color);
+    // Colouring by a measured figure is the views' (views/index.ts): it measures first.
+    view.crowd.setColorMode(p.color === 'variety' ? 'variety' : 'y');
   } catch (e) {
     notify(
       `the crowd could not show this result: ${errorText(e)}; the previous crowd stays`,
@@ -145,7 +150,7 @@ async function start() {
   let result: Result | null = null;
   let resultParams: Params = params;
   const stage = document.getElementById('stage') as HTMLElement;
-  const view = createView(stage, model, (i) => picking.pick(i));
+  const view = createView(stage, model, (i) => screens.pickCharacter(i));
   const sets = createSetsView(document.getElementById('tab-set') as HTMLElement, (m) =>
     model.bvh(Float64Array.from(m.scores), m.sample, 'winner', EXPORT_CYCLES),
   );
@@ -165,7 +170,10 @@ async function start() {
     {
       onProgress: (p) => scatter.add(p),
       onResult: (r) => {
-        if (!showOnCrowd(view, r, params)) return;
+        if (!showOnCrowd(view, r, params)) {
+          if (!result) firstCrowdFailed('the first run could not be shown (the message says why)');
+          return;
+        }
         if (!result) {
           view.frameCrowd(params.crowd);
           // The first result is in; two frames on, the first frame that drew it is done.
@@ -177,10 +185,21 @@ async function start() {
         result = r;
         resultParams = { ...params, comps: [...params.comps] };
         showQuality(r, resultParams);
-        picking.pick(null);
+        firstCrowdFailed(null);
+        applyLook();
+        // Keeps the pick where its individual still exists, and the solo or compare view on it.
+        screens.afterResult(r);
         generation.done++;
       },
-      onError: (msg) => notify(`generation failed: ${msg}. The last good crowd stays.`, 'error'),
+      onError: (msg) => {
+        if (!result) firstCrowdFailed(`generation failed: ${msg}`);
+        notify(
+          result
+            ? `generation failed: ${msg}. The last good crowd stays.`
+            : `generation failed: ${msg}. There is no crowd yet: change the parameter named above to try again.`,
+          'error',
+        );
+      },
       onCancelled: () => {},
     },
     createProgressBar,
@@ -189,6 +208,14 @@ async function start() {
     scatter.clear();
     runner.run(generatorParams(params), QUALITY_SAMPLE);
     generation.started++;
+  };
+  /** Crowd size and colour: reframes when the size changes, says when gaits repeat. */
+  const applyLook = () => {
+    const before = view.crowd.stats().characters;
+    view.crowd.setCount(params.crowd);
+    if (view.crowd.stats().characters !== before) view.frameCrowd(params.crowd);
+    if (result) crowdNote(params.crowd, result.y.length);
+    screens.applyColour(params.color);
   };
   let timer: ReturnType<typeof setTimeout> | undefined;
   const update = (next: Params) => {
@@ -206,11 +233,9 @@ async function start() {
     writeUrl(params);
     scree.draw();
     membership.draw();
-    if (result) {
-      view.crowd.setCount(params.crowd);
-      view.crowd.setColorMode(params.color);
-    }
-    if (moreCharacters) view.frameCrowd(params.crowd);
+    breakdown.draw();
+    if (result) applyLook();
+    if (moreCharacters && !result) view.frameCrowd(params.crowd);
     if (!needsRun) return;
     clearTimeout(timer);
     timer = setTimeout(regenerate, DEBOUNCE_MS);
@@ -222,6 +247,45 @@ async function start() {
     panel.set(next);
     update(next);
   });
+  const change = (c: Partial<Params>) => {
+    const next = { ...params, comps: [...params.comps], ...c };
+    panel.set(next);
+    update(next);
+  };
+  // After the demonstration's buttons: where the motion breaks, measured on the main thread's
+  // model. Made before the views, whose URL state (present=1) already runs update().
+  const breakdown = createBreakdown(
+    views.method,
+    {
+      metricsJson: (scores, sample, mode) => model.metricsJson(scores, sample, mode),
+      sigmaRun: (p) => {
+        const g = new Generator(model, JSON.stringify(p));
+        try {
+          g.step(1);
+          return { scores: g.scores(), sample: g.sample(), y: g.y() };
+        } finally {
+          g.free();
+        }
+      },
+    },
+    () => screens.bands(),
+    () => params,
+  );
+  const screens = createViews({
+    model,
+    tables,
+    view,
+    stage,
+    picking,
+    foldPanel: (folded) => (folded ? panel.gui.close() : panel.gui.open()),
+    params: () => params,
+    change,
+    current: () => (result ? { result, params: resultParams } : null),
+  });
+  requestAnimationFrame(() => breakdown.draw());
+  window.addEventListener('resize', () => requestAnimationFrame(() => breakdown.draw()));
+  for (const tab of document.querySelectorAll('#tabs button'))
+    tab.addEventListener('click', () => requestAnimationFrame(() => breakdown.draw()));
   view.frameCrowd(params.crowd);
   // Handles for the browser tests and for people poking at the page from the console.
   const handle: AppHandle = {
@@ -232,6 +296,7 @@ async function start() {
     picking,
     runner,
     regenerate,
+    views: screens,
     features: () => (JSON.parse(model.summaryJson()) as { features: ModelFeatures }).features,
   };
   window.eigengait = handle;

@@ -28,7 +28,14 @@
 //!   usually throws the child out of every support.
 //! * Reach 0.2 (`reach`), not the whole support (1): reach 1 spreads the crowd wider than the
 //!   data but its gaits are about as unnatural as the direct sampler's; 0.2 keeps the
-//!   naturalness figures at the literal variant's [Copies of the samples].
+//!   naturalness figures at the literal variant's [Copies of the samples]. A reach wider than
+//!   the acceptance box (1 - threshold) is narrowed to it: at a threshold near 1 the region is a
+//!   small box round each sample, which draws spanning 0.2 of the support would almost never
+//!   hit [A threshold near 1].
+//! * Walk-run blend: generation 0 is grouped by a blended rule: each draw picks a walk W and a
+//!   run R and draws every gene in (1 - b) a_W + b a_R +- reach alpha sigma_i, so walk (b = 0)
+//!   and run (b = 1) are the grouped start restricted to walks or runs, not the direct
+//!   sampler's whole boxes [Walk-run blend].
 //! * Next generation: the children that pass eq. 13 and are new, topped up to N with parents
 //!   picked at random (all parents passed eq. 13), so the population never leaves the region.
 //! * Distinct means not bit-for-bit equal to an accepted individual or to a sample.
@@ -42,11 +49,9 @@
 
 use crate::accepted::{index, shuffle};
 use crate::blend::Blend;
-use crate::direct::Direct;
 use crate::fuzzy::Rules;
 use crate::streams::{chunk_rng, Stream, Workers};
 use crate::{Error, Result};
-use rand::Rng;
 
 mod breed;
 mod report;
@@ -63,9 +68,6 @@ pub const DEFAULT_POPULATION: usize = 1024;
 /// Default reach (see [`GaParams::reach`]), chosen by measurement (docs/figures-ga.md): 0.2
 /// keeps the naturalness figures at the literal variant's while no gene is a sample's copy.
 pub const DEFAULT_REACH: f64 = 0.2;
-
-/// With a blend, how many proposals per population slot the first survivors may take.
-const BLEND_TRIES: usize = 100;
 
 /// Parameters of one GA run (validated by [`Ga::new`]).
 #[derive(Debug, Clone, Copy)]
@@ -133,6 +135,8 @@ pub struct Ga {
     pop_sample: Vec<usize>,
     /// The previous population's buffers, for the next one.
     spare: (Vec<f64>, Vec<usize>),
+    /// Walk-run blend of generation 0's rules, if any.
+    blend: Option<Blend>,
     pub accepted: Accepted,
     /// Where the chunks of a generation are bred and judged (see `streams`).
     workers: Workers,
@@ -143,12 +147,12 @@ pub struct Ga {
 }
 
 impl Ga {
-    /// With `blend`, the first survivors come from the blend sampler (see `direct`) instead of
-    /// the samples, so the population starts between walks and runs.
+    /// With `blend`, generation 0 is grouped round blended rules (module docs), so the
+    /// population starts between walks and runs.
     ///
     /// # Errors
     /// `Error::Param` naming the parameter out of its range (target, threshold, population,
-    /// rho, reach), or `blend` when its factor leaves no first survivor.
+    /// rho, reach), or `blend` when it names a sample the rules do not have.
     pub fn new(rules: Rules, p: GaParams, blend: Option<Blend>) -> Result<Ga> {
         check_target(p.target)?;
         check_threshold(p.threshold)?;
@@ -169,33 +173,29 @@ impl Ga {
         for j in 0..rules.sample_count() {
             accepted.ban(rules.centre(j));
         }
-        let mut rng = chunk_rng(p.seed, 0);
-        let (mut pop, mut pop_sample, mut evaluations) = (vec![], vec![], 0);
-        if let Some(b) = blend {
-            let factor = b.b;
-            let mut seeds =
-                Direct::new(rules.clone(), p.population, rng.gen(), p.threshold, Some(b))?;
-            seeds.step(BLEND_TRIES * p.population);
-            if seeds.accepted.is_empty() {
-                return Err(Error::param("blend", format!("b = {factor}: no individual with Y >= {} in {} proposals; choose b nearer 0 or 1", p.threshold, seeds.evaluations)));
+        if let Some(b) = &blend {
+            if let Some(&j) = b.walks.iter().chain(&b.runs).find(|&&j| j >= rules.sample_count()) {
+                return Err(Error::param(
+                    "blend",
+                    format!("sample {j} is out of range 0..{}", rules.sample_count()),
+                ));
             }
-            pop = seeds.accepted.scores().to_vec();
-            pop_sample = seeds.accepted.samples().iter().map(|s| s.unwrap_or(0)).collect();
-            evaluations = seeds.evaluations;
         }
+        let rng = chunk_rng(p.seed, 0);
         Ok(Ga {
             p,
             rules,
             lo,
             hi,
             rng,
-            pop,
-            pop_sample,
+            pop: vec![],
+            pop_sample: vec![],
             spare: (vec![], vec![]),
+            blend,
             accepted,
             workers: Workers::default(),
             generations: 0,
-            evaluations,
+            evaluations: 0,
             initial_survivors: 0,
         })
     }
@@ -213,6 +213,11 @@ impl Ga {
     }
     pub fn done(&self) -> bool {
         self.accepted.len() >= self.p.target
+    }
+
+    /// The reach used: `reach`, narrowed to the acceptance box's 1 - threshold (module docs).
+    pub fn reach(&self) -> f64 {
+        self.p.reach.min(1.0 - self.p.threshold)
     }
 
     /// Runs whole generations until at least `max_evaluations` candidates were judged in this
@@ -237,6 +242,8 @@ impl Ga {
         let brood = breed::Brood {
             rules: &self.rules,
             p: &self.p,
+            blend: self.blend.as_ref(),
+            reach: self.reach(),
             lo: &self.lo,
             hi: &self.hi,
             pop: &self.pop,

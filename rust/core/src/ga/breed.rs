@@ -4,6 +4,7 @@
 
 use super::{GaParams, Init, Mutation};
 use crate::accepted::index;
+use crate::blend::Blend;
 use crate::fuzzy::{Evaluation, Rules};
 use crate::streams::{chunk_rng, Stream};
 use rand::Rng;
@@ -15,6 +16,10 @@ pub(super) const CHUNK: usize = 128;
 pub(super) struct Brood<'a> {
     pub rules: &'a Rules,
     pub p: &'a GaParams,
+    /// Generation 0 grouped round blended rules, with a blend.
+    pub blend: Option<&'a Blend>,
+    /// The span of grouped draws and local steps, a share of alpha sigma_i (`Ga::reach`).
+    pub reach: f64,
     pub lo: &'a [f64],
     pub hi: &'a [f64],
     pub pop: &'a [f64],
@@ -69,9 +74,21 @@ impl Brood<'_> {
         Chunk { children, judged }
     }
 
-    /// One draw per eq. 12, literal or grouped by rule (see [`Init`]); returns its hints.
+    /// One draw per eq. 12, literal or grouped by rule (see [`Init`]), or grouped by blended
+    /// rule with a blend; returns its hints.
     fn draw_initial(&self, rng: &mut Stream, children: &mut Vec<f64>) -> [usize; 2] {
         let dims = self.rules.dims();
+        let (w, r) = (self.rules.width(), self.reach);
+        if let Some(bl) = self.blend {
+            let wi = bl.walks[index(rng, bl.walks.len())];
+            let ri = bl.runs[index(rng, bl.runs.len())];
+            let (aw, ar) = (self.rules.centre(wi), self.rules.centre(ri));
+            for i in 0..dims {
+                let c = (1.0 - bl.b) * aw[i] + bl.b * ar[i];
+                children.push(rng.gen_range(c - r * w[i]..=c + r * w[i]));
+            }
+            return if bl.b < 0.5 { [wi, ri] } else { [ri, wi] };
+        }
         match self.p.init {
             Init::Samples => {
                 for i in 0..dims {
@@ -81,7 +98,7 @@ impl Brood<'_> {
             }
             Init::Grouped => {
                 let j = index(rng, self.rules.sample_count());
-                let (a, w, r) = (self.rules.centre(j), self.rules.width(), self.p.reach);
+                let a = self.rules.centre(j);
                 for i in 0..dims {
                     let (lo, hi) =
                         ((a[i] - r * w[i]).max(self.lo[i]), (a[i] + r * w[i]).min(self.hi[i]));
@@ -107,7 +124,7 @@ impl Brood<'_> {
         children.extend_from_slice(&self.pop[other * dims + cut..(other + 1) * dims]);
         if rng.gen::<f64>() < self.p.rho {
             let i = index(rng, dims);
-            let w = self.p.reach * self.rules.width()[i];
+            let w = self.reach * self.rules.width()[i];
             children[start + i] = match self.p.mutation {
                 Mutation::Uniform => rng.gen_range(self.lo[i]..=self.hi[i]),
                 Mutation::Local => children[start + i] + rng.gen_range(-w..=w),
