@@ -34,10 +34,11 @@ function ortho(position: THREE.Vector3): THREE.OrthographicCamera {
 }
 
 function perspective(): THREE.PerspectiveCamera {
-  // A narrow lens from 4.3 m: little foreshortening of the near foot; the 1.8 m walker fills
-  // about four fifths of the view's height, with headroom for the title.
+  // A narrow lens from 4.0 m: little foreshortening of the near foot; the walker fills over
+  // half the view's height with headroom for the title (from 4.3 m a shorter generated walker
+  // measured 0.49 of it, head to lowest foot).
   const c = new THREE.PerspectiveCamera(30, 1, 0.1, 60);
-  c.position.set(3.0, 1.55, 3.0);
+  c.position.set(2.8, 1.5, 2.8);
   c.lookAt(0, 0.98, 0);
   return c;
 }
