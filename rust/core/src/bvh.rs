@@ -163,7 +163,8 @@ impl Bvh {
                     format!(
                         "joint `{}` (line {}) has position channels that change from frame to frame; \
                          only the root may translate",
-                        j.name, j.line
+                        crate::error::quote(&j.name),
+                        j.line
                     ),
                 ));
             }

@@ -5,6 +5,7 @@
 //! Both index files are tab-separated with a header naming at least `file`, `subject`,
 //! `trial` and `label` (`walk` or `run`). A trial in both formats is taken from the BVH.
 
+use crate::error::quote;
 use crate::motion::SourceMotion;
 use crate::{asf, bvh, Error, Result};
 use serde::{Deserialize, Serialize};
@@ -43,12 +44,13 @@ pub struct Trial {
 impl Trial {
     /// Reads the trial's motion (a BVH's converter T-pose already dropped).
     pub fn load(&self) -> Result<SourceMotion> {
-        let text = read_text(&self.path)?;
+        let text = read_text(&self.path, &self.source)?;
         match (&self.format, &self.skeleton) {
             (Format::Bvh, _) => bvh::read_cmu(&text, &self.source),
             (Format::AsfAmc, Some(asf_path)) => {
-                let asf_text = read_text(asf_path)?;
-                asf::read(&asf_text, &file_name(asf_path), &text, &self.source)
+                let asf_file = file_name(asf_path);
+                let asf_text = read_text(asf_path, &asf_file)?;
+                asf::read(&asf_text, &asf_file, &text, &self.source)
             }
             (Format::AsfAmc, None) => Err(Error::Data(format!("{}: no ASF skeleton", self.source))),
         }
@@ -83,8 +85,8 @@ pub fn list(dir: &Path) -> Result<Vec<Trial>> {
 }
 
 fn read_index(index: &Path, dir: &Path, format: Format) -> Result<Vec<Trial>> {
-    let text = read_text(index)?;
     let name = index.display().to_string();
+    let text = read_text(index, &name)?;
     let mut lines = text.lines().enumerate();
     let header: Vec<&str> = lines.next().map(|(_, l)| l.split('\t').collect()).unwrap_or_default();
     let column = |want: &str| {
@@ -92,7 +94,7 @@ fn read_index(index: &Path, dir: &Path, format: Format) -> Result<Vec<Trial>> {
             Error::parse(
                 &name,
                 1,
-                format!("header lacks the column `{want}` (has: {})", header.join(", ")),
+                format!("header lacks the column `{want}` (has: {})", quote(&header.join(", "))),
             )
         })
     };
@@ -118,7 +120,7 @@ fn read_index(index: &Path, dir: &Path, format: Format) -> Result<Vec<Trial>> {
                 return Err(Error::parse(
                     &name,
                     i + 1,
-                    format!("label must be `walk` or `run` (got `{other}`)"),
+                    format!("label must be `walk` or `run` (got `{}`)", quote(other)),
                 ))
             }
         };
@@ -127,7 +129,7 @@ fn read_index(index: &Path, dir: &Path, format: Format) -> Result<Vec<Trial>> {
             return Err(Error::parse(
                 &name,
                 i + 1,
-                format!("{file} is listed but not in {}", dir.display()),
+                format!("{} is listed but not in {}", quote(file), dir.display()),
             ));
         }
         let skeleton = match format {
@@ -138,7 +140,7 @@ fn read_index(index: &Path, dir: &Path, format: Format) -> Result<Vec<Trial>> {
                     return Err(Error::parse(
                         &name,
                         i + 1,
-                        format!("{file} needs {subject}.asf, which is missing"),
+                        format!("{} needs {}.asf, which is missing", quote(file), quote(&subject)),
                     ));
                 }
                 Some(asf)
@@ -157,9 +159,11 @@ fn read_index(index: &Path, dir: &Path, format: Format) -> Result<Vec<Trial>> {
     Ok(trials)
 }
 
-fn read_text(path: &Path) -> Result<String> {
-    std::fs::read_to_string(path)
-        .map_err(|e| Error::Io { path: path.display().to_string(), message: e.to_string() })
+/// A file's text; `name` is how parse errors (invalid UTF-8) name it.
+fn read_text(path: &Path, name: &str) -> Result<String> {
+    let bytes = std::fs::read(path)
+        .map_err(|e| Error::Io { path: path.display().to_string(), message: e.to_string() })?;
+    bvh::text::decode(bytes, name)
 }
 
 fn file_name(path: &Path) -> String {

@@ -57,3 +57,59 @@ impl fmt::Display for Error {
 }
 
 impl std::error::Error for Error {}
+
+/// How many characters of an input word a message quotes.
+pub const QUOTE_CHARS: usize = 60;
+
+/// An input word as a message may show it: at most `QUOTE_CHARS` characters (then `...` and
+/// the full length), control and invisible characters escaped, so that a megabyte token or an
+/// ANSI escape in a file can neither flood nor drive the user's terminal.
+pub fn quote(word: &str) -> String {
+    let mut out = String::new();
+    for (n, c) in word.chars().enumerate() {
+        if n == QUOTE_CHARS {
+            out.push_str(&format!("... ({} bytes)", word.len()));
+            break;
+        }
+        if !is_printable(c) {
+            out.extend(c.escape_unicode());
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+/// False for control characters and for those that show as nothing (byte-order mark,
+/// zero-width and direction marks), which `quote` escapes.
+pub fn is_printable(c: char) -> bool {
+    !c.is_control()
+        && !matches!(c, '\u{feff}' | '\u{200b}'..='\u{200f}' | '\u{2028}'..='\u{202e}' | '\u{2060}'..='\u{2064}')
+}
+
+/// A number for a message, at most about a dozen characters: six significant digits in
+/// exponent form when the plain form is longer (1e308 has 309 digits).
+pub fn number(v: f64) -> String {
+    let plain = format!("{v}");
+    if plain.len() <= 12 {
+        return plain;
+    }
+    let trim = |s: String| {
+        if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            s
+        }
+    };
+    if (1e-4..1e12).contains(&v.abs()) {
+        let decimals = (5 - v.abs().log10().floor() as i32).max(0) as usize;
+        return trim(format!("{v:.decimals$}"));
+    }
+    let e = format!("{v:.5e}");
+    match e.split_once('e') {
+        Some((mantissa, exponent)) if mantissa.contains('.') => {
+            format!("{}e{exponent}", mantissa.trim_end_matches('0').trim_end_matches('.'))
+        }
+        _ => e,
+    }
+}

@@ -8,6 +8,7 @@
 //! `ga` / `direct` / `sampler` (sharing `accepted`) -> `reconstruct` (and `basis`, its GPU form)
 //! -> `metrics`.
 
+pub mod bounds;
 pub mod error;
 pub mod motion;
 

@@ -186,7 +186,11 @@ fn asf_bone_not_connected_to_root() {
 #[test]
 fn asf_bad_units() {
     bad_asf("angle deg", "angle grad", "units angle must be `deg` or `rad`, got `grad`");
-    bad_asf("length 0.45", "length -1", "units length must be > 0");
+    bad_asf(
+        "length 0.45",
+        "length -1",
+        "units length: `-1` is outside the plausible range [0.001, 1000]",
+    );
 }
 
 #[test]

@@ -85,9 +85,11 @@ fn missing_frame_time() {
 }
 
 #[test]
-fn frame_time_must_be_positive() {
+fn frame_time_must_be_plausible() {
     let n = line_of(&fixture(), "Frame Time:");
-    expect_error(&replace_line(n, "Frame Time: 0"), n, "Frame Time must be > 0");
+    let says = "Frame Time: `0` is outside the plausible range [0.0001, 1] seconds";
+    expect_error(&replace_line(n, "Frame Time: 0"), n, says);
+    expect_error(&replace_line(n, "Frame Time: 30"), n, "plausible range");
 }
 
 #[test]

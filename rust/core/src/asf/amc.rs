@@ -2,8 +2,10 @@
 //! one line per bone holding as many values as the ASF gives that bone degrees of freedom.
 
 use super::Asf;
+use crate::bounds;
 use crate::bvh::text;
-use crate::error::{Error, Result};
+use crate::error::{quote, Error, Result};
+use std::collections::HashMap;
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct AmcFrame {
@@ -32,7 +34,9 @@ pub fn parse_amc(text: &str, file: &str, asf: &Asf) -> Result<Amc> {
     let mut seen: Vec<bool> = Vec::new();
     let mut root_seen = false;
     let mut last_line = 0;
-    for (i, raw) in text.lines().enumerate() {
+    let bone_index: HashMap<&str, usize> =
+        asf.bones.iter().enumerate().map(|(i, b)| (b.name.as_str(), i)).collect();
+    for (i, raw) in text::strip_bom(text).lines().enumerate() {
         let l = i + 1;
         last_line = l;
         let words: Vec<&str> = raw.split('#').next().unwrap_or("").split_whitespace().collect();
@@ -41,13 +45,23 @@ pub fn parse_amc(text: &str, file: &str, asf: &Asf) -> Result<Amc> {
         };
         if let Some(keyword) = first.strip_prefix(':') {
             if !frames.is_empty() {
-                return Err(Error::parse(file, l, format!("`{first}` after the first frame")));
+                return Err(Error::parse(
+                    file,
+                    l,
+                    format!("`{}` after the first frame", quote(first)),
+                ));
             }
             match keyword.to_ascii_uppercase().as_str() {
                 "FULLY-SPECIFIED" => {}
                 "DEGREES" => degrees = true,
                 "RADIANS" => degrees = false,
-                _ => return Err(Error::parse(file, l, format!("unknown AMC keyword `{first}`"))),
+                _ => {
+                    return Err(Error::parse(
+                        file,
+                        l,
+                        format!("unknown AMC keyword `{}`", quote(first)),
+                    ))
+                }
             }
             continue;
         }
@@ -80,8 +94,13 @@ pub fn parse_amc(text: &str, file: &str, asf: &Asf) -> Result<Amc> {
             continue;
         }
         let Some(frame) = frames.last_mut() else {
-            return Err(Error::parse(file, l, format!("expected a frame number, got `{first}`")));
+            return Err(Error::parse(
+                file,
+                l,
+                format!("expected a frame number, got `{}`", quote(first)),
+            ));
         };
+        let shown = quote(first);
         let (channels, slot) = if first == "root" {
             if std::mem::replace(&mut root_seen, true) {
                 return Err(Error::parse(
@@ -92,14 +111,14 @@ pub fn parse_amc(text: &str, file: &str, asf: &Asf) -> Result<Amc> {
             }
             (&asf.root.order, &mut frame.root)
         } else {
-            let b = asf.bones.iter().position(|b| b.name == first).ok_or_else(|| {
-                Error::parse(file, l, format!("bone `{first}` is not in the skeleton {}", asf.file))
+            let b = *bone_index.get(first).ok_or_else(|| {
+                Error::parse(file, l, format!("bone `{shown}` is not in the skeleton {}", asf.file))
             })?;
             if std::mem::replace(&mut seen[b], true) {
                 return Err(Error::parse(
                     file,
                     l,
-                    format!("bone `{first}` given twice in frame {}", frame.number),
+                    format!("bone `{shown}` given twice in frame {}", frame.number),
                 ));
             }
             (&asf.bones[b].dof, &mut frame.bones[b])
@@ -110,7 +129,7 @@ pub fn parse_amc(text: &str, file: &str, asf: &Asf) -> Result<Amc> {
                 file,
                 l,
                 format!(
-                    "`{first}` has {} values, expected {} (its dof in {})",
+                    "`{shown}` has {} values, expected {} (its dof in {})",
                     values.len(),
                     channels.len(),
                     asf.file
@@ -118,7 +137,8 @@ pub fn parse_amc(text: &str, file: &str, asf: &Asf) -> Result<Amc> {
             ));
         }
         for (c, w) in channels.iter().zip(values) {
-            let v = text::number(file, l, w, &format!("`{first}` {}", c.name()))?;
+            let bound = if c.is_rotation() { bounds::angle(degrees) } else { bounds::POSITION };
+            let v = bound.read(file, l, w, &format!("`{shown}` {}", c.name()))?;
             slot.push(match (c.is_rotation(), degrees) {
                 (true, true) => v.to_radians(),
                 (true, false) => v,
@@ -156,7 +176,7 @@ fn check_complete(
         Some((b, _)) => Err(Error::parse(
             file,
             frame.line,
-            format!("frame {} has no line for bone `{}`", frame.number, b.name),
+            format!("frame {} has no line for bone `{}`", frame.number, quote(&b.name)),
         )),
         None => Ok(()),
     }

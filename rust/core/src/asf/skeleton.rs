@@ -1,10 +1,12 @@
 //! The ASF skeleton reader: `:units`, `:root`, `:bonedata` and `:hierarchy` of an Acclaim file.
 
 use super::{Asf, AsfBone, AsfRoot};
+use crate::bounds::{self, Bound};
 use crate::bvh::text;
 use crate::bvh::Channel;
-use crate::error::{Error, Result};
+use crate::error::{quote, Error, Result};
 use glam::DVec3;
+use std::collections::HashMap;
 
 /// Where a section's lines start and which section it is.
 struct Section<'a> {
@@ -16,7 +18,7 @@ struct Section<'a> {
 /// Splits the file into `:keyword` sections of tokenised, non-blank, non-comment lines.
 fn sections<'a>(text: &'a str, file: &str) -> Result<Vec<Section<'a>>> {
     let mut out: Vec<Section> = Vec::new();
-    for (i, raw) in text.lines().enumerate() {
+    for (i, raw) in text::strip_bom(text).lines().enumerate() {
         let line = raw.split('#').next().unwrap_or("");
         let words: Vec<&str> = line.split_whitespace().collect();
         let Some(first) = words.first() else { continue };
@@ -28,7 +30,7 @@ fn sections<'a>(text: &'a str, file: &str) -> Result<Vec<Section<'a>>> {
             return Err(Error::parse(
                 file,
                 i + 1,
-                format!("expected a `:section` keyword, got `{first}`"),
+                format!("expected a `:section` keyword, got `{}`", quote(first)),
             ));
         }
     }
@@ -63,59 +65,71 @@ pub fn parse_asf(text: &str, file: &str) -> Result<Asf> {
         }
         Ok(s)
     };
-    let (length_scale, degrees) =
-        match sections.iter().find(|s| s.name.eq_ignore_ascii_case("units")) {
-            Some(s) => units(s, file)?,
-            None => (1.0, true),
-        };
-    let angle = |v: f64| if degrees { v.to_radians() } else { v };
-    let root = root(find("root")?, file, length_scale, &angle)?;
-    let mut bones = bonedata(find("bonedata")?, file, length_scale, &angle)?;
+    let units = match sections.iter().find(|s| s.name.eq_ignore_ascii_case("units")) {
+        Some(s) => units(s, file)?,
+        None => Units { scale: 1.0, degrees: true },
+    };
+    let root = root(find("root")?, file, units)?;
+    let mut bones = bonedata(find("bonedata")?, file, units)?;
     let root_children = hierarchy(find("hierarchy")?, file, &mut bones)?;
-    Ok(Asf { file: file.to_string(), root, bones, root_children, degrees, length_scale })
+    Ok(Asf {
+        file: file.to_string(),
+        root,
+        bones,
+        root_children,
+        degrees: units.degrees,
+        length_scale: units.scale,
+    })
 }
 
-fn units(s: &Section, file: &str) -> Result<(f64, bool)> {
-    let (mut scale, mut degrees) = (1.0, true);
+/// What `:units` says: the length multiplier into CMU units and the angle unit.
+#[derive(Clone, Copy)]
+struct Units {
+    scale: f64,
+    degrees: bool,
+}
+
+impl Units {
+    /// Reads three angles in the file's unit (within its plausible bound) as radians.
+    fn angles(self, words: &[&str], file: &str, line: usize, what: &str) -> Result<DVec3> {
+        let v = vec3(words, file, line, what, bounds::angle(self.degrees))?;
+        Ok(if self.degrees { v.map(f64::to_radians) } else { v })
+    }
+}
+
+fn units(s: &Section, file: &str) -> Result<Units> {
+    let mut units = Units { scale: 1.0, degrees: true };
     for (l, w) in s.body.iter().skip(1) {
         match w.as_slice() {
             [k, v] if k.eq_ignore_ascii_case("length") => {
-                let length = text::number(file, *l, v, "units length")?;
-                if length <= 0.0 {
-                    return Err(Error::parse(
-                        file,
-                        *l,
-                        format!("units length must be > 0, got {v}"),
-                    ));
-                }
-                scale = 0.45 / length;
+                units.scale = 0.45 / bounds::UNITS.read(file, *l, v, "units length")?;
             }
             [k, v] if k.eq_ignore_ascii_case("angle") => {
-                degrees = match v.to_ascii_lowercase().as_str() {
+                units.degrees = match v.to_ascii_lowercase().as_str() {
                     "deg" | "degree" | "degrees" => true,
                     "rad" | "radian" | "radians" => false,
                     _ => {
                         return Err(Error::parse(
                             file,
                             *l,
-                            format!("units angle must be `deg` or `rad`, got `{v}`"),
+                            format!("units angle must be `deg` or `rad`, got `{}`", quote(v)),
                         ))
                     }
                 }
             }
             [k, v] if k.eq_ignore_ascii_case("mass") => {
-                text::number(file, *l, v, "units mass")?;
+                bounds::UNITS.read(file, *l, v, "units mass")?;
             }
             _ => {
                 return Err(Error::parse(
                     file,
                     *l,
-                    format!("expected `mass|length|angle <value>`, got `{}`", w.join(" ")),
+                    format!("expected `mass|length|angle <value>`, got `{}`", quote(&w.join(" "))),
                 ))
             }
         }
     }
-    Ok((scale, degrees))
+    Ok(units)
 }
 
 /// Reads channel names such as `TX` or `rz` (Acclaim spelling) into BVH channels.
@@ -133,7 +147,7 @@ fn acclaim_channels(words: &[&str], file: &str, line: usize, what: &str) -> Resu
                 return Err(Error::parse(
                     file,
                     line,
-                    format!("{what}: unknown channel `{w}` (expected tx ty tz rx ry rz)"),
+                    format!("{what}: unknown channel `{}` (expected tx ty tz rx ry rz)", quote(w)),
                 ))
             }
         };
@@ -154,13 +168,14 @@ fn axis_order(word: &str, file: &str, line: usize) -> Result<Vec<Channel>> {
         return Err(Error::parse(
             file,
             line,
-            format!("axis order must name X, Y and Z once each, got `{word}`"),
+            format!("axis order must name X, Y and Z once each, got `{}`", quote(word)),
         ));
     }
     Ok(order)
 }
 
-fn vec3(words: &[&str], file: &str, line: usize, what: &str) -> Result<DVec3> {
+/// Three numbers, each within `bound`.
+fn vec3(words: &[&str], file: &str, line: usize, what: &str, bound: Bound) -> Result<DVec3> {
     if words.len() != 3 {
         return Err(Error::parse(
             file,
@@ -170,12 +185,12 @@ fn vec3(words: &[&str], file: &str, line: usize, what: &str) -> Result<DVec3> {
     }
     let mut v = [0.0; 3];
     for (k, w) in words.iter().enumerate() {
-        v[k] = text::number(file, line, w, what)?;
+        v[k] = bound.read(file, line, w, what)?;
     }
     Ok(DVec3::from_array(v))
 }
 
-fn root(s: &Section, file: &str, scale: f64, angle: &dyn Fn(f64) -> f64) -> Result<AsfRoot> {
+fn root(s: &Section, file: &str, units: Units) -> Result<AsfRoot> {
     let (mut order, mut axis, mut position, mut orientation) =
         (None, None, DVec3::ZERO, DVec3::ZERO);
     for (l, w) in s.body.iter().skip(1) {
@@ -183,13 +198,15 @@ fn root(s: &Section, file: &str, scale: f64, angle: &dyn Fn(f64) -> f64) -> Resu
         match key.as_str() {
             "order" => order = Some(acclaim_channels(rest, file, *l, "root order")?),
             "axis" if rest.len() == 1 => axis = Some(axis_order(rest[0], file, *l)?),
-            "position" => position = vec3(rest, file, *l, "root position")? * scale,
-            "orientation" => orientation = vec3(rest, file, *l, "root orientation")?.map(angle),
+            "position" => {
+                position = vec3(rest, file, *l, "root position", bounds::POSITION)? * units.scale
+            }
+            "orientation" => orientation = units.angles(rest, file, *l, "root orientation")?,
             _ => {
                 return Err(Error::parse(
                     file,
                     *l,
-                    format!("unexpected `{}` in :root", w.join(" ")),
+                    format!("unexpected `{}` in :root", quote(&w.join(" "))),
                 ))
             }
         }
@@ -199,41 +216,52 @@ fn root(s: &Section, file: &str, scale: f64, angle: &dyn Fn(f64) -> f64) -> Resu
     Ok(AsfRoot { order, axis, position, orientation, line: s.line })
 }
 
-fn bonedata(
-    s: &Section,
-    file: &str,
-    scale: f64,
-    angle: &dyn Fn(f64) -> f64,
-) -> Result<Vec<AsfBone>> {
+fn bonedata(s: &Section, file: &str, units: Units) -> Result<Vec<AsfBone>> {
     let mut bones: Vec<AsfBone> = Vec::new();
+    let mut names: HashMap<String, usize> = HashMap::new();
     let mut open: Option<(usize, BoneFields)> = None;
     for (l, w) in s.body.iter().skip(1) {
         let key = w[0].to_ascii_lowercase();
         match (&mut open, key.as_str()) {
+            (None, "begin") if bones.len() == bounds::MAX_JOINTS => {
+                return Err(Error::parse(
+                    file,
+                    *l,
+                    format!(
+                        "more than {} bones (a full-body rig has a few hundred)",
+                        bounds::MAX_JOINTS
+                    ),
+                ))
+            }
             (None, "begin") => open = Some((*l, BoneFields::default())),
             (None, _) => {
                 return Err(Error::parse(
                     file,
                     *l,
-                    format!("expected `begin` in :bonedata, got `{}`", w[0]),
+                    format!("expected `begin` in :bonedata, got `{}`", quote(w[0])),
                 ))
             }
             (Some(_), "begin") => {
                 return Err(Error::parse(file, *l, "`begin` inside a bone: missing `end`"))
             }
             (Some((start, f)), "end") => {
-                let bone = f.finish(file, *start, scale)?;
-                if let Some(other) = bones.iter().find(|b| b.name == bone.name) {
+                let bone = f.finish(file, *start, units.scale)?;
+                if let Some(&other) = names.get(&bone.name) {
                     return Err(Error::parse(
                         file,
                         *start,
-                        format!("bone `{}` already defined on line {}", bone.name, other.line),
+                        format!(
+                            "bone `{}` already defined on line {}",
+                            quote(&bone.name),
+                            bones[other].line
+                        ),
                     ));
                 }
+                names.insert(bone.name.clone(), bones.len());
                 bones.push(bone);
                 open = None;
             }
-            (Some((_, f)), _) => f.field(w, *l, file, angle)?,
+            (Some((_, f)), _) => f.field(w, *l, file, units)?,
         }
     }
     if let Some((start, _)) = open {
@@ -253,23 +281,28 @@ struct BoneFields {
 }
 
 impl BoneFields {
-    fn field(
-        &mut self,
-        w: &[&str],
-        l: usize,
-        file: &str,
-        angle: &dyn Fn(f64) -> f64,
-    ) -> Result<()> {
+    fn field(&mut self, w: &[&str], l: usize, file: &str, units: Units) -> Result<()> {
         let rest = &w[1..];
         match w[0].to_ascii_lowercase().as_str() {
             "id" | "bodymass" | "cofmass" => {}
             "name" if rest.len() == 1 => self.name = Some(rest[0].to_string()),
-            "direction" => self.direction = Some(vec3(rest, file, l, "bone direction")?),
+            "direction" => {
+                let d = vec3(rest, file, l, "bone direction", bounds::POSITION)?;
+                let shown = crate::error::number(d.length());
+                bounds::DIRECTION_LENGTH.check(
+                    file,
+                    l,
+                    d.length(),
+                    &shown,
+                    "bone direction length",
+                )?;
+                self.direction = Some(d);
+            }
             "length" if rest.len() == 1 => {
-                self.length = Some(text::number(file, l, rest[0], "bone length")?)
+                self.length = Some(bounds::BONE_LENGTH.read(file, l, rest[0], "bone length")?)
             }
             "axis" if rest.len() == 4 => {
-                let angles = vec3(&rest[..3], file, l, "bone axis")?.map(angle);
+                let angles = units.angles(&rest[..3], file, l, "bone axis")?;
                 self.axis = Some((angles, axis_order(rest[3], file, l)?));
             }
             "dof" => {
@@ -289,7 +322,7 @@ impl BoneFields {
                 return Err(Error::parse(
                     file,
                     l,
-                    format!("unexpected `{}` in a bone", w.join(" ")),
+                    format!("unexpected `{}` in a bone", quote(&w.join(" "))),
                 ))
             }
         }
@@ -306,7 +339,12 @@ impl BoneFields {
             return Err(Error::parse(
                 file,
                 start,
-                format!("bone `{name}` has {} limits for {} dof", self.limits, self.dof.len()),
+                format!(
+                    "bone `{}` has {} limits for {} dof",
+                    quote(&name),
+                    self.limits,
+                    self.dof.len()
+                ),
             ));
         }
         Ok(AsfBone {
@@ -330,7 +368,7 @@ fn limit_pair(words: &[&str], file: &str, line: usize) -> Result<usize> {
         return Err(Error::parse(
             file,
             line,
-            format!("expected a limit `(min max)`, got `{joined}`"),
+            format!("expected a limit `(min max)`, got `{}`", quote(&joined)),
         ));
     }
     Ok(1)
@@ -349,21 +387,25 @@ fn hierarchy(s: &Section, file: &str, bones: &mut [AsfBone]) -> Result<Vec<usize
             ))
         }
     };
-    let index = |name: &str, l: usize, bones: &[AsfBone]| {
-        bones
-            .iter()
-            .position(|b| b.name == name)
-            .ok_or_else(|| Error::parse(file, l, format!("`{name}` is not a bone of :bonedata")))
+    let by_name: HashMap<String, usize> =
+        bones.iter().enumerate().map(|(i, b)| (b.name.clone(), i)).collect();
+    let index = |name: &str, l: usize| {
+        by_name.get(name).copied().ok_or_else(|| {
+            Error::parse(file, l, format!("`{}` is not a bone of :bonedata", quote(name)))
+        })
     };
     let mut attached = vec![false; bones.len()];
     let mut root_children = Vec::new();
     for (l, w) in inner {
-        let parent =
-            if w[0].eq_ignore_ascii_case("root") { None } else { Some(index(w[0], *l, bones)?) };
+        let parent = if w[0].eq_ignore_ascii_case("root") { None } else { Some(index(w[0], *l)?) };
         for child in &w[1..] {
-            let c = index(child, *l, bones)?;
+            let c = index(child, *l)?;
             if attached[c] {
-                return Err(Error::parse(file, *l, format!("bone `{child}` has a parent already")));
+                return Err(Error::parse(
+                    file,
+                    *l,
+                    format!("bone `{}` has a parent already", quote(child)),
+                ));
             }
             attached[c] = true;
             bones[c].parent = parent;
@@ -376,10 +418,22 @@ fn hierarchy(s: &Section, file: &str, bones: &mut [AsfBone]) -> Result<Vec<usize
     // Walking down from root finds every bone exactly once unless a bone is left out or the
     // parent links form a loop.
     let mut reached = vec![false; bones.len()];
-    let mut stack = root_children.clone();
-    while let Some(b) = stack.pop() {
+    let mut stack: Vec<(usize, usize)> = root_children.iter().map(|&b| (b, 1)).collect();
+    while let Some((b, depth)) = stack.pop() {
+        if depth > bounds::MAX_DEPTH {
+            return Err(Error::parse(
+                file,
+                s.line,
+                format!(
+                    "bone `{}` (line {}) lies more than {} bones below root (a human skeleton is about 10)",
+                    quote(&bones[b].name),
+                    bones[b].line,
+                    bounds::MAX_DEPTH
+                ),
+            ));
+        }
         reached[b] = true;
-        stack.extend(&bones[b].children);
+        stack.extend(bones[b].children.iter().map(|&c| (c, depth + 1)));
     }
     if let Some(b) = reached.iter().position(|r| !r) {
         return Err(Error::parse(
@@ -387,7 +441,8 @@ fn hierarchy(s: &Section, file: &str, bones: &mut [AsfBone]) -> Result<Vec<usize
             s.line,
             format!(
                 "bone `{}` (line {}) is not connected to root in :hierarchy",
-                bones[b].name, bones[b].line
+                quote(&bones[b].name),
+                bones[b].line
             ),
         ));
     }

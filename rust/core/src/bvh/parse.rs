@@ -3,24 +3,32 @@
 
 use super::text::{self, NumberedLines, Words};
 use super::{Bvh, BvhJoint, Channel};
-use crate::error::{Error, Result};
+use crate::bounds::{self, Bound};
+use crate::error::{quote, Error, Result};
 use glam::DVec3;
+use std::collections::HashMap;
+
+/// Joint names already read, with their index: one hash lookup per joint, not a scan.
+type Names<'a> = HashMap<&'a str, usize>;
 
 /// Parses a single-root BVH file. `file` names it in messages (`file:line: what was expected`).
 pub fn parse(text: &str, file: &str) -> Result<Bvh> {
-    let mut words = Words::new(text);
+    let mut words = Words::new(text::strip_bom(text));
     let mut joints: Vec<BvhJoint> = Vec::new();
+    let mut names = Names::new();
     match words.next() {
         None => return Err(Error::parse(file, 1, "empty file: expected `HIERARCHY`")),
         Some((_, w)) if w.eq_ignore_ascii_case("HIERARCHY") => {}
         Some((l, w)) => {
-            return Err(Error::parse(file, l, format!("expected `HIERARCHY`, got `{w}`")))
+            return Err(Error::parse(file, l, format!("expected `HIERARCHY`, got `{}`", quote(w))))
         }
     }
     let (root_line, _) = keyword(&mut words, file, "ROOT")?;
     let mut channel_count = 0;
-    read_joint_header(&mut words, file, root_line, None, &mut joints, &mut channel_count)?;
-    read_children(&mut words, file, &mut joints, &mut channel_count)?;
+    let mut at =
+        Joints { joints: &mut joints, names: &mut names, channel_count: &mut channel_count };
+    read_joint_header(&mut words, file, root_line, None, &mut at)?;
+    read_children(&mut words, file, &mut at)?;
     if channel_count == 0 {
         return Err(Error::parse(file, root_line, "the HIERARCHY declares no channels"));
     }
@@ -37,13 +45,17 @@ pub fn parse(text: &str, file: &str) -> Result<Bvh> {
             return Err(Error::parse(
                 file,
                 l,
-                format!("expected `MOTION` after the root's closing `}}`, got `{w}`"),
+                format!("expected `MOTION` after the root's closing `}}`, got `{}`", quote(w)),
             ))
         }
         None => return Err(Error::parse(file, words.line(), "file ends before `MOTION`")),
     }
     if let Some(w) = words.rest_of_line() {
-        return Err(Error::parse(file, words.line(), format!("unexpected `{w}` after `MOTION`")));
+        return Err(Error::parse(
+            file,
+            words.line(),
+            format!("unexpected `{}` after `MOTION`", quote(w)),
+        ));
     }
     let mut lines = words.into_lines();
     let (frames_line, frame_count) = read_frames_header(&mut lines, file)?;
@@ -56,7 +68,9 @@ pub fn parse(text: &str, file: &str) -> Result<Bvh> {
 fn keyword<'a>(words: &mut Words<'a>, file: &str, expected: &str) -> Result<(usize, &'a str)> {
     match words.next() {
         Some((l, w)) if w.eq_ignore_ascii_case(expected) => Ok((l, w)),
-        Some((l, w)) => Err(Error::parse(file, l, format!("expected `{expected}`, got `{w}`"))),
+        Some((l, w)) => {
+            Err(Error::parse(file, l, format!("expected `{expected}`, got `{}`", quote(w))))
+        }
         None => Err(Error::parse(
             file,
             words.line(),
@@ -65,25 +79,32 @@ fn keyword<'a>(words: &mut Words<'a>, file: &str, expected: &str) -> Result<(usi
     }
 }
 
+/// Three positions (OFFSET, End Site), each within `bounds::POSITION`.
 fn vec3(words: &mut Words, file: &str, what: &str) -> Result<DVec3> {
     let mut v = [0.0; 3];
     for (k, slot) in v.iter_mut().enumerate() {
         let (l, w) = words
             .next()
             .ok_or_else(|| Error::parse(file, words.line(), format!("file ends inside {what}")))?;
-        *slot = text::number(file, l, w, &format!("{what} value {}", k + 1))?;
+        *slot = bounds::POSITION.read(file, l, w, &format!("{what} value {}", k + 1))?;
     }
     Ok(DVec3::from_array(v))
 }
 
+/// What the hierarchy reader builds up: the joints, their names and the channels so far.
+struct Joints<'j, 'a> {
+    joints: &'j mut Vec<BvhJoint>,
+    names: &'j mut Names<'a>,
+    channel_count: &'j mut usize,
+}
+
 /// After `ROOT`/`JOINT`: name, `{`, `OFFSET x y z`, `CHANNELS n names...`.
-fn read_joint_header(
-    words: &mut Words,
+fn read_joint_header<'a>(
+    words: &mut Words<'a>,
     file: &str,
     line: usize,
     parent: Option<usize>,
-    joints: &mut Vec<BvhJoint>,
-    channel_count: &mut usize,
+    at: &mut Joints<'_, 'a>,
 ) -> Result<()> {
     let (name_line, name) = words
         .next()
@@ -91,16 +112,24 @@ fn read_joint_header(
     if name == "{" {
         return Err(Error::parse(file, name_line, "joint without a name before `{`"));
     }
-    if let Some(other) = joints.iter().find(|j| j.name == name) {
+    if let Some(&other) = at.names.get(name) {
         return Err(Error::parse(
             file,
             name_line,
-            format!("joint `{name}` already defined on line {}", other.line),
+            format!("joint `{}` already defined on line {}", quote(name), at.joints[other].line),
+        ));
+    }
+    let shown = quote(name);
+    if at.joints.len() == bounds::MAX_JOINTS {
+        return Err(Error::parse(
+            file,
+            line,
+            format!("more than {} joints (a full-body rig has a few hundred)", bounds::MAX_JOINTS),
         ));
     }
     keyword(words, file, "{")?;
     keyword(words, file, "OFFSET")?;
-    let offset = vec3(words, file, &format!("OFFSET of `{name}`"))?;
+    let offset = vec3(words, file, &format!("OFFSET of `{shown}`"))?;
     let (cl, _) = keyword(words, file, "CHANNELS")?;
     let (nl, nw) =
         words.next().ok_or_else(|| Error::parse(file, cl, "file ends after `CHANNELS`"))?;
@@ -116,17 +145,18 @@ fn read_joint_header(
             Error::parse(
                 file,
                 l,
-                format!("unknown channel `{w}` (expected Xposition, Yposition, Zposition, Xrotation, Yrotation or Zrotation)"),
+                format!("unknown channel `{}` (expected Xposition, Yposition, Zposition, Xrotation, Yrotation or Zrotation)", quote(w)),
             )
         })?;
         if channels.contains(&c) {
-            return Err(Error::parse(file, l, format!("channel `{w}` listed twice for `{name}`")));
+            return Err(Error::parse(file, l, format!("channel `{w}` listed twice for `{shown}`")));
         }
         channels.push(c);
     }
-    let first_channel = *channel_count;
-    *channel_count += n;
-    joints.push(BvhJoint {
+    let first_channel = *at.channel_count;
+    *at.channel_count += n;
+    at.names.insert(name, at.joints.len());
+    at.joints.push(BvhJoint {
         name: name.to_string(),
         parent,
         offset,
@@ -138,39 +168,48 @@ fn read_joint_header(
     Ok(())
 }
 
-/// Reads joint bodies until the root's closing brace, keeping the open joints on a stack.
-fn read_children(
-    words: &mut Words,
-    file: &str,
-    joints: &mut Vec<BvhJoint>,
-    channel_count: &mut usize,
-) -> Result<()> {
+/// Reads joint bodies until the root's closing brace, keeping the open joints on a stack no
+/// deeper than `bounds::MAX_DEPTH`.
+fn read_children<'a>(words: &mut Words<'a>, file: &str, at: &mut Joints<'_, 'a>) -> Result<()> {
     let mut open = vec![0usize];
     while let Some(&current) = open.last() {
         let (l, w) = words.next().ok_or_else(|| {
             Error::parse(
                 file,
                 words.line(),
-                format!("file ends inside joint `{}`: missing `}}`", joints[current].name),
+                format!(
+                    "file ends inside joint `{}`: missing `}}`",
+                    quote(&at.joints[current].name)
+                ),
             )
         })?;
         if w == "}" {
             open.pop();
         } else if w.eq_ignore_ascii_case("JOINT") {
-            read_joint_header(words, file, l, Some(current), joints, channel_count)?;
-            open.push(joints.len() - 1);
-        } else if w.eq_ignore_ascii_case("End") {
-            keyword(words, file, "Site")?;
-            if joints[current].end_site.is_some() {
+            if open.len() == bounds::MAX_DEPTH {
                 return Err(Error::parse(
                     file,
                     l,
-                    format!("a second End Site in `{}`", joints[current].name),
+                    format!(
+                        "joints nest more than {} deep (a human skeleton is about 10): unbalanced braces?",
+                        bounds::MAX_DEPTH
+                    ),
+                ));
+            }
+            read_joint_header(words, file, l, Some(current), at)?;
+            open.push(at.joints.len() - 1);
+        } else if w.eq_ignore_ascii_case("End") {
+            keyword(words, file, "Site")?;
+            if at.joints[current].end_site.is_some() {
+                return Err(Error::parse(
+                    file,
+                    l,
+                    format!("a second End Site in `{}`", quote(&at.joints[current].name)),
                 ));
             }
             keyword(words, file, "{")?;
             keyword(words, file, "OFFSET")?;
-            joints[current].end_site = Some(vec3(words, file, "End Site OFFSET")?);
+            at.joints[current].end_site = Some(vec3(words, file, "End Site OFFSET")?);
             keyword(words, file, "}")?;
         } else if w.eq_ignore_ascii_case("ROOT") {
             return Err(Error::parse(
@@ -183,8 +222,9 @@ fn read_children(
                 file,
                 l,
                 format!(
-                    "expected `JOINT`, `End Site` or `}}` in `{}`, got `{w}`",
-                    joints[current].name
+                    "expected `JOINT`, `End Site` or `}}` in `{}`, got `{}`",
+                    quote(&at.joints[current].name),
+                    quote(w)
                 ),
             ));
         }
@@ -199,9 +239,11 @@ fn read_frames_header(lines: &mut NumberedLines, file: &str) -> Result<(usize, u
     let words: Vec<&str> = line.split_whitespace().collect();
     match words.as_slice() {
         [k, n] if k.eq_ignore_ascii_case("Frames:") => Ok((l, text::count(file, l, n, "Frames")?)),
-        _ => {
-            Err(Error::parse(file, l, format!("expected `Frames: <count>`, got `{}`", line.trim())))
-        }
+        _ => Err(Error::parse(
+            file,
+            l,
+            format!("expected `Frames: <count>`, got `{}`", quote(line.trim())),
+        )),
     }
 }
 
@@ -212,17 +254,12 @@ fn read_frame_time(lines: &mut NumberedLines, file: &str) -> Result<f64> {
     let words: Vec<&str> = line.split_whitespace().collect();
     match words.as_slice() {
         [a, b, t] if a.eq_ignore_ascii_case("Frame") && b.eq_ignore_ascii_case("Time:") => {
-            let dt = text::number(file, l, t, "Frame Time")?;
-            if dt > 0.0 {
-                Ok(dt)
-            } else {
-                Err(Error::parse(file, l, format!("Frame Time must be > 0 seconds, got {t}")))
-            }
+            bounds::FRAME_TIME.read(file, l, t, "Frame Time")
         }
         _ => Err(Error::parse(
             file,
             l,
-            format!("expected `Frame Time: <seconds>`, got `{}`", line.trim()),
+            format!("expected `Frame Time: <seconds>`, got `{}`", quote(line.trim())),
         )),
     }
 }
@@ -237,6 +274,11 @@ fn read_frames(
 ) -> Result<(Vec<f64>, Vec<usize>)> {
     // The declared count is untrusted: grow as lines arrive instead of reserving it.
     let mut values = Vec::new();
+    let column_bounds: Vec<Bound> = joints
+        .iter()
+        .flat_map(|j| &j.channels)
+        .map(|c| if c.is_rotation() { bounds::DEGREES } else { bounds::POSITION })
+        .collect();
     let mut frame_lines = Vec::new();
     while let Some((l, line)) = lines.next_nonblank() {
         let f = frame_lines.len();
@@ -259,7 +301,8 @@ fn read_frames(
             ));
         }
         for (k, w) in line.split_whitespace().enumerate() {
-            let v = text::number(file, l, w, &format!("frame {}, value {}", f + 1, k + 1))
+            let v = column_bounds[k]
+                .read(file, l, w, &format!("frame {}, value {}", f + 1, k + 1))
                 .map_err(|e| name_channel(e, joints, k))?;
             values.push(v);
         }
@@ -286,7 +329,9 @@ fn name_channel(e: Error, joints: &[BvhJoint], k: usize) -> Error {
     let owner =
         joints.iter().find(|j| (j.first_channel..j.first_channel + j.channels.len()).contains(&k));
     let message = match owner {
-        Some(j) => format!("{message} ({} {})", j.name, j.channels[k - j.first_channel].name()),
+        Some(j) => {
+            format!("{message} ({} {})", quote(&j.name), j.channels[k - j.first_channel].name())
+        }
         None => message,
     };
     Error::Parse { at, message }

@@ -1,7 +1,7 @@
 //! Shared text scanning for the motion readers (BVH, ASF, AMC): whitespace tokens tagged with
 //! their 1-based line number, and number parsing that names the file, line and field on failure.
 
-use crate::error::{Error, Result};
+use crate::error::{quote, Error, Result};
 use std::iter::Enumerate;
 use std::str::{Lines, SplitWhitespace};
 
@@ -79,8 +79,16 @@ impl<'a> NumberedLines<'a> {
 pub(crate) fn number(file: &str, line: usize, word: &str, what: &str) -> Result<f64> {
     match word.parse::<f64>() {
         Ok(v) if v.is_finite() => Ok(v),
-        Ok(_) => Err(Error::parse(file, line, format!("{what}: `{word}` is not a finite number"))),
-        Err(_) => Err(Error::parse(file, line, format!("{what}: expected a number, got `{word}`"))),
+        Ok(_) => Err(Error::parse(
+            file,
+            line,
+            format!("{what}: `{}` is not a finite number", quote(word)),
+        )),
+        Err(_) => Err(Error::parse(
+            file,
+            line,
+            format!("{what}: expected a number, got `{}`", quote(word)),
+        )),
     }
 }
 
@@ -90,10 +98,37 @@ pub(crate) fn count(file: &str, line: usize, word: &str, what: &str) -> Result<u
         Ok(v) if v >= 0 => usize::try_from(v)
             .map_err(|_| Error::parse(file, line, format!("{what}: {v} is too large"))),
         Ok(v) => Err(Error::parse(file, line, format!("{what} must be >= 0, got {v}"))),
-        Err(_) => {
-            Err(Error::parse(file, line, format!("{what}: expected a whole number, got `{word}`")))
-        }
+        Err(_) => Err(Error::parse(
+            file,
+            line,
+            format!("{what}: expected a whole number, got `{}`", quote(word)),
+        )),
     }
+}
+
+/// The text without a leading UTF-8 byte-order mark (some Windows editors write one). Line
+/// numbers are unchanged: the mark sits on line 1.
+pub(crate) fn strip_bom(text: &str) -> &str {
+    text.strip_prefix('\u{feff}').unwrap_or(text)
+}
+
+/// A motion or index file's bytes as text; invalid UTF-8 is a parse error naming its line.
+pub fn decode(bytes: Vec<u8>, file: &str) -> Result<String> {
+    String::from_utf8(bytes).map_err(|e| {
+        let bytes = e.as_bytes();
+        let at = e.utf8_error().valid_up_to();
+        let line_start = bytes[..at].iter().rposition(|&b| b == b'\n').map_or(0, |i| i + 1);
+        let line = 1 + bytes[..at].iter().filter(|&&b| b == b'\n').count();
+        Error::parse(
+            file,
+            line,
+            format!(
+                "not UTF-8 text: byte 0x{:02x} at column {} (save the file as UTF-8 or ASCII)",
+                bytes[at],
+                at - line_start + 1
+            ),
+        )
+    })
 }
 
 /// The file name without its folders, for `SourceMotion::source`.
