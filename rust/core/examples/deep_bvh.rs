@@ -5,23 +5,9 @@
 use eigengait_core::bvh;
 use std::time::Instant;
 
-/// A BVH whose joints nest `n` deep (`deep`) or hang side by side off the root, one frame.
-fn hierarchy(n: usize, deep: bool) -> String {
-    let mut s = String::from(
-        "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 3 Xposition Yposition Zposition\n",
-    );
-    for i in 0..n {
-        s.push_str(&format!("JOINT J{i}\n{{\nOFFSET 0 1 0\nCHANNELS 0\n"));
-        if !deep {
-            s.push_str("}\n");
-        }
-    }
-    if deep {
-        s.push_str(&"}\n".repeat(n));
-    }
-    s.push_str("}\nMOTION\nFrames: 1\nFrame Time: 0.008333\n0 0 0\n");
-    s
-}
+#[path = "../tests/hierarchy_support/mod.rs"]
+mod hierarchy_support;
+use hierarchy_support::hierarchy;
 
 fn main() {
     let n: usize = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(100_000);

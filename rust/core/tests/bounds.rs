@@ -8,6 +8,9 @@ use eigengait_core::error::QUOTE_CHARS;
 use eigengait_core::{asf, bvh, dataset, Error};
 use std::path::Path;
 
+mod hierarchy_support;
+use hierarchy_support::hierarchy;
+
 const FIXTURES: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../tests/fixtures");
 const CMU: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/cmu");
 
@@ -224,21 +227,6 @@ fn invalid_utf8_is_refused_with_its_line() {
     let r = trials[0].load();
     std::fs::remove_dir_all(&dir).unwrap();
     refused(r, "x.bvh", 8, &["not UTF-8 text: byte 0xff at column 3"]);
-}
-
-/// A BVH whose `n` joints nest (`deep`) or sit side by side under the root.
-fn hierarchy(n: usize, deep: bool) -> String {
-    let mut s = String::from("HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 1 Xposition\n");
-    for i in 0..n {
-        s.push_str(&format!("JOINT J{i}\n{{\nOFFSET 0 1 0\nCHANNELS 0\n"));
-        if !deep {
-            s.push_str("}\n");
-        }
-    }
-    if deep {
-        s.push_str(&"}\n".repeat(n));
-    }
-    s + "}\nMOTION\nFrames: 1\nFrame Time: 0.01\n0\n"
 }
 
 #[test]
