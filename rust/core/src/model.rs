@@ -1,10 +1,11 @@
 //! The gait model and its file format (public/models/gait.egm).
 //!
-//! File layout (docs/CONTRACTS.md), little-endian: `b"EGM1"`, u32 header length H, H bytes of
+//! File layout (docs/CONTRACTS.md), little-endian: `b"EGM2"`, u32 header length H, H bytes of
 //! UTF-8 JSON (`Header`), zero padding to a multiple of 4, then the f32 arrays in the order
 //! `Header::arrays` lists them: mean (d), components (k x d, row-major, natural units),
-//! eigenvalues (k), sigma (k), scores (m x k, row-major). The bytes depend only on the data:
-//! serde writes struct fields in declaration order and floats in their shortest form.
+//! eigenvalues (k), sigma (k), scores (m x k, row-major), then a u32 CRC-32 (IEEE) of every
+//! byte before it. The bytes depend only on the data: serde writes struct fields in
+//! declaration order and floats in their shortest form.
 
 use crate::dataset::Label;
 use crate::features::{FRAMES, LEN, PER_FRAME};
@@ -13,8 +14,19 @@ use crate::{Error, Result};
 use serde::{Deserialize, Serialize};
 
 pub mod build;
+mod check;
 
-pub const MAGIC: &[u8; 4] = b"EGM1";
+pub const MAGIC: &[u8; 4] = b"EGM2";
+/// The magic of the format before the checksum, named in the message for such files.
+const OLD_MAGIC: &[u8; 4] = b"EGM1";
+/// Bytes of the trailing checksum.
+const CHECKSUM_LEN: usize = 4;
+
+/// The checksum the file ends with: CRC-32 (IEEE) of every byte before it. A single flipped
+/// bit anywhere, or any burst of up to 32, always changes it.
+pub fn checksum(body: &[u8]) -> u32 {
+    crc32fast::hash(body)
+}
 
 /// One sample of the model: a gait cycle of a real trial.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -213,7 +225,7 @@ impl Model {
         let (m, k, d) = (self.sample_count(), self.component_count(), self.feature_len());
         let shape = |name: &str, shape: Vec<usize>| ArrayShape { name: name.into(), shape };
         let header = Header {
-            format: "EGM1".into(),
+            format: String::from_utf8_lossy(MAGIC).into_owned(),
             layout: self.layout.clone(),
             skeleton: self.skeleton.clone(),
             samples: self.samples.clone(),
@@ -228,7 +240,7 @@ impl Model {
             ],
         };
         let json = serde_json::to_vec(&header).expect("the header is plain data");
-        let mut out = Vec::with_capacity(16 + json.len() + 4 * (d + k * d + 2 * k + m * k));
+        let mut out = Vec::with_capacity(20 + json.len() + 4 * (d + k * d + 2 * k + m * k));
         out.extend_from_slice(MAGIC);
         out.extend_from_slice(&(json.len() as u32).to_le_bytes());
         out.extend_from_slice(&json);
@@ -241,26 +253,47 @@ impl Model {
         for v in self.eigenvalues.iter().chain(&self.sigma).chain(&self.scores) {
             put(*v as f32);
         }
+        let sum = checksum(&out);
+        out.extend_from_slice(&sum.to_le_bytes());
         out
     }
 
     /// Reads a model written by `to_bytes`, checking everything that later code relies on.
-    pub fn from_bytes(bytes: &[u8]) -> Result<Model> {
+    pub fn from_bytes(file: &[u8]) -> Result<Model> {
         let bad = |m: String| Error::Model(m);
-        if bytes.len() < 8 || &bytes[..4] != MAGIC {
-            return Err(bad("not an Eigengait model (the file does not start with EGM1)".into()));
+        if file.starts_with(OLD_MAGIC) {
+            return Err(bad("an EGM1 model from an earlier build, without a checksum: rebuild it with `eigengait model build`".into()));
+        }
+        if file.len() < 8 + CHECKSUM_LEN || &file[..4] != MAGIC {
+            return Err(bad("not an Eigengait model (the file does not start with EGM2)".into()));
+        }
+        let (bytes, tail) = file.split_at(file.len() - CHECKSUM_LEN);
+        let stored = u32::from_le_bytes([tail[0], tail[1], tail[2], tail[3]]);
+        let computed = checksum(bytes);
+        if stored != computed {
+            return Err(bad(format!(
+                "checksum mismatch (the file ends with {stored:08x}, its bytes give {computed:08x}): \
+                 the file is damaged or was edited; rebuild it with `eigengait model build` or fetch it again"
+            )));
         }
         let h = u32::from_le_bytes([bytes[4], bytes[5], bytes[6], bytes[7]]) as usize;
         if h > bytes.len() - 8 {
             return Err(bad(format!(
                 "header length {h} runs past the end of the file ({} bytes)",
-                bytes.len()
+                file.len()
             )));
         }
         let text = std::str::from_utf8(&bytes[8..8 + h])
             .map_err(|e| bad(format!("header is not UTF-8: {e}")))?;
         let header: Header =
             serde_json::from_str(text).map_err(|e| bad(format!("header JSON: {e}")))?;
+        if header.format.as_bytes() != MAGIC {
+            return Err(bad(format!(
+                "header format `{}` is not {}",
+                crate::error::quote(&header.format),
+                String::from_utf8_lossy(MAGIC)
+            )));
+        }
         let layout = Layout::current();
         if header.layout != layout {
             return Err(bad(format!(
@@ -306,12 +339,9 @@ impl Model {
             .and_then(|n| m.checked_add(2)?.checked_mul(k)?.checked_add(n))
             .and_then(|count| count.checked_mul(4)?.checked_add(start));
         if expected_len != Some(bytes.len()) {
-            let expected =
-                expected_len.map_or("more than fits in memory".to_string(), |n| n.to_string());
-            return Err(bad(format!(
-                "{} bytes, expected {expected} for these arrays",
-                bytes.len()
-            )));
+            let expected = expected_len
+                .map_or("more than fits in memory".to_string(), |n| (n + CHECKSUM_LEN).to_string());
+            return Err(bad(format!("{} bytes, expected {expected} for these arrays", file.len())));
         }
         let values: Vec<f32> = bytes[start..]
             .chunks_exact(4)
@@ -324,11 +354,8 @@ impl Model {
         let (components, rest) = rest.split_at(k * d);
         let (eigenvalues, rest) = rest.split_at(k);
         let (sigma, scores) = rest.split_at(k);
-        if let Some(i) = sigma.iter().position(|s| *s <= 0.0) {
-            return Err(bad(format!("sigma[{i}] = {} must be > 0", sigma[i])));
-        }
         let wide = |v: &[f32]| v.iter().map(|&x| x as f64).collect::<Vec<f64>>();
-        Ok(Model {
+        let model = Model {
             skeleton: header.skeleton,
             samples: header.samples,
             layout,
@@ -339,7 +366,9 @@ impl Model {
             eigenvalues: wide(eigenvalues),
             sigma: wide(sigma),
             scores: wide(scores),
-        })
+        };
+        check::plausible(&model)?;
+        Ok(model)
     }
 }
 
