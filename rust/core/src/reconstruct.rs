@@ -7,6 +7,7 @@
 //! so Mode::Sample with all k of a sample's own scores gives that sample back, and the paper's
 //! generated individuals keep the detail (higher components) of the rule that accepted them.
 
+use crate::bounds;
 use crate::features;
 use crate::model::Model;
 use crate::motion::{SourceFrame, SourceJoint, SourceMotion};
@@ -56,6 +57,19 @@ pub fn features(
             *v += a * c as f64;
         }
     }
+    // Finite scores can still overflow: 1e308 times a component is infinite, and the result
+    // must fit the f32 it is returned in.
+    if let Some(f) = x.iter().position(|v| !(v.abs() <= f32::MAX as f64)) {
+        let largest = scores.iter().fold(0.0f64, |a, s| a.max(s.abs()));
+        return Err(Error::param(
+            "scores",
+            format!(
+                "feature {f} overflows ({}): scores as large as {} are far outside the model",
+                crate::error::number(x[f]),
+                crate::error::number(largest)
+            ),
+        ));
+    }
     Ok(x.into_iter().map(|v| v as f32).collect())
 }
 
@@ -75,16 +89,24 @@ pub fn sample_from_mean(model: &Model, j: usize, components: usize) -> Result<Ve
     features(model, &model.sample_scores(j)[..components], None, Mode::Mean)
 }
 
+/// The most loops `motion` writes.
+pub const MAX_CYCLES: usize = 1000;
+
 /// A feature vector as `cycles` loops (64 frames each) on the model's skeleton, root motion included.
 pub fn motion(model: &Model, x: &[f32], cycles: usize) -> Result<Motion> {
-    if !(1..=1000).contains(&cycles) {
-        return Err(Error::param("cycles", format!("must be in 1..=1000 (got {cycles})")));
+    if !(1..=MAX_CYCLES).contains(&cycles) {
+        return Err(Error::param("cycles", format!("must be in 1..={MAX_CYCLES} (got {cycles})")));
     }
     let cycle = features::decode(x)?;
-    if cycle.duration <= 0.0 {
+    // A frame time the motion readers would refuse makes a BVH no one can open again.
+    let frames = features::FRAMES as f64;
+    let (lo, hi) = (bounds::FRAME_TIME.min * frames, bounds::FRAME_TIME.max * frames);
+    if !(lo..=hi).contains(&cycle.duration) {
         return Err(Error::Data(format!(
-            "the cycle's duration is {} s; it must be > 0",
-            cycle.duration
+            "the cycle's duration is {} s; it must be in [{lo}, {hi}] s ({} frames of {})",
+            crate::error::number(cycle.duration),
+            features::FRAMES,
+            bounds::FRAME_TIME
         )));
     }
     Ok(features::playback(&cycle, &model.skeleton, cycles))

@@ -107,7 +107,29 @@ impl Default for Params {
 impl Params {
     /// Parses the JSON form, naming the offending field.
     pub fn from_json(json: &str) -> Result<Params> {
-        serde_json::from_str(json).map_err(|e| Error::param("params", format!("{e}")))
+        // serde would also read a struct from an array (`[]` = all defaults): only an object
+        // names its keys, so anything else is refused.
+        let value: serde_json::Value =
+            serde_json::from_str(json).map_err(|e| Error::param("params", format!("{e}")))?;
+        if !value.is_object() {
+            return Err(Error::param(
+                "params",
+                format!("must be a JSON object such as {{\"target\": 100}} (got {})", kind(&value)),
+            ));
+        }
+        serde_json::from_value(value).map_err(|e| Error::param("params", format!("{e}")))
+    }
+}
+
+/// What kind of JSON value a caller passed, for messages.
+fn kind(v: &serde_json::Value) -> &'static str {
+    match v {
+        serde_json::Value::Null => "null",
+        serde_json::Value::Bool(_) => "a boolean",
+        serde_json::Value::Number(_) => "a number",
+        serde_json::Value::String(_) => "a string",
+        serde_json::Value::Array(_) => "an array",
+        serde_json::Value::Object(_) => "an object",
     }
 }
 
@@ -172,6 +194,9 @@ impl Generator {
         params: Params,
     ) -> Result<Generator> {
         check_target(params.target)?;
+        if params.max_evaluations == Some(0) {
+            return Err(Error::param("max_evaluations", "must be at least 1 (got 0)"));
+        }
         let rules = Rules::new(scores, m, k, sigma, params.dims, params.alpha)?;
         // Checked for every method; the sigma sampler moves from fixed origins, so it ignores it.
         let blend = params

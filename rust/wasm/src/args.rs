@@ -1,13 +1,39 @@
 //! The pure-Rust halves of `GaitModel`'s methods that translate JavaScript arguments (tested
-//! natively): batch evaluation into one interleaved buffer, the `sample` and `mode` pair.
+//! natively): whole numbers checked before conversion, batch evaluation into one interleaved
+//! buffer, the `sample` and `mode` pair.
+//!
+//! Every integer parameter arrives as the JavaScript number (an f64): wasm-bindgen's own
+//! conversion to `usize`/`i32` would wrap 2^32 + 5 to 5 and truncate 2.5 to 2 without a word.
 
+use eigengait_core::error::number;
 use eigengait_core::fuzzy::Rules;
 use eigengait_core::model::Model;
 use eigengait_core::reconstruct::Mode;
 use eigengait_core::{Error, Result};
+use std::ops::RangeInclusive;
+
+/// `v` as a whole number within `range`, or an error naming `name` and the range.
+pub fn whole(name: &str, v: f64, range: RangeInclusive<usize>) -> Result<usize> {
+    let (lo, hi) = (*range.start(), *range.end());
+    if v.fract() == 0.0 && v >= lo as f64 && v <= hi as f64 {
+        return Ok(v as usize);
+    }
+    Err(Error::param(name, format!("must be a whole number in {lo}..={hi} (got {})", number(v))))
+}
+
+/// `dims` of a basis: 0..=k.
+pub fn basis_dims(model: &Model, dims: f64) -> Result<usize> {
+    whole("dims", dims, 0..=model.component_count())
+}
+
+/// The evaluations one `Generator.step` may judge: 1 up to 2^32 - 1.
+pub fn step_evaluations(v: f64) -> Result<usize> {
+    whole("maxEvaluations", v, 1..=u32::MAX as usize)
+}
 
 /// Equations 6-9 on `scores` (count x dims): [y0, s0, y1, s1, ...], s = -1 without a winner.
-pub fn evaluate(model: &Model, scores: &[f64], alpha: f64, dims: usize) -> Result<Vec<f64>> {
+pub fn evaluate(model: &Model, scores: &[f64], alpha: f64, dims: f64) -> Result<Vec<f64>> {
+    let dims = whole("dims", dims, 1..=model.component_count())?;
     let rules = Rules::from_model(model, dims, alpha)?;
     if !scores.len().is_multiple_of(dims) {
         return Err(Error::param(
@@ -25,8 +51,9 @@ pub fn evaluate(model: &Model, scores: &[f64], alpha: f64, dims: usize) -> Resul
     Ok(out)
 }
 
-/// `sample` and `mode` as the JavaScript API passes them.
-pub fn mode(model: &Model, sample: i32, mode: &str) -> Result<(Option<usize>, Mode)> {
+/// `sample` and `mode` as the JavaScript API passes them: `sample` is a whole number in
+/// -1..m (-1: no winning sample, which only mode "mean" accepts).
+pub fn mode(model: &Model, sample: f64, mode: &str) -> Result<(Option<usize>, Mode)> {
     let mode = match mode {
         "sample" => Mode::Sample,
         "mean" => Mode::Mean,
@@ -38,13 +65,19 @@ pub fn mode(model: &Model, sample: i32, mode: &str) -> Result<(Option<usize>, Mo
         }
     };
     let m = model.sample_count();
-    let sample = match (mode, usize::try_from(sample)) {
-        (_, Ok(j)) if j < m => Some(j),
+    if !(sample.fract() == 0.0 && sample >= -1.0 && sample < m as f64) {
+        return Err(Error::param(
+            "sample",
+            format!("must be a whole number in -1..{m} (got {})", number(sample)),
+        ));
+    }
+    let sample = match (mode, sample) {
+        (_, j) if j >= 0.0 => Some(j as usize),
         (Mode::Mean, _) => None,
         _ => {
             return Err(Error::param(
                 "sample",
-                format!("must be in 0..{m} in mode \"sample\" (got {sample})"),
+                format!("must be in 0..{m} in mode \"sample\" (got {})", number(sample)),
             ))
         }
     };

@@ -1,5 +1,6 @@
 //! `Generator`: one sampler run, advanced in steps so that a worker can report and cancel.
 
+use crate::args;
 use crate::error::{js, JsResult};
 use crate::model::GaitModel;
 use eigengait_core::sampler::{self, Params};
@@ -43,7 +44,8 @@ impl Generator {
     /// Judges about `max_evaluations` candidates (GA: whole generations); true when finished.
     /// Throws once the run's evaluation budget (`max_evaluations` in the params) is spent short
     /// of the target.
-    pub fn step(&mut self, max_evaluations: usize) -> JsResult<bool> {
+    pub fn step(&mut self, max_evaluations: f64) -> JsResult<bool> {
+        let max_evaluations = args::step_evaluations(max_evaluations).map_err(js)?;
         let start = now();
         let done = self.inner.step(max_evaluations);
         self.seconds += now() - start;

@@ -49,13 +49,14 @@ impl GaitModel {
     }
 
     /// Feature vector (d values, natural units) of an individual; see `reconstruct::features`.
-    pub fn features(&self, scores: &[f64], sample: i32, mode: &str) -> JsResult<Vec<f32>> {
+    pub fn features(&self, scores: &[f64], sample: f64, mode: &str) -> JsResult<Vec<f32>> {
         let (sample, mode) = args::mode(&self.model, sample, mode).map_err(js)?;
         reconstruct::features(&self.model, scores, sample, mode).map_err(js)
     }
 
     /// The individual as BVH text: `cycles` loops (1..=1000), root motion included, metres.
-    pub fn bvh(&self, scores: &[f64], sample: i32, mode: &str, cycles: usize) -> JsResult<String> {
+    pub fn bvh(&self, scores: &[f64], sample: f64, mode: &str, cycles: f64) -> JsResult<String> {
+        let cycles = args::whole("cycles", cycles, 1..=reconstruct::MAX_CYCLES).map_err(js)?;
         let x = self.features(scores, sample, mode)?;
         let motion = reconstruct::motion(&self.model, &x, cycles).map_err(js)?;
         Ok(bvh::write(&reconstruct::to_source(&motion, "eigengait")))
@@ -63,7 +64,7 @@ impl GaitModel {
 
     /// The individual's naturalness figures (`metrics::Metrics` as JSON; units in its field names).
     #[wasm_bindgen(js_name = metricsJson)]
-    pub fn metrics_json(&self, scores: &[f64], sample: i32, mode: &str) -> JsResult<String> {
+    pub fn metrics_json(&self, scores: &[f64], sample: f64, mode: &str) -> JsResult<String> {
         let x = self.features(scores, sample, mode)?;
         let figures = metrics::measure(&self.model, &x).map_err(js)?;
         serde_json::to_string(&figures).map_err(js)
@@ -71,18 +72,20 @@ impl GaitModel {
 
     /// GPU pose basis (`basis::pose_basis`); layout in the crate doc.
     #[wasm_bindgen(js_name = poseBasis)]
-    pub fn pose_basis(&self, dims: usize) -> JsResult<Vec<f32>> {
+    pub fn pose_basis(&self, dims: f64) -> JsResult<Vec<f32>> {
+        let dims = args::basis_dims(&self.model, dims).map_err(js)?;
         basis::pose_basis(&self.model, dims).map_err(js)
     }
 
     /// The bases' trailing scalars (`basis::scalar_basis`); layout in the crate doc.
     #[wasm_bindgen(js_name = scalarBasis)]
-    pub fn scalar_basis(&self, dims: usize) -> JsResult<Vec<f32>> {
+    pub fn scalar_basis(&self, dims: f64) -> JsResult<Vec<f32>> {
+        let dims = args::basis_dims(&self.model, dims).map_err(js)?;
         basis::scalar_basis(&self.model, dims).map_err(js)
     }
 
     /// Paper eqs. 6-9 on count x dims scores: [y0, s0, y1, s1, ...], s = -1 when Y = 0.
-    pub fn evaluate(&self, scores: &[f64], alpha: f64, dims: usize) -> JsResult<Vec<f64>> {
+    pub fn evaluate(&self, scores: &[f64], alpha: f64, dims: f64) -> JsResult<Vec<f64>> {
         args::evaluate(&self.model, scores, alpha, dims).map_err(js)
     }
 }
