@@ -116,7 +116,10 @@ fn main() {
         Command::Metrics(args) => commands::metrics::run(args),
     };
     if let Err(e) = result {
-        eprintln!("eigengait: {e}");
+        if e.is::<commands::output::ClosedPipe>() {
+            return;
+        }
+        commands::output::warn(&format!("eigengait: {e}"));
         std::process::exit(1);
     }
 }

@@ -30,8 +30,8 @@ pub fn run(model: &Path, alpha: f64, dims: usize) -> CmdResult {
             format!("stdin line {}: expected a JSON array of {dims} numbers: {e}", n + 1)
         })?;
         let e = rules.evaluate(&x).map_err(|e| format!("stdin line {}: {e}", n + 1))?;
-        writeln!(out, "{}", serde_json::json!({ "y": e.y, "sample": e.sample }))?;
+        writeln!(out, "{}", serde_json::json!({ "y": e.y, "sample": e.sample }))
+            .map_err(super::output::stdout_error)?;
     }
-    out.flush()?;
-    Ok(())
+    out.flush().map_err(super::output::stdout_error)
 }

@@ -22,11 +22,11 @@ pub fn run(model: &Path, set: &Path, index: usize, out: &Path) -> CmdResult {
     let mode = if ind.sample.is_some() { Mode::Sample } else { Mode::Mean };
     let x = reconstruct::features(&model, &ind.scores, ind.sample, mode)
         .map_err(|e| format!("{} individual {index}: {e}", set.display()))?;
-    let motion = reconstruct::motion(&model, &x, 1)?;
+    let motion = reconstruct::motion(&model, &x, 1)
+        .map_err(|e| format!("{} individual {index}: {e}", set.display()))?;
     let bvh = eigengait_core::bvh::write(&reconstruct::to_source(
         &motion,
         &format!("eigengait individual {index}"),
     ));
-    std::fs::write(out, bvh).map_err(|e| format!("{}: {e}", out.display()))?;
-    Ok(())
+    super::output::write_file(out, bvh.as_bytes())
 }

@@ -12,7 +12,6 @@ use eigengait_core::ga::{
 };
 use eigengait_core::sampler::{Generator, Method, Params, SigmaFrom};
 use serde::{Deserialize, Serialize};
-use std::io::Write;
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -71,8 +70,17 @@ pub struct RuleArgs {
     pub reach: f64,
     /// Give up with an error after this many evaluations short of the target
     /// (default: max(10,000,000, 200 x target)).
-    #[arg(long)]
+    #[arg(long, value_parser = at_least_one)]
     pub max_evaluations: Option<usize>,
+}
+
+/// A whole number >= 1, for the options where 0 would mean "do nothing" (clap names the option).
+pub fn at_least_one(word: &str) -> Result<usize, String> {
+    match word.parse::<usize>() {
+        Ok(0) => Err("must be a whole number >= 1 (got 0)".into()),
+        Ok(n) => Ok(n),
+        Err(e) => Err(format!("must be a whole number >= 1 ({e})")),
+    }
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -191,9 +199,7 @@ pub fn run(args: GenerateArgs) -> CmdResult {
     let report = g.report(start.elapsed().as_secs_f64());
     if let Some(out) = &args.out {
         let text = serde_json::to_string(&set_file(&g))?;
-        std::fs::write(out, text).map_err(|e| format!("{}: {e}", out.display()))?;
+        super::output::write_file(out, text.as_bytes())?;
     }
-    // A closed pipe is then an error message, not a panic.
-    writeln!(std::io::stdout(), "{}", serde_json::to_string(&report)?)?;
-    Ok(())
+    super::output::print(&format!("{}\n", serde_json::to_string(&report)?))
 }

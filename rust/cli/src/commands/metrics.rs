@@ -7,7 +7,7 @@
 //! sample's higher components (the mean's when Y = 0). A table, or `--json`.
 
 use super::evaluate::load_model;
-use super::generate::RuleArgs;
+use super::generate::{at_least_one, RuleArgs};
 use super::CmdResult;
 use eigengait_core::ga::MAX_TARGET;
 use eigengait_core::model::Model;
@@ -15,7 +15,6 @@ use eigengait_core::reconstruct::{self, Mode};
 use eigengait_core::sampler::{Generator, Method, Params, SigmaFrom};
 use serde_json::{Map, Value};
 use std::fmt::Write as _;
-use std::io::Write as _;
 use std::path::PathBuf;
 
 #[derive(clap::Args)]
@@ -23,10 +22,10 @@ pub struct MetricsArgs {
     #[arg(long)]
     pub model: Option<PathBuf>,
     /// Motions measured per generated group.
-    #[arg(long, default_value_t = 200)]
+    #[arg(long, default_value_t = 200, value_parser = at_least_one)]
     pub count: usize,
     /// Size of the runs they are picked from.
-    #[arg(long, default_value_t = 10_000)]
+    #[arg(long, default_value_t = 10_000, value_parser = at_least_one)]
     pub pool: usize,
     #[command(flatten)]
     pub rules: RuleArgs,
@@ -77,11 +76,32 @@ fn measure(model: &Model, group: &Group) -> Result<Map<String, Value>, Box<dyn s
     Ok(out)
 }
 
+/// `--pool` against `--count` before any work: every group must hold exactly `count` motions.
+fn check_counts(count: usize, pool: usize) -> CmdResult {
+    if pool < count {
+        return Err(
+            format!("parameter --pool: must be at least --count = {count} (got {pool})").into()
+        );
+    }
+    Ok(())
+}
+
 pub fn run(args: MetricsArgs) -> CmdResult {
+    check_counts(args.count, args.pool)?;
     let model = load_model(&crate::model_path(args.model.clone()))?;
     let (m, k) = (model.sample_count(), model.component_count());
     let base = args.rules.params();
     let dims = base.dims;
+    // The sigma groups list every sample, component and sign: m x dims x 2 motions.
+    let listed = m * dims.min(k) * 2;
+    if args.count > listed {
+        return Err(format!(
+            "parameter --count: must be in 1..={listed} (the sigma groups list {m} samples x {} components x 2 signs; got {})",
+            dims.min(k),
+            args.count
+        )
+        .into());
+    }
     let data: Group =
         (0..m).map(|j| (model.sample_scores(j)[..dims.min(k)].to_vec(), Some(j), 1.0)).collect();
     let mut groups: Vec<(String, Group)> = vec![("data samples".into(), data)];
@@ -107,7 +127,7 @@ pub fn run(args: MetricsArgs) -> CmdResult {
     for (name, g) in &groups {
         rows.push((name.clone(), measure(&model, g)?));
     }
-    // Written in one piece: a closed pipe is then an error message, not a panic.
+    // Written in one piece, so that nothing is half printed when standard output fails.
     let mut text = String::new();
     if args.json {
         let obj: Map<String, Value> =
@@ -129,6 +149,5 @@ pub fn run(args: MetricsArgs) -> CmdResult {
             writeln!(text)?;
         }
     }
-    std::io::stdout().write_all(text.as_bytes())?;
-    Ok(())
+    super::output::print(&text)
 }

@@ -1,21 +1,14 @@
 //! `eigengait model build|info` and `eigengait reconstruct`.
 
 use super::evaluate::load_model;
+use super::output::{print, warn, write_file};
 use super::CmdResult;
 use eigengait_core::dataset::Label;
 use eigengait_core::model::{build::build as build_model, Model};
 use eigengait_core::{bvh, reconstruct};
 use std::collections::BTreeMap;
-use std::io::Write;
+use std::fmt::Write;
 use std::path::Path;
-
-fn write_file(path: &Path, bytes: &[u8]) -> CmdResult {
-    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    }
-    std::fs::write(path, bytes).map_err(|e| format!("{}: {e}", path.display()))?;
-    Ok(())
-}
 
 /// Samples per subject and label, e.g. `07 walk 11`.
 fn by_subject(model: &Model) -> BTreeMap<(String, Label), usize> {
@@ -30,12 +23,14 @@ pub fn build(data: &Path, out: &Path, all: bool) -> CmdResult {
     let built = build_model(data, all)?;
     let model = &built.model;
     for l in &built.left_out {
-        eprintln!("left out {}: {}", l.source, l.reason);
+        warn(&format!("left out {}: {}", l.source, l.reason));
     }
     let bytes = model.to_bytes();
     write_file(out, &bytes)?;
     let walks = model.samples().iter().filter(|s| s.label == Label::Walk).count();
-    println!(
+    let mut text = String::new();
+    writeln!(
+        text,
         "data {}: {} trials, {} left out; {} samples ({walks} walk, {} run), {} per trial",
         data.display(),
         built.trials.len(),
@@ -43,36 +38,38 @@ pub fn build(data: &Path, out: &Path, all: bool) -> CmdResult {
         model.sample_count(),
         model.sample_count() - walks,
         if all { "every clean cycle" } else { "one cycle" }
-    );
+    )?;
     let wrapped: Vec<&str> =
         model.samples().iter().filter(|s| s.wrapped).map(|s| s.source.as_str()).collect();
     if !wrapped.is_empty() {
-        println!("cycles completed from one cycle earlier (clip too short): {}", wrapped.join(" "));
+        writeln!(
+            text,
+            "cycles completed from one cycle earlier (clip too short): {}",
+            wrapped.join(" ")
+        )?;
     }
     let per: Vec<String> =
         by_subject(model).iter().map(|((s, l), n)| format!("{s} {l:?} {n}")).collect();
-    println!("by subject: {} (the paper used 64 walk and 20 run CMU files)", per.join(", "));
-    println!(
+    writeln!(text, "by subject: {} (the paper used 64 walk and 20 run CMU files)", per.join(", "))?;
+    writeln!(
+        text,
         "{} components; wrote {} ({} bytes)",
         model.component_count(),
         out.display(),
         bytes.len()
-    );
-    Ok(())
+    )?;
+    print(&text)
 }
 
 pub fn info(path: &Path, json: bool) -> CmdResult {
     let model = load_model(path)?;
     if json {
-        let text = serde_json::to_string(&model.summary())?;
-        // A reader that stops early (`| head`) is not an error.
-        return match writeln!(std::io::stdout().lock(), "{text}") {
-            Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(e.into()),
-            _ => Ok(()),
-        };
+        return print(&format!("{}\n", serde_json::to_string(&model.summary())?));
     }
     let ratio = model.explained_variance_ratio();
-    println!(
+    let mut text = String::new();
+    writeln!(
+        text,
         "{}: {} samples, {} components, {} features ({} frames x {} values + 3)",
         path.display(),
         model.sample_count(),
@@ -80,32 +77,39 @@ pub fn info(path: &Path, json: bool) -> CmdResult {
         model.feature_len(),
         model.layout.frames_per_cycle,
         model.layout.values_per_frame
-    );
+    )?;
     for ((s, l), n) in by_subject(&model) {
-        println!("  subject {s} {l:?}: {n}");
+        writeln!(text, "  subject {s} {l:?}: {n}")?;
     }
     let mut cumulative = 0.0;
     for (i, r) in ratio.iter().enumerate() {
         cumulative += r;
         if [1, 5, 10, 20, 40].contains(&(i + 1)) || i + 1 == ratio.len() {
-            println!(
+            writeln!(
+                text,
                 "  first {:>2} components: {:5.1}% of the variance",
                 i + 1,
                 100.0 * cumulative
-            );
+            )?;
         }
     }
     let sigma: Vec<String> = model.sigma().iter().take(5).map(|s| format!("{s:.3}")).collect();
-    println!("  sigma of components 1-5: {}", sigma.join(" "));
-    println!(
+    writeln!(text, "  sigma of components 1-5: {}", sigma.join(" "))?;
+    writeln!(
+        text,
         "  joint-position error of the samples rebuilt from the mean and their first K components:"
-    );
+    )?;
     let k = model.component_count();
     for n in [5, 10, 20, 40, k].into_iter().filter(|&n| n <= k) {
         let (mean, worst) = reconstruct::error_from_mean(&model, n)?;
-        println!("    K = {n:>2}: mean {:6.2} cm, worst {:6.2} cm", 100.0 * mean, 100.0 * worst);
+        writeln!(
+            text,
+            "    K = {n:>2}: mean {:6.2} cm, worst {:6.2} cm",
+            100.0 * mean,
+            100.0 * worst
+        )?;
     }
-    Ok(())
+    print(&text)
 }
 
 pub fn reconstruct(path: &Path, sample: usize, components: Option<usize>, out: &Path) -> CmdResult {
@@ -116,12 +120,11 @@ pub fn reconstruct(path: &Path, sample: usize, components: Option<usize>, out: &
     let s = &model.samples()[sample];
     let source = reconstruct::to_source(&motion, &s.source);
     write_file(out, bvh::write(&source).as_bytes())?;
-    println!(
-        "sample {sample} ({}, {:?}) from {k} of {} components: wrote {} (metres)",
+    print(&format!(
+        "sample {sample} ({}, {:?}) from {k} of {} components: wrote {} (metres)\n",
         s.source,
         s.label,
         model.component_count(),
         out.display()
-    );
-    Ok(())
+    ))
 }
