@@ -189,4 +189,115 @@ describe.skipIf(!ready)('WebAssembly facade against the native CLI', async () =>
       expect(f).toThrow(re);
     }
   });
+
+  it('checks numbers whole and in range before converting them (no wrap modulo 2^32), and refuses overflow', () => {
+    const z = new Float64Array(20);
+    const wrap = 2 ** 32;
+    const g = new wasm.Generator(model, '{"target": 10}');
+    const cases: Array<[() => unknown, RegExp]> = [
+      [
+        () => model.features(z, wrap + 5, 'sample'),
+        /^eigengait: parameter sample: must be a whole number in -1\.\.\d+ \(got 4294967301\)/,
+      ],
+      [
+        () => model.evaluate(z, 2, wrap + 20),
+        /^eigengait: parameter dims: must be a whole number in 1\.\.=\d+ \(got 4294967316\)/,
+      ],
+      [() => model.poseBasis(wrap), /^eigengait: parameter dims: must be a whole number/],
+      [() => model.scalarBasis(2.5), /^eigengait: parameter dims: must be a whole number/],
+      [
+        () => model.bvh(z, -1, 'mean', wrap + 1),
+        /^eigengait: parameter cycles: must be a whole number in 1\.\.=1000/,
+      ],
+      [
+        () => model.metricsJson(z, Number.NaN, 'mean'),
+        /^eigengait: parameter sample: must be a whole number .*\(got NaN\)/,
+      ],
+      [
+        () => g.step(wrap),
+        /^eigengait: parameter maxEvaluations: must be a whole number in 1\.\.=4294967295/,
+      ],
+      [() => g.step(0), /^eigengait: parameter maxEvaluations/],
+      [
+        () => model.features(new Float64Array([1e308]), -1, 'mean'),
+        /^eigengait: parameter scores: feature \d+ overflows/,
+      ],
+      [
+        () => new wasm.Generator(model, '[]'),
+        /^eigengait: parameter params: must be a JSON object .* \(got an array\)/,
+      ],
+      [
+        () => new wasm.Generator(model, '{"max_evaluations": 0}'),
+        /^eigengait: parameter max_evaluations: must be at least 1/,
+      ],
+    ];
+    for (const [f, re] of cases) expect(f).toThrow(re);
+    // Whole numbers in range still work, whatever their JavaScript spelling.
+    expect(model.poseBasis(2.0).length).toBe((m + 1 + 2) * FP);
+    expect(model.features(z, m - 1, 'sample').length).toBe(64 * 72 + 3);
+    expect(g.step(1e6)).toBe(true);
+  });
+
+  // A valid many-cycle BVH takes seconds, so whole cycle counts in range are asked as 1.
+  it('random numeric arguments either work or throw an eigengait: Error naming the parameter', () => {
+    let seed = 9;
+    const next = () => {
+      seed = (seed * 1103515245 + 12345) % 2 ** 31;
+      return seed / 2 ** 31;
+    };
+    const numbers = [
+      0,
+      1,
+      2,
+      19,
+      20,
+      -1,
+      -0.5,
+      2.5,
+      m,
+      k,
+      k + 1,
+      2 ** 32,
+      2 ** 32 + 3,
+      2 ** 53,
+      1e308,
+      -1e308,
+      Number.NaN,
+      Number.POSITIVE_INFINITY,
+    ];
+    const pick = () =>
+      next() < 0.5 ? numbers[Math.floor(next() * numbers.length)] : Math.floor(next() * 200) - 50;
+    for (let i = 0; i < 25; i++) {
+      const v = pick();
+      const scores = Float64Array.from({ length: 20 }, () =>
+        next() < 0.2 ? pick() : next() * 4 - 2,
+      );
+      const calls: Array<[string, () => unknown]> = [
+        ['dims', () => model.scalarBasis(v)],
+        ['dims|scores|alpha', () => model.evaluate(scores, 2, v)],
+        ['sample|scores', () => model.features(scores, v, next() < 0.5 ? 'sample' : 'mean')],
+        [
+          'cycles|sample|scores|duration',
+          () =>
+            model.bvh(
+              scores.subarray(0, 5),
+              -1,
+              'mean',
+              Number.isInteger(v) && v > 2 && v <= 1000 ? 1 : v,
+            ),
+        ],
+      ];
+      for (const [names, call] of calls) {
+        try {
+          const out = call() as ArrayLike<number> | string;
+          if (typeof out !== 'string')
+            for (let j = 0; j < out.length; j += 97) expect(Number.isFinite(out[j])).toBe(true);
+        } catch (e) {
+          expect(e).toBeInstanceOf(Error);
+          expect((e as Error).message).toMatch(new RegExp(`^eigengait: .*(${names})`));
+          expect((e as Error).message.length).toBeLessThan(300);
+        }
+      }
+    }
+  });
 });

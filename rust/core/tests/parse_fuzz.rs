@@ -1,6 +1,8 @@
 //! Seeded mutation fuzzing of the three readers: lines deleted, duplicated, swapped, files cut
-//! at random bytes, numbers replaced by garbage, NaN, 1e400, braces inserted. The readers must
-//! never panic, and every error must be a parse error naming the file and a line in range.
+//! at random bytes, numbers replaced by garbage, NaN, 1e400, absurd finite values (1e308),
+//! braces, a byte-order mark, CRLF, control characters and megabyte tokens inserted. The readers
+//! must never panic, and every error must be a parse error naming the file and a line in range,
+//! in a message of bounded length without control characters (issue 9).
 //! Starts from short real CMU files (../shared/data/cmu) or, when absent, the small fixtures.
 
 use eigengait_core::{asf, bvh, Error};
@@ -14,8 +16,26 @@ const CMU: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/cmu
 const FIXTURES: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../tests/fixtures");
 const MUTANTS_PER_FORMAT: usize = 2000;
 
-const GARBAGE: [&str; 10] =
-    ["nan", "NaN", "inf", "-inf", "1e400", "-1e400", "x", "1.2.3", "--5", "{"];
+const GARBAGE: [&str; 16] = [
+    "nan",
+    "NaN",
+    "inf",
+    "-inf",
+    "1e400",
+    "-1e400",
+    "x",
+    "1.2.3",
+    "--5",
+    "{",
+    "1e308",
+    "-1e200",
+    "3e38",
+    "1e-300",
+    "\u{1b}[31m",
+    "\u{feff}7",
+];
+/// Longest message a mutant may get: quoted input is cut at 60 characters, names included.
+const MAX_MESSAGE: usize = 400;
 
 fn mutate(text: &str, rng: &mut ChaCha8Rng) -> String {
     let mut lines: Vec<String> = text.lines().map(String::from).collect();
@@ -24,7 +44,7 @@ fn mutate(text: &str, rng: &mut ChaCha8Rng) -> String {
             break;
         }
         let n = rng.gen_range(0..lines.len());
-        match rng.gen_range(0..6) {
+        match rng.gen_range(0..8) {
             0 => {
                 lines.remove(n);
             }
@@ -48,6 +68,23 @@ fn mutate(text: &str, rng: &mut ChaCha8Rng) -> String {
                 if let Some(&i) = numeric.choose(rng) {
                     words[i] = GARBAGE.choose(rng).unwrap().to_string();
                     lines[n] = words.join(" ");
+                }
+            }
+            5 => {
+                // A long token or a control character inside a line.
+                let word =
+                    if rng.gen_bool(0.5) { "z".repeat(100_000) } else { "\u{7}\r\u{0}".into() };
+                let at = rng.gen_range(0..=lines[n].len());
+                if lines[n].is_char_boundary(at) {
+                    lines[n].insert_str(at, &word);
+                }
+            }
+            6 => {
+                // A byte-order mark (accepted at the start) or CRLF line ends (accepted anywhere).
+                if rng.gen_bool(0.5) {
+                    lines[0].insert(0, '\u{feff}');
+                } else {
+                    lines.iter_mut().for_each(|l| l.push('\r'));
                 }
             }
             _ => {
@@ -88,6 +125,8 @@ fn check(
                 mutant.lines().count()
             );
             assert!(!message.is_empty());
+            assert!(message.len() <= MAX_MESSAGE, "{what}: a {}-byte message", message.len());
+            assert!(!message.chars().any(char::is_control), "{what}: {message:?}");
             true
         }
         Err(e) => panic!("{what}: not a parse error: {e}"),

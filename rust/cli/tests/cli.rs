@@ -1,0 +1,133 @@
+//! The `eigengait` binary on issue 9's reproducers: a closed or full standard output ends in a
+//! message or a quiet stop, never a panic (exit 101); option ranges are refused by name; an
+//! export that cannot be made names the set and the individual. Runs on the committed model.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+
+const EXE: &str = env!("CARGO_BIN_EXE_eigengait");
+const MODEL: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../public/models/gait.egm");
+
+fn eigengait(args: &[&str]) -> Command {
+    let mut c = Command::new(EXE);
+    c.args(args).stdin(Stdio::null());
+    c
+}
+
+fn model_args(args: &[&str]) -> Vec<String> {
+    let mut v: Vec<String> = args.iter().map(|s| s.to_string()).collect();
+    v.extend(["--model".into(), MODEL.into()]);
+    v
+}
+
+/// Runs with standard output a pipe whose reader has already gone.
+fn closed_pipe(args: &[String]) -> Output {
+    let mut child = Command::new(EXE)
+        .args(args)
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    child.wait_with_output().unwrap()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn temp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("eigengait-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+#[test]
+fn a_closed_standard_output_stops_quietly() {
+    let out = temp("r.bvh");
+    let out = out.to_str().unwrap();
+    for args in [
+        model_args(&["model", "info"]),
+        model_args(&["model", "info", "--json"]),
+        model_args(&["reconstruct", "--sample", "0", "--out", out]),
+        model_args(&["generate", "--target", "20"]),
+    ] {
+        let o = closed_pipe(&args);
+        assert_eq!(o.status.code(), Some(0), "{args:?}: {}", stderr(&o));
+        assert!(!stderr(&o).contains("panicked"), "{args:?}: {}", stderr(&o));
+    }
+}
+
+#[test]
+fn a_full_device_is_an_error_message_and_exit_1() {
+    if !Path::new("/dev/full").exists() {
+        println!("SKIPPED: no /dev/full on this system");
+        return;
+    }
+    let full = || std::fs::OpenOptions::new().write(true).open("/dev/full").unwrap();
+    for args in [
+        model_args(&["model", "info"]),
+        model_args(&["model", "info", "--json"]),
+        model_args(&["generate", "--target", "20"]),
+    ] {
+        let o = Command::new(EXE).args(&args).stdout(full()).output().unwrap();
+        assert_eq!(o.status.code(), Some(1), "{args:?}");
+        assert!(
+            stderr(&o).starts_with("eigengait: standard output: No space left on device"),
+            "{args:?}: {}",
+            stderr(&o)
+        );
+    }
+    for args in [
+        model_args(&["reconstruct", "--sample", "0", "--out", "/dev/full"]),
+        model_args(&["generate", "--target", "20", "--out", "/dev/full"]),
+    ] {
+        let o = eigengait(&[]).args(&args).output().unwrap();
+        assert_eq!(o.status.code(), Some(1), "{args:?}");
+        assert!(stderr(&o).contains("/dev/full: No space left on device"), "{}", stderr(&o));
+    }
+}
+
+#[test]
+fn metrics_options_out_of_range_are_refused_by_name() {
+    let cases: [(&[&str], &str); 4] = [
+        (&["metrics", "--count", "0"], "'--count <COUNT>': must be a whole number >= 1"),
+        (
+            &["metrics", "--count", "10", "--pool", "5"],
+            "--pool: must be at least --count = 10 (got 5)",
+        ),
+        (
+            &["metrics", "--max-evaluations", "0"],
+            "'--max-evaluations <MAX_EVALUATIONS>': must be a whole number >= 1",
+        ),
+        (&["metrics", "--count", "5000", "--pool", "6000"], "--count: must be in 1..=3480"),
+    ];
+    for (args, says) in cases {
+        let o = eigengait(&[]).args(model_args(args)).output().unwrap();
+        assert!(!o.status.success(), "{args:?} succeeded");
+        assert!(o.stdout.is_empty(), "{args:?} printed figures");
+        assert!(stderr(&o).contains(says), "{args:?}: {}", stderr(&o));
+    }
+}
+
+#[test]
+fn an_export_that_cannot_be_made_names_the_set_and_the_individual() {
+    let set = temp("set.json");
+    let scores = |v: f64| format!("[{v}{}]", ", 0".repeat(19));
+    let text = format!(
+        r#"{{"params": {{"alpha": 2, "threshold": 0.01, "dims": 20, "method": "ga"}}, "seed": 1,
+        "individuals": [{{"scores": {}, "y": 1, "sample": null}}, {{"scores": {}, "y": 0, "sample": null}}]}}"#,
+        scores(0.0),
+        scores(1e6)
+    );
+    std::fs::write(&set, text).unwrap();
+    let bvh = temp("x.bvh");
+    let args =
+        ["export", "--set", set.to_str().unwrap(), "--index", "1", "--out", bvh.to_str().unwrap()];
+    let o = eigengait(&[]).args(model_args(&args)).output().unwrap();
+    assert_eq!(o.status.code(), Some(1));
+    let says = format!("{} individual 1: data: the cycle's duration is", set.display());
+    assert!(stderr(&o).contains(&says), "{}", stderr(&o));
+    assert!(!bvh.exists(), "a BVH was written");
+}
