@@ -45,6 +45,19 @@ pub const MAX_DEPTH: usize = 256;
 /// of joints with no channels would become gigabytes of frames.
 pub const MAX_JOINTS: usize = 1000;
 
+/// Longest bone of a retargeted skeleton, metres (a human's is under 0.6 m).
+pub const BONE_METRES: f64 = 10.0;
+/// Hips height above the floor in a gait cycle, metres: either way, beyond any stairs or stage.
+pub const ROOT_HEIGHT_METRES: f64 = 50.0;
+/// Characters of a trial's file, subject or trial name (they become the model's sample names).
+pub const NAME_CHARS: usize = 64;
+
+/// A name as the model stores it: 1 to `NAME_CHARS` printable characters.
+pub fn is_plausible_name(name: &str) -> bool {
+    let n = name.chars().count();
+    (1..=NAME_CHARS).contains(&n) && name.chars().all(crate::error::is_printable)
+}
+
 impl Bound {
     pub fn contains(&self, v: f64) -> bool {
         (self.min..=self.max).contains(&v)

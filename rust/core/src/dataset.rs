@@ -7,7 +7,7 @@
 
 use crate::error::quote;
 use crate::motion::SourceMotion;
-use crate::{asf, bvh, Error, Result};
+use crate::{asf, bounds, bvh, Error, Result};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
@@ -107,9 +107,21 @@ fn read_index(index: &Path, dir: &Path, format: Format) -> Result<Vec<Trial>> {
         }
         let cells: Vec<&str> = line.split('\t').map(str::trim).collect();
         let cell = |c: usize, what: &str| {
-            cells.get(c).copied().filter(|s| !s.is_empty()).ok_or_else(|| {
+            let v = cells.get(c).copied().filter(|s| !s.is_empty()).ok_or_else(|| {
                 Error::parse(&name, i + 1, format!("missing `{what}` (column {})", c + 1))
-            })
+            })?;
+            if !bounds::is_plausible_name(v) {
+                return Err(Error::parse(
+                    &name,
+                    i + 1,
+                    format!(
+                        "`{what}` `{}` must be 1 to {} printable characters",
+                        quote(v),
+                        bounds::NAME_CHARS
+                    ),
+                ));
+            }
+            Ok(v)
         };
         let file = cell(c_file, "file")?;
         let subject = cell(c_subject, "subject")?.to_string();

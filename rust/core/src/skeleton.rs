@@ -172,6 +172,7 @@ pub fn retarget(src: &SourceMotion, metres_per_unit: f64) -> Result<Motion> {
         });
     }
     let skeleton = Skeleton { joints };
+    check_bones(&skeleton, &src.source)?;
     let mut frames = Vec::with_capacity(src.frames.len());
     for (f, frame) in src.frames.iter().enumerate() {
         let mut rotations = Vec::with_capacity(JOINT_COUNT);
@@ -192,6 +193,24 @@ pub fn retarget(src: &SourceMotion, metres_per_unit: f64) -> Result<Motion> {
         frames.push(Pose { root_position: frame.root_position * metres_per_unit, rotations });
     }
     Ok(Motion { skeleton, frame_time: src.frame_time, frames })
+}
+
+/// Every offset and end site within `bounds::BONE_METRES`: the readers bound a file's lengths
+/// in its own units, this bounds them once they are metres.
+fn check_bones(skeleton: &Skeleton, source: &str) -> Result<()> {
+    for j in &skeleton.joints {
+        let v = j.end_site.iter().chain([&j.offset]).map(|v| DVec3::from_array(*v).length());
+        let longest = v.fold(0.0, f64::max);
+        if !(longest <= crate::bounds::BONE_METRES) {
+            return Err(Error::Data(format!(
+                "{source}: joint {} is {} m from its parent or its end site; a bone beyond {} m is implausible (wrong units?)",
+                j.name,
+                crate::error::number(longest),
+                crate::bounds::BONE_METRES
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// Rotation vector (axis * angle, radians) of the shortest rotation equal to `q` (|v| <= pi).

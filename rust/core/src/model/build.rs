@@ -10,7 +10,7 @@ use crate::dataset::{self, Trial};
 use crate::features::{self, FRAMES, PER_FRAME};
 use crate::motion::CMU_UNITS_TO_METRES;
 use crate::skeleton::{self, Skeleton, JOINT_COUNT, LEFT_ANKLE, LEFT_TOE, RIGHT_ANKLE, RIGHT_TOE};
-use crate::{pca, Result};
+use crate::{bounds, pca, Error, Result};
 use std::path::Path;
 
 /// A trial that gave no sample, and why.
@@ -45,7 +45,15 @@ pub fn collect(
     let mut cycles = Vec::new();
     let mut left_out = Vec::new();
     for t in &trials {
-        let motion = skeleton::retarget(&t.load()?, CMU_UNITS_TO_METRES)?;
+        let motion = skeleton::retarget(&t.load()?, CMU_UNITS_TO_METRES).map_err(|e| {
+            // The bones of an ASF/AMC trial are in its skeleton file: name that one too.
+            match (&t.skeleton, e) {
+                (Some(asf), Error::Data(m)) => {
+                    Error::Data(format!("{m} (skeleton {})", asf.display()))
+                }
+                (_, e) => e,
+            }
+        })?;
         match cycles::extract(&motion, all_cycles) {
             Ok(found) => cycles.extend(found.into_iter().map(|f| SampleCycle {
                 sample: Sample {
@@ -80,14 +88,19 @@ pub fn fit(cycles: &[SampleCycle]) -> Result<Model> {
         .iter()
         .map(|c| {
             let scale = skeleton.leg_length() / c.skeleton.leg_length();
-            features::encode(&c.cycle.clone().scaled(scale)).iter().map(|&v| v as f64).collect()
+            let x: Vec<f64> = features::encode(&c.cycle.clone().scaled(scale))
+                .iter()
+                .map(|&v| v as f64)
+                .collect();
+            check_root_height(&x, &c.sample)?;
+            Ok(x)
         })
-        .collect();
+        .collect::<Result<_>>()?;
     let weights = Weights::standard();
     let p = pca::fit(&features, &weights.per_feature())?;
     let ranges = ranges(&features, &skeleton)?;
     let narrow = |v: &[f64]| v.iter().map(|&x| x as f32).collect::<Vec<f32>>();
-    Ok(Model {
+    let model = Model {
         skeleton,
         samples: cycles.iter().map(|c| c.sample.clone()).collect(),
         layout: Layout::current(),
@@ -98,7 +111,28 @@ pub fn fit(cycles: &[SampleCycle]) -> Result<Model> {
         eigenvalues: p.eigenvalues,
         sigma: p.sigma,
         scores: p.scores,
-    })
+    };
+    // What the loader would refuse must not be written; the checks above name the trial for
+    // the causes the readers' bounds leave open, this catches the rest.
+    super::check::plausible(&model).map_err(|e| {
+        Error::Data(format!("the model of these {} cycles would not load: {e}", cycles.len()))
+    })?;
+    Ok(model)
+}
+
+/// Hips height above the floor within `bounds::ROOT_HEIGHT_METRES` in every frame.
+fn check_root_height(x: &[f64], sample: &Sample) -> Result<()> {
+    let limit = bounds::ROOT_HEIGHT_METRES;
+    match (0..FRAMES).map(|f| x[f * PER_FRAME + 1]).find(|y| !(y.abs() <= limit)) {
+        Some(y) => Err(Error::Data(format!(
+            "{} (frames {}..{}): the hips are {} m above the floor; beyond {limit} m is implausible",
+            sample.source,
+            sample.start_frame,
+            sample.end_frame,
+            crate::error::number(y)
+        ))),
+        None => Ok(()),
+    }
 }
 
 /// Rotation ranges and planted foot heights over the samples, on the model's skeleton.

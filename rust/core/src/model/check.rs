@@ -6,7 +6,8 @@
 //! f32, hence the relative tolerance); eigenvalues descend; weights are positive.
 
 use super::{Model, Sample};
-use crate::error::{is_printable, number, quote};
+use crate::bounds::{self, BONE_METRES, NAME_CHARS, ROOT_HEIGHT_METRES};
+use crate::error::{number, quote};
 use crate::{Error, Result};
 
 /// Relative disagreement allowed between quantities that f32 storage rounds separately.
@@ -15,12 +16,12 @@ const TOLERANCE: f64 = 1e-3;
 const SIGMA: (f64, f64) = (1e-6, 1e6);
 /// Block weights (the standard ones are 1 and 8).
 const WEIGHT: (f64, f64) = (1e-6, 1e6);
-/// Characters of a sample's source, subject or trial name.
-const NAME_CHARS: usize = 64;
-/// Skeleton offsets and planted heights, metres.
-const METRES: f64 = 10.0;
+/// Planted foot heights, metres: a hips height within its bound less a leg of four bones.
+const PLANTED_METRES: f64 = ROOT_HEIGHT_METRES + 4.0 * BONE_METRES;
+/// Rotation-vector components lie within pi; f32 storage may round pi up.
+const PI_STORED: f64 = std::f64::consts::PI * (1.0 + 1e-6);
 
-pub(super) fn plausible(model: &Model) -> Result<()> {
+pub(crate) fn plausible(model: &Model) -> Result<()> {
     let bad = |m: String| Err(Error::Model(m));
     for (j, s) in model.samples.iter().enumerate() {
         sample(j, s)?;
@@ -70,7 +71,7 @@ pub(super) fn plausible(model: &Model) -> Result<()> {
         }
     }
     let r = &model.ranges;
-    let pi = std::f64::consts::PI;
+    let pi = PI_STORED;
     for (a, (lo, hi)) in r.rotation_min.iter().zip(&r.rotation_max).enumerate() {
         if !(-pi..=pi).contains(lo) || !(-pi..=pi).contains(hi) || lo > hi {
             return bad(format!(
@@ -81,16 +82,22 @@ pub(super) fn plausible(model: &Model) -> Result<()> {
         }
     }
     for (name, h) in [("planted_ankle", r.planted_ankle), ("planted_toe", r.planted_toe)] {
-        if !(-METRES..=METRES).contains(&h) {
-            return bad(format!("ranges.{name} = {} m must be within +-{METRES} m", number(h)));
+        if !(-PLANTED_METRES..=PLANTED_METRES).contains(&h) {
+            return bad(format!(
+                "ranges.{name} = {} m must be within +-{PLANTED_METRES} m",
+                number(h)
+            ));
         }
     }
     for joint in &model.skeleton.joints {
-        let far =
-            joint.offset.iter().chain(joint.end_site.iter().flatten()).any(|v| v.abs() > METRES);
+        let far = joint
+            .offset
+            .iter()
+            .chain(joint.end_site.iter().flatten())
+            .any(|v| v.abs() > BONE_METRES);
         if far {
             return bad(format!(
-                "skeleton joint {} has an offset or end site beyond {METRES} m",
+                "skeleton joint {} has an offset or end site beyond {BONE_METRES} m",
                 joint.name
             ));
         }
@@ -112,7 +119,7 @@ fn close(a: f64, b: f64) -> bool {
 /// Names printable and short, frames in order.
 fn sample(j: usize, s: &Sample) -> Result<()> {
     for (field, name) in [("source", &s.source), ("subject", &s.subject), ("trial", &s.trial)] {
-        if name.is_empty() || name.chars().count() > NAME_CHARS || !name.chars().all(is_printable) {
+        if !bounds::is_plausible_name(name) {
             return Err(Error::Model(format!(
                 "sample {j}: {field} `{}` must be 1 to {NAME_CHARS} printable characters",
                 quote(name)
