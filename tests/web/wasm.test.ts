@@ -238,6 +238,24 @@ describe.skipIf(!ready)('WebAssembly facade against the native CLI', async () =>
     expect(g.step(1e6)).toBe(true);
   });
 
+  it('refuses a model file with a flipped bit (its checksum) and an old EGM1 file', () => {
+    const bytes = new Uint8Array(
+      readFileSync(new URL('../../public/models/gait.egm', import.meta.url)),
+    );
+    for (const at of [5, 1000, bytes.length >> 1, bytes.length - 1]) {
+      const flipped = bytes.slice();
+      flipped[at] ^= 0x10;
+      expect(() => new wasm.GaitModel(flipped)).toThrow(
+        /^eigengait: model: (checksum mismatch|header length)/,
+      );
+    }
+    const old = bytes.slice();
+    old.set([69, 71, 77, 49]); // "EGM1"
+    expect(() => new wasm.GaitModel(old)).toThrow(
+      /^eigengait: model: an EGM1 model from an earlier build/,
+    );
+  });
+
   // A valid many-cycle BVH takes seconds, so whole cycle counts in range are asked as 1.
   it('random numeric arguments either work or throw an eigengait: Error naming the parameter', () => {
     let seed = 9;
