@@ -59,7 +59,7 @@ pub fn features(
     }
     // Finite scores can still overflow: 1e308 times a component is infinite, and the result
     // must fit the f32 it is returned in.
-    if let Some(f) = x.iter().position(|v| !(v.abs() <= f32::MAX as f64)) {
+    if let Some(f) = x.iter().position(|v| !(-(f32::MAX as f64)..=f32::MAX as f64).contains(v)) {
         let largest = scores.iter().fold(0.0f64, |a, s| a.max(s.abs()));
         return Err(Error::param(
             "scores",

@@ -201,7 +201,7 @@ fn check_bones(skeleton: &Skeleton, source: &str) -> Result<()> {
     for j in &skeleton.joints {
         let v = j.end_site.iter().chain([&j.offset]).map(|v| DVec3::from_array(*v).length());
         let longest = v.fold(0.0, f64::max);
-        if !(longest <= crate::bounds::BONE_METRES) {
+        if !(0.0..=crate::bounds::BONE_METRES).contains(&longest) {
             return Err(Error::Data(format!(
                 "{source}: joint {} is {} m from its parent or its end site; a bone beyond {} m is implausible (wrong units?)",
                 j.name,

@@ -123,7 +123,7 @@ pub fn fit(cycles: &[SampleCycle]) -> Result<Model> {
 /// Hips height above the floor within `bounds::ROOT_HEIGHT_METRES` in every frame.
 fn check_root_height(x: &[f64], sample: &Sample) -> Result<()> {
     let limit = bounds::ROOT_HEIGHT_METRES;
-    match (0..FRAMES).map(|f| x[f * PER_FRAME + 1]).find(|y| !(y.abs() <= limit)) {
+    match (0..FRAMES).map(|f| x[f * PER_FRAME + 1]).find(|y| !(-limit..=limit).contains(y)) {
         Some(y) => Err(Error::Data(format!(
             "{} (frames {}..{}): the hips are {} m above the floor; beyond {limit} m is implausible",
             sample.source,
