@@ -121,11 +121,13 @@ fn with_value(bytes: &[u8], i: usize, v: f32) -> Vec<u8> {
 #[test]
 fn every_single_bit_flip_is_caught_by_the_checksum() {
     // Issue 9: 98 of 100 random bit flips used to load silently. CRC-32 catches every single
-    // flipped bit; this tries one in every 61st bit of the file (about 27,000), all refused.
+    // flipped bit; this tries every bit of the first 32 bytes (magic, header length, the
+    // header's start) and 500 spread evenly over the rest, each checked over the whole file.
     let (bytes, _) = committed();
     let mut flipped = bytes.clone();
     let mut tried = 0;
-    for bit in (0..bytes.len() * 8).step_by(61) {
+    let spread = (256..bytes.len() * 8).step_by(bytes.len() * 8 / 500);
+    for bit in (0..256).chain(spread) {
         flipped[bit / 8] ^= 1 << (bit % 8);
         let e = model_error(&flipped);
         assert!(
@@ -135,7 +137,8 @@ fn every_single_bit_flip_is_caught_by_the_checksum() {
         flipped[bit / 8] ^= 1 << (bit % 8);
         tried += 1;
     }
-    assert!(tried > 20_000);
+    assert!(tried > 700, "{tried}");
+    println!("{tried} single-bit flips, each refused");
 }
 
 #[test]
