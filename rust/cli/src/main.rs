@@ -5,6 +5,7 @@ mod commands;
 
 use clap::{Parser, Subcommand};
 use eigengait_core::fuzzy::{DEFAULT_ALPHA, DEFAULT_DIMS};
+use std::io::IsTerminal;
 use std::path::PathBuf;
 
 /// The committed model's path, relative to the project root.
@@ -94,8 +95,28 @@ fn model_path(p: Option<PathBuf>) -> PathBuf {
     p.unwrap_or_else(|| PathBuf::from(DEFAULT_MODEL))
 }
 
+/// Parses the arguments; help, version and usage errors are written the way every other
+/// output is, so that `--help > /dev/full` is an error too (clap alone ignores it).
+fn parse() -> Cli {
+    let e = match Cli::try_parse() {
+        Ok(cli) => return cli,
+        Err(e) => e,
+    };
+    if e.use_stderr() || std::io::stdout().is_terminal() {
+        e.exit();
+    }
+    match commands::output::print(&e.render().to_string()) {
+        Ok(()) => std::process::exit(e.exit_code()),
+        Err(err) if err.is::<commands::output::ClosedPipe>() => std::process::exit(e.exit_code()),
+        Err(err) => {
+            commands::output::warn(&format!("eigengait: {err}"));
+            std::process::exit(1);
+        }
+    }
+}
+
 fn main() {
-    let cli = Cli::parse();
+    let cli = parse();
     let result = match cli.command {
         Command::Model { command: ModelCommand::Build { data, out, all_cycles } } => {
             commands::model::build(&data, &out, all_cycles)

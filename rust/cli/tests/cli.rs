@@ -52,6 +52,7 @@ fn a_closed_standard_output_stops_quietly() {
         model_args(&["model", "info", "--json"]),
         model_args(&["reconstruct", "--sample", "0", "--out", out]),
         model_args(&["generate", "--target", "20"]),
+        vec!["--help".to_string()],
     ] {
         let o = closed_pipe(&args);
         assert_eq!(o.status.code(), Some(0), "{args:?}: {}", stderr(&o));
@@ -70,6 +71,8 @@ fn a_full_device_is_an_error_message_and_exit_1() {
         model_args(&["model", "info"]),
         model_args(&["model", "info", "--json"]),
         model_args(&["generate", "--target", "20"]),
+        vec!["--help".to_string()],
+        vec!["--version".to_string()],
     ] {
         let o = Command::new(EXE).args(&args).stdout(full()).output().unwrap();
         assert_eq!(o.status.code(), Some(1), "{args:?}");
@@ -130,4 +133,55 @@ fn an_export_that_cannot_be_made_names_the_set_and_the_individual() {
     let says = format!("{} individual 1: data: the cycle's duration is", set.display());
     assert!(stderr(&o).contains(&says), "{}", stderr(&o));
     assert!(!bvh.exists(), "a BVH was written");
+}
+
+/// A data folder of four real trials (three BVH, one ASF/AMC), or None when the data is absent.
+fn small_data() -> Option<PathBuf> {
+    let cmu = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/cmu");
+    if !cmu.join("asfamc/35_01.amc").is_file() {
+        println!("SKIPPED model build checks: {} is absent", cmu.display());
+        return None;
+    }
+    let dir = temp("data");
+    std::fs::create_dir_all(dir.join("asfamc")).unwrap();
+    let keep = |index: &str, files: &[&str]| {
+        let text = std::fs::read_to_string(cmu.join(index)).unwrap();
+        let rows: Vec<&str> = text
+            .lines()
+            .enumerate()
+            .filter(|(i, l)| *i == 0 || files.iter().any(|f| l.starts_with(&format!("{f}\t"))))
+            .map(|(_, l)| l)
+            .collect();
+        std::fs::write(dir.join(index), rows.join("\n") + "\n").unwrap();
+    };
+    keep("INDEX.tsv", &["07_01.bvh", "07_02.bvh", "09_01.bvh"]);
+    keep("asfamc/INDEX.tsv", &["35_01.amc"]);
+    for f in ["07_01.bvh", "07_02.bvh", "09_01.bvh", "asfamc/35.asf", "asfamc/35_01.amc"] {
+        std::fs::copy(cmu.join(f), dir.join(f)).unwrap();
+    }
+    Some(dir)
+}
+
+#[test]
+fn model_build_survives_a_closed_or_full_standard_output() {
+    let Some(data) = small_data() else { return };
+    let out = temp("small.egm");
+    let args: Vec<String> =
+        ["model", "build", "--data", data.to_str().unwrap(), "--out", out.to_str().unwrap()]
+            .map(String::from)
+            .to_vec();
+    let o = closed_pipe(&args);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(out.is_file(), "the model was not written");
+    if Path::new("/dev/full").exists() {
+        let full = std::fs::OpenOptions::new().write(true).open("/dev/full").unwrap();
+        let o = Command::new(EXE).args(&args).stdout(full).output().unwrap();
+        assert_eq!(o.status.code(), Some(1));
+        assert!(stderr(&o).contains("standard output: No space left on device"), "{}", stderr(&o));
+        let mut to_full = args.clone();
+        *to_full.last_mut().unwrap() = "/dev/full".into();
+        let o = Command::new(EXE).args(&to_full).output().unwrap();
+        assert_eq!(o.status.code(), Some(1));
+        assert!(stderr(&o).contains("/dev/full: No space left on device"), "{}", stderr(&o));
+    }
 }
