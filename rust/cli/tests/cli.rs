@@ -185,3 +185,24 @@ fn model_build_survives_a_closed_or_full_standard_output() {
         assert!(stderr(&o).contains("/dev/full: No space left on device"), "{}", stderr(&o));
     }
 }
+
+#[test]
+fn a_megabyte_line_on_standard_input_gives_a_short_message() {
+    use std::io::Write;
+    let mut child = eigengait(&[])
+        .args(model_args(&["evaluate"]))
+        .stdin(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let line = format!("[\"{}\"]\n", "x".repeat(1 << 20));
+    child.stdin.take().unwrap().write_all(line.as_bytes()).unwrap();
+    let o = child.wait_with_output().unwrap();
+    assert_eq!(o.status.code(), Some(1));
+    let e = stderr(&o);
+    assert!(
+        e.starts_with("eigengait: stdin line 1: expected a JSON array") && e.len() < 400,
+        "{} bytes",
+        e.len()
+    );
+}

@@ -65,10 +65,18 @@ pub const QUOTE_CHARS: usize = 60;
 /// the full length), control and invisible characters escaped, so that a megabyte token or an
 /// ANSI escape in a file can neither flood nor drive the user's terminal.
 pub fn quote(word: &str) -> String {
+    clip(word, QUOTE_CHARS)
+}
+
+/// Characters of a library's message (serde's, which may quote the input) that we pass on.
+pub const MESSAGE_CHARS: usize = 240;
+
+/// `text` cut after `chars` characters and escaped as `quote` does it.
+pub fn clip(text: &str, chars: usize) -> String {
     let mut out = String::new();
-    for (n, c) in word.chars().enumerate() {
-        if n == QUOTE_CHARS {
-            out.push_str(&format!("... ({} bytes)", word.len()));
+    for (n, c) in text.chars().enumerate() {
+        if n == chars {
+            out.push_str(&format!("... ({} bytes)", text.len()));
             break;
         }
         if !is_printable(c) {

@@ -285,8 +285,12 @@ impl Model {
         }
         let text = std::str::from_utf8(&bytes[8..8 + h])
             .map_err(|e| bad(format!("header is not UTF-8: {e}")))?;
-        let header: Header =
-            serde_json::from_str(text).map_err(|e| bad(format!("header JSON: {e}")))?;
+        let header: Header = serde_json::from_str(text).map_err(|e| {
+            bad(format!(
+                "header JSON: {}",
+                crate::error::clip(&e.to_string(), crate::error::MESSAGE_CHARS)
+            ))
+        })?;
         if header.format.as_bytes() != MAGIC {
             return Err(bad(format!(
                 "header format `{}` is not {}",

@@ -110,15 +110,20 @@ impl Params {
         // serde would also read a struct from an array (`[]` = all defaults): only an object
         // names its keys, so anything else is refused.
         let value: serde_json::Value =
-            serde_json::from_str(json).map_err(|e| Error::param("params", format!("{e}")))?;
+            serde_json::from_str(json).map_err(|e| Error::param("params", json_error(e)))?;
         if !value.is_object() {
             return Err(Error::param(
                 "params",
                 format!("must be a JSON object such as {{\"target\": 100}} (got {})", kind(&value)),
             ));
         }
-        serde_json::from_value(value).map_err(|e| Error::param("params", format!("{e}")))
+        serde_json::from_value(value).map_err(|e| Error::param("params", json_error(e)))
     }
+}
+
+/// serde's message, which quotes the offending text (a megabyte string, say), kept short.
+fn json_error(e: serde_json::Error) -> String {
+    crate::error::clip(&e.to_string(), crate::error::MESSAGE_CHARS)
 }
 
 /// What kind of JSON value a caller passed, for messages.

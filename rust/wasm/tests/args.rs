@@ -114,6 +114,10 @@ fn params_must_be_a_json_object() {
         assert!(e.contains("must be a JSON object") && e.contains(kind), "{json}: {e}");
     }
     assert_eq!(Params::from_json("{}").unwrap().target, Params::default().target);
+    // serde quotes what it refuses: a megabyte string must not make a megabyte message.
+    let huge = format!(r#"{{"method": "{}\u001b[2J"}}"#, "x".repeat(1 << 20));
+    let e = Params::from_json(&huge).unwrap_err().to_string();
+    assert!(e.len() < 400 && !e.chars().any(char::is_control), "{} bytes", e.len());
     for json in [r#"{"target": 4294967301.5}"#, r#"{"target": -1}"#, r#"{"dims": 1e400}"#] {
         assert!(Params::from_json(json).is_err(), "{json}");
     }

@@ -10,6 +10,11 @@ use eigengait_core::model::Model;
 use std::io::{BufRead, Write};
 use std::path::Path;
 
+/// serde's message about bad input, which may quote it, kept short and escaped.
+pub fn clip(e: &serde_json::Error) -> String {
+    eigengait_core::error::clip(&e.to_string(), eigengait_core::error::MESSAGE_CHARS)
+}
+
 /// Reads a model file, naming the path on failure.
 pub fn load_model(path: &Path) -> Result<Model, Box<dyn std::error::Error>> {
     let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
@@ -27,7 +32,7 @@ pub fn run(model: &Path, alpha: f64, dims: usize) -> CmdResult {
             continue;
         }
         let x: Vec<f64> = serde_json::from_str(&line).map_err(|e| {
-            format!("stdin line {}: expected a JSON array of {dims} numbers: {e}", n + 1)
+            format!("stdin line {}: expected a JSON array of {dims} numbers: {}", n + 1, clip(&e))
         })?;
         let e = rules.evaluate(&x).map_err(|e| format!("stdin line {}: {e}", n + 1))?;
         writeln!(out, "{}", serde_json::json!({ "y": e.y, "sample": e.sample }))

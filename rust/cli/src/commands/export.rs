@@ -13,7 +13,7 @@ use std::path::Path;
 pub fn run(model: &Path, set: &Path, index: usize, out: &Path) -> CmdResult {
     let text = std::fs::read_to_string(set).map_err(|e| format!("{}: {e}", set.display()))?;
     let set_file: SetFile = serde_json::from_str(&text)
-        .map_err(|e| format!("{}: not a set file: {e}", set.display()))?;
+        .map_err(|e| format!("{}: not a set file: {}", set.display(), super::evaluate::clip(&e)))?;
     let n = set_file.individuals.len();
     let ind = set_file.individuals.get(index).ok_or_else(|| {
         format!("parameter index: must be in 0..{n} for {} (got {index})", set.display())
