@@ -2,16 +2,16 @@
 //! this file only parses arguments and reports errors.
 
 mod commands;
+mod model_file;
+mod output;
+mod rule_args;
+mod set_file;
 
 use clap::{Parser, Subcommand};
 use eigengait_core::fuzzy::{DEFAULT_ALPHA, DEFAULT_DIMS};
+use model_file::{model_path, DEFAULT_DATA, DEFAULT_MODEL};
 use std::io::IsTerminal;
 use std::path::PathBuf;
-
-/// The committed model's path, relative to the project root.
-pub const DEFAULT_MODEL: &str = "public/models/gait.egm";
-/// The raw CMU data, relative to the project root.
-pub const DEFAULT_DATA: &str = "../shared/data/cmu";
 
 #[derive(Parser)]
 #[command(
@@ -91,10 +91,6 @@ enum ModelCommand {
     },
 }
 
-fn model_path(p: Option<PathBuf>) -> PathBuf {
-    p.unwrap_or_else(|| PathBuf::from(DEFAULT_MODEL))
-}
-
 /// Parses the arguments; help, version and usage errors are written the way every other
 /// output is, so that `--help > /dev/full` is an error too (clap alone ignores it).
 fn parse() -> Cli {
@@ -105,11 +101,11 @@ fn parse() -> Cli {
     if e.use_stderr() || std::io::stdout().is_terminal() {
         e.exit();
     }
-    match commands::output::print(&e.render().to_string()) {
+    match output::print(&e.render().to_string()) {
         Ok(()) => std::process::exit(e.exit_code()),
-        Err(err) if err.is::<commands::output::ClosedPipe>() => std::process::exit(e.exit_code()),
+        Err(err) if err.is::<output::ClosedPipe>() => std::process::exit(e.exit_code()),
         Err(err) => {
-            commands::output::warn(&format!("eigengait: {err}"));
+            output::warn(&format!("eigengait: {err}"));
             std::process::exit(1);
         }
     }
@@ -137,10 +133,10 @@ fn main() {
         Command::Metrics(args) => commands::metrics::run(args),
     };
     if let Err(e) = result {
-        if e.is::<commands::output::ClosedPipe>() {
+        if e.is::<output::ClosedPipe>() {
             return;
         }
-        commands::output::warn(&format!("eigengait: {e}"));
+        output::warn(&format!("eigengait: {e}"));
         std::process::exit(1);
     }
 }

@@ -10,14 +10,16 @@
 //! (inches * 0.45, as the CMU BVH conversion has them: multiply by `CMU_UNITS_TO_METRES`).
 
 mod amc;
-mod skeleton;
+mod bonedata;
+mod read_asf;
 
 pub use amc::{parse_amc, Amc, AmcFrame};
-pub use skeleton::parse_asf;
+pub use read_asf::parse_asf;
 
-use crate::bvh::{text, Channel};
+use crate::bvh::Channel;
 use crate::error::Result;
 use crate::motion::{SourceFrame, SourceJoint, SourceMotion};
+use crate::words;
 use glam::{DQuat, DVec3};
 
 /// CMU captures at 120 frames a second; AMC files do not say so themselves.
@@ -117,6 +119,9 @@ pub fn compose(order: &[Channel], angles: impl IntoIterator<Item = f64>) -> DQua
 
 /// Reads an ASF skeleton and an AMC motion of it into a `SourceMotion` with BVH joint names
 /// (bones without a CMU name keep their ASF name) in the BVH conversion's joint order.
+///
+/// # Errors
+/// `Error::Parse` naming the file and line from `parse_asf` or `parse_amc`.
 pub fn read(
     asf_text: &str,
     asf_file: &str,
@@ -183,5 +188,5 @@ pub fn to_source_motion(asf: &Asf, amc: &Amc) -> SourceMotion {
             SourceFrame { root_position: asf.root.position + translation, rotations }
         })
         .collect();
-    SourceMotion { source: text::file_name(&amc.file), joints, frame_time: AMC_FRAME_TIME, frames }
+    SourceMotion { source: words::file_name(&amc.file), joints, frame_time: AMC_FRAME_TIME, frames }
 }

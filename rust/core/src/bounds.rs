@@ -6,8 +6,8 @@
 //! units of root travel, 8 units of bone length and 510 degrees of rotation), so only broken
 //! or hostile files meet them; each is refused with the file, the line and the bound.
 
-use crate::bvh::text;
 use crate::error::{quote, Error, Result};
+use crate::words;
 use std::fmt;
 
 /// A closed range of plausible values with its unit, for messages.
@@ -64,12 +64,18 @@ impl Bound {
     }
 
     /// Parses `word` as a finite number within the bound; `what` names the field.
+    ///
+    /// # Errors
+    /// `Error::Parse` at `file:line` when `word` is not a finite number or lies outside.
     pub fn read(&self, file: &str, line: usize, word: &str, what: &str) -> Result<f64> {
-        let v = text::number(file, line, word, what)?;
+        let v = words::number(file, line, word, what)?;
         self.check(file, line, v, &format!("`{}`", quote(word)), what)
     }
 
     /// Checks a value already read; `shown` is how the message writes it.
+    ///
+    /// # Errors
+    /// `Error::Parse` at `file:line` naming `what`, the value and the bound when it lies outside.
     pub fn check(&self, file: &str, line: usize, v: f64, shown: &str, what: &str) -> Result<f64> {
         if self.contains(v) {
             Ok(v)

@@ -43,6 +43,10 @@ pub struct Trial {
 
 impl Trial {
     /// Reads the trial's motion (a BVH's converter T-pose already dropped).
+    ///
+    /// # Errors
+    /// `Error::Io` when a file cannot be read, `Error::Parse` when it is malformed, and
+    /// `Error::Data` for an AMC trial without its ASF skeleton.
     pub fn load(&self) -> Result<SourceMotion> {
         let text = read_text(&self.path, &self.source)?;
         match (&self.format, &self.skeleton) {
@@ -59,6 +63,10 @@ impl Trial {
 
 /// Every trial under `dir`, each once, sorted by subject then trial. A folder without either
 /// index is an error; a missing `asfamc/` is not.
+///
+/// # Errors
+/// `Error::Io` when `dir` or an index cannot be read, `Error::Parse` naming the index
+/// file and line of a malformed row.
 pub fn list(dir: &Path) -> Result<Vec<Trial>> {
     let main_index = dir.join("INDEX.tsv");
     let amc_dir = dir.join("asfamc");
@@ -175,7 +183,7 @@ fn read_index(index: &Path, dir: &Path, format: Format) -> Result<Vec<Trial>> {
 fn read_text(path: &Path, name: &str) -> Result<String> {
     let bytes = std::fs::read(path)
         .map_err(|e| Error::Io { path: path.display().to_string(), message: e.to_string() })?;
-    bvh::text::decode(bytes, name)
+    crate::words::decode(bytes, name)
 }
 
 fn file_name(path: &Path) -> String {

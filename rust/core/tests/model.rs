@@ -163,7 +163,10 @@ fn implausible_values_are_refused_even_with_a_valid_checksum() {
         (with_value(&bytes, d + k * d + k, 1e-45), "sigma[0] = 1.4013e-45 must be in"),
         (with_value(&bytes, d + k * d + k + 3, 3e38), "sigma[3] = 3"),
         (with_value(&bytes, d + k * d + 5, -1.0), "eigenvalue 5 = -1 is negative"),
-        (with_value(&bytes, d + k * d + 5, 2.0 * model.eigenvalues[5] as f32), "is not sigma[5]^2"),
+        (
+            with_value(&bytes, d + k * d + 5, 2.0 * model.eigenvalues()[5] as f32),
+            "is not sigma[5]^2",
+        ),
         (with_value(&bytes, d + k * d + 2 * k + 7, 1e6), "the scores on component 7 spread"),
     ];
     for (file, says) in cases {

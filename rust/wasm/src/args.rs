@@ -1,14 +1,14 @@
 //! The pure-Rust halves of `GaitModel`'s methods that translate JavaScript arguments (tested
 //! natively): whole numbers checked before conversion, batch evaluation into one interleaved
-//! buffer, the `sample` and `mode` pair.
+//! buffer, one vector's whole inference, the `sample` and `mode` pair as a `Base`.
 //!
 //! Every integer parameter arrives as the JavaScript number (an f64): wasm-bindgen's own
 //! conversion to `usize`/`i32` would wrap 2^32 + 5 to 5 and truncate 2.5 to 2 without a word.
 
 use eigengait_core::error::number;
-use eigengait_core::fuzzy::Rules;
+use eigengait_core::fuzzy::{Inference, Rules};
 use eigengait_core::model::Model;
-use eigengait_core::reconstruct::Mode;
+use eigengait_core::reconstruct::Base;
 use eigengait_core::{Error, Result};
 use std::ops::RangeInclusive;
 
@@ -51,19 +51,16 @@ pub fn evaluate(model: &Model, scores: &[f64], alpha: f64, dims: f64) -> Result<
     Ok(out)
 }
 
-/// `sample` and `mode` as the JavaScript API passes them: `sample` is a whole number in
-/// -1..m (-1: no winning sample, which only mode "mean" accepts).
-pub fn mode(model: &Model, sample: f64, mode: &str) -> Result<(Option<usize>, Mode)> {
-    let mode = match mode {
-        "sample" => Mode::Sample,
-        "mean" => Mode::Mean,
-        other => {
-            return Err(Error::param(
-                "mode",
-                format!("must be \"sample\" or \"mean\" (got \"{other}\")"),
-            ))
-        }
-    };
+/// Every step of equations 6-9 for one vector of `dims` scores (the teaching views' figures).
+pub fn inference(model: &Model, scores: &[f64], alpha: f64, dims: f64) -> Result<Inference> {
+    let dims = whole("dims", dims, 1..=model.component_count())?;
+    Rules::from_model(model, dims, alpha)?.infer(scores)
+}
+
+/// `sample` and `mode` as the JavaScript API passes them: "sample" (sample in 0..m), "mean"
+/// (sample ignored), or "winner" (the individual's winning sample, -1 for none: the mean).
+/// `sample` must be a whole number in -1..m in every mode.
+pub fn base(model: &Model, sample: f64, mode: &str) -> Result<Base> {
     let m = model.sample_count();
     if !(sample.fract() == 0.0 && sample >= -1.0 && sample < m as f64) {
         return Err(Error::param(
@@ -71,15 +68,23 @@ pub fn mode(model: &Model, sample: f64, mode: &str) -> Result<(Option<usize>, Mo
             format!("must be a whole number in -1..{m} (got {})", number(sample)),
         ));
     }
-    let sample = match (mode, sample) {
-        (_, j) if j >= 0.0 => Some(j as usize),
-        (Mode::Mean, _) => None,
-        _ => {
-            return Err(Error::param(
-                "sample",
-                format!("must be in 0..{m} in mode \"sample\" (got {})", number(sample)),
-            ))
-        }
+    let j = (sample >= 0.0).then_some(sample as usize);
+    let bad_sample = |want: &str| {
+        Error::param(
+            "sample",
+            format!("must be {want} in mode \"{mode}\" (got {})", number(sample)),
+        )
     };
-    Ok((sample, mode))
+    match mode {
+        "sample" => j.map(Base::Sample).ok_or_else(|| bad_sample(&format!("in 0..{m}"))),
+        "mean" => Ok(Base::Mean),
+        "winner" => Ok(j.map_or(Base::Mean, Base::Sample)),
+        other => Err(Error::param(
+            "mode",
+            format!(
+                "must be \"sample\", \"mean\" or \"winner\" (got \"{}\")",
+                eigengait_core::error::quote(other)
+            ),
+        )),
+    }
 }

@@ -5,9 +5,9 @@
 
 use eigengait_core::fuzzy::Rules;
 use eigengait_core::model::Model;
-use eigengait_core::reconstruct::Mode;
+use eigengait_core::reconstruct::{self, Base};
 use eigengait_core::sampler::Params;
-use eigengait_core::{basis, reconstruct, Error};
+use eigengait_core::{basis, Error};
 use eigengait_wasm::args;
 use rand::{Rng, SeedableRng};
 
@@ -49,12 +49,19 @@ fn evaluate_interleaves_y_and_winner() {
 fn mode_and_sample_are_checked() {
     let Some(model) = model() else { return };
     let m = model.sample_count() as f64;
-    assert_eq!(args::mode(&model, 3.0, "sample").unwrap(), (Some(3), Mode::Sample));
-    assert_eq!(args::mode(&model, -1.0, "mean").unwrap(), (None, Mode::Mean));
-    for (s, mode, word) in
-        [(-1.0, "sample", "sample"), (m, "sample", "sample"), (0.0, "median", "mode")]
-    {
-        let e = args::mode(&model, s, mode).unwrap_err().to_string();
+    assert_eq!(args::base(&model, 3.0, "sample").unwrap(), Base::Sample(3));
+    assert_eq!(args::base(&model, 3.0, "mean").unwrap(), Base::Mean);
+    assert_eq!(args::base(&model, -1.0, "mean").unwrap(), Base::Mean);
+    assert_eq!(args::base(&model, 3.0, "winner").unwrap(), Base::Sample(3));
+    assert_eq!(args::base(&model, -1.0, "winner").unwrap(), Base::Mean);
+    for (s, mode, word) in [
+        (-1.0, "sample", "sample"),
+        (m, "sample", "sample"),
+        (m, "winner", "sample"),
+        (-2.0, "winner", "sample"),
+        (0.0, "median", "mode"),
+    ] {
+        let e = args::base(&model, s, mode).unwrap_err().to_string();
         assert!(e.contains(word), "{e}");
     }
 }
@@ -68,7 +75,7 @@ fn numbers_from_javascript_do_not_wrap_modulo_2_to_the_32() {
     // Issue 9: features(z, 2**32 + 5) was sample 5, evaluate(.., 2**32 + 20) ran as dims 20,
     // poseBasis(2**32) was poseBasis(0).
     let m = model.sample_count();
-    let e = args::mode(&model, WRAP + 5.0, "sample").unwrap_err().to_string();
+    let e = args::base(&model, WRAP + 5.0, "sample").unwrap_err().to_string();
     assert!(
         e.contains(&format!("sample: must be a whole number in -1..{m} (got 4294967301)")),
         "{e}"
@@ -96,10 +103,10 @@ fn finite_inputs_that_overflow_are_refused() {
     let Some(model) = model() else { return };
     // Issue 9: features([1e308], ...) returned non-finite values.
     for big in [1e308, -1e300, 1e40] {
-        let e = reconstruct::features(&model, &[big], None, Mode::Mean).unwrap_err().to_string();
+        let e = reconstruct::features(&model, &[big], Base::Mean).unwrap_err().to_string();
         assert!(e.contains("scores: feature") && e.contains("overflows"), "{e}");
     }
-    let x = reconstruct::features(&model, &[1e6], None, Mode::Mean).unwrap();
+    let x = reconstruct::features(&model, &[1e6], Base::Mean).unwrap();
     let e = reconstruct::motion(&model, &x, 1).unwrap_err().to_string();
     assert!(e.contains("the cycle's duration is"), "{e}");
 }
@@ -158,11 +165,10 @@ fn random_arguments_are_either_in_range_or_refused_by_name() {
             }
             Err(e) => named(e, "dims"),
         }
-        let mode = if rng.gen_bool(0.5) { "sample" } else { "mean" };
-        match args::mode(&model, v, mode) {
-            Ok((Some(j), _)) => assert!(whole_in(v, 0.0, m as f64 - 1.0) && j as f64 == v),
-            Ok((None, Mode::Mean)) => assert_eq!(v, -1.0),
-            Ok(other) => panic!("{v} {mode}: {other:?}"),
+        let mode = ["sample", "mean", "winner"][rng.gen_range(0..3)];
+        match args::base(&model, v, mode) {
+            Ok(Base::Sample(j)) => assert!(whole_in(v, 0.0, m as f64 - 1.0) && j as f64 == v),
+            Ok(Base::Mean) => assert!(mode != "sample" && whole_in(v, -1.0, m as f64 - 1.0)),
             Err(e) => named(e, "sample"),
         }
         let dims = rng.gen_range(1..=20);
@@ -174,7 +180,7 @@ fn random_arguments_are_either_in_range_or_refused_by_name() {
         if let Err(e) = args::evaluate(&model, &scores, 2.0, v) {
             named(e, if whole_in(v, 1.0, k as f64) { "scores" } else { "dims" });
         }
-        match reconstruct::features(&model, &scores, None, Mode::Mean) {
+        match reconstruct::features(&model, &scores, Base::Mean) {
             Ok(x) => assert!(x.iter().all(|v| v.is_finite())),
             Err(e) => named(e, "scores"),
         }

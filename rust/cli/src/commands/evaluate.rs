@@ -5,21 +5,11 @@
 //! naming its line number; the lines before it have been answered.
 
 use super::CmdResult;
+use crate::model_file::load_model;
+use crate::output::clip;
 use eigengait_core::fuzzy::Rules;
-use eigengait_core::model::Model;
 use std::io::{BufRead, Write};
 use std::path::Path;
-
-/// serde's message about bad input, which may quote it, kept short and escaped.
-pub fn clip(e: &serde_json::Error) -> String {
-    eigengait_core::error::clip(&e.to_string(), eigengait_core::error::MESSAGE_CHARS)
-}
-
-/// Reads a model file, naming the path on failure.
-pub fn load_model(path: &Path) -> Result<Model, Box<dyn std::error::Error>> {
-    let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    Model::from_bytes(&bytes).map_err(|e| format!("{}: {e}", path.display()).into())
-}
 
 pub fn run(model: &Path, alpha: f64, dims: usize) -> CmdResult {
     let model = load_model(model)?;
@@ -36,7 +26,7 @@ pub fn run(model: &Path, alpha: f64, dims: usize) -> CmdResult {
         })?;
         let e = rules.evaluate(&x).map_err(|e| format!("stdin line {}: {e}", n + 1))?;
         writeln!(out, "{}", serde_json::json!({ "y": e.y, "sample": e.sample }))
-            .map_err(super::output::stdout_error)?;
+            .map_err(crate::output::stdout_error)?;
     }
-    out.flush().map_err(super::output::stdout_error)
+    out.flush().map_err(crate::output::stdout_error)
 }

@@ -6,12 +6,12 @@
 //! individuals (so early and late generations both count), reconstructed with their winning
 //! sample's higher components (the mean's when Y = 0). A table, or `--json`.
 
-use super::evaluate::load_model;
-use super::generate::{at_least_one, RuleArgs};
 use super::CmdResult;
+use crate::model_file::{load_model, model_path};
+use crate::rule_args::{at_least_one, RuleArgs};
 use eigengait_core::ga::MAX_TARGET;
 use eigengait_core::model::Model;
-use eigengait_core::reconstruct::{self, Mode};
+use eigengait_core::reconstruct::{self, Base};
 use eigengait_core::sampler::{Generator, Method, Params, SigmaFrom};
 use serde_json::{Map, Value};
 use std::fmt::Write as _;
@@ -44,7 +44,7 @@ fn sampled(model: &Model, p: Params, count: usize) -> Result<Group, Box<dyn std:
     let n = set.len();
     Ok((0..count.min(n))
         .map(|c| c * n / count.min(n))
-        .map(|i| (set.row(i).to_vec(), set.sample[i], set.y[i]))
+        .map(|i| (set.row(i).to_vec(), set.samples()[i], set.y()[i]))
         .collect())
 }
 
@@ -52,8 +52,7 @@ fn sampled(model: &Model, p: Params, count: usize) -> Result<Group, Box<dyn std:
 fn measure(model: &Model, group: &Group) -> Result<Map<String, Value>, Box<dyn std::error::Error>> {
     let mut sums: Vec<(String, f64)> = vec![];
     for (scores, sample, _) in group {
-        let mode = if sample.is_some() { Mode::Sample } else { Mode::Mean };
-        let x = reconstruct::features(model, scores, *sample, mode)?;
+        let x = reconstruct::features(model, scores, Base::winner(*sample))?;
         let Value::Object(fields) =
             serde_json::to_value(eigengait_core::metrics::measure(model, &x)?)?
         else {
@@ -88,7 +87,7 @@ fn check_counts(count: usize, pool: usize) -> CmdResult {
 
 pub fn run(args: MetricsArgs) -> CmdResult {
     check_counts(args.count, args.pool)?;
-    let model = load_model(&crate::model_path(args.model.clone()))?;
+    let model = load_model(&model_path(args.model.clone()))?;
     let (m, k) = (model.sample_count(), model.component_count());
     let base = args.rules.params();
     let dims = base.dims;
@@ -149,5 +148,5 @@ pub fn run(args: MetricsArgs) -> CmdResult {
             writeln!(text)?;
         }
     }
-    super::output::print(&text)
+    crate::output::print(&text)
 }

@@ -3,8 +3,8 @@
 
 use super::Asf;
 use crate::bounds;
-use crate::bvh::text;
 use crate::error::{quote, Error, Result};
+use crate::words;
 use std::collections::HashMap;
 
 #[derive(Debug, Clone, PartialEq)]
@@ -28,15 +28,24 @@ pub struct Amc {
 
 /// Parses an AMC file against its skeleton; every frame must give root and every bone that has
 /// degrees of freedom, once each, and frame numbers must count up by one.
+///
+/// # Errors
+/// `Error::Parse` naming the file and line of the first problem: an unknown or late keyword,
+/// a frame number out of sequence, an unknown or repeated bone, a wrong count of values, a
+/// value that is not a finite number or is outside its plausible bound (`bounds`), a frame
+/// missing root or a bone, or no frames at all.
 pub fn parse_amc(text: &str, file: &str, asf: &Asf) -> Result<Amc> {
-    let mut degrees = asf.degrees;
-    let mut frames: Vec<AmcFrame> = Vec::new();
-    let mut seen: Vec<bool> = Vec::new();
-    let mut root_seen = false;
+    let mut reader = Reader {
+        asf,
+        file,
+        bone_index: asf.bones.iter().enumerate().map(|(i, b)| (b.name.as_str(), i)).collect(),
+        degrees: asf.degrees,
+        frames: Vec::new(),
+        seen: Vec::new(),
+        root_seen: false,
+    };
     let mut last_line = 0;
-    let bone_index: HashMap<&str, usize> =
-        asf.bones.iter().enumerate().map(|(i, b)| (b.name.as_str(), i)).collect();
-    for (i, raw) in text::strip_bom(text).lines().enumerate() {
+    for (i, raw) in words::strip_bom(text).lines().enumerate() {
         let l = i + 1;
         last_line = l;
         let words: Vec<&str> = raw.split('#').next().unwrap_or("").split_whitespace().collect();
@@ -44,56 +53,89 @@ pub fn parse_amc(text: &str, file: &str, asf: &Asf) -> Result<Amc> {
             continue;
         };
         if let Some(keyword) = first.strip_prefix(':') {
-            if !frames.is_empty() {
+            reader.keyword(l, first, keyword)?;
+        } else if words.len() == 1 && first.bytes().all(|b| b.is_ascii_digit()) {
+            reader.start_frame(l, first)?;
+        } else {
+            reader.values(l, first, &words[1..])?;
+        }
+    }
+    reader.finish(last_line)
+}
+
+/// The reader's state between lines: the frames so far and which lines the last one has had.
+struct Reader<'a> {
+    asf: &'a Asf,
+    file: &'a str,
+    /// Bone names to their index: one hash lookup a line, not a scan of the skeleton.
+    bone_index: HashMap<&'a str, usize>,
+    degrees: bool,
+    frames: Vec<AmcFrame>,
+    /// Per ASF bone, whether the current frame has given its line.
+    seen: Vec<bool>,
+    root_seen: bool,
+}
+
+impl Reader<'_> {
+    /// A `:KEYWORD` line, allowed only before the first frame.
+    fn keyword(&mut self, l: usize, first: &str, keyword: &str) -> Result<()> {
+        if !self.frames.is_empty() {
+            return Err(Error::parse(
+                self.file,
+                l,
+                format!("`{}` after the first frame", quote(first)),
+            ));
+        }
+        match keyword.to_ascii_uppercase().as_str() {
+            "FULLY-SPECIFIED" => {}
+            "DEGREES" => self.degrees = true,
+            "RADIANS" => self.degrees = false,
+            _ => {
+                return Err(Error::parse(
+                    self.file,
+                    l,
+                    format!("unknown AMC keyword `{}`", quote(first)),
+                ))
+            }
+        }
+        Ok(())
+    }
+
+    /// A frame number line: closes the previous frame (which must be complete) and opens the next.
+    fn start_frame(&mut self, l: usize, first: &str) -> Result<()> {
+        let (asf, file) = (self.asf, self.file);
+        if let Some(prev) = self.frames.last() {
+            check_complete(prev, &self.seen, self.root_seen, asf, file)?;
+        }
+        let number = words::count(file, l, first, "frame number")?;
+        if let Some(prev) = self.frames.last() {
+            if number != prev.number + 1 {
                 return Err(Error::parse(
                     file,
                     l,
-                    format!("`{}` after the first frame", quote(first)),
+                    format!(
+                        "frame {number} follows frame {}: expected {}",
+                        prev.number,
+                        prev.number + 1
+                    ),
                 ));
             }
-            match keyword.to_ascii_uppercase().as_str() {
-                "FULLY-SPECIFIED" => {}
-                "DEGREES" => degrees = true,
-                "RADIANS" => degrees = false,
-                _ => {
-                    return Err(Error::parse(
-                        file,
-                        l,
-                        format!("unknown AMC keyword `{}`", quote(first)),
-                    ))
-                }
-            }
-            continue;
         }
-        if words.len() == 1 && first.bytes().all(|b| b.is_ascii_digit()) {
-            if let Some(prev) = frames.last() {
-                check_complete(prev, &seen, root_seen, asf, file)?;
-            }
-            let number = text::count(file, l, first, "frame number")?;
-            if let Some(prev) = frames.last() {
-                if number != prev.number + 1 {
-                    return Err(Error::parse(
-                        file,
-                        l,
-                        format!(
-                            "frame {number} follows frame {}: expected {}",
-                            prev.number,
-                            prev.number + 1
-                        ),
-                    ));
-                }
-            }
-            frames.push(AmcFrame {
-                number,
-                line: l,
-                root: Vec::new(),
-                bones: vec![Vec::new(); asf.bones.len()],
-            });
-            seen = vec![false; asf.bones.len()];
-            root_seen = false;
-            continue;
-        }
-        let Some(frame) = frames.last_mut() else {
+        self.frames.push(AmcFrame {
+            number,
+            line: l,
+            root: Vec::new(),
+            bones: vec![Vec::new(); asf.bones.len()],
+        });
+        self.seen = vec![false; asf.bones.len()];
+        self.root_seen = false;
+        Ok(())
+    }
+
+    /// A `root` or bone line of the current frame: its values in the ASF's channel order.
+    fn values(&mut self, l: usize, first: &str, values: &[&str]) -> Result<()> {
+        let (asf, file, degrees) = (self.asf, self.file, self.degrees);
+        let Some(frame) = self.frames.last_mut() else {
             return Err(Error::parse(
                 file,
                 l,
@@ -102,7 +144,7 @@ pub fn parse_amc(text: &str, file: &str, asf: &Asf) -> Result<Amc> {
         };
         let shown = quote(first);
         let (channels, slot) = if first == "root" {
-            if std::mem::replace(&mut root_seen, true) {
+            if std::mem::replace(&mut self.root_seen, true) {
                 return Err(Error::parse(
                     file,
                     l,
@@ -111,10 +153,10 @@ pub fn parse_amc(text: &str, file: &str, asf: &Asf) -> Result<Amc> {
             }
             (&asf.root.order, &mut frame.root)
         } else {
-            let b = *bone_index.get(first).ok_or_else(|| {
+            let b = *self.bone_index.get(first).ok_or_else(|| {
                 Error::parse(file, l, format!("bone `{shown}` is not in the skeleton {}", asf.file))
             })?;
-            if std::mem::replace(&mut seen[b], true) {
+            if std::mem::replace(&mut self.seen[b], true) {
                 return Err(Error::parse(
                     file,
                     l,
@@ -123,7 +165,6 @@ pub fn parse_amc(text: &str, file: &str, asf: &Asf) -> Result<Amc> {
             }
             (&asf.bones[b].dof, &mut frame.bones[b])
         };
-        let values = &words[1..];
         if values.len() != channels.len() {
             return Err(Error::parse(
                 file,
@@ -145,14 +186,21 @@ pub fn parse_amc(text: &str, file: &str, asf: &Asf) -> Result<Amc> {
                 (false, _) => v * asf.length_scale,
             });
         }
+        Ok(())
     }
-    match frames.last() {
-        None => {
-            Err(Error::parse(file, last_line.max(1), "no frames: expected a frame number line"))
-        }
-        Some(prev) => {
-            check_complete(prev, &seen, root_seen, asf, file)?;
-            Ok(Amc { file: file.to_string(), frames })
+
+    /// The end of the file: the last frame must be complete, and there must be one.
+    fn finish(self, last_line: usize) -> Result<Amc> {
+        match self.frames.last() {
+            None => Err(Error::parse(
+                self.file,
+                last_line.max(1),
+                "no frames: expected a frame number line",
+            )),
+            Some(prev) => {
+                check_complete(prev, &self.seen, self.root_seen, self.asf, self.file)?;
+                Ok(Amc { file: self.file.to_string(), frames: self.frames })
+            }
         }
     }
 }

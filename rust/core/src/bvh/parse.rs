@@ -1,10 +1,10 @@
 //! The BVH text reader: HIERARCHY (word by word, iteratively, so deep nesting cannot overflow
 //! the stack) then MOTION (line by line: one frame a line, one value per channel).
 
-use super::text::{self, NumberedLines, Words};
 use super::{Bvh, BvhJoint, Channel};
 use crate::bounds::{self, Bound};
 use crate::error::{quote, Error, Result};
+use crate::words::{self, NumberedLines, Words};
 use glam::DVec3;
 use std::collections::HashMap;
 
@@ -12,8 +12,12 @@ use std::collections::HashMap;
 type Names<'a> = HashMap<&'a str, usize>;
 
 /// Parses a single-root BVH file. `file` names it in messages (`file:line: what was expected`).
+///
+/// # Errors
+/// `Error::Parse` naming the file and line of the first thing that is not BVH: a missing
+/// keyword, a brace, a number, a channel, a second root, a frame count or a short frame line.
 pub fn parse(text: &str, file: &str) -> Result<Bvh> {
-    let mut words = Words::new(text::strip_bom(text));
+    let mut words = Words::new(words::strip_bom(text));
     let mut joints: Vec<BvhJoint> = Vec::new();
     let mut names = Names::new();
     match words.next() {
@@ -133,7 +137,7 @@ fn read_joint_header<'a>(
     let (cl, _) = keyword(words, file, "CHANNELS")?;
     let (nl, nw) =
         words.next().ok_or_else(|| Error::parse(file, cl, "file ends after `CHANNELS`"))?;
-    let n = text::count(file, nl, nw, "channel count")?;
+    let n = words::count(file, nl, nw, "channel count")?;
     if n > 6 {
         return Err(Error::parse(file, nl, format!("channel count must be 0..=6, got {n}")));
     }
@@ -238,7 +242,7 @@ fn read_frames_header(lines: &mut NumberedLines, file: &str) -> Result<(usize, u
         .ok_or_else(|| Error::parse(file, lines.last, "file ends before `Frames:`"))?;
     let words: Vec<&str> = line.split_whitespace().collect();
     match words.as_slice() {
-        [k, n] if k.eq_ignore_ascii_case("Frames:") => Ok((l, text::count(file, l, n, "Frames")?)),
+        [k, n] if k.eq_ignore_ascii_case("Frames:") => Ok((l, words::count(file, l, n, "Frames")?)),
         _ => Err(Error::parse(
             file,
             l,

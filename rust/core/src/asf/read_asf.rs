@@ -1,24 +1,26 @@
-//! The ASF skeleton reader: `:units`, `:root`, `:bonedata` and `:hierarchy` of an Acclaim file.
+//! The ASF parser: an Acclaim skeleton file split into `:keyword` sections, then `:units`,
+//! `:root` and `:hierarchy` read here and `:bonedata` in `bonedata`.
 
+use super::bonedata::bonedata;
 use super::{Asf, AsfBone, AsfRoot};
 use crate::bounds::{self, Bound};
-use crate::bvh::text;
 use crate::bvh::Channel;
 use crate::error::{quote, Error, Result};
+use crate::words;
 use glam::DVec3;
 use std::collections::HashMap;
 
 /// Where a section's lines start and which section it is.
-struct Section<'a> {
+pub(super) struct Section<'a> {
     name: &'a str,
-    line: usize,
-    body: Vec<(usize, Vec<&'a str>)>,
+    pub(super) line: usize,
+    pub(super) body: Vec<(usize, Vec<&'a str>)>,
 }
 
 /// Splits the file into `:keyword` sections of tokenised, non-blank, non-comment lines.
 fn sections<'a>(text: &'a str, file: &str) -> Result<Vec<Section<'a>>> {
     let mut out: Vec<Section> = Vec::new();
-    for (i, raw) in text::strip_bom(text).lines().enumerate() {
+    for (i, raw) in words::strip_bom(text).lines().enumerate() {
         let line = raw.split('#').next().unwrap_or("");
         let words: Vec<&str> = line.split_whitespace().collect();
         let Some(first) = words.first() else { continue };
@@ -40,6 +42,11 @@ fn sections<'a>(text: &'a str, file: &str) -> Result<Vec<Section<'a>>> {
 /// Parses an ASF file. Angles are converted to radians; lengths are kept in CMU's ASF units
 /// (inches * 0.45), i.e. scaled by 0.45 / `:units length` so that a file with another length
 /// scale reads in the same units as the CMU BVH conversion.
+///
+/// # Errors
+/// `Error::Parse` naming the file and line: an empty file, a line outside a section, a
+/// missing or repeated `:root`, `:bonedata` or `:hierarchy`, a malformed field in one, a value
+/// outside its plausible bound (`bounds`), or a hierarchy deeper than `bounds::MAX_DEPTH`.
 pub fn parse_asf(text: &str, file: &str) -> Result<Asf> {
     let sections = sections(text, file)?;
     // Where a missing section is reported: the end of the file.
@@ -84,14 +91,20 @@ pub fn parse_asf(text: &str, file: &str) -> Result<Asf> {
 
 /// What `:units` says: the length multiplier into CMU units and the angle unit.
 #[derive(Clone, Copy)]
-struct Units {
-    scale: f64,
-    degrees: bool,
+pub(super) struct Units {
+    pub(super) scale: f64,
+    pub(super) degrees: bool,
 }
 
 impl Units {
     /// Reads three angles in the file's unit (within its plausible bound) as radians.
-    fn angles(self, words: &[&str], file: &str, line: usize, what: &str) -> Result<DVec3> {
+    pub(super) fn angles(
+        self,
+        words: &[&str],
+        file: &str,
+        line: usize,
+        what: &str,
+    ) -> Result<DVec3> {
         let v = vec3(words, file, line, what, bounds::angle(self.degrees))?;
         Ok(if self.degrees { v.map(f64::to_radians) } else { v })
     }
@@ -133,7 +146,12 @@ fn units(s: &Section, file: &str) -> Result<Units> {
 }
 
 /// Reads channel names such as `TX` or `rz` (Acclaim spelling) into BVH channels.
-fn acclaim_channels(words: &[&str], file: &str, line: usize, what: &str) -> Result<Vec<Channel>> {
+pub(super) fn acclaim_channels(
+    words: &[&str],
+    file: &str,
+    line: usize,
+    what: &str,
+) -> Result<Vec<Channel>> {
     let mut out = Vec::with_capacity(words.len());
     for w in words {
         let c = match w.to_ascii_lowercase().as_str() {
@@ -160,7 +178,7 @@ fn acclaim_channels(words: &[&str], file: &str, line: usize, what: &str) -> Resu
 }
 
 /// An axis order such as `XYZ` as rotation channels.
-fn axis_order(word: &str, file: &str, line: usize) -> Result<Vec<Channel>> {
+pub(super) fn axis_order(word: &str, file: &str, line: usize) -> Result<Vec<Channel>> {
     let letters: Vec<String> = word.chars().map(|c| format!("r{c}")).collect();
     let refs: Vec<&str> = letters.iter().map(|s| s.as_str()).collect();
     let order = acclaim_channels(&refs, file, line, "axis order")?;
@@ -175,7 +193,13 @@ fn axis_order(word: &str, file: &str, line: usize) -> Result<Vec<Channel>> {
 }
 
 /// Three numbers, each within `bound`.
-fn vec3(words: &[&str], file: &str, line: usize, what: &str, bound: Bound) -> Result<DVec3> {
+pub(super) fn vec3(
+    words: &[&str],
+    file: &str,
+    line: usize,
+    what: &str,
+    bound: Bound,
+) -> Result<DVec3> {
     if words.len() != 3 {
         return Err(Error::parse(
             file,
@@ -214,164 +238,6 @@ fn root(s: &Section, file: &str, units: Units) -> Result<AsfRoot> {
     let order = order.ok_or_else(|| Error::parse(file, s.line, ":root has no `order` line"))?;
     let axis = axis.ok_or_else(|| Error::parse(file, s.line, ":root has no `axis` line"))?;
     Ok(AsfRoot { order, axis, position, orientation, line: s.line })
-}
-
-fn bonedata(s: &Section, file: &str, units: Units) -> Result<Vec<AsfBone>> {
-    let mut bones: Vec<AsfBone> = Vec::new();
-    let mut names: HashMap<String, usize> = HashMap::new();
-    let mut open: Option<(usize, BoneFields)> = None;
-    for (l, w) in s.body.iter().skip(1) {
-        let key = w[0].to_ascii_lowercase();
-        match (&mut open, key.as_str()) {
-            (None, "begin") if bones.len() == bounds::MAX_JOINTS => {
-                return Err(Error::parse(
-                    file,
-                    *l,
-                    format!(
-                        "more than {} bones (a full-body rig has a few hundred)",
-                        bounds::MAX_JOINTS
-                    ),
-                ))
-            }
-            (None, "begin") => open = Some((*l, BoneFields::default())),
-            (None, _) => {
-                return Err(Error::parse(
-                    file,
-                    *l,
-                    format!("expected `begin` in :bonedata, got `{}`", quote(w[0])),
-                ))
-            }
-            (Some(_), "begin") => {
-                return Err(Error::parse(file, *l, "`begin` inside a bone: missing `end`"))
-            }
-            (Some((start, f)), "end") => {
-                let bone = f.finish(file, *start, units.scale)?;
-                if let Some(&other) = names.get(&bone.name) {
-                    return Err(Error::parse(
-                        file,
-                        *start,
-                        format!(
-                            "bone `{}` already defined on line {}",
-                            quote(&bone.name),
-                            bones[other].line
-                        ),
-                    ));
-                }
-                names.insert(bone.name.clone(), bones.len());
-                bones.push(bone);
-                open = None;
-            }
-            (Some((_, f)), _) => f.field(w, *l, file, units)?,
-        }
-    }
-    if let Some((start, _)) = open {
-        return Err(Error::parse(file, start, "bone without `end`"));
-    }
-    Ok(bones)
-}
-
-#[derive(Default)]
-struct BoneFields {
-    name: Option<String>,
-    direction: Option<DVec3>,
-    length: Option<f64>,
-    axis: Option<(DVec3, Vec<Channel>)>,
-    dof: Vec<Channel>,
-    limits: usize,
-}
-
-impl BoneFields {
-    fn field(&mut self, w: &[&str], l: usize, file: &str, units: Units) -> Result<()> {
-        let rest = &w[1..];
-        match w[0].to_ascii_lowercase().as_str() {
-            "id" | "bodymass" | "cofmass" => {}
-            "name" if rest.len() == 1 => self.name = Some(rest[0].to_string()),
-            "direction" => {
-                let d = vec3(rest, file, l, "bone direction", bounds::POSITION)?;
-                let shown = crate::error::number(d.length());
-                bounds::DIRECTION_LENGTH.check(
-                    file,
-                    l,
-                    d.length(),
-                    &shown,
-                    "bone direction length",
-                )?;
-                self.direction = Some(d);
-            }
-            "length" if rest.len() == 1 => {
-                self.length = Some(bounds::BONE_LENGTH.read(file, l, rest[0], "bone length")?)
-            }
-            "axis" if rest.len() == 4 => {
-                let angles = units.angles(&rest[..3], file, l, "bone axis")?;
-                self.axis = Some((angles, axis_order(rest[3], file, l)?));
-            }
-            "dof" => {
-                self.dof = acclaim_channels(rest, file, l, "dof")?;
-                if let Some(t) = self.dof.iter().find(|c| !c.is_rotation()) {
-                    return Err(Error::parse(
-                        file,
-                        l,
-                        format!("dof `{}`: translating bones are not supported", t.name()),
-                    ));
-                }
-            }
-            // `limits (lo hi)` then one `(lo hi)` per further dof; only their count is checked.
-            "limits" => self.limits += limit_pair(rest, file, l)?,
-            _ if w[0].starts_with('(') => self.limits += limit_pair(w, file, l)?,
-            _ => {
-                return Err(Error::parse(
-                    file,
-                    l,
-                    format!("unexpected `{}` in a bone", quote(&w.join(" "))),
-                ))
-            }
-        }
-        Ok(())
-    }
-
-    fn finish(&mut self, file: &str, start: usize, scale: f64) -> Result<AsfBone> {
-        let missing = |what: &str| Error::parse(file, start, format!("bone without `{what}`"));
-        let name = self.name.take().ok_or_else(|| missing("name"))?;
-        let direction = self.direction.ok_or_else(|| missing("direction"))?;
-        let length = self.length.ok_or_else(|| missing("length"))?;
-        let (axis_angles, axis_order) = self.axis.take().ok_or_else(|| missing("axis"))?;
-        if self.limits != 0 && self.limits != self.dof.len() {
-            return Err(Error::parse(
-                file,
-                start,
-                format!(
-                    "bone `{}` has {} limits for {} dof",
-                    quote(&name),
-                    self.limits,
-                    self.dof.len()
-                ),
-            ));
-        }
-        Ok(AsfBone {
-            name,
-            vector: direction * length * scale,
-            axis: super::compose(&axis_order, axis_angles.to_array()),
-            dof: std::mem::take(&mut self.dof),
-            parent: None,
-            children: Vec::new(),
-            line: start,
-        })
-    }
-}
-
-/// `(lo hi)` as one or more words; infinite bounds are allowed here (`inf`).
-fn limit_pair(words: &[&str], file: &str, line: usize) -> Result<usize> {
-    let joined = words.join(" ");
-    let inner = joined.trim().strip_prefix('(').and_then(|s| s.strip_suffix(')'));
-    let parts: Vec<&str> = inner.map(|s| s.split_whitespace().collect()).unwrap_or_default();
-    if parts.len() != 2 || parts.iter().any(|p| p.parse::<f64>().map_or(true, |v| v.is_nan())) {
-        return Err(Error::parse(
-            file,
-            line,
-            format!("expected a limit `(min max)`, got `{}`", quote(&joined)),
-        ));
-    }
-    Ok(1)
 }
 
 /// Links bones to their parents; returns the bones hanging off root, in file order.

@@ -1,7 +1,8 @@
 //! Writing results: to standard output and to files, where every failure (a full disk, a
-//! closed pipe) becomes a message for `main` instead of a panic.
+//! closed pipe) becomes a message for `main` instead of a panic; and library messages that
+//! quote their input, kept short. What every command that prints or writes shares.
 
-use super::CmdResult;
+use crate::commands::CmdResult;
 use std::error::Error;
 use std::fmt;
 use std::io::{ErrorKind, Write};
@@ -46,4 +47,10 @@ pub fn write_file(path: &Path, bytes: &[u8]) -> CmdResult {
     }
     std::fs::write(path, bytes).map_err(|e| format!("{}: {e}", path.display()))?;
     Ok(())
+}
+
+/// serde's message about bad input, which may quote it (a megabyte string), kept short and
+/// escaped.
+pub fn clip(e: &serde_json::Error) -> String {
+    eigengait_core::error::clip(&e.to_string(), eigengait_core::error::MESSAGE_CHARS)
 }
