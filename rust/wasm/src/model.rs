@@ -2,6 +2,7 @@
 
 use crate::args;
 use crate::error::{js, JsResult};
+use eigengait_core::features::{fourier, PER_FRAME};
 use eigengait_core::model::Model;
 use eigengait_core::{basis, bvh, metrics, reconstruct};
 use wasm_bindgen::prelude::*;
@@ -82,6 +83,31 @@ impl GaitModel {
     pub fn scalar_basis(&self, dims: f64) -> JsResult<Vec<f32>> {
         let dims = args::basis_dims(&self.model, dims).map_err(js)?;
         basis::scalar_basis(&self.model, dims).map_err(js)
+    }
+
+    /// One channel of an individual's cycle with its first harmonics (`features::fourier::
+    /// spectrum` as JSON, plus `kind` and `kept`: the model's features and the harmonics it
+    /// holds, null for a wavelet model).
+    #[wasm_bindgen(js_name = spectrumJson)]
+    pub fn spectrum_json(
+        &self,
+        scores: &[f64],
+        sample: f64,
+        mode: &str,
+        channel: f64,
+        first: f64,
+    ) -> JsResult<String> {
+        // Ranges as `fourier::spectrum` checks them; whole numbers first, so nothing wraps.
+        let channel = args::whole("channel", channel, 0..=PER_FRAME - 1).map_err(js)?;
+        let first = args::whole("first", first, 0..=fourier::MAX_HARMONICS).map_err(js)?;
+        let x = self.features(scores, sample, mode)?;
+        let s = fourier::spectrum(&x, channel, first).map_err(js)?;
+        let kind = self.model.features();
+        let out = serde_json::json!({
+            "values": s.values, "amplitudes": s.amplitudes, "harmonics": s.harmonics,
+            "kind": kind.describe(), "kept": kind.harmonics_kept(),
+        });
+        Ok(out.to_string())
     }
 
     /// Paper eqs. 6-9 on count x dims scores: [y0, s0, y1, s1, ...], s = -1 when Y = 0.
