@@ -5,10 +5,15 @@
 //! Individuals are listed origin by origin, component by component, + before -, and each
 //! carries its Y, even Y = 0: the sampler shows where evaluation and motion break down (near
 //! 3 sigma in the paper), it does not select.
+//!
+//! From the samples, an individual's `sample` is its origin j, not the rule that wins its
+//! evaluation: it is rebuilt on j's own higher components, so that only the pushed direction
+//! changes (with the winner, a Y = 0 individual fell back to the mean's higher components and
+//! mixed "pushed" with "lost detail"). From the mean it is `None`: the mean is the origin.
 
 use super::params::{Params, SigmaFrom};
 use crate::accepted::Accepted;
-use crate::fuzzy::Rules;
+use crate::fuzzy::{Evaluation, Rules};
 use crate::{Error, Result};
 
 /// The sigma-multiplier individuals, all listed up front (they are few: origins x components x 2).
@@ -28,12 +33,14 @@ pub(crate) fn sigma_set(rules: &Rules, sigma: &[f64], p: &Params) -> Result<Acce
             format!("each must be in 0..{dims} (got {c})"),
         ));
     }
-    let origins: Vec<Vec<f64>> = match p.sigma_from {
-        SigmaFrom::Mean => vec![vec![0.0; dims]],
-        SigmaFrom::Samples => (0..rules.sample_count()).map(|j| rules.centre(j).to_vec()).collect(),
+    let origins: Vec<(Option<usize>, Vec<f64>)> = match p.sigma_from {
+        SigmaFrom::Mean => vec![(None, vec![0.0; dims])],
+        SigmaFrom::Samples => {
+            (0..rules.sample_count()).map(|j| (Some(j), rules.centre(j).to_vec())).collect()
+        }
     };
     let mut set = Accepted::new(dims);
-    'all: for o in &origins {
+    'all: for (origin, o) in &origins {
         for &c in &components {
             for s in [1.0, -1.0] {
                 if set.len() >= p.target {
@@ -42,7 +49,7 @@ pub(crate) fn sigma_set(rules: &Rules, sigma: &[f64], p: &Params) -> Result<Acce
                 let mut x = o.clone();
                 x[c] += s * p.sigma_k * sigma[c];
                 let e = rules.evaluate(&x)?;
-                set.push_listed(&x, e);
+                set.push_listed(&x, Evaluation { y: e.y, sample: *origin });
             }
         }
     }
