@@ -30,7 +30,7 @@ pub struct RuleArgs {
     pub reach: f64,
     /// Give up with an error after this many evaluations short of the target
     /// (default: max(10,000,000, 200 x target)).
-    #[arg(long)]
+    #[arg(long, value_parser = at_least_one)]
     pub max_evaluations: Option<usize>,
 }
 
@@ -68,5 +68,14 @@ impl RuleArgs {
             max_evaluations: self.max_evaluations,
             ..Params::default()
         }
+    }
+}
+
+/// A whole number >= 1, for the options where 0 would mean "do nothing" (clap names the option).
+pub fn at_least_one(word: &str) -> Result<usize, String> {
+    match word.parse::<usize>() {
+        Ok(0) => Err("must be a whole number >= 1 (got 0)".into()),
+        Ok(n) => Ok(n),
+        Err(e) => Err(format!("must be a whole number >= 1 ({e})")),
     }
 }

@@ -10,6 +10,7 @@
 
 #![warn(clippy::missing_errors_doc)]
 
+pub mod bounds;
 pub mod error;
 pub mod motion;
 pub(crate) mod words;

@@ -70,10 +70,16 @@ fn cases() -> Vec<Case> {
             "expected `Frame Time: <seconds>`",
         ),
         case(
-            "frame time must be positive",
+            "frame time must be plausible",
             replace_line(frame_time, "Frame Time: 0"),
             frame_time,
-            "Frame Time must be > 0",
+            "Frame Time: `0` is outside the plausible range [0.0001, 1] seconds",
+        ),
+        case(
+            "frame time of 30 s",
+            replace_line(frame_time, "Frame Time: 30"),
+            frame_time,
+            "plausible range",
         ),
         case(
             "unknown channel name",

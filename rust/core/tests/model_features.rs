@@ -144,6 +144,10 @@ fn a_header_with_bad_feature_parameters_is_refused_by_name() {
         let mut damaged = bytes.clone();
         let at = 8 + text.find(from).unwrap();
         damaged[at..at + to.len()].copy_from_slice(to.as_bytes());
+        // Resealed, so that the checks behind the checksum are the ones that answer.
+        let n = damaged.len() - 4;
+        let sum = eigengait_core::model::checksum(&damaged[..n]);
+        damaged[n..].copy_from_slice(&sum.to_le_bytes());
         match Model::from_bytes(&damaged) {
             Err(Error::Model(m)) => assert!(m.contains(want), "{to}: {m}"),
             other => panic!("{to}: expected a model error, got {other:?}"),

@@ -6,6 +6,7 @@
 
 use super::CmdResult;
 use crate::model_file::load_model;
+use crate::output::clip;
 use eigengait_core::fuzzy::Rules;
 use std::io::{BufRead, Write};
 use std::path::Path;
@@ -21,11 +22,11 @@ pub fn run(model: &Path, alpha: f64, dims: usize) -> CmdResult {
             continue;
         }
         let x: Vec<f64> = serde_json::from_str(&line).map_err(|e| {
-            format!("stdin line {}: expected a JSON array of {dims} numbers: {e}", n + 1)
+            format!("stdin line {}: expected a JSON array of {dims} numbers: {}", n + 1, clip(&e))
         })?;
         let e = rules.evaluate(&x).map_err(|e| format!("stdin line {}: {e}", n + 1))?;
-        writeln!(out, "{}", serde_json::json!({ "y": e.y, "sample": e.sample }))?;
+        writeln!(out, "{}", serde_json::json!({ "y": e.y, "sample": e.sample }))
+            .map_err(crate::output::stdout_error)?;
     }
-    out.flush()?;
-    Ok(())
+    out.flush().map_err(crate::output::stdout_error)
 }

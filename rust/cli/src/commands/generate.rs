@@ -10,7 +10,6 @@ use eigengait_core::fuzzy::Kernel;
 use eigengait_core::ga::{DEFAULT_POPULATION, DEFAULT_RHO};
 use eigengait_core::sampler::{Generator, Method, Params, SigmaFrom};
 use eigengait_core::streams::available_threads;
-use std::io::Write;
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -113,9 +112,7 @@ pub fn run(args: GenerateArgs) -> CmdResult {
     report["kernel"] = g.rules().kernel().name().into();
     if let Some(out) = &args.out {
         let text = serde_json::to_string(&set_file(&g))?;
-        std::fs::write(out, text).map_err(|e| format!("{}: {e}", out.display()))?;
+        crate::output::write_file(out, text.as_bytes())?;
     }
-    // A closed pipe is then an error message, not a panic.
-    writeln!(std::io::stdout(), "{}", serde_json::to_string(&report)?)?;
-    Ok(())
+    crate::output::print(&format!("{}\n", serde_json::to_string(&report)?))
 }

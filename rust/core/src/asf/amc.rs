@@ -2,8 +2,10 @@
 //! one line per bone holding as many values as the ASF gives that bone degrees of freedom.
 
 use super::Asf;
-use crate::error::{Error, Result};
+use crate::bounds;
+use crate::error::{quote, Error, Result};
 use crate::words;
+use std::collections::HashMap;
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct AmcFrame {
@@ -30,18 +32,20 @@ pub struct Amc {
 /// # Errors
 /// `Error::Parse` naming the file and line of the first problem: an unknown or late keyword,
 /// a frame number out of sequence, an unknown or repeated bone, a wrong count of values, a
-/// value that is not a finite number, a frame missing root or a bone, or no frames at all.
+/// value that is not a finite number or is outside its plausible bound (`bounds`), a frame
+/// missing root or a bone, or no frames at all.
 pub fn parse_amc(text: &str, file: &str, asf: &Asf) -> Result<Amc> {
     let mut reader = Reader {
         asf,
         file,
+        bone_index: asf.bones.iter().enumerate().map(|(i, b)| (b.name.as_str(), i)).collect(),
         degrees: asf.degrees,
         frames: Vec::new(),
         seen: Vec::new(),
         root_seen: false,
     };
     let mut last_line = 0;
-    for (i, raw) in text.lines().enumerate() {
+    for (i, raw) in words::strip_bom(text).lines().enumerate() {
         let l = i + 1;
         last_line = l;
         let words: Vec<&str> = raw.split('#').next().unwrap_or("").split_whitespace().collect();
@@ -63,6 +67,8 @@ pub fn parse_amc(text: &str, file: &str, asf: &Asf) -> Result<Amc> {
 struct Reader<'a> {
     asf: &'a Asf,
     file: &'a str,
+    /// Bone names to their index: one hash lookup a line, not a scan of the skeleton.
+    bone_index: HashMap<&'a str, usize>,
     degrees: bool,
     frames: Vec<AmcFrame>,
     /// Per ASF bone, whether the current frame has given its line.
@@ -74,13 +80,23 @@ impl Reader<'_> {
     /// A `:KEYWORD` line, allowed only before the first frame.
     fn keyword(&mut self, l: usize, first: &str, keyword: &str) -> Result<()> {
         if !self.frames.is_empty() {
-            return Err(Error::parse(self.file, l, format!("`{first}` after the first frame")));
+            return Err(Error::parse(
+                self.file,
+                l,
+                format!("`{}` after the first frame", quote(first)),
+            ));
         }
         match keyword.to_ascii_uppercase().as_str() {
             "FULLY-SPECIFIED" => {}
             "DEGREES" => self.degrees = true,
             "RADIANS" => self.degrees = false,
-            _ => return Err(Error::parse(self.file, l, format!("unknown AMC keyword `{first}`"))),
+            _ => {
+                return Err(Error::parse(
+                    self.file,
+                    l,
+                    format!("unknown AMC keyword `{}`", quote(first)),
+                ))
+            }
         }
         Ok(())
     }
@@ -120,8 +136,13 @@ impl Reader<'_> {
     fn values(&mut self, l: usize, first: &str, values: &[&str]) -> Result<()> {
         let (asf, file, degrees) = (self.asf, self.file, self.degrees);
         let Some(frame) = self.frames.last_mut() else {
-            return Err(Error::parse(file, l, format!("expected a frame number, got `{first}`")));
+            return Err(Error::parse(
+                file,
+                l,
+                format!("expected a frame number, got `{}`", quote(first)),
+            ));
         };
+        let shown = quote(first);
         let (channels, slot) = if first == "root" {
             if std::mem::replace(&mut self.root_seen, true) {
                 return Err(Error::parse(
@@ -132,14 +153,14 @@ impl Reader<'_> {
             }
             (&asf.root.order, &mut frame.root)
         } else {
-            let b = asf.bones.iter().position(|b| b.name == first).ok_or_else(|| {
-                Error::parse(file, l, format!("bone `{first}` is not in the skeleton {}", asf.file))
+            let b = *self.bone_index.get(first).ok_or_else(|| {
+                Error::parse(file, l, format!("bone `{shown}` is not in the skeleton {}", asf.file))
             })?;
             if std::mem::replace(&mut self.seen[b], true) {
                 return Err(Error::parse(
                     file,
                     l,
-                    format!("bone `{first}` given twice in frame {}", frame.number),
+                    format!("bone `{shown}` given twice in frame {}", frame.number),
                 ));
             }
             (&asf.bones[b].dof, &mut frame.bones[b])
@@ -149,7 +170,7 @@ impl Reader<'_> {
                 file,
                 l,
                 format!(
-                    "`{first}` has {} values, expected {} (its dof in {})",
+                    "`{shown}` has {} values, expected {} (its dof in {})",
                     values.len(),
                     channels.len(),
                     asf.file
@@ -157,7 +178,8 @@ impl Reader<'_> {
             ));
         }
         for (c, w) in channels.iter().zip(values) {
-            let v = words::number(file, l, w, &format!("`{first}` {}", c.name()))?;
+            let bound = if c.is_rotation() { bounds::angle(degrees) } else { bounds::POSITION };
+            let v = bound.read(file, l, w, &format!("`{shown}` {}", c.name()))?;
             slot.push(match (c.is_rotation(), degrees) {
                 (true, true) => v.to_radians(),
                 (true, false) => v,
@@ -202,7 +224,7 @@ fn check_complete(
         Some((b, _)) => Err(Error::parse(
             file,
             frame.line,
-            format!("frame {} has no line for bone `{}`", frame.number, b.name),
+            format!("frame {} has no line for bone `{}`", frame.number, quote(&b.name)),
         )),
         None => Ok(()),
     }

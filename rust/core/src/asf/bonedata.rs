@@ -1,49 +1,62 @@
 //! The ASF `:bonedata` section: one `begin` ... `end` block per bone (name, direction, length,
 //! axis, dof, limits), each bone checked complete and its name unique.
 
-use super::read_asf::{acclaim_channels, axis_order, vec3, Section};
+use super::read_asf::{acclaim_channels, axis_order, vec3, Section, Units};
 use super::AsfBone;
+use crate::bounds;
 use crate::bvh::Channel;
-use crate::error::{Error, Result};
-use crate::words;
+use crate::error::{quote, Error, Result};
 use glam::DVec3;
+use std::collections::HashMap;
 
-/// The bones of `:bonedata`, lengths scaled by `scale` and angles through `angle` (to radians).
-pub(super) fn bonedata(
-    s: &Section,
-    file: &str,
-    scale: f64,
-    angle: &dyn Fn(f64) -> f64,
-) -> Result<Vec<AsfBone>> {
+/// The bones of `:bonedata` (at most `bounds::MAX_JOINTS`), lengths scaled into CMU units and
+/// angles in radians, every value within its plausible bound.
+pub(super) fn bonedata(s: &Section, file: &str, units: Units) -> Result<Vec<AsfBone>> {
     let mut bones: Vec<AsfBone> = Vec::new();
+    let mut names: HashMap<String, usize> = HashMap::new();
     let mut open: Option<(usize, BoneFields)> = None;
     for (l, w) in s.body.iter().skip(1) {
         let key = w[0].to_ascii_lowercase();
         match (&mut open, key.as_str()) {
+            (None, "begin") if bones.len() == bounds::MAX_JOINTS => {
+                return Err(Error::parse(
+                    file,
+                    *l,
+                    format!(
+                        "more than {} bones (a full-body rig has a few hundred)",
+                        bounds::MAX_JOINTS
+                    ),
+                ))
+            }
             (None, "begin") => open = Some((*l, BoneFields::default())),
             (None, _) => {
                 return Err(Error::parse(
                     file,
                     *l,
-                    format!("expected `begin` in :bonedata, got `{}`", w[0]),
+                    format!("expected `begin` in :bonedata, got `{}`", quote(w[0])),
                 ))
             }
             (Some(_), "begin") => {
                 return Err(Error::parse(file, *l, "`begin` inside a bone: missing `end`"))
             }
             (Some((start, f)), "end") => {
-                let bone = f.finish(file, *start, scale)?;
-                if let Some(other) = bones.iter().find(|b| b.name == bone.name) {
+                let bone = f.finish(file, *start, units.scale)?;
+                if let Some(&other) = names.get(&bone.name) {
                     return Err(Error::parse(
                         file,
                         *start,
-                        format!("bone `{}` already defined on line {}", bone.name, other.line),
+                        format!(
+                            "bone `{}` already defined on line {}",
+                            quote(&bone.name),
+                            bones[other].line
+                        ),
                     ));
                 }
+                names.insert(bone.name.clone(), bones.len());
                 bones.push(bone);
                 open = None;
             }
-            (Some((_, f)), _) => f.field(w, *l, file, angle)?,
+            (Some((_, f)), _) => f.field(w, *l, file, units)?,
         }
     }
     if let Some((start, _)) = open {
@@ -63,23 +76,28 @@ struct BoneFields {
 }
 
 impl BoneFields {
-    fn field(
-        &mut self,
-        w: &[&str],
-        l: usize,
-        file: &str,
-        angle: &dyn Fn(f64) -> f64,
-    ) -> Result<()> {
+    fn field(&mut self, w: &[&str], l: usize, file: &str, units: Units) -> Result<()> {
         let rest = &w[1..];
         match w[0].to_ascii_lowercase().as_str() {
             "id" | "bodymass" | "cofmass" => {}
             "name" if rest.len() == 1 => self.name = Some(rest[0].to_string()),
-            "direction" => self.direction = Some(vec3(rest, file, l, "bone direction")?),
+            "direction" => {
+                let d = vec3(rest, file, l, "bone direction", bounds::POSITION)?;
+                let shown = crate::error::number(d.length());
+                bounds::DIRECTION_LENGTH.check(
+                    file,
+                    l,
+                    d.length(),
+                    &shown,
+                    "bone direction length",
+                )?;
+                self.direction = Some(d);
+            }
             "length" if rest.len() == 1 => {
-                self.length = Some(words::number(file, l, rest[0], "bone length")?)
+                self.length = Some(bounds::BONE_LENGTH.read(file, l, rest[0], "bone length")?)
             }
             "axis" if rest.len() == 4 => {
-                let angles = vec3(&rest[..3], file, l, "bone axis")?.map(angle);
+                let angles = units.angles(&rest[..3], file, l, "bone axis")?;
                 self.axis = Some((angles, axis_order(rest[3], file, l)?));
             }
             "dof" => {
@@ -99,7 +117,7 @@ impl BoneFields {
                 return Err(Error::parse(
                     file,
                     l,
-                    format!("unexpected `{}` in a bone", w.join(" ")),
+                    format!("unexpected `{}` in a bone", quote(&w.join(" "))),
                 ))
             }
         }
@@ -116,7 +134,12 @@ impl BoneFields {
             return Err(Error::parse(
                 file,
                 start,
-                format!("bone `{name}` has {} limits for {} dof", self.limits, self.dof.len()),
+                format!(
+                    "bone `{}` has {} limits for {} dof",
+                    quote(&name),
+                    self.limits,
+                    self.dof.len()
+                ),
             ));
         }
         Ok(AsfBone {
@@ -140,7 +163,7 @@ fn limit_pair(words: &[&str], file: &str, line: usize) -> Result<usize> {
         return Err(Error::parse(
             file,
             line,
-            format!("expected a limit `(min max)`, got `{joined}`"),
+            format!("expected a limit `(min max)`, got `{}`", quote(&joined)),
         ));
     }
     Ok(1)

@@ -3,10 +3,12 @@
 
 use super::bonedata::bonedata;
 use super::{Asf, AsfBone, AsfRoot};
+use crate::bounds::{self, Bound};
 use crate::bvh::Channel;
-use crate::error::{Error, Result};
+use crate::error::{quote, Error, Result};
 use crate::words;
 use glam::DVec3;
+use std::collections::HashMap;
 
 /// Where a section's lines start and which section it is.
 pub(super) struct Section<'a> {
@@ -18,7 +20,7 @@ pub(super) struct Section<'a> {
 /// Splits the file into `:keyword` sections of tokenised, non-blank, non-comment lines.
 fn sections<'a>(text: &'a str, file: &str) -> Result<Vec<Section<'a>>> {
     let mut out: Vec<Section> = Vec::new();
-    for (i, raw) in text.lines().enumerate() {
+    for (i, raw) in words::strip_bom(text).lines().enumerate() {
         let line = raw.split('#').next().unwrap_or("");
         let words: Vec<&str> = line.split_whitespace().collect();
         let Some(first) = words.first() else { continue };
@@ -30,7 +32,7 @@ fn sections<'a>(text: &'a str, file: &str) -> Result<Vec<Section<'a>>> {
             return Err(Error::parse(
                 file,
                 i + 1,
-                format!("expected a `:section` keyword, got `{first}`"),
+                format!("expected a `:section` keyword, got `{}`", quote(first)),
             ));
         }
     }
@@ -43,7 +45,8 @@ fn sections<'a>(text: &'a str, file: &str) -> Result<Vec<Section<'a>>> {
 ///
 /// # Errors
 /// `Error::Parse` naming the file and line: an empty file, a line outside a section, a
-/// missing or repeated `:root`, `:bonedata` or `:hierarchy`, or a malformed field in one.
+/// missing or repeated `:root`, `:bonedata` or `:hierarchy`, a malformed field in one, a value
+/// outside its plausible bound (`bounds`), or a hierarchy deeper than `bounds::MAX_DEPTH`.
 pub fn parse_asf(text: &str, file: &str) -> Result<Asf> {
     let sections = sections(text, file)?;
     // Where a missing section is reported: the end of the file.
@@ -69,59 +72,77 @@ pub fn parse_asf(text: &str, file: &str) -> Result<Asf> {
         }
         Ok(s)
     };
-    let (length_scale, degrees) =
-        match sections.iter().find(|s| s.name.eq_ignore_ascii_case("units")) {
-            Some(s) => units(s, file)?,
-            None => (1.0, true),
-        };
-    let angle = |v: f64| if degrees { v.to_radians() } else { v };
-    let root = root(find("root")?, file, length_scale, &angle)?;
-    let mut bones = bonedata(find("bonedata")?, file, length_scale, &angle)?;
+    let units = match sections.iter().find(|s| s.name.eq_ignore_ascii_case("units")) {
+        Some(s) => units(s, file)?,
+        None => Units { scale: 1.0, degrees: true },
+    };
+    let root = root(find("root")?, file, units)?;
+    let mut bones = bonedata(find("bonedata")?, file, units)?;
     let root_children = hierarchy(find("hierarchy")?, file, &mut bones)?;
-    Ok(Asf { file: file.to_string(), root, bones, root_children, degrees, length_scale })
+    Ok(Asf {
+        file: file.to_string(),
+        root,
+        bones,
+        root_children,
+        degrees: units.degrees,
+        length_scale: units.scale,
+    })
 }
 
-fn units(s: &Section, file: &str) -> Result<(f64, bool)> {
-    let (mut scale, mut degrees) = (1.0, true);
+/// What `:units` says: the length multiplier into CMU units and the angle unit.
+#[derive(Clone, Copy)]
+pub(super) struct Units {
+    pub(super) scale: f64,
+    pub(super) degrees: bool,
+}
+
+impl Units {
+    /// Reads three angles in the file's unit (within its plausible bound) as radians.
+    pub(super) fn angles(
+        self,
+        words: &[&str],
+        file: &str,
+        line: usize,
+        what: &str,
+    ) -> Result<DVec3> {
+        let v = vec3(words, file, line, what, bounds::angle(self.degrees))?;
+        Ok(if self.degrees { v.map(f64::to_radians) } else { v })
+    }
+}
+
+fn units(s: &Section, file: &str) -> Result<Units> {
+    let mut units = Units { scale: 1.0, degrees: true };
     for (l, w) in s.body.iter().skip(1) {
         match w.as_slice() {
             [k, v] if k.eq_ignore_ascii_case("length") => {
-                let length = words::number(file, *l, v, "units length")?;
-                if length <= 0.0 {
-                    return Err(Error::parse(
-                        file,
-                        *l,
-                        format!("units length must be > 0, got {v}"),
-                    ));
-                }
-                scale = 0.45 / length;
+                units.scale = 0.45 / bounds::UNITS.read(file, *l, v, "units length")?;
             }
             [k, v] if k.eq_ignore_ascii_case("angle") => {
-                degrees = match v.to_ascii_lowercase().as_str() {
+                units.degrees = match v.to_ascii_lowercase().as_str() {
                     "deg" | "degree" | "degrees" => true,
                     "rad" | "radian" | "radians" => false,
                     _ => {
                         return Err(Error::parse(
                             file,
                             *l,
-                            format!("units angle must be `deg` or `rad`, got `{v}`"),
+                            format!("units angle must be `deg` or `rad`, got `{}`", quote(v)),
                         ))
                     }
                 }
             }
             [k, v] if k.eq_ignore_ascii_case("mass") => {
-                words::number(file, *l, v, "units mass")?;
+                bounds::UNITS.read(file, *l, v, "units mass")?;
             }
             _ => {
                 return Err(Error::parse(
                     file,
                     *l,
-                    format!("expected `mass|length|angle <value>`, got `{}`", w.join(" ")),
+                    format!("expected `mass|length|angle <value>`, got `{}`", quote(&w.join(" "))),
                 ))
             }
         }
     }
-    Ok((scale, degrees))
+    Ok(units)
 }
 
 /// Reads channel names such as `TX` or `rz` (Acclaim spelling) into BVH channels.
@@ -144,7 +165,7 @@ pub(super) fn acclaim_channels(
                 return Err(Error::parse(
                     file,
                     line,
-                    format!("{what}: unknown channel `{w}` (expected tx ty tz rx ry rz)"),
+                    format!("{what}: unknown channel `{}` (expected tx ty tz rx ry rz)", quote(w)),
                 ))
             }
         };
@@ -165,13 +186,20 @@ pub(super) fn axis_order(word: &str, file: &str, line: usize) -> Result<Vec<Chan
         return Err(Error::parse(
             file,
             line,
-            format!("axis order must name X, Y and Z once each, got `{word}`"),
+            format!("axis order must name X, Y and Z once each, got `{}`", quote(word)),
         ));
     }
     Ok(order)
 }
 
-pub(super) fn vec3(words: &[&str], file: &str, line: usize, what: &str) -> Result<DVec3> {
+/// Three numbers, each within `bound`.
+pub(super) fn vec3(
+    words: &[&str],
+    file: &str,
+    line: usize,
+    what: &str,
+    bound: Bound,
+) -> Result<DVec3> {
     if words.len() != 3 {
         return Err(Error::parse(
             file,
@@ -181,12 +209,12 @@ pub(super) fn vec3(words: &[&str], file: &str, line: usize, what: &str) -> Resul
     }
     let mut v = [0.0; 3];
     for (k, w) in words.iter().enumerate() {
-        v[k] = words::number(file, line, w, what)?;
+        v[k] = bound.read(file, line, w, what)?;
     }
     Ok(DVec3::from_array(v))
 }
 
-fn root(s: &Section, file: &str, scale: f64, angle: &dyn Fn(f64) -> f64) -> Result<AsfRoot> {
+fn root(s: &Section, file: &str, units: Units) -> Result<AsfRoot> {
     let (mut order, mut axis, mut position, mut orientation) =
         (None, None, DVec3::ZERO, DVec3::ZERO);
     for (l, w) in s.body.iter().skip(1) {
@@ -194,13 +222,15 @@ fn root(s: &Section, file: &str, scale: f64, angle: &dyn Fn(f64) -> f64) -> Resu
         match key.as_str() {
             "order" => order = Some(acclaim_channels(rest, file, *l, "root order")?),
             "axis" if rest.len() == 1 => axis = Some(axis_order(rest[0], file, *l)?),
-            "position" => position = vec3(rest, file, *l, "root position")? * scale,
-            "orientation" => orientation = vec3(rest, file, *l, "root orientation")?.map(angle),
+            "position" => {
+                position = vec3(rest, file, *l, "root position", bounds::POSITION)? * units.scale
+            }
+            "orientation" => orientation = units.angles(rest, file, *l, "root orientation")?,
             _ => {
                 return Err(Error::parse(
                     file,
                     *l,
-                    format!("unexpected `{}` in :root", w.join(" ")),
+                    format!("unexpected `{}` in :root", quote(&w.join(" "))),
                 ))
             }
         }
@@ -223,21 +253,25 @@ fn hierarchy(s: &Section, file: &str, bones: &mut [AsfBone]) -> Result<Vec<usize
             ))
         }
     };
-    let index = |name: &str, l: usize, bones: &[AsfBone]| {
-        bones
-            .iter()
-            .position(|b| b.name == name)
-            .ok_or_else(|| Error::parse(file, l, format!("`{name}` is not a bone of :bonedata")))
+    let by_name: HashMap<String, usize> =
+        bones.iter().enumerate().map(|(i, b)| (b.name.clone(), i)).collect();
+    let index = |name: &str, l: usize| {
+        by_name.get(name).copied().ok_or_else(|| {
+            Error::parse(file, l, format!("`{}` is not a bone of :bonedata", quote(name)))
+        })
     };
     let mut attached = vec![false; bones.len()];
     let mut root_children = Vec::new();
     for (l, w) in inner {
-        let parent =
-            if w[0].eq_ignore_ascii_case("root") { None } else { Some(index(w[0], *l, bones)?) };
+        let parent = if w[0].eq_ignore_ascii_case("root") { None } else { Some(index(w[0], *l)?) };
         for child in &w[1..] {
-            let c = index(child, *l, bones)?;
+            let c = index(child, *l)?;
             if attached[c] {
-                return Err(Error::parse(file, *l, format!("bone `{child}` has a parent already")));
+                return Err(Error::parse(
+                    file,
+                    *l,
+                    format!("bone `{}` has a parent already", quote(child)),
+                ));
             }
             attached[c] = true;
             bones[c].parent = parent;
@@ -250,10 +284,22 @@ fn hierarchy(s: &Section, file: &str, bones: &mut [AsfBone]) -> Result<Vec<usize
     // Walking down from root finds every bone exactly once unless a bone is left out or the
     // parent links form a loop.
     let mut reached = vec![false; bones.len()];
-    let mut stack = root_children.clone();
-    while let Some(b) = stack.pop() {
+    let mut stack: Vec<(usize, usize)> = root_children.iter().map(|&b| (b, 1)).collect();
+    while let Some((b, depth)) = stack.pop() {
+        if depth > bounds::MAX_DEPTH {
+            return Err(Error::parse(
+                file,
+                s.line,
+                format!(
+                    "bone `{}` (line {}) lies more than {} bones below root (a human skeleton is about 10)",
+                    quote(&bones[b].name),
+                    bones[b].line,
+                    bounds::MAX_DEPTH
+                ),
+            ));
+        }
         reached[b] = true;
-        stack.extend(&bones[b].children);
+        stack.extend(bones[b].children.iter().map(|&c| (c, depth + 1)));
     }
     if let Some(b) = reached.iter().position(|r| !r) {
         return Err(Error::parse(
@@ -261,7 +307,8 @@ fn hierarchy(s: &Section, file: &str, bones: &mut [AsfBone]) -> Result<Vec<usize
             s.line,
             format!(
                 "bone `{}` (line {}) is not connected to root in :hierarchy",
-                bones[b].name, bones[b].line
+                quote(&bones[b].name),
+                bones[b].line
             ),
         ));
     }
