@@ -29,6 +29,8 @@ pub mod ga;
 pub mod sampler;
 
 pub mod basis;
+pub mod glb;
+pub mod mannequin;
 pub mod metrics;
 pub mod reconstruct;
 
