@@ -29,6 +29,7 @@ pub mod ga;
 pub mod sampler;
 
 pub mod basis;
+pub mod export;
 pub mod metrics;
 pub mod reconstruct;
 

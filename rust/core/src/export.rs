@@ -1,0 +1,120 @@
+//! Animator-ready export: a gait's cycle turned into the motion a file holds, with the options
+//! an animator picks (`options`). One transform for every writer (BVH here, GLB, the app's
+//! export dialog, a set's zip): the loop resampled to a whole number of frames per cycle at the
+//! chosen frame rate, the path straightened, feet locked, the root held in place, cycles
+//! repeated, a rest-pose frame put first, lengths in the chosen unit. Writers only serialise.
+
+mod looped;
+mod options;
+mod resample;
+
+pub use looped::Looped;
+pub use options::{
+    ExportOptions, Format, Units, CYCLES_RANGE, DEFAULT_CYCLES, DEFAULT_FPS, FPS_RANGE,
+};
+pub use resample::frames_per_cycle;
+
+use crate::cycles::Cycle;
+use crate::model::Model;
+use crate::motion::{SourceFrame, SourceJoint, SourceMotion};
+use crate::skeleton::{Pose, Skeleton};
+use crate::{features, Error, Result};
+use glam::DVec3;
+
+/// The motion a file holds and what a manifest records about it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Prepared {
+    /// Canonical joints and hierarchy; lengths in `options.units`; `frame_time` = 1 / fps.
+    pub motion: SourceMotion,
+    pub options: ExportOptions,
+    /// Frames per second (= options.fps).
+    pub fps: u32,
+    /// Frames in `motion`, the rest-pose frame included when `options.tpose`.
+    pub frames: usize,
+    /// Frames per gait cycle: round(duration * fps).
+    pub frames_per_cycle: usize,
+    /// Seconds per cycle after resampling (frames_per_cycle / fps).
+    pub cycle_duration: f64,
+    /// Horizontal root speed along the path in metres per second, whatever the units; with
+    /// `in_place` the speed the character would have travelled at.
+    pub speed: f64,
+    /// Things the animator should know (e.g. a gait whose contacts could not be found was
+    /// exported without foot lock), each naming the gait.
+    pub warnings: Vec<String>,
+}
+
+/// The export of one gait cycle on `skeleton` (metres); `name` names the gait in the file's
+/// source field and in warnings (e.g. "individual 480").
+pub fn prepare(
+    cycle: &Cycle,
+    skeleton: &Skeleton,
+    name: &str,
+    options: &ExportOptions,
+) -> Result<Prepared> {
+    options.validate()?;
+    if !(cycle.duration.is_finite() && cycle.duration > 0.0) {
+        return Err(Error::Data(format!(
+            "{name}: the cycle's duration is {} s; it must be > 0",
+            cycle.duration
+        )));
+    }
+    let warnings = Vec::new();
+    let looped = resample::resample(&Looped::from_cycle(cycle), options.fps);
+    if options.straight || options.in_place || options.foot_lock || options.tpose {
+        return Err(Error::param(
+            "export options",
+            "straight, in_place, foot_lock and tpose are not built yet",
+        ));
+    }
+    let speed = looped.speed();
+    let frames = looped.expand(options.cycles as usize);
+    let motion = to_source(skeleton, &frames, 1.0 / options.fps as f64, name, options.units);
+    Ok(Prepared {
+        frames: motion.frames.len(),
+        motion,
+        options: options.clone(),
+        fps: options.fps,
+        frames_per_cycle: looped.len(),
+        cycle_duration: looped.duration,
+        speed,
+        warnings,
+    })
+}
+
+/// `prepare` for a natural-unit feature vector of `model` (an individual's reconstruction).
+pub fn prepare_features(
+    model: &Model,
+    x: &[f32],
+    name: &str,
+    options: &ExportOptions,
+) -> Result<Prepared> {
+    options.validate()?;
+    let cycle = features::decode(x)?;
+    prepare(&cycle, &model.skeleton, name, options)
+}
+
+/// Canonical poses as a SourceMotion in `units`.
+fn to_source(
+    skeleton: &Skeleton,
+    frames: &[Pose],
+    frame_time: f64,
+    source: &str,
+    units: Units,
+) -> SourceMotion {
+    let k = units.per_metre();
+    let joints = skeleton
+        .joints
+        .iter()
+        .map(|j| SourceJoint {
+            name: j.name.clone(),
+            parent: usize::try_from(j.parent).ok(),
+            offset: DVec3::from_array(j.offset) * k,
+            end_site: j.end_site.map(|e| DVec3::from_array(e) * k),
+        })
+        .collect();
+    let frames = frames
+        .iter()
+        .map(|p| SourceFrame { root_position: p.root_position * k, rotations: p.rotations.clone() })
+        .collect();
+    SourceMotion { source: source.to_string(), joints, frame_time, frames }
+}
