@@ -4,10 +4,12 @@
 //! chosen frame rate, the path straightened, feet locked, the root held in place, cycles
 //! repeated, a rest-pose frame put first, lengths in the chosen unit. Writers only serialise.
 
+mod file;
 mod looped;
 mod options;
 mod resample;
 
+pub use file::encode;
 pub use looped::Looped;
 pub use options::{
     ExportOptions, Format, Units, CYCLES_RANGE, DEFAULT_CYCLES, DEFAULT_FPS, FPS_RANGE,
@@ -38,6 +40,9 @@ pub struct Prepared {
     /// Horizontal root speed along the path in metres per second, whatever the units; with
     /// `in_place` the speed the character would have travelled at.
     pub speed: f64,
+    /// The frame after the last (frame 0 of the next cycle), same units and options: a looping
+    /// clip (GLB) ends on it, so that the clip lasts `frames` / fps and the loop has no seam.
+    pub closing: SourceFrame,
     /// Things the animator should know (e.g. a gait whose contacts could not be found was
     /// exported without foot lock), each naming the gait.
     pub warnings: Vec<String>,
@@ -67,9 +72,12 @@ pub fn prepare(
         ));
     }
     let speed = looped.speed();
-    let frames = looped.expand(options.cycles as usize);
-    let motion = to_source(skeleton, &frames, 1.0 / options.fps as f64, name, options.units);
+    let mut frames = looped.expand(options.cycles as usize);
+    frames.push(looped.at(frames.len() as i64));
+    let mut motion = to_source(skeleton, &frames, 1.0 / options.fps as f64, name, options.units);
+    let closing = motion.frames.pop().expect("the closing frame was pushed above");
     Ok(Prepared {
+        closing,
         frames: motion.frames.len(),
         motion,
         options: options.clone(),

@@ -125,6 +125,13 @@ impl ExportOptions {
         if !CYCLES_RANGE.contains(&self.cycles) {
             return Err(cycles_error(&self.cycles.to_string()));
         }
+        // glTF 2.0 defines its unit as the metre; a file in centimetres would import 100x too big.
+        if self.format == Format::Glb && self.units != Units::M {
+            return Err(Error::param(
+                "units",
+                "a GLB is always in metres (glTF 2.0 defines the unit); cm is for BVH",
+            ));
+        }
         Ok(())
     }
 
