@@ -20,11 +20,11 @@ fn an_empty_object_gives_the_defaults() {
 
 #[test]
 fn camel_case_and_snake_case_names_are_both_read() {
-    let camel = r#"{"fps":60,"cycles":4,"units":"cm","inPlace":true,"straight":true,"footLock":true,"tpose":true,"format":"glb"}"#;
-    let snake = r#"{"fps":60,"cycles":4,"units":"cm","in_place":true,"straight":true,"foot_lock":true,"tpose":true,"format":"glb"}"#;
+    let camel = r#"{"fps":60,"cycles":4,"units":"cm","inPlace":true,"straight":true,"footLock":true,"tpose":true,"format":"bvh"}"#;
+    let snake = r#"{"fps":60,"cycles":4,"units":"cm","in_place":true,"straight":true,"foot_lock":true,"tpose":true,"format":"bvh"}"#;
     let a = ExportOptions::from_json(camel).unwrap();
     assert_eq!(a, ExportOptions::from_json(snake).unwrap());
-    assert_eq!((a.fps, a.cycles, a.units, a.format), (60, 4, Units::Cm, Format::Glb));
+    assert_eq!((a.fps, a.cycles, a.units, a.format), (60, 4, Units::Cm, Format::Bvh));
     assert!(a.in_place && a.straight && a.foot_lock && a.tpose);
     // The manifest writes camelCase, and that reads back.
     let written = serde_json::to_string(&a).unwrap();
