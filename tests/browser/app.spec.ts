@@ -54,7 +54,10 @@ test('picking a character shows its inference, and its BVH downloads and parses'
   await expect(page.locator('#tab-character')).toBeVisible();
   const [download] = await Promise.all([
     page.waitForEvent('download', { timeout: 20000 }),
-    page.locator('#download-bvh').click(),
+    page
+      .locator('#export-character')
+      .click()
+      .then(() => page.locator('#export-go').click()),
   ]);
   expect(download.suggestedFilename()).toMatch(/\.bvh$/);
   const text = readFileSync(await download.path(), 'utf8');

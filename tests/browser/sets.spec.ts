@@ -24,7 +24,10 @@ test('a picked character goes into a set that survives a reload and downloads as
 
   const [download] = await Promise.all([
     page.waitForEvent('download', { timeout: 20000 }),
-    page.locator('#set-zip').click(),
+    page
+      .locator('#set-zip')
+      .click()
+      .then(() => page.locator('#export-go').click()),
   ]);
   expect(download.suggestedFilename()).toBe('Classroom-walkers.zip');
   const files = unzipSync(new Uint8Array(readFileSync(await download.path())));
@@ -43,13 +46,11 @@ test('a bad import file gets a message naming the field and keeps the current se
   await openApp(page);
   await page.locator('#tabs [data-tab="set"]').click();
   const before = await page.locator('#set-choose option').count();
-  await page
-    .locator('#sets-import')
-    .setInputFiles({
-      name: 'broken.json',
-      mimeType: 'application/json',
-      buffer: Buffer.from('{"version":1,"sets":[{"name":"x","members":[{"id":"a"}]}]}'),
-    });
+  await page.locator('#sets-import').setInputFiles({
+    name: 'broken.json',
+    mimeType: 'application/json',
+    buffer: Buffer.from('{"version":1,"sets":[{"name":"x","members":[{"id":"a"}]}]}'),
+  });
   await expect(
     page.locator('.message.error', { hasText: 'sets[0].members[0].scores' }),
   ).toBeVisible();

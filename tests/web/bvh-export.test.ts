@@ -1,6 +1,7 @@
 // The BVH download, from the real WebAssembly module under Node: three.js's BVHLoader reads it
-// back with the same joint rotations as the gait's features, at the cycle's frame time, looping,
-// in metres with Y up, and with the gait's root motion.
+// back with the same joint rotations as the gait's features where a frame falls on a feature
+// frame, at 1/fps seconds a frame and a whole number of frames a cycle, looping, in metres (or
+// centimetres) with Y up, and with the gait's root motion.
 import { existsSync, readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { Quaternion, Vector3 } from 'three';
@@ -18,6 +19,7 @@ if (!ready)
 
 const F = 64;
 const CYCLES = 3;
+const FPS = 30;
 
 function quatOfRotationVector(v: number[]): Quaternion {
   const angle = Math.hypot(v[0], v[1], v[2]);
@@ -56,7 +58,16 @@ describe.skipIf(!ready)('BVH export round-trips through three.js BVHLoader', asy
   for (const [what, scores, sample] of individuals) {
     it(`keeps the joint angles, timing, units and root motion of ${what}`, () => {
       const features: Float32Array = model.features(scores, sample, 'sample');
-      const text: string = model.bvh(scores, sample, 'sample', CYCLES);
+      const out = model.export(
+        scores,
+        sample,
+        'sample',
+        what,
+        JSON.stringify({ fps: FPS, cycles: CYCLES }),
+      );
+      const text: string = out.text();
+      const n: number = out.framesPerCycle;
+      out.free();
       const { clip, skeleton } = new BVHLoader().parse(text);
       const forward = features[F * P],
         duration = features[F * P + 1];
@@ -66,15 +77,22 @@ describe.skipIf(!ready)('BVH export round-trips through three.js BVHLoader', asy
       const hipsPos = clip.tracks.find((t) => t.name === 'Hips.position');
       expect(hipsPos).toBeDefined();
       const times = hipsPos!.times;
-      expect(times.length === CYCLES * F || times.length === CYCLES * F + 1).toBe(true);
-      expect(times[1] - times[0]).toBeCloseTo(duration / F, 5);
+      // A whole number of frames a cycle, the duration moved by at most half a frame.
+      expect(n).toBe(Math.round(duration * FPS));
+      expect(times.length).toBe(CYCLES * n);
+      expect(text).toContain(`Frames: ${CYCLES * n}\n`);
+      expect(times[1] - times[0]).toBeCloseTo(1 / FPS, 6);
 
-      let worst = 0;
+      let worst = 0,
+        compared = 0;
       for (let j = 1; j < J; j++) {
         const track = clip.tracks.find((t) => t.name === `${names[j]}.quaternion`);
         expect(track, names[j]).toBeDefined();
         for (let f = 0; f < times.length; f++) {
-          const base = (f % F) * P + 6 + 3 * (j - 1);
+          // Frame f of a cycle sits at feature frame (f mod n) F / n: compare where that is whole.
+          const at = ((f % n) * F) / n;
+          if (Math.abs(at - Math.round(at)) > 1e-9) continue;
+          const base = Math.round(at) * P + 6 + 3 * (j - 1);
           const want = quatOfRotationVector([
             features[base],
             features[base + 1],
@@ -82,8 +100,10 @@ describe.skipIf(!ready)('BVH export round-trips through three.js BVHLoader', asy
           ]);
           const got = new Quaternion().fromArray(track!.values as unknown as number[], f * 4);
           worst = Math.max(worst, 2 * Math.acos(Math.min(1, Math.abs(want.dot(got)))));
+          compared++;
         }
       }
+      expect(compared).toBeGreaterThanOrEqual((J - 1) * CYCLES); // frame 0 of every cycle at least
       // Radians; BVH text rounds the Euler angles, and the loop repeats the cycle's frames exactly.
       expect(worst).toBeLessThan(2e-3);
 
@@ -93,7 +113,7 @@ describe.skipIf(!ready)('BVH export round-trips through three.js BVHLoader', asy
       expect(y0).toBeLessThan(1.4);
       // Root motion: over whole cycles the hips travel CYCLES times the cycle's forward displacement.
       const at = (f: number) => new Vector3(pos[3 * f], 0, pos[3 * f + 2]);
-      const travelled = at(F * (CYCLES - 1)).distanceTo(at(0));
+      const travelled = at(n * (CYCLES - 1)).distanceTo(at(0));
       // Loose: a gait's heading change over the cycle curves the path a little.
       expect(Math.abs(travelled - forward * (CYCLES - 1))).toBeLessThan(
         0.15 * forward * (CYCLES - 1) + 0.02,
@@ -101,9 +121,28 @@ describe.skipIf(!ready)('BVH export round-trips through three.js BVHLoader', asy
     });
   }
 
+  it('writes centimetres when asked: offsets and root positions 100 times the metres', () => {
+    const [, scores, sample] = individuals[0];
+    const text = (units: string) => {
+      const out = model.export(scores, sample, 'sample', 'x', JSON.stringify({ units }));
+      const t: string = out.text();
+      out.free();
+      return t;
+    };
+    const m = new BVHLoader().parse(text('m'));
+    const cm = new BVHLoader().parse(text('cm'));
+    const leg = (r: typeof m) => r.skeleton.bones.find((b) => b.name === 'LeftLeg')!.position;
+    expect(leg(cm).y).toBeCloseTo(100 * leg(m).y, 3);
+    const y = (r: typeof m) => r.clip.tracks.find((t) => t.name === 'Hips.position')!.values[1];
+    expect(y(cm)).toBeCloseTo(100 * y(m), 3);
+  });
+
   it('refuses bad arguments with an eigengait error', () => {
-    expect(() => model.bvh(Float64Array.from([1, 2]), 10 ** 6, 'sample', 2)).toThrow(
+    expect(() => model.export(Float64Array.from([1, 2]), 10 ** 6, 'sample', 'x', '{}')).toThrow(
       /^eigengait: /,
     );
+    expect(() =>
+      model.export(Float64Array.from([1, 2]), 0, 'sample', 'x', '{"fps":29.97}'),
+    ).toThrow(/^eigengait: .*fps/);
   });
 });

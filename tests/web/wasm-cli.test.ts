@@ -1,5 +1,5 @@
 // The CLI's export and metrics commands against the real WebAssembly module under Node: the
-// exported BVH equals GaitModel.bvh for the same individual, and `eigengait metrics --json`
+// exported BVH equals GaitModel.export's for the same individual (one core path), and `eigengait metrics --json`
 // shows the sigma multiplier's breakdown while the fuzzy-selected gaits stay near the data.
 import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -12,7 +12,7 @@ skipNote('wasm-cli');
 describe.skipIf(!ready)('CLI export and metrics', async () => {
   const { wasm, model } = await load();
 
-  it('eigengait export writes the BVH that GaitModel.bvh gives', () => {
+  it('eigengait export writes the BVH that GaitModel.export gives', () => {
     const dir = mkdtempSync(join(tmpdir(), 'eg-'));
     cli(['generate', '--target', '30', '--seed', '5', '--out', join(dir, 'set.json')]);
     const set = JSON.parse(readFileSync(join(dir, 'set.json'), 'utf8'));
@@ -27,8 +27,15 @@ describe.skipIf(!ready)('CLI export and metrics', async () => {
         join(dir, 'x.bvh'),
       ]);
       const ind = set.individuals[index];
-      const fromWasm: string = model.bvh(Float64Array.from(ind.scores), ind.sample, 'sample', 1);
-      expect(readFileSync(join(dir, 'x.bvh'), 'utf8')).toBe(fromWasm);
+      const out = model.export(
+        Float64Array.from(ind.scores),
+        ind.sample,
+        'sample',
+        `individual ${index}`,
+        '{}',
+      );
+      expect(readFileSync(join(dir, 'x.bvh'), 'utf8')).toBe(out.text());
+      out.free();
     }
     expect(() =>
       cli(['export', '--set', join(dir, 'set.json'), '--index', '30', '--out', join(dir, 'y.bvh')]),

@@ -3,8 +3,8 @@
 
 import { fetchModel, loadModel, BootError } from './boot';
 import { tablesFromSummary } from './tables';
-import { EXPORT_CYCLES } from './export';
-import { modeOf } from './generation';
+import { exportMember } from './export';
+import { createExportDialog } from './exportdialog';
 import { errorText, notify, showFatal } from './errors';
 import { createPanel } from './panel';
 import { crossCheck, generatorParams, parseQuery, toQuery, type Params } from './params';
@@ -77,9 +77,12 @@ async function start() {
   let result: Result | null = null;
   let resultParams: Params = params;
   const view = createView(stage, model, (i) => picking.pick(i));
-  const sets = createSetsView(document.getElementById('tab-set') as HTMLElement, (m) =>
-    model.bvh(Float64Array.from(m.scores), m.sample, modeOf(m.sample), EXPORT_CYCLES),
-  );
+  const exportDialog = createExportDialog();
+  const exportOf = exportMember.bind(null, model);
+  const sets = createSetsView(document.getElementById('tab-set') as HTMLElement, {
+    dialog: exportDialog,
+    exportOf,
+  });
   const picking = createPicking({
     model,
     tables,
@@ -88,6 +91,8 @@ async function start() {
     membership,
     scatter,
     sets,
+    exportDialog,
+    exportOf,
     current: () => (result ? { result, params: resultParams } : null),
     showTab,
   });
@@ -164,6 +169,7 @@ async function start() {
   // Handles for the browser tests and for people poking at the page from the console.
   Object.assign(window, {
     eigengait: {
+      model,
       view,
       generation,
       params: () => params,

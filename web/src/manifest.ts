@@ -1,6 +1,9 @@
-//! What a downloaded set holds: one BVH file name per member and the manifest.json that records,
-//! for each motion, the parameters, seed, scores, Y, winning sample, source trial and quality.
+//! What a downloaded set holds: one file name per member (BVH or GLB) and the manifest.json that
+//! records the export options and, for each motion, its fps, frame count, speed, parameters,
+//! seed, scores, Y, winning sample, source trial and quality.
 
+import type { ExportFile } from './export';
+import type { ExportOptions } from './exportoptions';
 import type { CuratedSet, Member } from './sets';
 import { toQuery } from './params';
 
@@ -14,20 +17,46 @@ export function safeName(text: string, fallback = 'set'): string {
   return s === '' ? fallback : s;
 }
 
-/** The BVH file name of the i-th member (0-based) of a set. */
-export function motionFileName(m: Member, i: number): string {
-  return `${String(i + 1).padStart(3, '0')}-${safeName(m.gait, 'gait')}-y${m.y.toFixed(3)}.bvh`;
+function fileStem(m: Member): string {
+  return `${safeName(m.gait, 'gait')}-y${m.y.toFixed(3)}`;
+}
+
+/** File name of the i-th member (0-based) of a set: numbered from 001 in set order. */
+export function memberFileName(m: Member, i: number, extension: string): string {
+  return `${String(i + 1).padStart(3, '0')}-${fileStem(m)}.${extension}`;
+}
+
+/** File name of a picked character: its index in the crowd, as the app shows it. */
+export function characterFileName(m: Member, character: number, extension: string): string {
+  return `character-${character}-${fileStem(m)}.${extension}`;
 }
 
 export interface Manifest {
   format: 'eigengait-set';
-  version: 1;
+  version: 2;
   name: string;
-  /** How the BVH files were written: units, axes and timing, for importers. */
-  bvh: { units: string; up: string; forward: string; cycles: number; loop: string };
+  /** The export options every file was written with (the core's, defaults filled in). */
+  export: ExportOptions;
+  /** How the files are laid out, for importers. */
+  files: {
+    format: string;
+    units: string;
+    up: string;
+    forward: string;
+    cycles: number;
+    loop: string;
+    root: string;
+  };
   credit: string;
   motions: Array<{
     file: string;
+    fps: number;
+    frames: number;
+    frames_per_cycle: number;
+    cycle_duration_s: number;
+    /** Along the path; with in-place, the speed the root travel had before it was removed. */
+    speed_m_per_s: number;
+    warnings: string[];
     params: Member['params'];
     query: string;
     seed: number;
@@ -36,7 +65,6 @@ export interface Manifest {
     y: number;
     sample: number;
     source: Member['source'];
-    speed_m_per_s: number;
     gait: string;
     quality: Member['quality'];
   }>;
@@ -45,21 +73,46 @@ export interface Manifest {
 export const CMU_CREDIT =
   'The data used in this project was obtained from mocap.cs.cmu.edu. The database was created with funding from NSF EIA-0196217.';
 
-export function buildManifest(set: CuratedSet, cycles: number): Manifest {
+const FORMAT_NOTE: Record<string, string> = {
+  bvh: 'BVH: Hips with 6 channels (position, then Z Y X rotation in degrees), every other joint Z Y X rotation',
+  glb: 'binary glTF 2.0: the mannequin skinned to the 23 joints, one animation (rotations as quaternions, Hips translation)',
+};
+
+/** `written[i]` is member i's file, all written with `options`. */
+export function buildManifest(
+  set: CuratedSet,
+  options: ExportOptions,
+  written: ExportFile[],
+): Manifest {
+  const o = written[0]?.options ?? options;
   return {
     format: 'eigengait-set',
-    version: 1,
+    version: 2,
     name: set.name,
-    bvh: {
-      units: 'metres',
+    export: o,
+    files: {
+      format: FORMAT_NOTE[o.format] ?? o.format,
+      units: o.units === 'cm' ? 'centimetres' : 'metres',
       up: '+Y',
       forward: '+Z',
-      cycles,
-      loop: 'the last frame leads into the first; root motion is kept (the character travels)',
+      cycles: o.cycles,
+      loop:
+        o.format === 'glb'
+          ? "the animation ends on the next cycle's first frame (duration = frames / fps): it loops without a seam"
+          : 'the last frame leads into the first (no seam)',
+      root: o.inPlace
+        ? 'in place: the horizontal root travel is removed; speed_m_per_s is the speed to move the character at'
+        : 'root motion kept: the character travels at speed_m_per_s',
     },
     credit: CMU_CREDIT,
     motions: set.members.map((m, i) => ({
-      file: motionFileName(m, i),
+      file: memberFileName(m, i, written[i].extension),
+      fps: written[i].fps,
+      frames: written[i].frames,
+      frames_per_cycle: written[i].framesPerCycle,
+      cycle_duration_s: written[i].cycleDuration,
+      speed_m_per_s: written[i].speed,
+      warnings: written[i].warnings,
       params: m.params,
       query: toQuery(m.params),
       seed: m.params.seed,
@@ -68,7 +121,6 @@ export function buildManifest(set: CuratedSet, cycles: number): Manifest {
       y: m.y,
       sample: m.sample,
       source: m.source,
-      speed_m_per_s: m.speed,
       gait: m.gait,
       quality: m.quality,
     })),

@@ -1,12 +1,14 @@
 //! What happens when a character is clicked: it is highlighted, the teaching views show its
-//! inference, and it can be followed, downloaded as BVH or added to the current set.
+//! inference, and it can be followed, exported (BVH or GLB, through the export dialog) or added
+//! to the current set.
 
 import type { GaitModel } from '../pkg/eigengait_wasm.js';
 import type { ModelTables } from './tables';
 import { errorText, notify } from './errors';
-import { download, EXPORT_CYCLES } from './export';
+import { download, type ExportOf, mimeOf } from './export';
+import type { ExportDialog } from './exportdialog';
 import { modeOf } from './generation';
-import { motionFileName } from './manifest';
+import { characterFileName } from './manifest';
 import type { Params } from './params';
 import type { Result } from './protocol';
 import type { Member } from './sets';
@@ -24,6 +26,8 @@ interface Deps {
   membership: { mark(scores: number[] | null, sample: number): void };
   scatter: { pick(p: [number, number] | null): void };
   sets: { add(m: Member): boolean };
+  exportDialog: ExportDialog;
+  exportOf: ExportOf;
   current(): { result: Result; params: Params } | null;
   showTab(tab: string): void;
 }
@@ -38,7 +42,7 @@ export function speedOf(features: Float32Array): number {
 
 export function createPicking(deps: Deps) {
   const addButton = document.getElementById('add-to-set') as HTMLButtonElement;
-  const bvhButton = document.getElementById('download-bvh') as HTMLButtonElement;
+  const exportButton = document.getElementById('export-character') as HTMLButtonElement;
   const follow = document.getElementById('follow') as HTMLInputElement;
   let picked: { character: number; member: Member } | null = null;
   let serial = 0;
@@ -85,7 +89,7 @@ export function createPicking(deps: Deps) {
       }
     }
     deps.view.crowd.highlight(picked ? picked.character : -1);
-    [addButton, bvhButton, follow].forEach((b) => {
+    [addButton, exportButton, follow].forEach((b) => {
       b.disabled = picked === null;
     });
     if (!picked) {
@@ -111,18 +115,18 @@ export function createPicking(deps: Deps) {
       'info',
     );
   });
-  bvhButton.addEventListener('click', () => {
+  exportButton.addEventListener('click', () => {
     if (!picked) return;
-    const m = picked.member;
-    try {
+    const { character, member } = picked;
+    deps.exportDialog.open(`Export character ${character}`, (options) => {
+      const file = deps.exportOf(member, `character ${character}`, options);
       download(
-        deps.model.bvh(Float64Array.from(m.scores), m.sample, modeOf(m.sample), EXPORT_CYCLES),
-        motionFileName(m, picked.character),
-        'text/plain',
+        file.bytes,
+        characterFileName(member, character, file.extension),
+        mimeOf(file.extension),
       );
-    } catch (e) {
-      notify(`BVH export failed: ${errorText(e)}`, 'error');
-    }
+      for (const w of file.warnings) notify(w, 'warn');
+    });
   });
   follow.addEventListener('change', () =>
     deps.view.follow(follow.checked && picked ? picked.character : null),

@@ -1,9 +1,12 @@
 //! The curated-sets panel: choose, name and fill sets, filter their members (Y, speed, walk/run),
-//! download one BVH or the set as a .zip, export and import all sets as JSON. Saved on every change.
+//! export one motion or the set as a .zip (BVH or GLB, through the export dialog), export and
+//! import all sets as JSON. Saved on every change.
 
+import { el } from './dom';
 import { errorText, notify } from './errors';
-import { download, zipSet, type BvhOf } from './export';
-import { motionFileName, safeName } from './manifest';
+import { download, type ExportOf, mimeOf, zipSet } from './export';
+import type { ExportDialog } from './exportdialog';
+import { memberFileName, safeName } from './manifest';
 import {
   addMember,
   filterMembers,
@@ -19,17 +22,6 @@ import {
   type MemberFilter,
   type SetStore,
 } from './sets';
-
-function el<K extends keyof HTMLElementTagNameMap>(
-  tag: K,
-  props: Partial<HTMLElementTagNameMap[K]> = {},
-  ...children: (Node | string)[]
-) {
-  const e = document.createElement(tag);
-  Object.assign(e, props);
-  e.append(...children);
-  return e;
-}
 
 function numberInput(
   id: string,
@@ -49,7 +41,16 @@ function numberInput(
   return i;
 }
 
-export function createSetsView(parent: HTMLElement, bvhOf: BvhOf, storage: Storage = localStorage) {
+export interface SetExport {
+  dialog: ExportDialog;
+  exportOf: ExportOf;
+}
+
+export function createSetsView(
+  parent: HTMLElement,
+  exporter: SetExport,
+  storage: Storage = localStorage,
+) {
   const loaded = loadStore(storage);
   if (loaded.problem) notify(loaded.problem, 'warn');
   let store: SetStore = loaded.store;
@@ -92,13 +93,13 @@ export function createSetsView(parent: HTMLElement, bvhOf: BvhOf, storage: Stora
     list.replaceChildren(
       ...shown.map((m) => {
         const i = current().members.indexOf(m);
-        const bvh = el('button', {
+        const one = el('button', {
           type: 'button',
-          textContent: 'BVH',
-          title: 'download this motion as BVH',
-          className: 'member-bvh',
+          textContent: 'Export…',
+          title: 'download this motion as BVH or GLB',
+          className: 'member-export',
         });
-        bvh.addEventListener('click', () => downloadOne(m, i));
+        one.addEventListener('click', () => exportOne(m, i));
         const remove = el('button', {
           type: 'button',
           textContent: '×',
@@ -115,18 +116,32 @@ export function createSetsView(parent: HTMLElement, bvhOf: BvhOf, storage: Stora
           el('span', {
             textContent: `${m.gait} · Y ${m.y.toFixed(2)} · ${m.speed.toFixed(2)} m/s · seed ${m.params.seed}`,
           }),
-          bvh,
+          one,
           remove,
         );
       }),
     );
   };
-  const downloadOne = (m: Member, i: number) => {
-    try {
-      download(bvhOf(m), motionFileName(m, i), 'text/plain');
-    } catch (e) {
-      notify(`BVH export failed: ${errorText(e)}`, 'error');
+  const exportOne = (m: Member, i: number) => {
+    const name = `set member ${i + 1}`;
+    exporter.dialog.open(`Export ${name} of "${current().name}"`, (options) => {
+      const file = exporter.exportOf(m, name, options);
+      download(file.bytes, memberFileName(m, i, file.extension), mimeOf(file.extension));
+      for (const w of file.warnings) notify(w, 'warn');
+    });
+  };
+  const exportSet = () => {
+    const set = current();
+    if (set.members.length === 0) {
+      notify('the set is empty: add characters first');
+      return;
     }
+    const count = `${set.members.length} motion${set.members.length === 1 ? '' : 's'}`;
+    exporter.dialog.open(`Export "${set.name}" (${count}) as a .zip`, (options) => {
+      const { zip, warnings } = zipSet(set, exporter.exportOf, options);
+      download(zip, `${safeName(set.name)}.zip`, 'application/zip');
+      for (const w of warnings) notify(w, 'warn');
+    });
   };
 
   choose.addEventListener('change', () => {
@@ -172,7 +187,7 @@ export function createSetsView(parent: HTMLElement, bvhOf: BvhOf, storage: Stora
   parent.append(
     el('p', {
       textContent:
-        'Click a character in the crowd, then "Add to set". Sets are kept in this browser and can be downloaded as BVH files for Blender or any BVH importer (Y up, metres).',
+        'Click a character in the crowd, then "Add to set". Sets are kept in this browser and can be downloaded as BVH or GLB files for Blender, three.js or any BVH importer (Y up; metres, or centimetres for BVH).',
     }),
     el(
       'div',
@@ -224,17 +239,7 @@ export function createSetsView(parent: HTMLElement, bvhOf: BvhOf, storage: Stora
     el(
       'div',
       { className: 'row' },
-      button('Download set (.zip)', 'set-zip', () => {
-        if (current().members.length === 0) {
-          notify('the set is empty: add characters first');
-          return;
-        }
-        try {
-          download(zipSet(current(), bvhOf), `${safeName(current().name)}.zip`, 'application/zip');
-        } catch (e) {
-          notify(`zip export failed: ${errorText(e)}`, 'error');
-        }
-      }),
+      button('Export set (.zip)…', 'set-zip', exportSet),
       button('Export sets (JSON)', 'sets-export', () =>
         download(serialize(store), 'eigengait-sets.json', 'application/json'),
       ),

@@ -1,6 +1,8 @@
 //! The pure-Rust halves of `GaitModel`'s methods that translate JavaScript arguments (tested
-//! natively): batch evaluation into one interleaved buffer, the `sample` and `mode` pair.
+//! natively): batch evaluation into one interleaved buffer, the `sample` and `mode` pair, an
+//! individual's export file.
 
+use eigengait_core::export::{ExportOptions, Prepared};
 use eigengait_core::fuzzy::Rules;
 use eigengait_core::model::Model;
 use eigengait_core::reconstruct::Mode;
@@ -49,4 +51,20 @@ pub fn mode(model: &Model, sample: i32, mode: &str) -> Result<(Option<usize>, Mo
         }
     };
     Ok((sample, mode))
+}
+
+/// One individual as an export file: `options_json` as `ExportOptions::from_json` reads it
+/// (validated before anything is built), `name` for the file and warnings.
+pub fn export(
+    model: &Model,
+    scores: &[f64],
+    (sample, mode): (Option<usize>, Mode),
+    name: &str,
+    options_json: &str,
+) -> Result<(Prepared, Vec<u8>)> {
+    let options = ExportOptions::from_json(options_json)?;
+    let x = eigengait_core::reconstruct::features(model, scores, sample, mode)?;
+    let prepared = eigengait_core::export::prepare_features(model, &x, name, &options)?;
+    let bytes = eigengait_core::export::encode(&prepared)?;
+    Ok((prepared, bytes))
 }

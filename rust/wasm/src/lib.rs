@@ -12,6 +12,9 @@
 //!   trailing scalars.
 //! * `GaitModel.evaluate(scores, alpha, dims)`: scores is count x dims row-major (score units);
 //!   returns Float64Array of 2 count, [y0, s0, y1, s1, ...], s = winning sample or -1.
+//! * `GaitModel.export(scores, sample, mode, name, optionsJson)` -> `Export`: `bytes()`
+//!   Uint8Array (BVH text as UTF-8, or GLB), `text()` for BVH, and fps, frames,
+//!   framesPerCycle, cycleDuration (s), speed (m/s), warnings(), optionsJson().
 //! * `Generator.scores()` Float64Array accepted x dims row-major; `y()` Float64Array accepted;
 //!   `sample()` Int32Array accepted (winning sample, -1 when none).
 //!
@@ -19,8 +22,10 @@
 
 pub mod args;
 mod error;
+mod export;
 mod generator;
 mod model;
 
+pub use export::Export;
 pub use generator::Generator;
 pub use model::GaitModel;

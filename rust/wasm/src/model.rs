@@ -2,8 +2,9 @@
 
 use crate::args;
 use crate::error::{js, JsResult};
+use crate::export::Export;
 use eigengait_core::model::Model;
-use eigengait_core::{basis, bvh, metrics, reconstruct};
+use eigengait_core::{basis, metrics, reconstruct};
 use wasm_bindgen::prelude::*;
 
 #[wasm_bindgen]
@@ -54,11 +55,21 @@ impl GaitModel {
         reconstruct::features(&self.model, scores, sample, mode).map_err(js)
     }
 
-    /// The individual as BVH text: `cycles` loops (1..=1000), root motion included, metres.
-    pub fn bvh(&self, scores: &[f64], sample: i32, mode: &str, cycles: usize) -> JsResult<String> {
-        let x = self.features(scores, sample, mode)?;
-        let motion = reconstruct::motion(&self.model, &x, cycles).map_err(js)?;
-        Ok(bvh::write(&reconstruct::to_source(&motion, "eigengait")))
+    /// The individual as an export file: `options_json` holds the export options (fps, cycles,
+    /// units, inPlace, straight, footLock, tpose, format; every key optional, an unknown one
+    /// refused); `name` names the gait in the file and in warnings.
+    pub fn export(
+        &self,
+        scores: &[f64],
+        sample: i32,
+        mode: &str,
+        name: &str,
+        options_json: &str,
+    ) -> JsResult<Export> {
+        let individual = args::mode(&self.model, sample, mode).map_err(js)?;
+        let (prepared, bytes) =
+            args::export(&self.model, scores, individual, name, options_json).map_err(js)?;
+        Ok(Export { prepared, bytes })
     }
 
     /// The individual's naturalness figures (`metrics::Metrics` as JSON; units in its field names).

@@ -53,3 +53,34 @@ fn mode_and_sample_are_checked() {
         assert!(e.contains(word), "{e}");
     }
 }
+
+#[test]
+fn export_validates_the_options_and_writes_bvh_or_glb() {
+    let Some(model) = model() else { return };
+    let scores = &model.sample_scores(4)[..20];
+    let who = (Some(4), Mode::Sample);
+    let (prepared, bvh) = args::export(&model, scores, who, "sample 4", r#"{"fps":30}"#).unwrap();
+    let text = String::from_utf8(bvh).unwrap();
+    assert!(text.starts_with("HIERARCHY"));
+    assert!(text.contains(&format!("Frames: {}\n", prepared.frames)));
+    assert!(
+        text.contains("Frame Time: 0.0333333"),
+        "{}",
+        &text[text.find("Frames").unwrap()..][..40]
+    );
+    let (_, glb) =
+        args::export(&model, scores, who, "sample 4", r#"{"format":"glb","cycles":2}"#).unwrap();
+    assert_eq!(&glb[..4], b"glTF");
+    for (json, names) in [
+        (r#"{"fps":0}"#, "parameter fps"),
+        (r#"{"fps":29.97}"#, "parameter fps"),
+        (r#"{"cycles":101}"#, "parameter cycles"),
+        (r#"{"format":"fbx"}"#, "parameter format"),
+        (r#"{"format":"glb","units":"cm"}"#, "parameter units"),
+        (r#"{"fsp":30}"#, "fsp"),
+        ("not json", "export options"),
+    ] {
+        let e = args::export(&model, scores, who, "sample 4", json).unwrap_err().to_string();
+        assert!(e.contains(names), "{json}: {e}");
+    }
+}

@@ -2,11 +2,13 @@
 //!
 //! Reconstruction: the individual's scores plus its winning sample's higher components
 //! (`reconstruct::Mode::Sample`); an individual without a winner (Y = 0, sigma sampler) is
-//! rebuilt from the mean. One cycle, which loops.
+//! rebuilt from the mean. One cycle, which loops, written by the core's export (`export::prepare`,
+//! `export::encode`), the same code as the app's export dialog.
 
 use super::evaluate::load_model;
 use super::generate::SetFile;
 use super::CmdResult;
+use eigengait_core::export;
 use eigengait_core::reconstruct::{self, Mode};
 use std::path::Path;
 
@@ -22,11 +24,10 @@ pub fn run(model: &Path, set: &Path, index: usize, out: &Path) -> CmdResult {
     let mode = if ind.sample.is_some() { Mode::Sample } else { Mode::Mean };
     let x = reconstruct::features(&model, &ind.scores, ind.sample, mode)
         .map_err(|e| format!("{} individual {index}: {e}", set.display()))?;
-    let motion = reconstruct::motion(&model, &x, 1)?;
-    let bvh = eigengait_core::bvh::write(&reconstruct::to_source(
-        &motion,
-        &format!("eigengait individual {index}"),
-    ));
-    std::fs::write(out, bvh).map_err(|e| format!("{}: {e}", out.display()))?;
+    // The default export options until the flags arrive: 30 fps, one cycle, metres, BVH.
+    let options = export::ExportOptions::default();
+    let prepared = export::prepare_features(&model, &x, &format!("individual {index}"), &options)?;
+    let bytes = export::encode(&prepared)?;
+    std::fs::write(out, bytes).map_err(|e| format!("{}: {e}", out.display()))?;
     Ok(())
 }

@@ -1,0 +1,110 @@
+// The export dialog in the browser: a picked character downloads as a 30 fps BVH (Frame Time
+// 1/30, a whole number of frames a cycle) and as a GLB that three.js's GLTFLoader reads; the
+// choice is remembered across a reload; a bad frame rate is refused in the dialog, naming it.
+import { expect, type Page, test } from '@playwright/test';
+import { readFileSync } from 'node:fs';
+import { GLTFLoader, type GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import { collectErrors, openApp, pickSomeone } from './helpers';
+
+/** The picked character's cycle duration in seconds, from the core's features. */
+async function pickedDuration(page: Page): Promise<number> {
+  return page.evaluate(() => {
+    const g = (window as any).eigengait;
+    const m = g.picking.picked().member;
+    const f = g.model.features(
+      Float64Array.from(m.scores),
+      m.sample,
+      m.sample >= 0 ? 'sample' : 'mean',
+    );
+    return f[f.length - 2];
+  });
+}
+
+async function downloadFromDialog(page: Page): Promise<{ name: string; bytes: Buffer }> {
+  const [download] = await Promise.all([
+    page.waitForEvent('download', { timeout: 20000 }),
+    page.locator('#export-go').click(),
+  ]);
+  await expect(page.locator('#export-dialog')).not.toBeVisible();
+  return { name: download.suggestedFilename(), bytes: readFileSync(await download.path()) };
+}
+
+function parseGlb(bytes: Buffer): Promise<GLTF> {
+  const data = bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength);
+  return new Promise((resolve, reject) =>
+    new GLTFLoader().parse(data as ArrayBuffer, '', resolve, reject),
+  );
+}
+
+test('the export dialog writes a 30 fps BVH and a GLB of a picked character', async ({ page }) => {
+  const errors = collectErrors(page);
+  await openApp(page);
+  expect(await pickSomeone(page, 20)).toBe(true);
+  const character = await page.evaluate(() => (window as any).eigengait.picking.picked().character);
+  const duration = await pickedDuration(page);
+
+  await page.locator('#export-character').click();
+  await expect(page.locator('#export-dialog')).toBeVisible();
+  await expect(page.locator('#export-title')).toHaveText(`Export character ${character}`);
+  await page.locator('#export-format').selectOption('bvh');
+  await page.locator('#export-fps').selectOption('30');
+  await page.locator('#export-cycles').fill('2');
+  const bvh = await downloadFromDialog(page);
+  expect(bvh.name).toMatch(new RegExp(`^character-${character}-.*\\.bvh$`));
+  const text = bvh.bytes.toString('utf8');
+  const frameTime = Number(/Frame Time:\s*(\S+)/.exec(text)![1]);
+  expect(frameTime).toBeCloseTo(1 / 30, 9);
+  const frames = Number(/Frames:\s*(\d+)/.exec(text)![1]);
+  expect(frames).toBe(2 * Math.round(duration * 30));
+  const lines = text.trimEnd().split('\n');
+  expect(lines.length - lines.findIndex((l) => l.startsWith('Frame Time')) - 1).toBe(frames);
+
+  await page.locator('#export-character').click();
+  // Remembered from the last use.
+  await expect(page.locator('#export-cycles')).toHaveValue('2');
+  await page.locator('#export-format').selectOption('glb');
+  await expect(page.locator('#export-units')).toBeDisabled();
+  await page.locator('#export-fps').selectOption('60');
+  const glb = await downloadFromDialog(page);
+  expect(glb.name).toMatch(new RegExp(`^character-${character}-.*\\.glb$`));
+  const gltf = await parseGlb(glb.bytes);
+  let skinned = 0;
+  gltf.scene.traverse((o) => {
+    if ((o as any).isSkinnedMesh) {
+      skinned++;
+      expect((o as any).skeleton.bones).toHaveLength(23);
+    }
+  });
+  expect(skinned).toBeGreaterThan(0);
+  expect(gltf.animations).toHaveLength(1);
+  const n = Math.round(duration * 60);
+  expect(gltf.animations[0].duration).toBeCloseTo((2 * n) / 60, 4);
+  expect(errors).toEqual([]);
+});
+
+test('the dialog refuses a bad frame rate, naming it, and remembers the last good choice', async ({
+  page,
+}) => {
+  await openApp(page);
+  expect(await pickSomeone(page, 20)).toBe(true);
+  await page.locator('#export-character').click();
+  await page.locator('#export-fps').selectOption('custom');
+  await page.locator('#export-fps-custom').fill('500');
+  await page.locator('#export-go').click();
+  await expect(page.locator('#export-error')).toContainText('fps');
+  await expect(page.locator('#export-error')).toContainText('240');
+  await expect(page.locator('#export-dialog')).toBeVisible();
+  await page.locator('#export-fps-custom').fill('25');
+  await page.locator('#export-format').selectOption('bvh');
+  const bvh = await downloadFromDialog(page);
+  expect(Number(/Frame Time:\s*(\S+)/.exec(bvh.bytes.toString('utf8'))![1])).toBeCloseTo(1 / 25, 9);
+
+  await page.reload();
+  await page.waitForFunction(() => (window as any).eigengait?.generation.done >= 1);
+  expect(await pickSomeone(page, 20)).toBe(true);
+  await page.locator('#export-character').click();
+  await expect(page.locator('#export-fps')).toHaveValue('custom');
+  await expect(page.locator('#export-fps-custom')).toHaveValue('25');
+  await page.locator('#export-cancel').click();
+  await expect(page.locator('#export-dialog')).not.toBeVisible();
+});
