@@ -35,7 +35,9 @@ test('a picked character goes into a set that survives a reload and downloads as
   expect(names.filter((n) => n.endsWith('.bvh'))).toHaveLength(1);
   const manifest = JSON.parse(strFromU8(files['Classroom-walkers/manifest.json']));
   expect(manifest.motions).toHaveLength(1);
-  expect(manifest.motions[0]).toMatchObject({ seed: 1, dims: 20 });
+  expect(manifest.motions[0]).toMatchObject({ seed: 1, dims: 20, fps: manifest.export.fps });
+  expect(manifest.motions[0].frames).toBeGreaterThan(0);
+  expect(manifest.export).toHaveProperty('inPlace');
   expect(manifest.motions[0].quality).toHaveProperty('penetration_cm');
   expect(strFromU8(files[`Classroom-walkers/${manifest.motions[0].file}`])).toMatch(/^HIERARCHY/);
 });

@@ -246,7 +246,7 @@ fn animation(
     }
     let fps = 1.0 / motion.frame_time;
     let extras = serde_json::json!({
-        "frames": motion.frames.len(),
+        "keys": motion.frames.len(),
         "frame_time_s": motion.frame_time,
         "fps": (fps * 1e6).round() / 1e6,
     });
