@@ -1,8 +1,10 @@
 // The export dialog in the browser: a picked character downloads as a 30 fps BVH (Frame Time
-// 1/30, a whole number of frames a cycle) and as a GLB that three.js's GLTFLoader reads; the
+// 1/30, a whole number of frames a cycle) and as a GLB that three.js's GLTFLoader reads, and in
+// a set as a zip of GLBs with the options and frame counts in its manifest; the
 // choice is remembered across a reload; a bad frame rate is refused in the dialog, naming it.
 import { expect, type Page, test } from '@playwright/test';
 import { readFileSync } from 'node:fs';
+import { strFromU8, unzipSync } from 'fflate';
 import { GLTFLoader, type GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { collectErrors, openApp, pickSomeone } from './helpers';
 
@@ -79,6 +81,22 @@ test('the export dialog writes a 30 fps BVH and a GLB of a picked character', as
   expect(gltf.animations).toHaveLength(1);
   const n = Math.round(duration * 60);
   expect(gltf.animations[0].duration).toBeCloseTo((2 * n) / 60, 4);
+
+  // The same character in a set, the set as a zip of GLBs with the options in the manifest.
+  await page.locator('#add-to-set').click();
+  await page.locator('#tabs [data-tab="set"]').click();
+  await page.locator('#set-zip').click();
+  await expect(page.locator('#export-format')).toHaveValue('glb');
+  const zip = await downloadFromDialog(page);
+  const files = unzipSync(new Uint8Array(zip.bytes));
+  const manifestName = Object.keys(files).find((f) => f.endsWith('/manifest.json'))!;
+  const manifest = JSON.parse(strFromU8(files[manifestName]));
+  expect(manifest.export).toMatchObject({ format: 'glb', fps: 60, cycles: 2 });
+  expect(manifest.motions[0]).toMatchObject({ fps: 60, frames: 2 * n, frames_per_cycle: n });
+  const member = files[manifestName.replace('manifest.json', manifest.motions[0].file)];
+  expect(manifest.motions[0].file).toMatch(/^001-.*\.glb$/);
+  const fromZip = await parseGlb(Buffer.from(member));
+  expect(fromZip.animations[0].duration).toBeCloseTo((2 * n) / 60, 4);
   expect(errors).toEqual([]);
 });
 
