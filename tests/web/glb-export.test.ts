@@ -1,12 +1,14 @@
 // The GLB export, from the real WebAssembly module under Node, read by three.js's GLTFLoader:
 // a skinned mannequin on the 23 joints (the same body as the app's TypeScript mannequin, vertex
-// by vertex), one animation lasting frames / fps, and bone rotations equal to the BVH export's.
+// by vertex), one animation lasting frames / fps, bone rotations equal to the BVH export's, and
+// no error or warning from Khronos's glTF validator.
 import { describe, expect, it } from 'vitest';
 import { type AnimationClip, Matrix4, Quaternion, type SkinnedMesh, Vector3 } from 'three';
 import { BVHLoader } from 'three/examples/jsm/loaders/BVHLoader.js';
 import { GLTFLoader, type GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { buildMannequin, INFLUENCES } from '../../web/src/crowd/mannequin';
 import { parseSkeleton } from '../../web/src/crowd/skeleton';
+import validator from 'gltf-validator';
 import { tablesFromSummary } from '../../web/src/tables';
 import { load, ready, skipNote } from './wasm-native';
 
@@ -92,6 +94,14 @@ describe.skipIf(!ready)('GLB export read by three.js GLTFLoader', async () => {
       expect(Math.abs(last.dot(quaternionAt(clip, 'LeftLeg', 0)))).toBeGreaterThan(1 - 1e-6);
     });
   }
+
+  it("passes Khronos's glTF validator without errors or warnings", async () => {
+    for (const options of [{ format: 'glb' }, { format: 'glb', fps: 120, cycles: 4 }]) {
+      const report = await validator.validateBytes(exportAs(options).bytes());
+      expect(report.issues.messages, JSON.stringify(options)).toEqual([]);
+      expect(report.issues.numErrors + report.issues.numWarnings).toBe(0);
+    }
+  });
 
   it("carries the app's mannequin: the same vertices and skin weights as the TypeScript one", async () => {
     const gltf = await parseGlb(exportAs({ format: 'glb' }).bytes());

@@ -3,8 +3,8 @@
 //!
 //! What the file holds (glTF units: metres, seconds, Y up; the character faces +Z):
 //! * nodes: one per joint, named as the joint, rest translation = the joint's offset, rest
-//!   rotation the identity (world-aligned rest frames, as in BVH), under one node `Eigengait`
-//!   that also holds the mesh node;
+//!   rotation the identity (world-aligned rest frames, as in BVH), under one node `Eigengait`;
+//!   the mesh node `Mannequin` beside it at the scene root;
 //! * a skin of the 23 joints (Hips first) with inverse bind matrices of the rest pose, Hips
 //!   raised so that the mannequin's lowest vertex is on the floor;
 //! * one mesh, one primitive per clothing zone (skin, shirt, trousers, shoes), each with its own
@@ -95,14 +95,16 @@ pub fn write(motion: &SourceMotion, name: &str) -> Result<Vec<u8>> {
         skin: Some(skin),
         ..Default::default()
     });
+    // The skinned mesh node stays a scene root: parent transforms would not move it (glTF 2.0
+    // ignores them for skinned meshes, and the Khronos validator warns).
     let top = b.root.push(json::Node {
         name: Some("Eigengait".into()),
-        children: Some(vec![joints[0], mesh_node]),
+        children: Some(vec![joints[0]]),
         ..Default::default()
     });
     let scene = b.root.push(json::Scene {
         name: Some("Eigengait".into()),
-        nodes: vec![top],
+        nodes: vec![top, mesh_node],
         extensions: None,
         extras: Default::default(),
     });
