@@ -64,8 +64,27 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
+    /// Foot-sliding tables: the samples against their raw capture, generated gaits locked vs not.
+    Sliding {
+        #[command(subcommand)]
+        command: SlidingCommand,
+    },
     /// Print the naturalness table (foot skating, penetration, joint range, loop jump).
     Metrics(commands::metrics::MetricsArgs),
+}
+
+#[derive(Subcommand)]
+enum SlidingCommand {
+    /// Every sample of the model rebuilt with all its components, against its raw capture.
+    Samples {
+        #[arg(long)]
+        model: Option<PathBuf>,
+        #[arg(long, default_value = DEFAULT_DATA)]
+        data: PathBuf,
+        /// One JSON array instead of the table.
+        #[arg(long)]
+        json: bool,
+    },
 }
 
 #[derive(Subcommand)]
@@ -112,6 +131,9 @@ fn main() {
         Command::Generate(args) => commands::generate::run(args),
         Command::Export { model, set, index, out } => {
             commands::export::run(&model_path(model), &set, index, &out)
+        }
+        Command::Sliding { command: SlidingCommand::Samples { model, data, json } } => {
+            commands::sliding::samples(&model_path(model), &data, json)
         }
         Command::Metrics(args) => commands::metrics::run(args),
     };

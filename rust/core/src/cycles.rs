@@ -10,19 +10,21 @@ use crate::{Error, Result};
 use glam::{DQuat, DVec3};
 use seam::Seam;
 
+mod looped;
 mod seam;
+pub use looped::Looped;
 
 /// Frames per cycle (the paper's 64): every cycle is resampled to this many poses.
 pub const FRAMES: usize = 64;
 
 /// A joint counts as planted within this height (metres) above its lowest level in the trial.
-const CONTACT_HEIGHT: f64 = 0.05;
+pub(crate) const CONTACT_HEIGHT: f64 = 0.05;
 /// ... and below this horizontal speed (m/s).
-const CONTACT_SPEED: f64 = 0.9;
+pub(crate) const CONTACT_SPEED: f64 = 0.9;
 /// Contacts shorter than this (seconds) are noise; so are gaps shorter than MIN_SWING, which
 /// split one contact in two where the heel has lifted and the toe is not yet low enough.
-const MIN_CONTACT: f64 = 0.025;
-const MIN_SWING: f64 = 0.1;
+pub(crate) const MIN_CONTACT: f64 = 0.025;
+pub(crate) const MIN_SWING: f64 = 0.1;
 /// Which percentile of a joint's height stands for "on the ground" (robust to a few spikes).
 pub const LOW_PERCENTILE: f64 = 0.02;
 /// Some captures' floors are not level (08_05 rises 4 cm over 2.5 s), so the floor is

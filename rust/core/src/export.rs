@@ -4,21 +4,21 @@
 //! chosen frame rate, the path straightened, feet locked, the root held in place, cycles
 //! repeated, a rest-pose frame put first, lengths in the chosen unit. Writers only serialise.
 
-mod looped;
 mod options;
-mod resample;
+mod path;
+pub mod resample;
+mod tpose;
 
-pub use looped::Looped;
 pub use options::{
     ExportOptions, Format, Units, CYCLES_RANGE, DEFAULT_CYCLES, DEFAULT_FPS, FPS_RANGE,
 };
 pub use resample::frames_per_cycle;
 
-use crate::cycles::Cycle;
+use crate::cycles::{Cycle, Looped};
 use crate::model::Model;
 use crate::motion::{SourceFrame, SourceJoint, SourceMotion};
 use crate::skeleton::{Pose, Skeleton};
-use crate::{features, Error, Result};
+use crate::{features, footlock, Error, Result};
 use glam::DVec3;
 
 /// The motion a file holds and what a manifest records about it.
@@ -58,16 +58,25 @@ pub fn prepare(
             cycle.duration
         )));
     }
-    let warnings = Vec::new();
-    let looped = resample::resample(&Looped::from_cycle(cycle), options.fps);
-    if options.straight || options.in_place || options.foot_lock || options.tpose {
-        return Err(Error::param(
-            "export options",
-            "straight, in_place, foot_lock and tpose are not built yet",
-        ));
+    let mut warnings = Vec::new();
+    let mut looped = resample::resample(&Looped::from_cycle(cycle), options.fps);
+    if options.straight {
+        looped = path::straighten(&looped);
+    }
+    if options.foot_lock {
+        match footlock::lock(&looped, skeleton) {
+            Ok(locked) => looped = locked.looped,
+            Err(e) => warnings.push(format!("{name}: exported without foot lock: {e}")),
+        }
     }
     let speed = looped.speed();
-    let frames = looped.expand(options.cycles as usize);
+    let mut frames = looped.expand(options.cycles as usize);
+    if options.in_place {
+        path::in_place(&mut frames, &looped);
+    }
+    if options.tpose {
+        frames.insert(0, tpose::rest_frame(skeleton, &frames));
+    }
     let motion = to_source(skeleton, &frames, 1.0 / options.fps as f64, name, options.units);
     Ok(Prepared {
         frames: motion.frames.len(),

@@ -17,6 +17,7 @@ pub mod dataset;
 
 pub mod cycles;
 pub mod features;
+pub mod footlock;
 pub mod skeleton;
 
 pub mod model;

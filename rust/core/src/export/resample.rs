@@ -8,7 +8,7 @@
 //! (hemisphere-aligned, renormalised), so upsampling has no velocity kinks at the source frames
 //! and the frame after the last is exactly the next cycle's first.
 
-use super::looped::Looped;
+use crate::cycles::Looped;
 use crate::skeleton::Pose;
 use glam::DQuat;
 use std::ops::{Add, Mul, Sub};

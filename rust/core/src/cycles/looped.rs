@@ -4,7 +4,7 @@
 //! Cycle c's frame k is cycle 0's frame k moved by that transform c times, so frame n (one past
 //! the last) is frame 0 of the next cycle and the loop has no seam by construction.
 
-use crate::cycles::Cycle;
+use super::Cycle;
 use crate::skeleton::Pose;
 use glam::{DQuat, DVec3};
 
