@@ -86,3 +86,43 @@ fn a_glb_in_centimetres_is_refused_naming_the_option() {
     let e = prepare_features(&m, &x, "sample 0", &options).unwrap_err().to_string();
     assert!(e.contains("parameter units") && e.contains("metres"), "{e}");
 }
+
+#[test]
+fn every_option_reaches_the_glb_and_an_in_place_straight_loop_closes_on_its_first_frame() {
+    let m = model();
+    let x = features(&m, &[], Some(10), Mode::Sample).unwrap();
+    let options = ExportOptions {
+        in_place: true,
+        straight: true,
+        foot_lock: true,
+        tpose: true,
+        ..glb_options(60, 2)
+    };
+    let prepared = prepare_features(&m, &x, "sample 10", &options).unwrap();
+    let gltf = gltf::Gltf::from_slice(&encode(&prepared).unwrap()).unwrap();
+    let blob = gltf.blob.as_deref().unwrap();
+    let animation = gltf.document.animations().next().unwrap();
+    let hips = animation.channels().find(|c| {
+        c.target().node().name() == Some("Hips")
+            && c.target().property() == gltf::animation::Property::Translation
+    });
+    let reader = hips.unwrap().reader(|_| Some(blob));
+    let ReadOutputs::Translations(t) = reader.read_outputs().unwrap() else { panic!() };
+    let t: Vec<[f32; 3]> = t.collect();
+    assert_eq!(t.len(), prepared.frames + 1);
+    // Key 0 is the rest pose; the loop starts at key 1, and in place on a straight path the
+    // closing key is that first loop frame again.
+    let (first, last) = (t[1], t[prepared.frames]);
+    for k in 0..3 {
+        assert!((first[k] - last[k]).abs() < 1e-5, "axis {k}: {first:?} vs {last:?}");
+    }
+    for channel in animation.channels() {
+        let reader = channel.reader(|_| Some(blob));
+        if let ReadOutputs::Rotations(r) = reader.read_outputs().unwrap() {
+            let q: Vec<[f32; 4]> = r.into_f32().collect();
+            assert!((q[0][3].abs() - 1.0).abs() < 1e-6, "key 0 is the rest pose");
+            let dot: f32 = (0..4).map(|k| q[1][k] * q[prepared.frames][k]).sum();
+            assert!(dot.abs() > 1.0 - 1e-5);
+        }
+    }
+}
