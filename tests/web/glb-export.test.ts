@@ -144,6 +144,22 @@ describe.skipIf(!ready)('GLB export read by three.js GLTFLoader', async () => {
     expect(triangles).toBe(body.index.length / 3);
   });
 
+  it('keeps the root travel, or removes it in place, with the speed reported either way', async () => {
+    const travel = async (options: object) => {
+      const out = exportAs({ format: 'glb', cycles: 2, ...options });
+      const clip = (await parseGlb(out.bytes())).animations[0];
+      const hips = clip.tracks.find((t) => t.name === 'Hips.position')!.values;
+      const last = hips.length - 3;
+      return { metres: Math.hypot(hips[last] - hips[0], hips[last + 2] - hips[2]), out };
+    };
+    const moving = await travel({});
+    const still = await travel({ inPlace: true });
+    const seconds = moving.out.frames / moving.out.fps;
+    expect(moving.metres).toBeGreaterThan(0.8 * moving.out.speed * seconds);
+    expect(still.metres).toBeLessThan(0.01);
+    expect(still.out.speed).toBeCloseTo(moving.out.speed, 9);
+  });
+
   it('refuses bad options with an eigengait error naming the option', () => {
     expect(() => exportAs({ fps: 241 })).toThrow(/^eigengait: .*fps/);
     expect(() => exportAs({ cycles: 0 })).toThrow(/^eigengait: .*cycles/);
