@@ -53,17 +53,8 @@ enum Command {
     },
     /// Generate a set of distinct natural individuals.
     Generate(commands::generate::GenerateArgs),
-    /// Write one individual of a generated set as BVH.
-    Export {
-        #[arg(long)]
-        model: Option<PathBuf>,
-        #[arg(long)]
-        set: PathBuf,
-        #[arg(long)]
-        index: usize,
-        #[arg(long)]
-        out: PathBuf,
-    },
+    /// Write individuals of a generated set as BVH or GLB, with the export options.
+    Export(commands::export::ExportArgs),
     /// Foot-sliding tables: the samples against their raw capture, generated gaits locked vs not.
     Sliding {
         #[command(subcommand)]
@@ -129,8 +120,9 @@ fn main() {
             commands::evaluate::run(&model_path(model), alpha, dims)
         }
         Command::Generate(args) => commands::generate::run(args),
-        Command::Export { model, set, index, out } => {
-            commands::export::run(&model_path(model), &set, index, &out)
+        Command::Export(args) => {
+            let model = model_path(args.model.clone());
+            commands::export::run(args, &model)
         }
         Command::Sliding { command: SlidingCommand::Samples { model, data, json } } => {
             commands::sliding::samples(&model_path(model), &data, json)

@@ -4,17 +4,20 @@
 //! chosen frame rate, the path straightened, feet locked, the root held in place, cycles
 //! repeated, a rest-pose frame put first, lengths in the chosen unit. Writers only serialise.
 
+mod file;
 mod options;
 mod path;
 pub mod resample;
 mod tpose;
 
+pub use crate::cycles::Looped;
+pub use file::encode;
 pub use options::{
     ExportOptions, Format, Units, CYCLES_RANGE, DEFAULT_CYCLES, DEFAULT_FPS, FPS_RANGE,
 };
 pub use resample::frames_per_cycle;
 
-use crate::cycles::{Cycle, Looped};
+use crate::cycles::Cycle;
 use crate::model::Model;
 use crate::motion::{SourceFrame, SourceJoint, SourceMotion};
 use crate::skeleton::{Pose, Skeleton};
@@ -38,6 +41,9 @@ pub struct Prepared {
     /// Horizontal root speed along the path in metres per second, whatever the units; with
     /// `in_place` the speed the character would have travelled at.
     pub speed: f64,
+    /// The frame after the last (frame 0 of the next cycle), same units and options: a looping
+    /// clip (GLB) ends on it, so that the clip lasts `frames` / fps and the loop has no seam.
+    pub closing: SourceFrame,
     /// Things the animator should know (e.g. a gait whose contacts could not be found was
     /// exported without foot lock), each naming the gait.
     pub warnings: Vec<String>,
@@ -71,14 +77,19 @@ pub fn prepare(
     }
     let speed = looped.speed();
     let mut frames = looped.expand(options.cycles as usize);
+    // The closing frame (the next cycle's first) goes through the same steps as the others.
+    frames.push(looped.at(frames.len() as i64));
     if options.in_place {
         path::in_place(&mut frames, &looped);
     }
     if options.tpose {
-        frames.insert(0, tpose::rest_frame(skeleton, &frames));
+        let rest = tpose::rest_frame(skeleton, &frames[..frames.len() - 1]);
+        frames.insert(0, rest);
     }
-    let motion = to_source(skeleton, &frames, 1.0 / options.fps as f64, name, options.units);
+    let mut motion = to_source(skeleton, &frames, 1.0 / options.fps as f64, name, options.units);
+    let closing = motion.frames.pop().expect("the closing frame was pushed above");
     Ok(Prepared {
+        closing,
         frames: motion.frames.len(),
         motion,
         options: options.clone(),

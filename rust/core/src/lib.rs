@@ -31,6 +31,8 @@ pub mod sampler;
 
 pub mod basis;
 pub mod export;
+pub mod glb;
+pub mod mannequin;
 pub mod metrics;
 pub mod reconstruct;
 

@@ -125,16 +125,27 @@ impl ExportOptions {
         if !CYCLES_RANGE.contains(&self.cycles) {
             return Err(cycles_error(&self.cycles.to_string()));
         }
+        // glTF 2.0 defines its unit as the metre; a file in centimetres would import 100x too big.
+        if self.format == Format::Glb && self.units != Units::M {
+            return Err(Error::param(
+                "units",
+                "a GLB is always in metres (glTF 2.0 defines the unit); cm is for BVH",
+            ));
+        }
         Ok(())
     }
 
     /// Options from a JSON object (the export dialog's). Errors name the option and its range.
     pub fn from_json(text: &str) -> Result<ExportOptions> {
         serde_json::from_str(text).map_err(|e| {
-            // try_from's messages come back inside serde's; keep ours readable.
+            // Our own check's message comes back inside serde's, with a position added.
             let m = e.to_string();
-            match m.strip_prefix("parameter ") {
-                Some(_) => Error::param("export options", m),
+            let ours = m.strip_prefix("parameter ").and_then(|rest| rest.split_once(": "));
+            match ours {
+                Some((name, message)) => {
+                    let message = message.rsplit_once(" at line ").map_or(message, |(m, _)| m);
+                    Error::param(name, message)
+                }
                 None => Error::param("export options", format!("not valid options JSON: {m}")),
             }
         })
