@@ -10,13 +10,14 @@ mod path;
 pub mod resample;
 mod tpose;
 
+pub use crate::cycles::Looped;
 pub use file::encode;
 pub use options::{
     ExportOptions, Format, Units, CYCLES_RANGE, DEFAULT_CYCLES, DEFAULT_FPS, FPS_RANGE,
 };
 pub use resample::frames_per_cycle;
 
-use crate::cycles::{Cycle, Looped};
+use crate::cycles::Cycle;
 use crate::model::Model;
 use crate::motion::{SourceFrame, SourceJoint, SourceMotion};
 use crate::skeleton::{Pose, Skeleton};
@@ -76,13 +77,14 @@ pub fn prepare(
     }
     let speed = looped.speed();
     let mut frames = looped.expand(options.cycles as usize);
-    // The closing frame (frame 0 of the next cycle) goes through the same steps, then comes off.
+    // The closing frame (the next cycle's first) goes through the same steps as the others.
     frames.push(looped.at(frames.len() as i64));
     if options.in_place {
         path::in_place(&mut frames, &looped);
     }
     if options.tpose {
-        frames.insert(0, tpose::rest_frame(skeleton, &frames));
+        let rest = tpose::rest_frame(skeleton, &frames[..frames.len() - 1]);
+        frames.insert(0, rest);
     }
     let mut motion = to_source(skeleton, &frames, 1.0 / options.fps as f64, name, options.units);
     let closing = motion.frames.pop().expect("the closing frame was pushed above");
