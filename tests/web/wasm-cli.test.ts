@@ -1,5 +1,6 @@
 // The CLI's export and metrics commands against the real WebAssembly module under Node: the
-// exported BVH equals GaitModel.export's for the same individual (one core path), and `eigengait metrics --json`
+// exported BVH or GLB equals GaitModel.export's byte for byte for the same individual and
+// options (one core path), and `eigengait metrics --json`
 // shows the sigma multiplier's breakdown while the fuzzy-selected gaits stay near the data.
 import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -40,6 +41,32 @@ describe.skipIf(!ready)('CLI export and metrics', async () => {
     expect(() =>
       cli(['export', '--set', join(dir, 'set.json'), '--index', '30', '--out', join(dir, 'y.bvh')]),
     ).toThrow(/index: must be in 0..30/);
+
+    // Any options, either format: natively and in WebAssembly, the same bytes.
+    const ind = set.individuals[7];
+    for (const [flags, options] of [
+      [
+        ['--format', 'glb', '--fps', '24', '--cycles', '2', '--in-place'],
+        { format: 'glb', fps: 24, cycles: 2, inPlace: true },
+      ],
+      [
+        ['--fps', '60', '--units', 'cm', '--straight', '--tpose'],
+        { fps: 60, units: 'cm', straight: true, tpose: true },
+      ],
+      [['--format', 'glb', '--foot-lock'], { format: 'glb', footLock: true }],
+    ] as const) {
+      const file = join(dir, 'z.out');
+      cli(['export', '--set', join(dir, 'set.json'), '--index', '7', '--out', file, ...flags]);
+      const out = model.export(
+        Float64Array.from(ind.scores),
+        ind.sample,
+        'sample',
+        'individual 7',
+        JSON.stringify(options),
+      );
+      expect(new Uint8Array(readFileSync(file)), flags.join(' ')).toEqual(out.bytes());
+      out.free();
+    }
   });
 
   it('metrics: breakdown with k, fuzzy-selected gaits near the data', () => {

@@ -190,6 +190,16 @@ fn mesh(b: &mut Builder, body: &Mannequin, lift: [f32; 3]) -> Index<json::Mesh> 
     })
 }
 
+/// Animation values are written on a grid of 2^-24 (6e-8: radians-scale for quaternion
+/// components, metres for the root), as the BVH writer rounds to 1e-6: the platforms' sin, cos
+/// and acos may differ in the last bit (glibc natively, Rust's libm in WebAssembly), and a float
+/// keeps that difference visible in a component near zero; on the grid both write the same bytes.
+const GRID: f64 = (1u32 << 24) as f64;
+
+fn on_grid<const N: usize>(v: [f64; N]) -> [f32; N] {
+    v.map(|x| ((x * GRID).round() / GRID) as f32)
+}
+
 /// Quaternions [x, y, z, w] with each key's sign chosen nearest the previous key's.
 fn continuous(rotations: impl Iterator<Item = DQuat>) -> Vec<[f32; 4]> {
     let mut previous = DQuat::IDENTITY;
@@ -197,7 +207,7 @@ fn continuous(rotations: impl Iterator<Item = DQuat>) -> Vec<[f32; 4]> {
         .map(|q| {
             let q = if q.dot(previous) < 0.0 { -q } else { q };
             previous = q;
-            q.normalize().as_quat().to_array()
+            on_grid(q.normalize().to_array())
         })
         .collect()
 }
@@ -234,11 +244,8 @@ fn animation(
         });
     };
     let root_offset = motion.joints[0].offset;
-    let translation: Vec<[f32; 3]> = motion
-        .frames
-        .iter()
-        .map(|f| (f.root_position + root_offset).as_vec3().to_array())
-        .collect();
+    let translation: Vec<[f32; 3]> =
+        motion.frames.iter().map(|f| on_grid((f.root_position + root_offset).to_array())).collect();
     let output = b.accessor(&translation, layout(Type::Vec3, None));
     channel(output, joints[0], Property::Translation);
     for (j, &node) in joints.iter().enumerate() {
