@@ -76,6 +76,17 @@ enum SlidingCommand {
         #[arg(long)]
         json: bool,
     },
+    /// Gaits of a GA run exported with and without --foot-lock.
+    Generated {
+        #[arg(long)]
+        model: Option<PathBuf>,
+        #[arg(long, default_value_t = 200)]
+        count: usize,
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        #[arg(long, default_value_t = 30)]
+        fps: u32,
+    },
 }
 
 #[derive(Subcommand)]
@@ -126,6 +137,9 @@ fn main() {
         }
         Command::Sliding { command: SlidingCommand::Samples { model, data, json } } => {
             commands::sliding::samples(&model_path(model), &data, json)
+        }
+        Command::Sliding { command: SlidingCommand::Generated { model, count, seed, fps } } => {
+            commands::sliding::generated(&model_path(model), count, seed, fps)
         }
         Command::Metrics(args) => commands::metrics::run(args),
     };

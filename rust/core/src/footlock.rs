@@ -16,7 +16,7 @@ pub use contacts::Contact;
 pub use ik::{reach, Leg};
 
 use crate::cycles::Looped;
-use crate::skeleton::{Skeleton, LEFT_ANKLE, LEFT_TOE, RIGHT_ANKLE, RIGHT_TOE};
+use crate::skeleton::{Pose, Skeleton, LEFT_ANKLE, LEFT_TOE, RIGHT_ANKLE, RIGHT_TOE};
 use crate::{Error, Result};
 use glam::{DQuat, DVec3};
 
@@ -61,7 +61,8 @@ pub fn lock(looped: &Looped, skeleton: &Skeleton) -> Result<Locked> {
         (-n..2 * n).map(|k| skeleton.world(&looped.at(k))).collect();
     let at = |k: i64, j: usize| world[(k + n) as usize].0[j];
     let blend = (BLEND / dt).round() as i64;
-    let mut targets: Vec<[Option<DVec3>; 2]> = vec![[None, None]; n as usize];
+    // Per frame and foot: the ankle's target and, on the toe, the toe's pin (loop coordinates).
+    let mut targets: Vec<[Option<(DVec3, Option<DVec3>)>; 2]> = vec![[None, None]; n as usize];
     let mut pins = Vec::new();
     let mut found: [Vec<Contact>; 2] = [Vec::new(), Vec::new()];
     for (foot, &(leg, toe)) in FEET.iter().enumerate() {
@@ -124,8 +125,10 @@ pub fn lock(looped: &Looped, skeleton: &Skeleton) -> Result<Locked> {
                     correction(k)
                 };
                 let target = at(k, leg.ankle) + shift;
+                let on_toe = ball.filter(|_| k >= t && k < e);
                 let (turn, origin) = looped.transform(k.div_euclid(n));
-                targets[k.rem_euclid(n) as usize][foot] = Some(turn.inverse() * (target - origin));
+                let back = |p: DVec3| turn.inverse() * (p - origin);
+                targets[k.rem_euclid(n) as usize][foot] = Some((back(target), on_toe.map(back)));
             }
         }
         found[foot] = contacts;
@@ -134,14 +137,67 @@ pub fn lock(looped: &Looped, skeleton: &Skeleton) -> Result<Locked> {
     for (i, pose) in out.frames.iter_mut().enumerate() {
         let (pos, rot) = &world[i + n as usize];
         for (foot, &(leg, toe)) in FEET.iter().enumerate() {
-            let wanted = targets[i][foot].unwrap_or(pos[leg.ankle]);
-            let lifted = above_floor(wanted, pos[toe] - pos[leg.ankle]);
-            if targets[i][foot].is_some() || lifted != wanted {
-                reach(skeleton, pose, leg, lifted, pos, rot);
+            let (wanted, toe_pin) = targets[i][foot].unwrap_or((pos[leg.ankle], None));
+            let mut ankle = above_floor(wanted, pos[toe] - pos[leg.ankle]);
+            if let Some(pin) = toe_pin {
+                // Past the leg's reach the heel rises further: the foot turns about its toe.
+                let turned =
+                    pivot(skeleton, leg, pos[leg.hip], ankle, pin, pos[toe] - pos[leg.ankle]);
+                ankle = above_floor(turned, pin - turned);
+            }
+            if targets[i][foot].is_some() || ankle != wanted {
+                reach(skeleton, pose, leg, ankle, pos, rot);
+                if toe_pin.is_some() {
+                    aim(skeleton, pose, leg, toe, toe_pin.unwrap_or_default());
+                }
             }
         }
     }
     Ok(Locked { looped: out, contacts: found, pins })
+}
+
+/// Share of the leg's full length that a pinned toe may stretch it to.
+const REACH: f64 = 0.999;
+
+/// The ankle target `ankle` for a toe pinned at `pin` (the foot `offset` long, ankle to toe),
+/// moved where the leg from `hip` reaches, if it does not: the nearest point that keeps the
+/// ankle its foot's length from the pin and within REACH of the hip.
+fn pivot(
+    skeleton: &Skeleton,
+    leg: Leg,
+    hip: DVec3,
+    ankle: DVec3,
+    pin: DVec3,
+    offset: DVec3,
+) -> DVec3 {
+    let reach = REACH * (skeleton.offset(leg.knee).length() + skeleton.offset(leg.ankle).length());
+    if (ankle - hip).length() <= reach {
+        return ankle;
+    }
+    let (r, to_pin) = (offset.length(), pin - hip);
+    let d = to_pin.length();
+    let u = to_pin / d;
+    if d >= reach + r || d <= (reach - r).abs() {
+        return hip + u * reach;
+    }
+    // The circle where the two spheres (hip: reach, pin: r) meet; its point nearest the target.
+    let a = (d * d - r * r + reach * reach) / (2.0 * d);
+    let centre = hip + u * a;
+    let radius = (reach * reach - a * a).max(0.0).sqrt();
+    let v = (ankle - centre) - u * (ankle - centre).dot(u);
+    centre + v.try_normalize().unwrap_or_else(|| u.any_orthonormal_vector()) * radius
+}
+
+/// Turns the foot (after `reach`) so that its toe points at `pin`.
+fn aim(skeleton: &Skeleton, pose: &mut Pose, leg: Leg, toe: usize, pin: DVec3) {
+    let (pos, rot) = skeleton.world(pose);
+    let (Some(now), Some(wanted)) =
+        ((pos[toe] - pos[leg.ankle]).try_normalize(), (pin - pos[leg.ankle]).try_normalize())
+    else {
+        return;
+    };
+    let foot = DQuat::from_rotation_arc(now, wanted) * rot[leg.ankle];
+    pose.rotations[leg.ankle] = (rot[leg.knee].inverse() * foot).normalize();
 }
 
 /// The ankle target raised until neither the ankle nor the toe (at `toe_offset` from it) is

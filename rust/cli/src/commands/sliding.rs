@@ -7,8 +7,12 @@
 use super::evaluate::load_model;
 use super::CmdResult;
 use eigengait_core::dataset;
+use eigengait_core::export::{self, ExportOptions};
 use eigengait_core::metrics::samples::{per_sample, within_raw, SampleSliding};
+use eigengait_core::metrics::sliding;
 use eigengait_core::metrics::sliding::Sliding;
+use eigengait_core::reconstruct::{self, Mode};
+use eigengait_core::sampler::{Generator, Params};
 use std::path::Path;
 
 pub fn samples(model: &Path, data: &Path, json: bool) -> CmdResult {
@@ -59,5 +63,62 @@ pub fn samples(model: &Path, data: &Path, json: bool) -> CmdResult {
         100.0 * median(|r| r.raw.skate),
         100.0 * median(|r| r.rebuilt.skate)
     );
+    Ok(())
+}
+
+/// Sliding of one exported file, measured on what it holds: its frames and the closing frame
+/// (the next cycle's first), lengths back in metres.
+fn of_export(p: &export::Prepared) -> Sliding {
+    let mut motion = p.motion.clone();
+    motion.frames.push(p.closing.clone());
+    let k = 1.0 / p.options.units.per_metre();
+    let world: Vec<_> = (0..motion.frames.len())
+        .map(|f| motion.world_positions(f).into_iter().map(|v| v * k).collect())
+        .collect();
+    sliding::measure(&world, 1.0 / p.fps as f64, p.options.cycles as f64)
+}
+
+/// `count` gaits of a GA run (default parameters, `seed`), each exported at `fps` without and
+/// with foot lock: mean and median of both measures, and how many could not be locked.
+pub fn generated(model: &Path, count: usize, seed: u64, fps: u32) -> CmdResult {
+    let model = load_model(model)?;
+    let params = Params { target: count, seed, ..Params::default() };
+    let mut g = Generator::from_model(&model, params)?;
+    g.run()?;
+    let set = g.set();
+    let mut rows: [Vec<Sliding>; 2] = [Vec::new(), Vec::new()];
+    let mut unlocked = Vec::new();
+    for i in 0..set.len() {
+        let (scores, sample) = (set.row(i), set.sample[i]);
+        let mode = if sample.is_some() { Mode::Sample } else { Mode::Mean };
+        let x = reconstruct::features(&model, scores, sample, mode)?;
+        for (lock, out) in rows.iter_mut().enumerate() {
+            let options = ExportOptions { fps, foot_lock: lock == 1, ..ExportOptions::default() };
+            let p = export::prepare_features(&model, &x, &format!("gait {i}"), &options)?;
+            unlocked.extend(p.warnings.iter().cloned());
+            out.push(of_export(&p));
+        }
+    }
+    let stats = |v: &[Sliding], f: fn(&Sliding) -> f64| {
+        let mut x: Vec<f64> = v.iter().map(f).collect();
+        x.sort_by(f64::total_cmp);
+        (x.iter().sum::<f64>() / x.len() as f64, x[x.len() / 2])
+    };
+    println!(
+        "{} GA gaits (seed {seed}), exported at {fps} fps, one cycle each; mean (median) per cycle",
+        set.len()
+    );
+    println!("| export | toe travel, cm | skate, cm | skate ratio |");
+    println!("|---|---:|---:|---:|");
+    for (name, v) in ["unlocked", "--foot-lock"].iter().zip(&rows) {
+        let (tm, td) = stats(v, |s| 100.0 * s.toe_travel);
+        let (sm, sd) = stats(v, |s| 100.0 * s.skate);
+        let (rm, rd) = stats(v, |s| s.skate_ratio);
+        println!("| {name} | {tm:.1} ({td:.1}) | {sm:.1} ({sd:.1}) | {rm:.3} ({rd:.3}) |");
+    }
+    println!("could not be locked (exported unlocked with a warning): {}", unlocked.len());
+    for w in &unlocked {
+        println!("  {w}");
+    }
     Ok(())
 }
