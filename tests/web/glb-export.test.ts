@@ -10,6 +10,7 @@ import { buildMannequin, INFLUENCES } from '../../web/src/crowd/mannequin';
 import { parseSkeleton } from '../../web/src/crowd/skeleton';
 import validator from 'gltf-validator';
 import { tablesFromSummary } from '../../web/src/tables';
+import { defined } from './helpers/defined';
 import { load, ready, skipNote } from './wasm-native';
 
 skipNote('glb-export');
@@ -44,7 +45,7 @@ describe.skipIf(!ready)('GLB export read by three.js GLTFLoader', async () => {
   const skeletonJson: string = model ? model.skeletonJson() : '{}';
   const names: string[] = model ? JSON.parse(skeletonJson).joints.map((j: any) => j.name) : [];
   const exportAs = (options: object) =>
-    model.export(scores, 5, 'sample', 'sample 5', JSON.stringify(options));
+    model.export(defined(scores, 'the scores'), 5, 'sample', 'sample 5', JSON.stringify(options));
 
   for (const [fps, cycles] of [
     [30, 1],

@@ -5,7 +5,6 @@
 import { strToU8, zipSync } from 'fflate';
 import type { GaitModel } from '../pkg/eigengait_wasm.js';
 import type { ExportOptions } from './exportoptions';
-import { modeOf } from './generation';
 import { buildManifest, memberFileName, safeName } from './manifest';
 import type { CuratedSet, Member } from './sets';
 
@@ -40,7 +39,7 @@ export function exportMember(
   const out = model.export(
     Float64Array.from(m.scores),
     m.sample,
-    modeOf(m.sample),
+    'winner',
     name,
     JSON.stringify(options),
   );

@@ -7,7 +7,6 @@ import type { ModelTables } from './tables';
 import { errorText, notify } from './errors';
 import { download, type ExportOf, mimeOf } from './export';
 import type { ExportDialog } from './exportdialog';
-import { modeOf } from './generation';
 import { characterFileName } from './manifest';
 import type { Params } from './params';
 import type { Result } from './protocol';
@@ -51,14 +50,13 @@ export function createPicking(deps: Deps) {
     const i = deps.view.crowd.individualOf(character);
     const scores = Array.from(result.scores.subarray(i * result.dims, (i + 1) * result.dims));
     const sample = result.sample[i];
-    const mode = modeOf(sample);
-    const features = deps.model.features(Float64Array.from(scores), sample, mode);
+    const features = deps.model.features(Float64Array.from(scores), sample, 'winner');
     const known = result.qualityPer.find((q) => q.index === i);
     let quality: Record<string, unknown> | null = known ? known.figures : null;
     if (!quality) {
       try {
         quality = JSON.parse(
-          deps.model.metricsJson(Float64Array.from(scores), sample, mode),
+          deps.model.metricsJson(Float64Array.from(scores), sample, 'winner'),
         ) as Record<string, unknown>;
       } catch {
         quality = null;

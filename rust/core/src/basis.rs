@@ -26,7 +26,7 @@ fn check_dims(model: &Model, dims: usize) -> Result<()> {
 fn rows(model: &Model, dims: usize) -> Result<Vec<Vec<f64>>> {
     check_dims(model, dims)?;
     let (m, k) = (model.sample_count(), model.component_count());
-    let mean: Vec<f64> = model.mean.iter().map(|&v| v as f64).collect();
+    let mean: Vec<f64> = model.mean().iter().map(|&v| v as f64).collect();
     let mut out = Vec::with_capacity(m + 1 + dims);
     for j in 0..m {
         let mut row = mean.clone();
@@ -44,11 +44,17 @@ fn rows(model: &Model, dims: usize) -> Result<Vec<Vec<f64>>> {
 }
 
 /// (m + 1 + dims) x F P values, row r at r F P.
+///
+/// # Errors
+/// `Error::Param` when dims is not in 1..=k.
 pub fn pose_basis(model: &Model, dims: usize) -> Result<Vec<f32>> {
     Ok(rows(model, dims)?.iter().flat_map(|r| r[..SCALARS_AT].iter().map(|&v| v as f32)).collect())
 }
 
 /// (m + 1 + dims) x 3 values, row r at 3 r.
+///
+/// # Errors
+/// `Error::Param` when dims is not in 1..=k.
 pub fn scalar_basis(model: &Model, dims: usize) -> Result<Vec<f32>> {
     Ok(rows(model, dims)?
         .iter()

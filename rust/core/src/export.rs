@@ -110,7 +110,7 @@ pub fn prepare_features(
 ) -> Result<Prepared> {
     options.validate()?;
     let cycle = features::decode(x)?;
-    prepare(&cycle, &model.skeleton, name, options)
+    prepare(&cycle, model.skeleton(), name, options)
 }
 
 /// Canonical poses as a SourceMotion in `units`.

@@ -5,11 +5,15 @@
 //! motion files (`bvh`, `asf`, found by `dataset`) -> `motion` (one source representation) ->
 //! `skeleton` (canonical skeleton, retargeting, forward kinematics) -> `cycles` (gait cycles,
 //! 64 frames) -> `features` -> `pca` -> `model` (the file in `public/models/`) -> `fuzzy` ->
-//! `ga` / `direct` / `sampler` (sharing `accepted`) -> `reconstruct` (and `basis`, its GPU form)
-//! -> `metrics`.
+//! `ga` / `direct` / `sampler` (sharing `accepted` and `blend`) -> `reconstruct` (and `basis`, its GPU form)
+//! -> `metrics` and `export` (a cycle as an animator's file: `footlock` pins its feet; `glb`
+//! and `bvh::write` serialise it).
+
+#![warn(clippy::missing_errors_doc)]
 
 pub mod error;
 pub mod motion;
+pub(crate) mod words;
 
 pub mod asf;
 pub mod bvh;
@@ -24,6 +28,7 @@ pub mod model;
 pub mod pca;
 
 pub mod accepted;
+pub mod blend;
 pub mod direct;
 pub mod fuzzy;
 pub mod ga;

@@ -7,19 +7,19 @@ use eigengait_core::export::resample::resample;
 use eigengait_core::export::{self, frames_per_cycle, ExportOptions, Prepared, Units};
 use eigengait_core::features;
 use eigengait_core::model::Model;
-use eigengait_core::reconstruct::{self, Mode};
+use eigengait_core::reconstruct::{self, Base};
 use glam::{DQuat, DVec3};
 
 mod model_support;
 use model_support::committed;
 
 fn sample_cycle(model: &Model, j: usize) -> Cycle {
-    let x = reconstruct::features(model, &[], Some(j), Mode::Sample).unwrap();
+    let x = reconstruct::features(model, &[], Base::Sample(j)).unwrap();
     features::decode(&x).unwrap()
 }
 
 fn prepare(model: &Model, cycle: &Cycle, options: ExportOptions) -> Prepared {
-    export::prepare(cycle, &model.skeleton, "sample", &options).unwrap()
+    export::prepare(cycle, model.skeleton(), "sample", &options).unwrap()
 }
 
 /// World positions (metres) of every frame of a prepared export, the closing frame last.
@@ -109,8 +109,8 @@ fn the_loop_seam_is_no_larger_than_an_ordinary_frame_step() {
         // The cycle itself, played twice: where the data's own loop is not as smooth as its
         // frames (a joint whose seam step is the largest), resampling may not make it worse
         // (25 % slack: a finer or coarser grid lands on other points of the same curve).
-        let played = features::playback(&cycle, &model.skeleton, 2);
-        let sw: Vec<_> = played.frames.iter().map(|p| model.skeleton.world(p).0).collect();
+        let played = features::playback(&cycle, model.skeleton(), 2);
+        let sw: Vec<_> = played.frames.iter().map(|p| model.skeleton().world(p).0).collect();
         let source = seam_ratios(&sw, &|f, j| played.frames[f].rotations[j], features::FRAMES);
         for fps in [24, 30, 120] {
             let p = prepare(&model, &cycle, ExportOptions { fps, cycles: 2, ..Default::default() });
@@ -235,7 +235,7 @@ fn a_gait_whose_contacts_cannot_be_found_exports_unlocked_with_a_warning_naming_
     }
     cycle.forward_displacement *= 3.0;
     let options = ExportOptions { foot_lock: true, ..Default::default() };
-    let p = export::prepare(&cycle, &model.skeleton, "individual 480", &options).unwrap();
+    let p = export::prepare(&cycle, model.skeleton(), "individual 480", &options).unwrap();
     assert_eq!(p.warnings.len(), 1, "{:?}", p.warnings);
     assert!(
         p.warnings[0].starts_with("individual 480: exported without foot lock"),

@@ -5,7 +5,7 @@ use eigengait_core::cycles::Looped;
 use eigengait_core::export::resample::resample;
 use eigengait_core::features;
 use eigengait_core::footlock::{self, FEET, FLOOR};
-use eigengait_core::reconstruct::{self, Mode};
+use eigengait_core::reconstruct::{self, Base};
 use glam::DVec3;
 
 mod model_support;
@@ -14,11 +14,11 @@ use model_support::committed;
 #[test]
 fn pinned_joints_stay_within_5_mm_of_their_pins_where_the_leg_reaches() {
     let (_, model) = committed();
-    let sk = &model.skeleton;
+    let sk = model.skeleton();
     let (mut worst, mut pinned_frames, mut locked, mut missed) = (0.0f64, 0usize, 0usize, 0usize);
     let mut lowest = f64::INFINITY;
     for j in 0..model.sample_count() {
-        let x = reconstruct::features(&model, &[], Some(j), Mode::Sample).unwrap();
+        let x = reconstruct::features(&model, &[], Base::Sample(j)).unwrap();
         let cycle = features::decode(&x).unwrap();
         for fps in [30, 120] {
             let looped = resample(&Looped::from_cycle(&cycle), fps);
@@ -74,8 +74,8 @@ fn pinned_joints_stay_within_5_mm_of_their_pins_where_the_leg_reaches() {
 #[test]
 fn two_bone_ik_reaches_a_target_inside_the_leg_and_stops_short_outside() {
     let (_, model) = committed();
-    let sk = &model.skeleton;
-    let x = reconstruct::features(&model, &[], Some(0), Mode::Sample).unwrap();
+    let sk = model.skeleton();
+    let x = reconstruct::features(&model, &[], Base::Sample(0)).unwrap();
     let pose = features::decode(&x).unwrap().frames[10].clone();
     let (pos, rot) = sk.world(&pose);
     let (leg, _) = FEET[0];

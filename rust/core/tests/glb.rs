@@ -4,7 +4,7 @@
 use eigengait_core::export::{encode, prepare_features, ExportOptions, Format, Units};
 use eigengait_core::mannequin::{Mannequin, INFLUENCES};
 use eigengait_core::model::Model;
-use eigengait_core::reconstruct::{features, Mode};
+use eigengait_core::reconstruct::{features, Base};
 use gltf::animation::util::ReadOutputs;
 
 mod model_support;
@@ -19,7 +19,7 @@ fn glb_options(fps: u32, cycles: u32) -> ExportOptions {
 
 #[test]
 fn the_mannequin_is_skinned_to_real_bones_with_weights_summing_to_one() {
-    let body = Mannequin::build(&model().skeleton).unwrap();
+    let body = Mannequin::build(model().skeleton()).unwrap();
     assert!(body.triangles.len() > 200 && body.triangles.len() < 1500);
     for (j, w) in body.joints.iter().zip(&body.weights) {
         assert!((w.iter().sum::<f32>() - 1.0).abs() < 1e-6);
@@ -30,7 +30,7 @@ fn the_mannequin_is_skinned_to_real_bones_with_weights_summing_to_one() {
     for t in body.triangles.iter().flatten() {
         assert!((*t as usize) < body.positions.len());
     }
-    let mut wrong = model().skeleton;
+    let mut wrong = model().skeleton().clone();
     wrong.joints.pop();
     assert!(Mannequin::build(&wrong).unwrap_err().to_string().contains("canonical 23-joint"));
 }
@@ -38,7 +38,7 @@ fn the_mannequin_is_skinned_to_real_bones_with_weights_summing_to_one() {
 #[test]
 fn a_glb_holds_a_skinned_mannequin_and_one_animation_at_the_chosen_fps() {
     let m = model();
-    let x = features(&m, &[], Some(3), Mode::Sample).unwrap();
+    let x = features(&m, &[], Base::Sample(3)).unwrap();
     for (fps, cycles) in [(30, 1), (24, 2), (120, 1)] {
         let prepared = prepare_features(&m, &x, "sample 3", &glb_options(fps, cycles)).unwrap();
         let bytes = encode(&prepared).unwrap();
@@ -47,7 +47,7 @@ fn a_glb_holds_a_skinned_mannequin_and_one_animation_at_the_chosen_fps() {
         let skin = doc.skins().next().expect("a skin");
         let names: Vec<String> =
             skin.joints().map(|n| n.name().unwrap_or("").to_string()).collect();
-        let canonical: Vec<&str> = m.skeleton.joints.iter().map(|j| j.name.as_str()).collect();
+        let canonical: Vec<&str> = m.skeleton().joints.iter().map(|j| j.name.as_str()).collect();
         assert_eq!(names, canonical);
         let mesh_node = doc.nodes().find(|n| n.skin().is_some()).expect("a skinned node");
         assert_eq!(mesh_node.mesh().unwrap().primitives().count(), 4);
@@ -81,7 +81,7 @@ fn a_glb_holds_a_skinned_mannequin_and_one_animation_at_the_chosen_fps() {
 #[test]
 fn a_glb_in_centimetres_is_refused_naming_the_option() {
     let m = model();
-    let x = features(&m, &[], Some(0), Mode::Sample).unwrap();
+    let x = features(&m, &[], Base::Sample(0)).unwrap();
     let options = ExportOptions { units: Units::Cm, ..glb_options(30, 1) };
     let e = prepare_features(&m, &x, "sample 0", &options).unwrap_err().to_string();
     assert!(e.contains("parameter units") && e.contains("metres"), "{e}");
@@ -90,7 +90,7 @@ fn a_glb_in_centimetres_is_refused_naming_the_option() {
 #[test]
 fn every_option_reaches_the_glb_and_an_in_place_straight_loop_closes_on_its_first_frame() {
     let m = model();
-    let x = features(&m, &[], Some(10), Mode::Sample).unwrap();
+    let x = features(&m, &[], Base::Sample(10)).unwrap();
     let options = ExportOptions {
         in_place: true,
         straight: true,

@@ -15,6 +15,8 @@
 //! * `GaitModel.export(scores, sample, mode, name, optionsJson)` -> `Export`: `bytes()`
 //!   Uint8Array (BVH text as UTF-8, or GLB), `text()` for BVH, and fps, frames,
 //!   framesPerCycle, cycleDuration (s), speed (m/s), warnings(), optionsJson().
+//! * `GaitModel.inferenceJson(scores, alpha, dims)`: one vector of dims scores; JSON with
+//!   `memberships` m x dims row-major (rule j at j dims), `mu` m, `y`, `winner` j or null.
 //! * `Generator.scores()` Float64Array accepted x dims row-major; `y()` Float64Array accepted;
 //!   `sample()` Int32Array accepted (winning sample, -1 when none).
 //!

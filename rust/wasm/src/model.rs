@@ -29,7 +29,7 @@ impl GaitModel {
     /// {"joints":[{"name","parent","offset","end_site"}]}, metres, parent -1 for the root.
     #[wasm_bindgen(js_name = skeletonJson)]
     pub fn skeleton_json(&self) -> JsResult<String> {
-        serde_json::to_string(&self.model.skeleton).map_err(js)
+        serde_json::to_string(&self.model.skeleton()).map_err(js)
     }
 
     #[wasm_bindgen(getter, js_name = sampleCount)]
@@ -42,17 +42,17 @@ impl GaitModel {
     }
     #[wasm_bindgen(getter, js_name = framesPerCycle)]
     pub fn frames_per_cycle(&self) -> usize {
-        self.model.layout.frames_per_cycle
+        self.model.layout().frames_per_cycle
     }
     #[wasm_bindgen(getter, js_name = jointCount)]
     pub fn joint_count(&self) -> usize {
-        self.model.layout.joint_count
+        self.model.layout().joint_count
     }
 
     /// Feature vector (d values, natural units) of an individual; see `reconstruct::features`.
     pub fn features(&self, scores: &[f64], sample: i32, mode: &str) -> JsResult<Vec<f32>> {
-        let (sample, mode) = args::mode(&self.model, sample, mode).map_err(js)?;
-        reconstruct::features(&self.model, scores, sample, mode).map_err(js)
+        let base = args::base(&self.model, sample, mode).map_err(js)?;
+        reconstruct::features(&self.model, scores, base).map_err(js)
     }
 
     /// The individual as an export file: `options_json` holds the export options (fps, cycles,
@@ -66,9 +66,9 @@ impl GaitModel {
         name: &str,
         options_json: &str,
     ) -> JsResult<Export> {
-        let individual = args::mode(&self.model, sample, mode).map_err(js)?;
+        let base = args::base(&self.model, sample, mode).map_err(js)?;
         let (prepared, bytes) =
-            args::export(&self.model, scores, individual, name, options_json).map_err(js)?;
+            args::export(&self.model, scores, base, name, options_json).map_err(js)?;
         Ok(Export { prepared, bytes })
     }
 
@@ -95,5 +95,13 @@ impl GaitModel {
     /// Paper eqs. 6-9 on count x dims scores: [y0, s0, y1, s1, ...], s = -1 when Y = 0.
     pub fn evaluate(&self, scores: &[f64], alpha: f64, dims: usize) -> JsResult<Vec<f64>> {
         args::evaluate(&self.model, scores, alpha, dims).map_err(js)
+    }
+
+    /// Every step of eqs. 6-9 for one vector of `dims` scores, as JSON (`fuzzy::Inference`):
+    /// `{"memberships": m x dims row-major, "mu": m, "y", "winner": j | null}`.
+    #[wasm_bindgen(js_name = inferenceJson)]
+    pub fn inference_json(&self, scores: &[f64], alpha: f64, dims: usize) -> JsResult<String> {
+        let inference = args::inference(&self.model, scores, alpha, dims).map_err(js)?;
+        serde_json::to_string(&inference).map_err(js)
     }
 }

@@ -4,14 +4,14 @@
 //! rebuilt <= raw x 1.25 + 1 cm, on both measures.
 //! generated: gaits of a GA run exported with and without `--foot-lock`.
 
-use super::evaluate::load_model;
 use super::CmdResult;
+use crate::model_file::load_model;
 use eigengait_core::dataset;
 use eigengait_core::export::{self, ExportOptions};
 use eigengait_core::metrics::samples::{per_sample, within_raw, SampleSliding};
 use eigengait_core::metrics::sliding;
 use eigengait_core::metrics::sliding::Sliding;
-use eigengait_core::reconstruct::{self, Mode};
+use eigengait_core::reconstruct::{self, Base};
 use eigengait_core::sampler::{Generator, Params};
 use std::path::Path;
 
@@ -89,9 +89,7 @@ pub fn generated(model: &Path, count: usize, seed: u64, fps: u32) -> CmdResult {
     let mut rows: [Vec<Sliding>; 2] = [Vec::new(), Vec::new()];
     let mut unlocked = Vec::new();
     for i in 0..set.len() {
-        let (scores, sample) = (set.row(i), set.sample[i]);
-        let mode = if sample.is_some() { Mode::Sample } else { Mode::Mean };
-        let x = reconstruct::features(&model, scores, sample, mode)?;
+        let x = reconstruct::features(&model, set.row(i), Base::winner(set.samples()[i]))?;
         for (lock, out) in rows.iter_mut().enumerate() {
             let options = ExportOptions { fps, foot_lock: lock == 1, ..ExportOptions::default() };
             let p = export::prepare_features(&model, &x, &format!("gait {i}"), &options)?;

@@ -7,7 +7,7 @@ use super::sliding::{self, Sliding};
 use crate::dataset::Trial;
 use crate::model::Model;
 use crate::motion::CMU_UNITS_TO_METRES;
-use crate::reconstruct::{self, Mode};
+use crate::reconstruct::{self, Base};
 use crate::{features, skeleton, Error, Result};
 use serde::Serialize;
 
@@ -56,9 +56,9 @@ fn raw(trial: &Trial, start: usize, end: usize) -> Result<Sliding> {
 }
 
 fn rebuilt(model: &Model, j: usize) -> Result<Sliding> {
-    let x = reconstruct::features(model, &[], Some(j), Mode::Sample)?;
+    let x = reconstruct::features(model, &[], Base::Sample(j))?;
     let motion = reconstruct::motion(model, &x, 2)?;
     let world: Vec<_> =
-        motion.frames[..=features::FRAMES].iter().map(|p| model.skeleton.world(p).0).collect();
+        motion.frames[..=features::FRAMES].iter().map(|p| model.skeleton().world(p).0).collect();
     Ok(sliding::measure(&world, motion.frame_time, 1.0))
 }
