@@ -11,7 +11,7 @@ import { cli, load, ready, skipNote } from './wasm-native';
 skipNote('wasm-cli');
 
 describe.skipIf(!ready)('CLI export and metrics', async () => {
-  const { wasm, model } = await load();
+  const { model } = await load();
 
   it('eigengait export writes the BVH that GaitModel.export gives', () => {
     const dir = mkdtempSync(join(tmpdir(), 'eg-'));

@@ -2,15 +2,14 @@
 //! this file only parses arguments and reports errors.
 
 mod commands;
+mod model_file;
+mod rule_args;
+mod set_file;
 
 use clap::{Parser, Subcommand};
 use eigengait_core::fuzzy::{DEFAULT_ALPHA, DEFAULT_DIMS};
+use model_file::{model_path, DEFAULT_DATA, DEFAULT_MODEL};
 use std::path::PathBuf;
-
-/// The committed model's path, relative to the project root.
-pub const DEFAULT_MODEL: &str = "public/models/gait.egm";
-/// The raw CMU data, relative to the project root.
-pub const DEFAULT_DATA: &str = "../shared/data/cmu";
 
 #[derive(Parser)]
 #[command(
@@ -76,6 +75,17 @@ enum SlidingCommand {
         #[arg(long)]
         json: bool,
     },
+    /// Gaits of a GA run exported with and without --foot-lock.
+    Generated {
+        #[arg(long)]
+        model: Option<PathBuf>,
+        #[arg(long, default_value_t = 200)]
+        count: usize,
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        #[arg(long, default_value_t = 30)]
+        fps: u32,
+    },
 }
 
 #[derive(Subcommand)]
@@ -100,10 +110,6 @@ enum ModelCommand {
     },
 }
 
-fn model_path(p: Option<PathBuf>) -> PathBuf {
-    p.unwrap_or_else(|| PathBuf::from(DEFAULT_MODEL))
-}
-
 fn main() {
     let cli = Cli::parse();
     let result = match cli.command {
@@ -126,6 +132,9 @@ fn main() {
         }
         Command::Sliding { command: SlidingCommand::Samples { model, data, json } } => {
             commands::sliding::samples(&model_path(model), &data, json)
+        }
+        Command::Sliding { command: SlidingCommand::Generated { model, count, seed, fps } } => {
+            commands::sliding::generated(&model_path(model), count, seed, fps)
         }
         Command::Metrics(args) => commands::metrics::run(args),
     };

@@ -12,6 +12,9 @@ use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
 
 /// Checks the culling threshold: Y >= t must leave a region of positive volume.
+///
+/// # Errors
+/// `Error::Param` when t is not in (0, 1).
 pub fn check_threshold(t: f64) -> Result<()> {
     if t.is_finite() && t > 0.0 && t < 1.0 {
         Ok(())
@@ -25,6 +28,9 @@ pub fn check_threshold(t: f64) -> Result<()> {
 pub const MAX_TARGET: usize = 1_000_000;
 
 /// Checks a target count.
+///
+/// # Errors
+/// `Error::Param` when n is not in 1..=`MAX_TARGET`.
 pub fn check_target(n: usize) -> Result<()> {
     if (1..=MAX_TARGET).contains(&n) {
         Ok(())
@@ -66,10 +72,10 @@ fn key(x: &[f64]) -> u64 {
 /// Layout: `scores` is accepted x dims row-major (score units); `y` and `sample` one per individual.
 #[derive(Debug, Clone, Default)]
 pub struct Accepted {
-    pub dims: usize,
-    pub scores: Vec<f64>,
-    pub y: Vec<f64>,
-    pub sample: Vec<Option<usize>>,
+    dims: usize,
+    scores: Vec<f64>,
+    y: Vec<f64>,
+    sample: Vec<Option<usize>>,
     seen: HashMap<u64, u32, BuildHasherDefault<PassHasher>>,
     /// Indices whose key collided with another vector's (practically never used).
     spill: Vec<u32>,
@@ -88,8 +94,24 @@ impl Accepted {
     pub fn is_empty(&self) -> bool {
         self.y.is_empty()
     }
+    pub fn dims(&self) -> usize {
+        self.dims
+    }
+    /// accepted x dims row-major, score units.
+    pub fn scores(&self) -> &[f64] {
+        &self.scores
+    }
+    /// Individual i's scores.
     pub fn row(&self, i: usize) -> &[f64] {
         &self.scores[i * self.dims..(i + 1) * self.dims]
+    }
+    /// Y of each individual, in [0, 1].
+    pub fn y(&self) -> &[f64] {
+        &self.y
+    }
+    /// The sample whose rule won each individual's Y (`None` where Y is 0).
+    pub fn samples(&self) -> &[Option<usize>] {
+        &self.sample
     }
     /// Marks the samples' own score vectors as not to be accepted.
     pub fn ban(&mut self, x: &[f64]) {
@@ -117,10 +139,21 @@ impl Accepted {
         } else {
             self.spill.push(i);
         }
+        self.push(x, e);
+        true
+    }
+
+    /// Appends without the distinctness check: only for the sigma sampler, whose listing is
+    /// a known move per origin, component and sign, so k = 0 lists each origin once per
+    /// component and sign on purpose (it shows the origin's own Y, it does not select).
+    pub(crate) fn push_listed(&mut self, x: &[f64], e: Evaluation) {
+        self.push(x, e);
+    }
+
+    fn push(&mut self, x: &[f64], e: Evaluation) {
         self.scores.extend_from_slice(x);
         self.y.push(e.y);
         self.sample.push(e.sample);
-        true
     }
 }
 

@@ -137,22 +137,47 @@ struct Header {
 /// The PCA gait model: m samples, k = m - 1 components of d = 4611 features.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Model {
-    pub skeleton: Skeleton,
-    pub samples: Vec<Sample>,
-    pub layout: Layout,
-    pub weights: Weights,
-    pub ranges: Ranges,
+    skeleton: Skeleton,
+    samples: Vec<Sample>,
+    layout: Layout,
+    weights: Weights,
+    ranges: Ranges,
     /// d, natural units.
-    pub mean: Vec<f32>,
+    mean: Vec<f32>,
     /// k x d row-major, natural units.
-    pub components: Vec<f32>,
-    pub eigenvalues: Vec<f64>,
-    pub sigma: Vec<f64>,
+    components: Vec<f32>,
+    eigenvalues: Vec<f64>,
+    sigma: Vec<f64>,
     /// m x k row-major.
-    pub scores: Vec<f64>,
+    scores: Vec<f64>,
 }
 
 impl Model {
+    pub fn skeleton(&self) -> &Skeleton {
+        &self.skeleton
+    }
+    pub fn layout(&self) -> &Layout {
+        &self.layout
+    }
+    pub fn weights(&self) -> &Weights {
+        &self.weights
+    }
+    /// Joint rotation ranges and planted foot heights over the samples.
+    pub fn ranges(&self) -> &Ranges {
+        &self.ranges
+    }
+    /// d, natural units.
+    pub fn mean(&self) -> &[f32] {
+        &self.mean
+    }
+    /// k x d row-major, natural units: component i at `i * d..(i + 1) * d`.
+    pub fn components(&self) -> &[f32] {
+        &self.components
+    }
+    /// k eigenvalues, largest first.
+    pub fn eigenvalues(&self) -> &[f64] {
+        &self.eigenvalues
+    }
     pub fn sample_count(&self) -> usize {
         self.samples.len()
     }
@@ -245,6 +270,11 @@ impl Model {
     }
 
     /// Reads a model written by `to_bytes`, checking everything that later code relies on.
+    ///
+    /// # Errors
+    /// `Error::Model` saying what is wrong: not EGM1, a header that runs past the end or is
+    /// not JSON, another layout or skeleton, array shapes or a length that do not match, a
+    /// non-finite value, or a sigma not > 0.
     pub fn from_bytes(bytes: &[u8]) -> Result<Model> {
         let bad = |m: String| Error::Model(m);
         if bytes.len() < 8 || &bytes[..4] != MAGIC {

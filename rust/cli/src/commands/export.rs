@@ -4,16 +4,16 @@
 //! records the options and each file's fps, frame count and speed).
 //!
 //! Reconstruction: the individual's scores plus its winning sample's higher components
-//! (`reconstruct::Mode::Sample`); an individual without a winner (Y = 0, sigma sampler) is
+//! (`reconstruct::Base::winner`); an individual without a winner (Y = 0, sigma sampler) is
 //! rebuilt from the mean. Written by the core's export (`export::prepare`, `export::encode`),
 //! the same code as the app's export dialog.
 
-use super::evaluate::load_model;
-use super::generate::{Individual, SetFile};
 use super::CmdResult;
+use crate::model_file::load_model;
+use crate::set_file::{Individual, SetFile};
 use eigengait_core::export::{self, ExportOptions, Prepared};
 use eigengait_core::model::Model;
-use eigengait_core::reconstruct::{self, Mode};
+use eigengait_core::reconstruct::{self, Base};
 use serde_json::{json, Value};
 use std::path::{Path, PathBuf};
 
@@ -105,8 +105,7 @@ fn prepare(
     set: &Path,
     options: &ExportOptions,
 ) -> Result<Prepared, Box<dyn std::error::Error>> {
-    let mode = if ind.sample.is_some() { Mode::Sample } else { Mode::Mean };
-    let x = reconstruct::features(model, &ind.scores, ind.sample, mode)
+    let x = reconstruct::features(model, &ind.scores, Base::winner(ind.sample))
         .map_err(|e| format!("{} individual {index}: {e}", set.display()))?;
     Ok(export::prepare_features(model, &x, &format!("individual {index}"), options)?)
 }

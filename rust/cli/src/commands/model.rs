@@ -1,7 +1,7 @@
 //! `eigengait model build|info` and `eigengait reconstruct`.
 
-use super::evaluate::load_model;
 use super::CmdResult;
+use crate::model_file::load_model;
 use eigengait_core::dataset::Label;
 use eigengait_core::model::{build::build as build_model, Model};
 use eigengait_core::{bvh, reconstruct};
@@ -78,8 +78,8 @@ pub fn info(path: &Path, json: bool) -> CmdResult {
         model.sample_count(),
         model.component_count(),
         model.feature_len(),
-        model.layout.frames_per_cycle,
-        model.layout.values_per_frame
+        model.layout().frames_per_cycle,
+        model.layout().values_per_frame
     );
     for ((s, l), n) in by_subject(&model) {
         println!("  subject {s} {l:?}: {n}");
