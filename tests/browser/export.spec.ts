@@ -6,13 +6,22 @@ import { expect, type Page, test } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { strFromU8, unzipSync } from 'fflate';
 import { GLTFLoader, type GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import type { SkinnedMesh } from 'three';
+import type { AppHandle } from '../../web/src/handle';
 import { collectErrors, openApp, pickSomeone } from './helpers';
+
+/** The first group of `pattern` in `text`; fails the test when the line is missing. */
+function field(text: string, pattern: RegExp): string {
+  const m = pattern.exec(text);
+  expect(m, String(pattern)).not.toBeNull();
+  return m?.[1] ?? '';
+}
 
 /** The picked character's cycle duration in seconds, from the core's features. */
 async function pickedDuration(page: Page): Promise<number> {
   return page.evaluate(() => {
-    const g = (window as any).eigengait;
-    const m = g.picking.picked().member;
+    const g = window.eigengait as AppHandle;
+    const m = (g.picking.picked() as { member: { scores: number[]; sample: number } }).member;
     const f = g.model.features(
       Float64Array.from(m.scores),
       m.sample,
@@ -42,7 +51,9 @@ test('the export dialog writes a 30 fps BVH and a GLB of a picked character', as
   const errors = collectErrors(page);
   await openApp(page);
   expect(await pickSomeone(page, 20)).toBe(true);
-  const character = await page.evaluate(() => (window as any).eigengait.picking.picked().character);
+  const character = await page.evaluate(
+    () => (window.eigengait as AppHandle).picking.picked()?.character,
+  );
   const duration = await pickedDuration(page);
 
   await page.locator('#export-character').click();
@@ -54,9 +65,9 @@ test('the export dialog writes a 30 fps BVH and a GLB of a picked character', as
   const bvh = await downloadFromDialog(page);
   expect(bvh.name).toMatch(new RegExp(`^character-${character}-.*\\.bvh$`));
   const text = bvh.bytes.toString('utf8');
-  const frameTime = Number(/Frame Time:\s*(\S+)/.exec(text)![1]);
+  const frameTime = Number(field(text, /Frame Time:\s*(\S+)/));
   expect(frameTime).toBeCloseTo(1 / 30, 9);
-  const frames = Number(/Frames:\s*(\d+)/.exec(text)![1]);
+  const frames = Number(field(text, /Frames:\s*(\d+)/));
   expect(frames).toBe(2 * Math.round(duration * 30));
   const lines = text.trimEnd().split('\n');
   expect(lines.length - lines.findIndex((l) => l.startsWith('Frame Time')) - 1).toBe(frames);
@@ -72,9 +83,9 @@ test('the export dialog writes a 30 fps BVH and a GLB of a picked character', as
   const gltf = await parseGlb(glb.bytes);
   let skinned = 0;
   gltf.scene.traverse((o) => {
-    if ((o as any).isSkinnedMesh) {
+    if ((o as SkinnedMesh).isSkinnedMesh) {
       skinned++;
-      expect((o as any).skeleton.bones).toHaveLength(23);
+      expect((o as SkinnedMesh).skeleton.bones).toHaveLength(23);
     }
   });
   expect(skinned).toBeGreaterThan(0);
@@ -89,7 +100,7 @@ test('the export dialog writes a 30 fps BVH and a GLB of a picked character', as
   await expect(page.locator('#export-format')).toHaveValue('glb');
   const zip = await downloadFromDialog(page);
   const files = unzipSync(new Uint8Array(zip.bytes));
-  const manifestName = Object.keys(files).find((f) => f.endsWith('/manifest.json'))!;
+  const manifestName = Object.keys(files).find((f) => f.endsWith('/manifest.json')) ?? '';
   const manifest = JSON.parse(strFromU8(files[manifestName]));
   expect(manifest.export).toMatchObject({ format: 'glb', fps: 60, cycles: 2 });
   expect(manifest.motions[0]).toMatchObject({ fps: 60, frames: 2 * n, frames_per_cycle: n });
@@ -115,10 +126,10 @@ test('the dialog refuses a bad frame rate, naming it, and remembers the last goo
   await page.locator('#export-fps-custom').fill('25');
   await page.locator('#export-format').selectOption('bvh');
   const bvh = await downloadFromDialog(page);
-  expect(Number(/Frame Time:\s*(\S+)/.exec(bvh.bytes.toString('utf8'))![1])).toBeCloseTo(1 / 25, 9);
+  expect(Number(field(bvh.bytes.toString('utf8'), /Frame Time:\s*(\S+)/))).toBeCloseTo(1 / 25, 9);
 
   await page.reload();
-  await page.waitForFunction(() => (window as any).eigengait?.generation.done >= 1);
+  await page.waitForFunction(() => (window.eigengait?.generation.done ?? 0) >= 1);
   expect(await pickSomeone(page, 20)).toBe(true);
   await page.locator('#export-character').click();
   await expect(page.locator('#export-fps')).toHaveValue('custom');

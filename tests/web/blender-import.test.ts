@@ -9,6 +9,7 @@ import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { AnimationMixer, Vector3 } from 'three';
 import { GLTFLoader, type GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import { defined } from './helpers/defined';
 import { load, ready, skipNote } from './wasm-native';
 
 const SCRIPT = new URL('../blender/import_glb.py', import.meta.url).pathname;
@@ -60,7 +61,7 @@ describe.skipIf(!blender || !ready)("Blender's glTF importer", async () => {
     );
     const line = log.split('\n').find((l) => l.startsWith('EIGENGAIT-JSON '));
     expect(line, log.slice(-2000)).toBeDefined();
-    const report = JSON.parse(line!.slice('EIGENGAIT-JSON '.length));
+    const report = JSON.parse(defined(line, 'the report line').slice('EIGENGAIT-JSON '.length));
     const names = JSON.parse(model.skeletonJson()).joints.map((j: { name: string }) => j.name);
     expect(report.armatures).toHaveLength(1);
     expect(report.armatures[0].bones).toEqual(names);
@@ -85,7 +86,7 @@ describe.skipIf(!blender || !ready)("Blender's glTF importer", async () => {
       mixer.setTime(f / FPS);
       gltf.scene.updateMatrixWorld(true);
       for (const [name, at] of Object.entries(report.positions[String(f)])) {
-        const p = gltf.scene.getObjectByName(name)!.getWorldPosition(new Vector3());
+        const p = defined(gltf.scene.getObjectByName(name), name).getWorldPosition(new Vector3());
         worst = Math.max(worst, p.distanceTo(new Vector3(...(at as [number, number, number]))));
       }
     }

@@ -136,9 +136,17 @@ describe.skipIf(!ready)('BVH export round-trips through three.js BVHLoader', asy
     };
     const m = new BVHLoader().parse(text('m'));
     const cm = new BVHLoader().parse(text('cm'));
-    const leg = (r: typeof m) => r.skeleton.bones.find((b) => b.name === 'LeftLeg')!.position;
+    const leg = (r: typeof m) =>
+      defined(
+        r.skeleton.bones.find((b) => b.name === 'LeftLeg'),
+        'LeftLeg',
+      ).position;
     expect(leg(cm).y).toBeCloseTo(100 * leg(m).y, 3);
-    const y = (r: typeof m) => r.clip.tracks.find((t) => t.name === 'Hips.position')!.values[1];
+    const y = (r: typeof m) =>
+      defined(
+        r.clip.tracks.find((t) => t.name === 'Hips.position'),
+        'Hips.position',
+      ).values[1];
     expect(y(cm)).toBeCloseTo(100 * y(m), 3);
   });
 

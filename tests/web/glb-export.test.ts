@@ -3,7 +3,14 @@
 // by vertex), one animation lasting frames / fps, bone rotations equal to the BVH export's, and
 // no error or warning from Khronos's glTF validator.
 import { describe, expect, it } from 'vitest';
-import { type AnimationClip, Matrix4, Quaternion, type SkinnedMesh, Vector3 } from 'three';
+import {
+  type AnimationClip,
+  type BufferAttribute,
+  Matrix4,
+  Quaternion,
+  type SkinnedMesh,
+  Vector3,
+} from 'three';
 import { BVHLoader } from 'three/examples/jsm/loaders/BVHLoader.js';
 import { GLTFLoader, type GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { buildMannequin, INFLUENCES } from '../../web/src/crowd/mannequin';
@@ -41,11 +48,13 @@ describe.skipIf(!ready)('GLB export read by three.js GLTFLoader', async () => {
   const k = model?.componentCount ?? 0;
   const tables = model ? tablesFromSummary(model.summaryJson()) : null;
   const dims = Math.min(20, k);
-  const scores = tables ? Float64Array.from(tables.scores.subarray(5 * k, 5 * k + dims)) : null;
+  const scores = Float64Array.from(tables ? tables.scores.subarray(5 * k, 5 * k + dims) : []);
   const skeletonJson: string = model ? model.skeletonJson() : '{}';
-  const names: string[] = model ? JSON.parse(skeletonJson).joints.map((j: any) => j.name) : [];
+  const names: string[] = model
+    ? JSON.parse(skeletonJson).joints.map((j: { name: string }) => j.name)
+    : [];
   const exportAs = (options: object) =>
-    model.export(defined(scores, 'the scores'), 5, 'sample', 'sample 5', JSON.stringify(options));
+    model.export(scores, 5, 'sample', 'sample 5', JSON.stringify(options));
 
   for (const [fps, cycles] of [
     [30, 1],
@@ -65,8 +74,11 @@ describe.skipIf(!ready)('GLB export read by three.js GLTFLoader', async () => {
       expect(gltf.animations).toHaveLength(1);
       const clip = gltf.animations[0];
       expect(clip.duration).toBeCloseTo(glb.frames / fps, 5);
-      const hips = clip.tracks.find((t) => t.name === 'Hips.position');
-      expect(hips!.times[1] - hips!.times[0]).toBeCloseTo(1 / fps, 6);
+      const hips = defined(
+        clip.tracks.find((t) => t.name === 'Hips.position'),
+        'the Hips.position track',
+      );
+      expect(hips.times[1] - hips.times[0]).toBeCloseTo(1 / fps, 6);
 
       // The same options as BVH: every bone's rotation at every 7th key agrees. Compared by
       // component (both are float32 quaternions; acos of their dot would amplify float32
@@ -118,7 +130,7 @@ describe.skipIf(!ready)('GLB export read by three.js GLTFLoader', async () => {
       worstWeight = 0;
     const v = new Vector3();
     for (let i = 0; i < n; i++) {
-      v.fromBufferAttribute(g.attributes.position as any, i).applyMatrix4(toHips);
+      v.fromBufferAttribute(g.attributes.position as BufferAttribute, i).applyMatrix4(toHips);
       worstPosition = Math.max(
         worstPosition,
         v.distanceTo(new Vector3().fromArray(body.positions, i * 3)),
@@ -136,12 +148,16 @@ describe.skipIf(!ready)('GLB export read by three.js GLTFLoader', async () => {
         i * 4,
       );
       expect([...theirs.keys()].sort()).toEqual([...ours.keys()].sort());
-      for (const [j, w] of ours) worstWeight = Math.max(worstWeight, Math.abs(w - theirs.get(j)!));
+      for (const [j, w] of ours)
+        worstWeight = Math.max(worstWeight, Math.abs(w - (theirs.get(j) ?? Number.NaN)));
     }
     expect(worstPosition).toBeLessThan(1e-5); // metres
     expect(worstWeight).toBeLessThan(1e-6);
     // Same triangles, in the same order, split by material zone.
-    const triangles = skinnedMeshes(gltf).reduce((t, m) => t + m.geometry.index!.count / 3, 0);
+    const triangles = skinnedMeshes(gltf).reduce(
+      (t, m) => t + defined(m.geometry.index, 'an index').count / 3,
+      0,
+    );
     expect(triangles).toBe(body.index.length / 3);
   });
 
@@ -149,7 +165,10 @@ describe.skipIf(!ready)('GLB export read by three.js GLTFLoader', async () => {
     const travel = async (options: object) => {
       const out = exportAs({ format: 'glb', cycles: 2, ...options });
       const clip = (await parseGlb(out.bytes())).animations[0];
-      const hips = clip.tracks.find((t) => t.name === 'Hips.position')!.values;
+      const hips = defined(
+        clip.tracks.find((t) => t.name === 'Hips.position'),
+        'the Hips.position track',
+      ).values;
       const last = hips.length - 3;
       return { metres: Math.hypot(hips[last] - hips[0], hips[last + 2] - hips[2]), out };
     };

@@ -129,6 +129,30 @@ export interface SetExport {
   exportOf: ExportOf;
 }
 
+/** One set as a .zip of BVH or GLB files and its manifest, with the dialog's options. */
+function exportSet(set: SetStore['sets'][number], exporter: SetExport): void {
+  if (set.members.length === 0) {
+    notify('the set is empty: add characters first');
+    return;
+  }
+  const count = `${set.members.length} motion${set.members.length === 1 ? '' : 's'}`;
+  exporter.dialog.open(`Export "${set.name}" (${count}) as a .zip`, (options) => {
+    const { zip, warnings } = zipSet(set, exporter.exportOf, options);
+    download(zip, `${safeName(set.name)}.zip`, 'application/zip');
+    for (const w of warnings) notify(w, 'warn');
+  });
+}
+
+/** One member of a set as a file, with the dialog's options. */
+function exportMemberFile(set: string, m: Member, i: number, exporter: SetExport): void {
+  const name = `set member ${i + 1}`;
+  exporter.dialog.open(`Export ${name} of "${set}"`, (options) => {
+    const file = exporter.exportOf(m, name, options);
+    download(file.bytes, memberFileName(m, i, file.extension), mimeOf(file.extension));
+    for (const w of file.warnings) notify(w, 'warn');
+  });
+}
+
 export function createSetsView(
   parent: HTMLElement,
   exporter: SetExport,
@@ -165,7 +189,7 @@ export function createSetsView(
         const i = current().members.indexOf(m);
         return memberItem(
           m,
-          () => exportOne(m, i),
+          () => exportMemberFile(current().name, m, i, exporter),
           () => {
             removeMember(current(), m.id);
             save();
@@ -174,27 +198,6 @@ export function createSetsView(
         );
       }),
     );
-  };
-  const exportOne = (m: Member, i: number) => {
-    const name = `set member ${i + 1}`;
-    exporter.dialog.open(`Export ${name} of "${current().name}"`, (options) => {
-      const file = exporter.exportOf(m, name, options);
-      download(file.bytes, memberFileName(m, i, file.extension), mimeOf(file.extension));
-      for (const w of file.warnings) notify(w, 'warn');
-    });
-  };
-  const exportSet = () => {
-    const set = current();
-    if (set.members.length === 0) {
-      notify('the set is empty: add characters first');
-      return;
-    }
-    const count = `${set.members.length} motion${set.members.length === 1 ? '' : 's'}`;
-    exporter.dialog.open(`Export "${set.name}" (${count}) as a .zip`, (options) => {
-      const { zip, warnings } = zipSet(set, exporter.exportOf, options);
-      download(zip, `${safeName(set.name)}.zip`, 'application/zip');
-      for (const w of warnings) notify(w, 'warn');
-    });
   };
 
   choose.addEventListener('change', () => {
@@ -247,7 +250,7 @@ export function createSetsView(
     el(
       'div',
       { className: 'row' },
-      button('Export set (.zip)…', 'set-zip', exportSet),
+      button('Export set (.zip)…', 'set-zip', () => exportSet(current(), exporter)),
       button('Export sets (JSON)', 'sets-export', () =>
         download(serialize(store), 'eigengait-sets.json', 'application/json'),
       ),
