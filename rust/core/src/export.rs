@@ -51,6 +51,9 @@ pub struct Prepared {
 
 /// The export of one gait cycle on `skeleton` (metres); `name` names the gait in the file's
 /// source field and in warnings (e.g. "individual 480").
+///
+/// # Errors
+/// `Error::Param` for bad options, `Error::Data` for a cycle whose duration is not > 0.
 pub fn prepare(
     cycle: &Cycle,
     skeleton: &Skeleton,
@@ -102,6 +105,9 @@ pub fn prepare(
 }
 
 /// `prepare` for a natural-unit feature vector of `model` (an individual's reconstruction).
+///
+/// # Errors
+/// As `prepare`, and `features::decode`'s for a feature vector of the wrong length.
 pub fn prepare_features(
     model: &Model,
     x: &[f32],

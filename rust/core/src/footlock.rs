@@ -53,6 +53,9 @@ pub struct Locked {
 
 /// `looped` (on `skeleton`) with its planted feet pinned. An error names the foot whose
 /// contacts could not be found (never planted, or never lifted).
+///
+/// # Errors
+/// `Error::Data` naming the foot whose contacts could not be found.
 pub fn lock(looped: &Looped, skeleton: &Skeleton) -> Result<Locked> {
     let n = looped.len() as i64;
     let dt = looped.duration / n as f64;
@@ -62,7 +65,7 @@ pub fn lock(looped: &Looped, skeleton: &Skeleton) -> Result<Locked> {
     let at = |k: i64, j: usize| world[(k + n) as usize].0[j];
     let blend = (BLEND / dt).round() as i64;
     // Per frame and foot: the ankle's target and, on the toe, the toe's pin (loop coordinates).
-    let mut targets: Vec<[Option<(DVec3, Option<DVec3>)>; 2]> = vec![[None, None]; n as usize];
+    let mut targets: Vec<[Option<Target>; 2]> = vec![[None, None]; n as usize];
     let mut pins = Vec::new();
     let mut found: [Vec<Contact>; 2] = [Vec::new(), Vec::new()];
     for (foot, &(leg, toe)) in FEET.iter().enumerate() {
@@ -155,6 +158,9 @@ pub fn lock(looped: &Looped, skeleton: &Skeleton) -> Result<Locked> {
     }
     Ok(Locked { looped: out, contacts: found, pins })
 }
+
+/// An ankle's target and, with the foot on its toe, the toe's pin (loop coordinates).
+type Target = (DVec3, Option<DVec3>);
 
 /// Share of the leg's full length that a pinned toe may stretch it to.
 const REACH: f64 = 0.999;

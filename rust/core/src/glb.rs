@@ -54,6 +54,9 @@ fn skeleton_of(motion: &SourceMotion) -> Skeleton {
 
 /// Writes `motion` (metres, canonical 23-joint skeleton, at least one frame) as GLB bytes.
 /// `name` names the animation (and so Blender's action).
+///
+/// # Errors
+/// A motion without frames, a frame time that is not > 0, or not on the canonical skeleton.
 pub fn write(motion: &SourceMotion, name: &str) -> Result<Vec<u8>> {
     if motion.frames.is_empty() {
         return Err(Error::Data("a GLB needs at least one frame".into()));

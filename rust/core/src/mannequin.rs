@@ -196,6 +196,9 @@ fn merge_weights(w: &[(usize, f64)]) -> ([u16; INFLUENCES], [f32; INFLUENCES]) {
 
 impl Mannequin {
     /// Builds the body for a canonical skeleton (the 23 joints of docs/CONTRACTS.md).
+    ///
+    /// # Errors
+    /// A skeleton without the canonical joints.
     pub fn build(s: &Skeleton) -> Result<Mannequin> {
         let names: Vec<&str> = s.joints.iter().map(|j| j.name.as_str()).collect();
         let canonical: Vec<&str> = crate::skeleton::JOINTS.iter().map(|(n, _)| *n).collect();

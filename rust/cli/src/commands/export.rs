@@ -184,9 +184,8 @@ fn write_set(
     let path = dir.join("manifest.json");
     write(&path, serde_json::to_string_pretty(&manifest)?.as_bytes())?;
     println!(
-        "wrote {} files and {} into {} ({} fps, {})",
+        "wrote {} files and manifest.json into {} ({} fps, {})",
         set_file.individuals.len(),
-        "manifest.json",
         dir.display(),
         options.fps,
         options.units.name()

@@ -41,6 +41,10 @@ impl Units {
             Units::Cm => "cm",
         }
     }
+    /// "m" or "cm".
+    ///
+    /// # Errors
+    /// `Error::Param` for anything else.
     pub fn parse(s: &str) -> Result<Units> {
         match s {
             "m" => Ok(Units::M),
@@ -70,6 +74,10 @@ impl Format {
     pub fn extension(self) -> &'static str {
         self.name()
     }
+    /// "bvh" or "glb".
+    ///
+    /// # Errors
+    /// `Error::Param` for anything else.
     pub fn parse(s: &str) -> Result<Format> {
         match s {
             "bvh" => Ok(Format::Bvh),
@@ -118,6 +126,9 @@ impl Default for ExportOptions {
 
 impl ExportOptions {
     /// Checks the numeric ranges (the enums are valid by construction).
+    ///
+    /// # Errors
+    /// `Error::Param` naming the option and its range.
     pub fn validate(&self) -> Result<()> {
         if !FPS_RANGE.contains(&self.fps) {
             return Err(fps_error(&self.fps.to_string()));
@@ -136,6 +147,9 @@ impl ExportOptions {
     }
 
     /// Options from a JSON object (the export dialog's). Errors name the option and its range.
+    ///
+    /// # Errors
+    /// `Error::Param` naming the option (or "export options" for JSON that does not parse).
     pub fn from_json(text: &str) -> Result<ExportOptions> {
         serde_json::from_str(text).map_err(|e| {
             // Our own check's message comes back inside serde's, with a position added.

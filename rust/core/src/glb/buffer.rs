@@ -55,7 +55,7 @@ impl Builder {
         elements: &[[T; N]],
         layout: Layout,
     ) -> Index<Accessor> {
-        while self.bin.len() % 4 != 0 {
+        while !self.bin.len().is_multiple_of(4) {
             self.bin.push(0);
         }
         let offset = self.bin.len();
@@ -93,7 +93,7 @@ impl Builder {
 
     /// The finished GLB: the one buffer declared, JSON and binary chunks packed.
     pub fn finish(mut self) -> crate::Result<Vec<u8>> {
-        while self.bin.len() % 4 != 0 {
+        while !self.bin.len().is_multiple_of(4) {
             self.bin.push(0);
         }
         self.root.push(json::Buffer {

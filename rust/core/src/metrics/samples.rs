@@ -24,6 +24,9 @@ pub struct SampleSliding {
 }
 
 /// Every sample of `model` against its trial in `trials`.
+///
+/// # Errors
+/// `Error::Data` for a sample whose trial is missing; the readers' errors for a trial that does not read.
 pub fn per_sample(trials: &[Trial], model: &Model) -> Result<Vec<SampleSliding>> {
     (0..model.sample_count())
         .map(|j| {
