@@ -2,8 +2,8 @@
 //! regenerates the crowd in a worker whenever a parameter changes (debounced, URL kept in step).
 
 import type { GaitModel } from '../pkg/eigengait_wasm.js';
-import { fetchModel, loadModel, BootError } from './boot';
-import type { AppHandle } from './handle';
+import { fetchModel, loadModel, BootError, MODEL_FILES } from './boot';
+import type { AppHandle, ModelFeatures } from './handle';
 import { tablesFromSummary, type ModelTables } from './tables';
 import { exportMember } from './export';
 import { createExportDialog } from './exportdialog';
@@ -29,6 +29,7 @@ import { createMembership } from './teaching/membership';
 import { createScatter } from './teaching/scatter';
 import { createScree } from './teaching/scree';
 import { createBreaking } from './teaching/breaking';
+import { createHarmonics } from './teaching/harmonics';
 import { createView } from './view3d';
 
 /** Individuals whose quality figures are computed after each run. */
@@ -73,7 +74,24 @@ function createTeachingViews(model: GaitModel, tables: ModelTables, params: () =
   const membership = createMembership(method, tables, alpha, () => params().dims, infer);
   const character = document.getElementById('tab-character') as HTMLElement;
   const inference = createInference(character, tables, alpha, infer);
+  const joints = (JSON.parse(model.skeletonJson()) as { joints: { name: string }[] }).joints.map(
+    (j) => j.name,
+  );
+  const harmonics = createHarmonics(method, joints, (channel, first, who) =>
+    who
+      ? model.spectrumJson(Float64Array.from(who.scores), who.sample, 'winner', channel, first)
+      : model.spectrumJson(new Float64Array(0), -1, 'mean', channel, first),
+  );
+  // The picked character is marked on the memberships and followed by the harmonics view.
+  const marked = {
+    draw: () => membership.draw(),
+    mark: (scores: number[] | null, sample: number) => {
+      membership.mark(scores, sample);
+      harmonics.mark(scores, sample);
+    },
+  };
   const drawViews = () => {
+    harmonics.draw();
     scree.draw();
     scatter.draw();
     membership.draw();
@@ -82,7 +100,7 @@ function createTeachingViews(model: GaitModel, tables: ModelTables, params: () =
   const showTab = setupTabs(drawViews);
   requestAnimationFrame(drawViews);
   window.addEventListener('resize', () => requestAnimationFrame(drawViews));
-  return { method, scree, scatter, membership, inference, showTab };
+  return { method, scree, scatter, membership: marked, inference, showTab };
 }
 
 /** Puts a finished run on the crowd; false (with a message) when it cannot, so the last good
@@ -110,8 +128,10 @@ function showOnCrowd(view: ReturnType<typeof createView>, r: Result, p: Params):
 }
 
 async function start() {
-  const bytes = await fetchModel();
-  const model = await loadModel(bytes);
+  // The model comes first (its size checks the other parameters); the URL names which.
+  const modelUrl = MODEL_FILES[parseQuery(location.search).params.model];
+  const bytes = await fetchModel(modelUrl);
+  const model = await loadModel(bytes, modelUrl);
   const k = model.componentCount;
   const tables = tablesFromSummary(model.summaryJson());
   let params: Params = paramsFromUrl(k);
@@ -168,6 +188,12 @@ async function start() {
   };
   let timer: ReturnType<typeof setTimeout> | undefined;
   const update = (next: Params) => {
+    // Everything (worker, crowd bases, tables) stands on the model: another one is a reload.
+    if (next.model !== params.model) {
+      writeUrl(next);
+      location.reload();
+      return;
+    }
     // Whatever changes what the worker's Generator is given needs a new run; nothing else does.
     const needsRun =
       JSON.stringify(generatorParams(next)) !== JSON.stringify(generatorParams(params));
@@ -203,6 +229,7 @@ async function start() {
     picking,
     runner,
     regenerate,
+    features: () => (JSON.parse(model.summaryJson()) as { features: ModelFeatures }).features,
   };
   window.eigengait = handle;
   await runner.whenReady();

@@ -99,6 +99,8 @@ enum ModelCommand {
         /// Take every complete gait cycle of each trial instead of one.
         #[arg(long)]
         all_cycles: bool,
+        #[command(flatten)]
+        features: commands::model::FeatureArgs,
     },
     /// Print the model's summary.
     Info {
@@ -113,8 +115,8 @@ enum ModelCommand {
 fn main() {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Model { command: ModelCommand::Build { data, out, all_cycles } } => {
-            commands::model::build(&data, &out, all_cycles)
+        Command::Model { command: ModelCommand::Build { data, out, all_cycles, features } } => {
+            commands::model::build(&data, &out, all_cycles, &features)
         }
         Command::Model { command: ModelCommand::Info { model, json } } => {
             commands::model::info(&model_path(model), json)
