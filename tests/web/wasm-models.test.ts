@@ -33,8 +33,15 @@ describe.skipIf(!ready)('Fourier and wavelet models in WebAssembly', async () =>
       const set = JSON.parse(readFileSync(join(dir, 'set.json'), 'utf8'));
       run(['export', '--set', join(dir, 'set.json'), '--index', '7', '--out', join(dir, 'x.bvh')]);
       const ind = set.individuals[7];
-      const bvh: string = model.bvh(Float64Array.from(ind.scores), ind.sample, 'sample', 1);
-      expect(readFileSync(join(dir, 'x.bvh'), 'utf8')).toBe(bvh);
+      const out = model.export(
+        Float64Array.from(ind.scores),
+        ind.sample,
+        'sample',
+        'individual 7',
+        '{}',
+      );
+      expect(readFileSync(join(dir, 'x.bvh'), 'utf8')).toBe(out.text());
+      out.free();
       const s = JSON.parse(model.spectrumJson(new Float64Array(0), -1, 'mean', 10, 4));
       expect(s.kept).toBe(kept);
       expect(s.values).toHaveLength(64);
