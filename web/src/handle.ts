@@ -7,6 +7,7 @@ import type { createPicking } from './pickui';
 import type { Result } from './protocol';
 import type { Runner } from './runner';
 import type { createView } from './view3d';
+import type { createViews } from './views/index';
 
 export interface AppHandle {
   /** The loaded model (the export tests call its `features` and `export`). */
@@ -20,6 +21,8 @@ export interface AppHandle {
   picking: ReturnType<typeof createPicking>;
   runner: Runner;
   regenerate(): void;
+  /** The teacher's views: solo, compare, playback, presentation (views/index.ts). */
+  views: ReturnType<typeof createViews>;
   /** The loaded model's features as its file states them (`features` of summaryJson). */
   features(): ModelFeatures;
 }
