@@ -51,7 +51,7 @@ describe.skipIf(!ready)('Fourier and wavelet models in WebAssembly', async () =>
       if (kept !== null)
         expect(Math.max(...s.amplitudes.slice(kept + 1))).toBeLessThan(1e-5 * s.amplitudes[1]);
       expect(() => model.spectrumJson(new Float64Array(0), -1, 'mean', 72, 4)).toThrow(
-        /eigengait: .*channel: must be in 0..72/,
+        /eigengait: .*channel: must be a whole number in 0\.\.=71 \(got 72\)/,
       );
     });
   }

@@ -3,12 +3,14 @@
 
 mod commands;
 mod model_file;
+mod output;
 mod rule_args;
 mod set_file;
 
 use clap::{Parser, Subcommand};
 use eigengait_core::fuzzy::{DEFAULT_ALPHA, DEFAULT_DIMS};
 use model_file::{model_path, DEFAULT_DATA, DEFAULT_MODEL};
+use std::io::IsTerminal;
 use std::path::PathBuf;
 
 #[derive(Parser)]
@@ -112,8 +114,28 @@ enum ModelCommand {
     },
 }
 
+/// Parses the arguments; help, version and usage errors are written the way every other
+/// output is, so that `--help > /dev/full` is an error too (clap alone ignores it).
+fn parse() -> Cli {
+    let e = match Cli::try_parse() {
+        Ok(cli) => return cli,
+        Err(e) => e,
+    };
+    if e.use_stderr() || std::io::stdout().is_terminal() {
+        e.exit();
+    }
+    match output::print(&e.render().to_string()) {
+        Ok(()) => std::process::exit(e.exit_code()),
+        Err(err) if err.is::<output::ClosedPipe>() => std::process::exit(e.exit_code()),
+        Err(err) => {
+            output::warn(&format!("eigengait: {err}"));
+            std::process::exit(1);
+        }
+    }
+}
+
 fn main() {
-    let cli = Cli::parse();
+    let cli = parse();
     let result = match cli.command {
         Command::Model { command: ModelCommand::Build { data, out, all_cycles, features } } => {
             commands::model::build(&data, &out, all_cycles, &features)
@@ -141,7 +163,10 @@ fn main() {
         Command::Metrics(args) => commands::metrics::run(args),
     };
     if let Err(e) = result {
-        eprintln!("eigengait: {e}");
+        if e.is::<output::ClosedPipe>() {
+            return;
+        }
+        output::warn(&format!("eigengait: {e}"));
         std::process::exit(1);
     }
 }

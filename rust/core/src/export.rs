@@ -63,7 +63,7 @@ pub fn prepare(
     options.validate()?;
     if !(cycle.duration.is_finite() && cycle.duration > 0.0) {
         return Err(Error::Data(format!(
-            "{name}: the cycle's duration is {} s; it must be > 0",
+            "the cycle's duration is {} s; it must be > 0 ({name})",
             cycle.duration
         )));
     }

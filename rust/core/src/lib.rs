@@ -11,6 +11,7 @@
 
 #![warn(clippy::missing_errors_doc)]
 
+pub mod bounds;
 pub mod error;
 pub mod motion;
 pub(crate) mod words;

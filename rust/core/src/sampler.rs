@@ -43,6 +43,9 @@ impl Generator {
         params: Params,
     ) -> Result<Generator> {
         check_target(params.target)?;
+        if params.max_evaluations == Some(0) {
+            return Err(Error::param("max_evaluations", "must be at least 1 (got 0)"));
+        }
         let rules = Rules::new(scores, m, k, sigma, params.dims, params.alpha)?;
         // Checked for every method; the sigma sampler moves from fixed origins, so it ignores it.
         let blend = params

@@ -1,11 +1,12 @@
 //! Seeded mutation fuzzing of the three readers: lines deleted, duplicated, swapped, files cut
-//! at random bytes, numbers replaced by garbage, NaN, 1e400, braces inserted. The readers must
-//! never panic, and every error must be a parse error naming the file and a line in range.
+//! at random bytes, numbers replaced by garbage, NaN, 1e400, absurd finite values (1e308),
+//! braces, a byte-order mark, CRLF, control characters and megabyte tokens inserted. The readers
+//! must never panic, and every error must be a parse error naming the file and a line in range,
+//! in a message of bounded length without control characters (issue 9).
 //! Starts from short real CMU files (../shared/data/cmu) or, when absent, the small fixtures.
 
 use eigengait_core::{asf, bvh, Error};
-use rand::seq::SliceRandom;
-use rand::{Rng, SeedableRng};
+use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::Path;
@@ -14,54 +15,8 @@ const CMU: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/cmu
 const FIXTURES: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../tests/fixtures");
 const MUTANTS_PER_FORMAT: usize = 2000;
 
-const GARBAGE: [&str; 10] =
-    ["nan", "NaN", "inf", "-inf", "1e400", "-1e400", "x", "1.2.3", "--5", "{"];
-
-fn mutate(text: &str, rng: &mut ChaCha8Rng) -> String {
-    let mut lines: Vec<String> = text.lines().map(String::from).collect();
-    for _ in 0..rng.gen_range(1..=3) {
-        if lines.is_empty() {
-            break;
-        }
-        let n = rng.gen_range(0..lines.len());
-        match rng.gen_range(0..6) {
-            0 => {
-                lines.remove(n);
-            }
-            1 => {
-                let copy = lines[n].clone();
-                lines.insert(n, copy);
-            }
-            2 => {
-                let m = rng.gen_range(0..lines.len());
-                lines.swap(n, m);
-            }
-            3 => {
-                let brace = if rng.gen_bool(0.5) { "{" } else { "}" };
-                lines.insert(n, brace.to_string());
-            }
-            4 => {
-                let mut words: Vec<String> =
-                    lines[n].split_whitespace().map(String::from).collect();
-                let numeric: Vec<usize> =
-                    (0..words.len()).filter(|&i| words[i].parse::<f64>().is_ok()).collect();
-                if let Some(&i) = numeric.choose(rng) {
-                    words[i] = GARBAGE.choose(rng).unwrap().to_string();
-                    lines[n] = words.join(" ");
-                }
-            }
-            _ => {
-                let joined = lines.join("\n");
-                let mut cut = rng.gen_range(0..=joined.len());
-                while !joined.is_char_boundary(cut) {
-                    cut -= 1;
-                }
-                lines = joined[..cut].lines().map(String::from).collect();
-            }
-        }
-    }
-    lines.join("\n")
-}
+mod mutate_support;
+use mutate_support::{mutate, MAX_MESSAGE};
 
 /// Runs `read` on the mutant and checks: no panic; an error names one of `files` and a line
 /// within the file (or one past its end).
@@ -88,6 +43,8 @@ fn check(
                 mutant.lines().count()
             );
             assert!(!message.is_empty());
+            assert!(message.len() <= MAX_MESSAGE, "{what}: a {}-byte message", message.len());
+            assert!(!message.chars().any(char::is_control), "{what}: {message:?}");
             true
         }
         Err(e) => panic!("{what}: not a parse error: {e}"),

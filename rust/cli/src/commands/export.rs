@@ -83,7 +83,7 @@ pub fn run(args: ExportArgs, model: &Path) -> CmdResult {
     let set = &args.set;
     let text = std::fs::read_to_string(set).map_err(|e| format!("{}: {e}", set.display()))?;
     let set_file: SetFile = serde_json::from_str(&text)
-        .map_err(|e| format!("{}: not a set file: {e}", set.display()))?;
+        .map_err(|e| format!("{}: not a set file: {}", set.display(), crate::output::clip(&e)))?;
     let model = load_model(model)?;
     let n = set_file.individuals.len();
     let Some(index) = args.index else {
@@ -107,7 +107,10 @@ fn prepare(
 ) -> Result<Prepared, Box<dyn std::error::Error>> {
     let x = reconstruct::features(model, &ind.scores, Base::winner(ind.sample))
         .map_err(|e| format!("{} individual {index}: {e}", set.display()))?;
-    Ok(export::prepare_features(model, &x, &format!("individual {index}"), options)?)
+    let name = format!("individual {index}");
+    let prepared = export::prepare_features(model, &x, &name, options)
+        .map_err(|e| format!("{} individual {index}: {e}", set.display()))?;
+    Ok(prepared)
 }
 
 fn write(path: &Path, bytes: &[u8]) -> CmdResult {

@@ -8,7 +8,6 @@ use crate::rule_args::RuleArgs;
 use crate::set_file::set_file;
 use eigengait_core::ga::{DEFAULT_POPULATION, DEFAULT_RHO};
 use eigengait_core::sampler::{Generator, Method, Params, SigmaFrom};
-use std::io::Write;
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -77,9 +76,7 @@ pub fn run(args: GenerateArgs) -> CmdResult {
     let report = g.report(start.elapsed().as_secs_f64());
     if let Some(out) = &args.out {
         let text = serde_json::to_string(&set_file(&g))?;
-        std::fs::write(out, text).map_err(|e| format!("{}: {e}", out.display()))?;
+        crate::output::write_file(out, text.as_bytes())?;
     }
-    // A closed pipe is then an error message, not a panic.
-    writeln!(std::io::stdout(), "{}", serde_json::to_string(&report)?)?;
-    Ok(())
+    crate::output::print(&format!("{}\n", serde_json::to_string(&report)?))
 }

@@ -99,8 +99,36 @@ impl Params {
     /// Parses the JSON form, naming the offending field.
     ///
     /// # Errors
-    /// `Error::Param` ("params") naming the unknown field or the bad value.
+    /// `Error::Param` ("params") naming the unknown field or the bad value, or saying that the
+    /// JSON is not an object.
     pub fn from_json(json: &str) -> Result<Params> {
-        serde_json::from_str(json).map_err(|e| Error::param("params", format!("{e}")))
+        // serde would also read a struct from an array (`[]` = all defaults): only an object
+        // names its keys, so anything else is refused.
+        let value: serde_json::Value =
+            serde_json::from_str(json).map_err(|e| Error::param("params", json_error(e)))?;
+        if !value.is_object() {
+            return Err(Error::param(
+                "params",
+                format!("must be a JSON object such as {{\"target\": 100}} (got {})", kind(&value)),
+            ));
+        }
+        serde_json::from_value(value).map_err(|e| Error::param("params", json_error(e)))
+    }
+}
+
+/// serde's message, which quotes the offending text (a megabyte string, say), kept short.
+fn json_error(e: serde_json::Error) -> String {
+    crate::error::clip(&e.to_string(), crate::error::MESSAGE_CHARS)
+}
+
+/// What kind of JSON value a caller passed, for messages.
+fn kind(v: &serde_json::Value) -> &'static str {
+    match v {
+        serde_json::Value::Null => "null",
+        serde_json::Value::Bool(_) => "a boolean",
+        serde_json::Value::Number(_) => "a number",
+        serde_json::Value::String(_) => "a string",
+        serde_json::Value::Array(_) => "an array",
+        serde_json::Value::Object(_) => "an object",
     }
 }
