@@ -220,8 +220,8 @@ describe.skipIf(!ready)('WebAssembly facade against the native CLI', async () =>
       ],
       [() => model.scalarBasis(2.5), /^eigengait: parameter dims: must be a whole number/],
       [
-        () => model.bvh(z, -1, 'mean', wrap + 1),
-        /^eigengait: parameter cycles: must be a whole number in 1\.\.=1000/,
+        () => model.export(z, -1, 'mean', 'x', JSON.stringify({ cycles: wrap + 1 })),
+        /^eigengait: parameter cycles: must be a whole number of cycles in 1\.\.=100/,
       ],
       [
         () => model.metricsJson(z, Number.NaN, 'mean'),
@@ -311,12 +311,15 @@ describe.skipIf(!ready)('WebAssembly facade against the native CLI', async () =>
         [
           'cycles|sample|scores|duration',
           () =>
-            model.bvh(
-              scores.subarray(0, 5),
-              -1,
-              'mean',
-              Number.isInteger(v) && v > 2 && v <= 1000 ? 1 : v,
-            ),
+            model
+              .export(
+                scores.subarray(0, 5),
+                -1,
+                'mean',
+                'x',
+                JSON.stringify({ cycles: Number.isInteger(v) && v > 2 && v <= 100 ? 1 : v }),
+              )
+              .text(),
         ],
       ];
       for (const [names, call] of calls) {

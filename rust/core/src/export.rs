@@ -24,6 +24,9 @@ use crate::skeleton::{Pose, Skeleton};
 use crate::{features, footlock, Error, Result};
 use glam::DVec3;
 
+/// The most frames one exported cycle may have (a 400 s cycle at 240 fps).
+const MAX_FRAMES_PER_CYCLE: f64 = 96_000.0;
+
 /// The motion a file holds and what a manifest records about it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Prepared {
@@ -65,6 +68,14 @@ pub fn prepare(
         return Err(Error::Data(format!(
             "the cycle's duration is {} s; it must be > 0 ({name})",
             cycle.duration
+        )));
+    }
+    // A near-zero or enormous duration (far outside the data) would give no frames or millions.
+    let n = (cycle.duration * options.fps as f64).round();
+    if !(2.0..=MAX_FRAMES_PER_CYCLE).contains(&n) {
+        return Err(Error::Data(format!(
+            "the cycle's duration is {} s: {n} frames at {} fps, outside 2..={MAX_FRAMES_PER_CYCLE} ({name})",
+            cycle.duration, options.fps
         )));
     }
     let mut warnings = Vec::new();

@@ -212,7 +212,9 @@ fn whole(v: f64, range: &std::ops::RangeInclusive<u32>, err: fn(&str) -> Error) 
     if ok {
         Ok(v as u32)
     } else {
-        Err(err(&v.to_string()))
+        // 1e300 written out in full would be a 300-digit message.
+        let shown = if v.abs() < 1e15 { v.to_string() } else { format!("{v:e}") };
+        Err(err(&shown))
     }
 }
 
