@@ -70,11 +70,12 @@ pub fn prepare(
             cycle.duration
         )));
     }
-    // A near-zero or enormous duration (far outside the data) would give no frames or millions.
+    // An enormous duration (an individual far outside the data) would ask for millions of
+    // frames; a short one is given at least two (`resample::frames_per_cycle`).
     let n = (cycle.duration * options.fps as f64).round();
-    if !(2.0..=MAX_FRAMES_PER_CYCLE).contains(&n) {
+    if n > MAX_FRAMES_PER_CYCLE {
         return Err(Error::Data(format!(
-            "the cycle's duration is {} s: {n} frames at {} fps, outside 2..={MAX_FRAMES_PER_CYCLE} ({name})",
+            "the cycle's duration is {} s: {n} frames at {} fps, more than {MAX_FRAMES_PER_CYCLE} ({name})",
             cycle.duration, options.fps
         )));
     }
