@@ -25,7 +25,10 @@ test('a picked character goes into a set that survives a reload and downloads as
 
   const [download] = await Promise.all([
     page.waitForEvent('download', { timeout: 20000 }),
-    page.locator('#set-zip').click(),
+    page
+      .locator('#set-zip')
+      .click()
+      .then(() => page.locator('#export-go').click()),
   ]);
   expect(download.suggestedFilename()).toBe('Classroom-walkers.zip');
   const files = unzipSync(new Uint8Array(readFileSync(await download.path())));
@@ -33,7 +36,9 @@ test('a picked character goes into a set that survives a reload and downloads as
   expect(names.filter((n) => n.endsWith('.bvh'))).toHaveLength(1);
   const manifest = JSON.parse(strFromU8(files['Classroom-walkers/manifest.json']));
   expect(manifest.motions).toHaveLength(1);
-  expect(manifest.motions[0]).toMatchObject({ seed: 1, dims: 20 });
+  expect(manifest.motions[0]).toMatchObject({ seed: 1, dims: 20, fps: manifest.export.fps });
+  expect(manifest.motions[0].frames).toBeGreaterThan(0);
+  expect(manifest.export).toHaveProperty('inPlace');
   expect(manifest.motions[0].quality).toHaveProperty('penetration_cm');
   expect(strFromU8(files[`Classroom-walkers/${manifest.motions[0].file}`])).toMatch(/^HIERARCHY/);
 });

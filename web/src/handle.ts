@@ -1,6 +1,7 @@
 //! The page's handle on `window.eigengait`: what the browser tests (and people poking at the page
 //! from the console) reach into. main.ts fills it once the app has started.
 
+import type { GaitModel } from '../pkg/eigengait_wasm.js';
 import type { Params } from './params';
 import type { createPicking } from './pickui';
 import type { Result } from './protocol';
@@ -9,6 +10,8 @@ import type { createView } from './view3d';
 import type { createViews } from './views/index';
 
 export interface AppHandle {
+  /** The loaded model (the export tests call its `features` and `export`). */
+  model: GaitModel;
   view: ReturnType<typeof createView>;
   /** Runs started and results shown so far. */
   generation: { started: number; done: number };

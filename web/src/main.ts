@@ -5,7 +5,8 @@ import type { GaitModel } from '../pkg/eigengait_wasm.js';
 import { fetchModel, loadModel, BootError, MODEL_FILES } from './boot';
 import type { AppHandle, ModelFeatures } from './handle';
 import { tablesFromSummary, type ModelTables } from './tables';
-import { EXPORT_CYCLES } from './export';
+import { exportMember } from './export';
+import { createExportDialog } from './exportdialog';
 import { errorText, notify, showFatal } from './errors';
 import { createPanel } from './panel';
 import {
@@ -151,15 +152,20 @@ async function start() {
   let resultParams: Params = params;
   const stage = document.getElementById('stage') as HTMLElement;
   const view = createView(stage, model, (i) => screens.pickCharacter(i));
-  const sets = createSetsView(document.getElementById('tab-set') as HTMLElement, (m) =>
-    model.bvh(Float64Array.from(m.scores), m.sample, 'winner', EXPORT_CYCLES),
-  );
+  const exportDialog = createExportDialog();
+  const exportOf = exportMember.bind(null, model);
+  const sets = createSetsView(document.getElementById('tab-set') as HTMLElement, {
+    dialog: exportDialog,
+    exportOf,
+  });
   const picking = createPicking({
     ...views,
     model,
     tables,
     view,
     sets,
+    exportDialog,
+    exportOf,
     current: () => (result ? { result, params: resultParams } : null),
   });
 
@@ -289,6 +295,7 @@ async function start() {
   view.frameCrowd(params.crowd);
   // Handles for the browser tests and for people poking at the page from the console.
   const handle: AppHandle = {
+    model,
     view,
     generation,
     params: () => params,

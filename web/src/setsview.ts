@@ -1,9 +1,12 @@
 //! The curated-sets panel: choose, name and fill sets, filter their members (Y, speed, walk/run),
-//! download one BVH or the set as a .zip, export and import all sets as JSON. Saved on every change.
+//! export one motion or the set as a .zip (BVH or GLB, through the export dialog), export and
+//! import all sets as JSON. Saved on every change.
 
+import { el } from './dom';
 import { errorText, notify } from './errors';
-import { download, zipSet, type BvhOf } from './export';
-import { motionFileName, safeName } from './manifest';
+import { download, type ExportOf, mimeOf, zipSet } from './export';
+import type { ExportDialog } from './exportdialog';
+import { memberFileName, safeName } from './manifest';
 import {
   addMember,
   filterMembers,
@@ -19,17 +22,6 @@ import {
   type MemberFilter,
   type SetStore,
 } from './sets';
-
-function el<K extends keyof HTMLElementTagNameMap>(
-  tag: K,
-  props: Partial<HTMLElementTagNameMap[K]> = {},
-  ...children: (Node | string)[]
-) {
-  const e = document.createElement(tag);
-  Object.assign(e, props);
-  e.append(...children);
-  return e;
-}
 
 function numberInput(
   id: string,
@@ -49,19 +41,19 @@ function numberInput(
   return i;
 }
 
-/** One member's line: what it is, its BVH download and its remove button. */
-function memberItem(m: Member, onBvh: () => void, onRemove: () => void): HTMLLIElement {
-  const bvh = el('button', {
+/** One member's line: what it is, its export button and its remove button. */
+function memberItem(m: Member, onExport: () => void, onRemove: () => void): HTMLLIElement {
+  const one = el('button', {
     type: 'button',
-    textContent: 'BVH',
-    title: 'download this motion as BVH',
-    className: 'member-bvh',
+    textContent: 'Export…',
+    title: 'download this motion as BVH or GLB',
+    className: 'member-export',
   });
-  bvh.addEventListener('click', onBvh);
+  one.addEventListener('click', onExport);
   const remove = el('button', { type: 'button', textContent: '×', title: 'remove from the set' });
   remove.addEventListener('click', onRemove);
   const text = `${m.gait} · Y ${m.y.toFixed(2)} · ${m.speed.toFixed(2)} m/s · seed ${m.params.seed}`;
-  return el('li', {}, el('span', { textContent: text }), bvh, remove);
+  return el('li', {}, el('span', { textContent: text }), one, remove);
 }
 
 /** The filter controls (Y, speed range, gait); each change updates `filter`, then `changed`. */
@@ -132,20 +124,40 @@ function importPicker(imported: (sets: SetStore['sets']) => void): HTMLInputElem
   return input;
 }
 
-/** One set as a .zip of BVH files and its manifest. */
-function downloadZip(set: SetStore['sets'][number], bvhOf: BvhOf): void {
+export interface SetExport {
+  dialog: ExportDialog;
+  exportOf: ExportOf;
+}
+
+/** One set as a .zip of BVH or GLB files and its manifest, with the dialog's options. */
+function exportSet(set: SetStore['sets'][number], exporter: SetExport): void {
   if (set.members.length === 0) {
     notify('the set is empty: add characters first');
     return;
   }
-  try {
-    download(zipSet(set, bvhOf), `${safeName(set.name)}.zip`, 'application/zip');
-  } catch (e) {
-    notify(`zip export failed: ${errorText(e)}`, 'error');
-  }
+  const count = `${set.members.length} motion${set.members.length === 1 ? '' : 's'}`;
+  exporter.dialog.open(`Export "${set.name}" (${count}) as a .zip`, (options) => {
+    const { zip, warnings } = zipSet(set, exporter.exportOf, options);
+    download(zip, `${safeName(set.name)}.zip`, 'application/zip');
+    for (const w of warnings) notify(w, 'warn');
+  });
 }
 
-export function createSetsView(parent: HTMLElement, bvhOf: BvhOf, storage: Storage = localStorage) {
+/** One member of a set as a file, with the dialog's options. */
+function exportMemberFile(set: string, m: Member, i: number, exporter: SetExport): void {
+  const name = `set member ${i + 1}`;
+  exporter.dialog.open(`Export ${name} of "${set}"`, (options) => {
+    const file = exporter.exportOf(m, name, options);
+    download(file.bytes, memberFileName(m, i, file.extension), mimeOf(file.extension));
+    for (const w of file.warnings) notify(w, 'warn');
+  });
+}
+
+export function createSetsView(
+  parent: HTMLElement,
+  exporter: SetExport,
+  storage: Storage = localStorage,
+) {
   const loaded = loadStore(storage);
   if (loaded.problem) notify(loaded.problem, 'warn');
   let store: SetStore = loaded.store;
@@ -177,7 +189,7 @@ export function createSetsView(parent: HTMLElement, bvhOf: BvhOf, storage: Stora
         const i = current().members.indexOf(m);
         return memberItem(
           m,
-          () => downloadOne(m, i),
+          () => exportMemberFile(current().name, m, i, exporter),
           () => {
             removeMember(current(), m.id);
             save();
@@ -186,13 +198,6 @@ export function createSetsView(parent: HTMLElement, bvhOf: BvhOf, storage: Stora
         );
       }),
     );
-  };
-  const downloadOne = (m: Member, i: number) => {
-    try {
-      download(bvhOf(m), motionFileName(m, i), 'text/plain');
-    } catch (e) {
-      notify(`BVH export failed: ${errorText(e)}`, 'error');
-    }
   };
 
   choose.addEventListener('change', () => {
@@ -225,7 +230,7 @@ export function createSetsView(parent: HTMLElement, bvhOf: BvhOf, storage: Stora
   parent.append(
     el('p', {
       textContent:
-        'Click a character in the crowd, then "Add to set". Sets are kept in this browser and can be downloaded as BVH files for Blender or any BVH importer (Y up, metres).',
+        'Click a character in the crowd, then "Add to set". Sets are kept in this browser and can be downloaded as BVH or GLB files for Blender, three.js or any BVH importer (Y up; metres, or centimetres for BVH).',
     }),
     el(
       'div',
@@ -245,7 +250,7 @@ export function createSetsView(parent: HTMLElement, bvhOf: BvhOf, storage: Stora
     el(
       'div',
       { className: 'row' },
-      button('Download set (.zip)', 'set-zip', () => downloadZip(current(), bvhOf)),
+      button('Export set (.zip)…', 'set-zip', () => exportSet(current(), exporter)),
       button('Export sets (JSON)', 'sets-export', () =>
         download(serialize(store), 'eigengait-sets.json', 'application/json'),
       ),

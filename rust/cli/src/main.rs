@@ -54,19 +54,40 @@ enum Command {
     },
     /// Generate a set of distinct natural individuals.
     Generate(commands::generate::GenerateArgs),
-    /// Write one individual of a generated set as BVH.
-    Export {
-        #[arg(long)]
-        model: Option<PathBuf>,
-        #[arg(long)]
-        set: PathBuf,
-        #[arg(long)]
-        index: usize,
-        #[arg(long)]
-        out: PathBuf,
+    /// Write individuals of a generated set as BVH or GLB, with the export options.
+    Export(commands::export::ExportArgs),
+    /// Foot-sliding tables: the samples against their raw capture, generated gaits locked vs not.
+    Sliding {
+        #[command(subcommand)]
+        command: SlidingCommand,
     },
     /// Print the naturalness table (foot skating, penetration, joint range, loop jump).
     Metrics(commands::metrics::MetricsArgs),
+}
+
+#[derive(Subcommand)]
+enum SlidingCommand {
+    /// Every sample of the model rebuilt with all its components, against its raw capture.
+    Samples {
+        #[arg(long)]
+        model: Option<PathBuf>,
+        #[arg(long, default_value = DEFAULT_DATA)]
+        data: PathBuf,
+        /// One JSON array instead of the table.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Gaits of a GA run exported with and without --foot-lock.
+    Generated {
+        #[arg(long)]
+        model: Option<PathBuf>,
+        #[arg(long, default_value_t = 200)]
+        count: usize,
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        #[arg(long, default_value_t = 30)]
+        fps: u32,
+    },
 }
 
 #[derive(Subcommand)]
@@ -129,8 +150,15 @@ fn main() {
             commands::evaluate::run(&model_path(model), alpha, dims)
         }
         Command::Generate(args) => commands::generate::run(args),
-        Command::Export { model, set, index, out } => {
-            commands::export::run(&model_path(model), &set, index, &out)
+        Command::Export(args) => {
+            let model = model_path(args.model.clone());
+            commands::export::run(args, &model)
+        }
+        Command::Sliding { command: SlidingCommand::Samples { model, data, json } } => {
+            commands::sliding::samples(&model_path(model), &data, json)
+        }
+        Command::Sliding { command: SlidingCommand::Generated { model, count, seed, fps } } => {
+            commands::sliding::generated(&model_path(model), count, seed, fps)
         }
         Command::Metrics(args) => commands::metrics::run(args),
     };

@@ -6,7 +6,8 @@
 //! `skeleton` (canonical skeleton, retargeting, forward kinematics) -> `cycles` (gait cycles,
 //! 64 frames) -> `features` -> `pca` -> `model` (the file in `public/models/`) -> `fuzzy` ->
 //! `ga` / `direct` / `sampler` (sharing `accepted` and `blend`) -> `reconstruct` (and `basis`, its GPU form)
-//! -> `metrics`.
+//! -> `metrics` and `export` (a cycle as an animator's file: `footlock` pins its feet; `glb`
+//! and `bvh::write` serialise it).
 
 #![warn(clippy::missing_errors_doc)]
 
@@ -21,6 +22,7 @@ pub mod dataset;
 
 pub mod cycles;
 pub mod features;
+pub mod footlock;
 pub mod skeleton;
 
 pub mod model;
@@ -35,6 +37,9 @@ pub mod sampler;
 pub mod streams;
 
 pub mod basis;
+pub mod export;
+pub mod glb;
+pub mod mannequin;
 pub mod metrics;
 pub mod reconstruct;
 

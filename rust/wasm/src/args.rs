@@ -1,11 +1,13 @@
 //! The pure-Rust halves of `GaitModel`'s methods that translate JavaScript arguments (tested
 //! natively): whole numbers checked before conversion, batch evaluation into one interleaved
-//! buffer, one vector's whole inference, the `sample` and `mode` pair as a `Base`.
+//! buffer, one vector's whole inference, the `sample` and `mode` pair as a `Base`, an
+//! individual's export file.
 //!
 //! Every integer parameter arrives as the JavaScript number (an f64): wasm-bindgen's own
 //! conversion to `usize`/`i32` would wrap 2^32 + 5 to 5 and truncate 2.5 to 2 without a word.
 
 use eigengait_core::error::number;
+use eigengait_core::export::{ExportOptions, Prepared};
 use eigengait_core::fuzzy::{Inference, Rules};
 use eigengait_core::model::Model;
 use eigengait_core::reconstruct::Base;
@@ -87,4 +89,20 @@ pub fn base(model: &Model, sample: f64, mode: &str) -> Result<Base> {
             ),
         )),
     }
+}
+
+/// One individual as an export file: `options_json` as `ExportOptions::from_json` reads it
+/// (validated before anything is built), `name` for the file and warnings.
+pub fn export(
+    model: &Model,
+    scores: &[f64],
+    base: Base,
+    name: &str,
+    options_json: &str,
+) -> Result<(Prepared, Vec<u8>)> {
+    let options = ExportOptions::from_json(options_json)?;
+    let x = eigengait_core::reconstruct::features(model, scores, base)?;
+    let prepared = eigengait_core::export::prepare_features(model, &x, name, &options)?;
+    let bytes = eigengait_core::export::encode(&prepared)?;
+    Ok((prepared, bytes))
 }

@@ -12,6 +12,9 @@
 //!   trailing scalars.
 //! * `GaitModel.evaluate(scores, alpha, dims)`: scores is count x dims row-major (score units);
 //!   returns Float64Array of 2 count, [y0, s0, y1, s1, ...], s = winning sample or -1.
+//! * `GaitModel.export(scores, sample, mode, name, optionsJson)` -> `Export`: `bytes()`
+//!   Uint8Array (BVH text as UTF-8, or GLB), `text()` for BVH, and fps, frames,
+//!   framesPerCycle, cycleDuration (s), speed (m/s), warnings(), optionsJson().
 //! * `GaitModel.inferenceJson(scores, alpha, dims)`: one vector of dims scores; JSON with
 //!   `memberships` m x dims row-major (rule j at j dims), `mu` m, `y`, `winner` j or null.
 //! * `Generator.scores()` Float64Array accepted x dims row-major (`scoresSince(from)` only the
@@ -22,8 +25,10 @@
 
 pub mod args;
 mod error;
+mod export;
 mod generator;
 mod model;
 
+pub use export::Export;
 pub use generator::Generator;
 pub use model::GaitModel;

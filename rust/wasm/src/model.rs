@@ -2,9 +2,10 @@
 
 use crate::args;
 use crate::error::{js, JsResult};
+use crate::export::Export;
 use eigengait_core::features::{fourier, PER_FRAME};
 use eigengait_core::model::Model;
-use eigengait_core::{basis, bvh, metrics, reconstruct};
+use eigengait_core::{basis, metrics, reconstruct};
 use wasm_bindgen::prelude::*;
 
 #[wasm_bindgen]
@@ -55,12 +56,21 @@ impl GaitModel {
         reconstruct::features(&self.model, scores, base).map_err(js)
     }
 
-    /// The individual as BVH text: `cycles` loops (1..=1000), root motion included, metres.
-    pub fn bvh(&self, scores: &[f64], sample: f64, mode: &str, cycles: f64) -> JsResult<String> {
-        let cycles = args::whole("cycles", cycles, 1..=reconstruct::MAX_CYCLES).map_err(js)?;
-        let x = self.features(scores, sample, mode)?;
-        let motion = reconstruct::motion(&self.model, &x, cycles).map_err(js)?;
-        Ok(bvh::write(&reconstruct::to_source(&motion, "eigengait")))
+    /// The individual as an export file: `options_json` holds the export options (fps, cycles,
+    /// units, inPlace, straight, footLock, tpose, format; every key optional, an unknown one
+    /// refused); `name` names the gait in the file and in warnings.
+    pub fn export(
+        &self,
+        scores: &[f64],
+        sample: f64,
+        mode: &str,
+        name: &str,
+        options_json: &str,
+    ) -> JsResult<Export> {
+        let base = args::base(&self.model, sample, mode).map_err(js)?;
+        let (prepared, bytes) =
+            args::export(&self.model, scores, base, name, options_json).map_err(js)?;
+        Ok(Export { prepared, bytes })
     }
 
     /// The individual's naturalness figures (`metrics::Metrics` as JSON; units in its field names).
