@@ -18,6 +18,7 @@ pub use options::{
 pub use resample::frames_per_cycle;
 
 use crate::cycles::Cycle;
+use crate::features::FeatureKind;
 use crate::model::Model;
 use crate::motion::{SourceFrame, SourceJoint, SourceMotion};
 use crate::skeleton::{Pose, Skeleton};
@@ -117,6 +118,9 @@ pub fn prepare(
 }
 
 /// `prepare` for a natural-unit feature vector of `model` (an individual's reconstruction).
+/// A Fourier model's cycle is a continuous periodic function, so it is sampled straight at the
+/// export's frames (`features::decode_frames`) and the resampling then has nothing to
+/// interpolate; the other kinds are resampled from their 64 frames.
 ///
 /// # Errors
 /// As `prepare`, and `features::decode`'s for a feature vector of the wrong length.
@@ -127,7 +131,14 @@ pub fn prepare_features(
     options: &ExportOptions,
 ) -> Result<Prepared> {
     options.validate()?;
-    let cycle = features::decode(x)?;
+    let mut cycle = features::decode(x)?;
+    if let FeatureKind::Fourier { .. } = model.features() {
+        let n = (cycle.duration * options.fps as f64).round();
+        // Out-of-range durations are left for `prepare` to refuse with its own message.
+        if cycle.duration > 0.0 && n <= MAX_FRAMES_PER_CYCLE {
+            cycle = features::decode_frames(x, frames_per_cycle(cycle.duration, options.fps))?;
+        }
+    }
     prepare(&cycle, model.skeleton(), name, options)
 }
 

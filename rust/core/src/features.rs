@@ -81,9 +81,11 @@ pub fn decode(x: &[f32]) -> Result<Cycle> {
 }
 
 /// The cycle of a feature vector at `frames` frames (>= 2) instead of 64: each channel's
-/// Fourier series (all 64 coefficients) evaluated between the frames. For a Fourier model with
-/// fewer than 32 harmonics that series is the model's own continuous cycle, so the frames are
-/// exact at any frame rate; for the others it is the band-limited interpolation of the frames.
+/// Fourier series (all 64 coefficients) evaluated between the frames. The root yaw's ramp (the
+/// heading change spread over the cycle) is taken out before and put back after, as the
+/// Fourier model does, so that channel is periodic. For a Fourier model with fewer than 32
+/// harmonics that series is the model's own continuous cycle, so the frames are exact at any
+/// frame rate; for the others it is the band-limited interpolation of the frames.
 /// At 64 frames it gives `decode` back (to rounding).
 ///
 /// # Errors
@@ -94,16 +96,25 @@ pub fn decode_frames(x: &[f32], frames: usize) -> Result<Cycle> {
     }
     let mut cycle = decode(x)?;
     let series = fourier::Fourier::new();
+    let heading = cycle.heading_change;
+    let ramp =
+        |c: usize, u: f64| if c == kind::ROOT_YAW { heading * u / FRAMES as f64 } else { 0.0 };
     let coefficients: Vec<Vec<f64>> = (0..PER_FRAME)
         .map(|c| {
-            series.analyse(&(0..FRAMES).map(|f| x[f * PER_FRAME + c] as f64).collect::<Vec<_>>())
+            let channel: Vec<f64> =
+                (0..FRAMES).map(|f| x[f * PER_FRAME + c] as f64 - ramp(c, f as f64)).collect();
+            series.analyse(&channel)
         })
         .collect();
     let forward = cycle.forward_displacement;
     cycle.frames = (0..frames)
         .map(|f| {
             let u = f as f64 * FRAMES as f64 / frames as f64;
-            let v: Vec<f64> = coefficients.iter().map(|c| fourier::evaluate(c, u)).collect();
+            let v: Vec<f64> = coefficients
+                .iter()
+                .enumerate()
+                .map(|(c, a)| fourier::evaluate(a, u) + ramp(c, u))
+                .collect();
             let v3 = |i: usize| DVec3::new(v[i], v[i + 1], v[i + 2]);
             let mut root_position = v3(0);
             root_position.z += forward * f as f64 / frames as f64;

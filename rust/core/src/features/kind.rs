@@ -125,7 +125,7 @@ impl FeatureKind {
 }
 
 /// The root rotation's yaw component (about +Y) within a frame's block.
-const ROOT_YAW: usize = 4;
+pub(crate) const ROOT_YAW: usize = 4;
 
 /// The ramp taken out of channel `c` at frame `f` before the transform: the root's yaw turns
 /// by the cycle's heading change from one loop to the next, so without it that channel would
