@@ -13,7 +13,7 @@ import {
   type FigureName,
   type MetricsModel,
 } from '../views/naturalness';
-import { COLORS, frame } from './chart';
+import { COLORS, frame, titledSection } from './chart';
 
 export interface SigmaModel extends MetricsModel {
   /** A finished sigma run: scores (count x dims), base sample and Y per individual. */
@@ -126,14 +126,13 @@ export function createBreakdown(
   bands: () => Promise<Record<FigureName, Band>>,
   params: () => Params,
 ) {
-  const root = document.createElement('section');
-  root.className = 'view';
-  root.id = 'teaching-breakdown';
-  const h = document.createElement('h3');
-  h.textContent = 'Where the motion breaks, measured';
-  const text = document.createElement('p');
+  const { root, text } = titledSection(
+    parent,
+    'Where the motion breaks, measured',
+    'Measuring the pushed gaits…',
+    'teaching-breakdown',
+  );
   text.id = 'breakdown-text';
-  text.textContent = 'Measuring the pushed gaits…';
   // Four small plots side by side in two rows: Y, then each measured figure.
   const grid = document.createElement('div');
   grid.className = 'breakdown-grid';
@@ -147,8 +146,7 @@ export function createBreakdown(
   caption.className = 'muted';
   caption.textContent =
     "Red: the pushed gaits' mean at each k. Shaded: the real samples' own band (5th to 95th percentile). Dashed: the k set in the panel.";
-  root.append(h, text, grid, caption);
-  parent.appendChild(root);
+  root.append(grid, caption);
   let curve: Curve[] | null = null;
   let bandValues: Record<FigureName, Band> | null = null;
   let key = '';

@@ -1,7 +1,9 @@
 //! Teaching view: "breaking beyond 3 sigma". Two buttons set up the paper's observation (raw
-//! sigma multiples, k = 4, coloured by Y) and the fix (the fuzzy GA at the same settings).
+//! sigma multiples, k = 4, coloured by measured joint-range excess) and the fix (the fuzzy GA
+//! at the same settings).
 
 import type { Params } from '../params';
+import { titledSection } from './chart';
 
 /** The paper's observation: raw sigma multiples at k = 4 on the first six components. */
 export const PUSH_SIGMA: Partial<Params> = {
@@ -16,14 +18,12 @@ export function createBreaking(
   parent: HTMLElement,
   apply: (change: Partial<Params>) => void,
 ): HTMLElement {
-  const root = document.createElement('section');
-  root.className = 'view';
-  root.id = 'teaching-breaking';
-  const h = document.createElement('h3');
-  h.textContent = 'Breaking beyond 3 sigma';
-  const p = document.createElement('p');
-  p.textContent =
-    "The obvious way to make new gaits is to push a real gait's scores by k standard deviations (sigma) along a few components, keeping everything else of that gait. The first button pushes every real sample 4 sigma along PC1-PC6; the second makes the fuzzy GA's crowd at the same settings. Both colour the crowd by a measured figure, joint-range excess (teal: inside what real people do), not by Y: the plot below shows why Y alone would mislead.";
+  const { root } = titledSection(
+    parent,
+    'Breaking beyond 3 sigma',
+    "The obvious way to make new gaits is to push a real gait's scores by k standard deviations (sigma) along a few components, keeping everything else of that gait. The first button pushes every real sample 4 sigma along PC1-PC6; the second makes the fuzzy GA's crowd at the same settings. Both colour the crowd by a measured figure, joint-range excess (teal: inside what real people do), not by Y: the plot below shows why Y alone would mislead.",
+    'teaching-breaking',
+  );
   const row = document.createElement('div');
   row.className = 'row';
   const button = (text: string, id: string, change: Partial<Params>) => {
@@ -36,7 +36,6 @@ export function createBreaking(
   };
   button('Push 4 sigma (breaks)', 'demo-sigma', PUSH_SIGMA);
   button('Same, with the fuzzy GA', 'demo-ga', { method: 'ga', color: 'range' });
-  root.append(h, p, row);
-  parent.appendChild(root);
+  root.append(row);
   return root;
 }

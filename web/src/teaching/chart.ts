@@ -119,13 +119,14 @@ export function legend(f: Frame, items: Array<[string, string]>): void {
   }
 }
 
-/** Creates a titled section with its explanatory text and a canvas, appended to `parent`. */
-export function section(
+/** Creates a teaching view's titled section with its explanatory text, appended to `parent`;
+ * the caller appends what the view shows. */
+export function titledSection(
   parent: HTMLElement,
   title: string,
   text: string,
   id: string,
-): { root: HTMLElement; canvas: HTMLCanvasElement; controls: HTMLElement } {
+): { root: HTMLElement; text: HTMLParagraphElement } {
   const root = document.createElement('section');
   root.className = 'view';
   root.id = id;
@@ -133,12 +134,24 @@ export function section(
   h.textContent = title;
   const p = document.createElement('p');
   p.textContent = text;
+  root.append(h, p);
+  parent.appendChild(root);
+  return { root, text: p };
+}
+
+/** Creates a titled section with its explanatory text and a canvas, appended to `parent`. */
+export function section(
+  parent: HTMLElement,
+  title: string,
+  text: string,
+  id: string,
+): { root: HTMLElement; canvas: HTMLCanvasElement; controls: HTMLElement } {
+  const { root } = titledSection(parent, title, text, id);
   const controls = document.createElement('div');
   controls.className = 'view-controls';
   const canvas = document.createElement('canvas');
   canvas.className = 'plot';
-  root.append(h, p, controls, canvas);
-  parent.appendChild(root);
+  root.append(controls, canvas);
   return { root, canvas, controls };
 }
 
