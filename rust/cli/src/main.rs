@@ -76,6 +76,9 @@ enum SlidingCommand {
         /// One JSON array instead of the table.
         #[arg(long)]
         json: bool,
+        /// Another model file of the same samples (e.g. before a change), shown beside it.
+        #[arg(long)]
+        baseline: Option<PathBuf>,
     },
     /// Gaits of a GA run exported with and without --foot-lock.
     Generated {
@@ -154,8 +157,8 @@ fn main() {
             let model = model_path(args.model.clone());
             commands::export::run(args, &model)
         }
-        Command::Sliding { command: SlidingCommand::Samples { model, data, json } } => {
-            commands::sliding::samples(&model_path(model), &data, json)
+        Command::Sliding { command: SlidingCommand::Samples { model, data, json, baseline } } => {
+            commands::sliding::samples(&model_path(model), &data, json, baseline.as_deref())
         }
         Command::Sliding { command: SlidingCommand::Generated { model, count, seed, fps } } => {
             commands::sliding::generated(&model_path(model), count, seed, fps)

@@ -2,8 +2,8 @@
 //! one), from ../shared/data/cmu; and the measures on a made-up foot whose sliding is known.
 
 use eigengait_core::dataset;
-use eigengait_core::metrics::samples::{per_sample, within_raw};
-use eigengait_core::metrics::sliding::measure;
+use eigengait_core::metrics::samples::{no_more_than_raw, per_sample, within_raw, SampleSliding};
+use eigengait_core::metrics::sliding::{measure, Sliding};
 use eigengait_core::skeleton::{JOINT_COUNT, LEFT_ANKLE, LEFT_TOE, RIGHT_ANKLE, RIGHT_TOE};
 use glam::DVec3;
 
@@ -33,30 +33,51 @@ fn a_toe_on_the_floor_sliding_at_1_m_per_s_counts_and_a_planted_one_does_not() {
     assert!((slow.toe_travel - 0.2).abs() < 1e-9 && slow.skate == 0.0, "{slow:?}");
 }
 
+/// Samples whose rebuilt measure `f` breaks `bar` against `raw`.
+fn failing(
+    rows: &[SampleSliding],
+    bar: fn(f64, f64) -> bool,
+    raw: fn(&SampleSliding) -> Sliding,
+    f: fn(&Sliding) -> f64,
+) -> Vec<String> {
+    rows.iter().filter(|r| !bar(f(&r.rebuilt), f(&raw(r)))).map(|r| r.source.clone()).collect()
+}
+
 #[test]
-fn each_sample_slides_per_cycle_about_as_its_raw_capture() {
+fn each_sample_slides_per_cycle_no_more_than_its_raw_capture() {
     let Some(dir) = data() else { return };
     let (_, model) = committed();
     let rows = per_sample(&dataset::list(dir).unwrap(), &model).unwrap();
-    let (mut toe, mut skate) = (Vec::new(), Vec::new());
-    for r in &rows {
-        if !within_raw(r.rebuilt.toe_travel, r.raw.toe_travel) {
-            toe.push(r.source.as_str());
-        }
-        if !within_raw(r.rebuilt.skate, r.raw.skate) {
-            skate.push(r.source.as_str());
+    let n = rows.len();
+    let toe = |s: &Sliding| s.toe_travel;
+    let skate = |s: &Sliding| s.skate;
+    let captured = |r: &SampleSliding| r.raw;
+    let levelled = |r: &SampleSliding| r.raw_levelled;
+    let mut counts = Vec::new();
+    for (bar_name, bar) in [
+        ("no more than raw", no_more_than_raw as fn(f64, f64) -> bool),
+        ("within raw x 1.25 + 1 cm", within_raw),
+    ] {
+        for (raw_name, raw) in
+            [("as captured", captured as fn(&SampleSliding) -> Sliding), ("levelled", levelled)]
+        {
+            let (t, k) = (failing(&rows, bar, raw, toe), failing(&rows, bar, raw, skate));
+            eprintln!(
+                "{bar_name}, raw {raw_name}: toe travel {}/{n} within (not: {}); skate {}/{n} (not: {})",
+                n - t.len(),
+                t.join(" "),
+                n - k.len(),
+                k.join(" ")
+            );
+            counts.push((n - t.len(), n - k.len()));
         }
     }
-    let n = rows.len();
-    eprintln!(
-        "over raw x 1.25 + 1 cm: toe travel {}/{n} ({}); skate {}/{n} ({})",
-        toe.len(),
-        toe.join(" "),
-        skate.len(),
-        skate.join(" ")
-    );
-    // Issue 7 asks for none. Measured at this commit: 8 by toe travel, 21 by skate (all BVH
-    // subjects 02, 07, 08, 09); these bounds only keep it from getting worse.
-    assert!(toe.len() <= 8, "{toe:?}");
-    assert!(skate.len() <= 21, "{skate:?}");
+    // Issue 7 asks for every sample within "no more than raw" (counts[0]); that is not
+    // reached. Measured at this commit, both at the capture's rate: strictly, 42 and 42 of 87
+    // against the raw as captured, 58 and 56 against it levelled; with the older allowance
+    // 76 and 65, and 86 and 85. These bounds keep it from getting worse.
+    let achieved = [(42, 42), (58, 56), (76, 65), (86, 85)];
+    for (got, want) in counts.iter().zip(achieved) {
+        assert!(got.0 >= want.0 && got.1 >= want.1, "{counts:?} against {achieved:?}");
+    }
 }

@@ -1,67 +1,121 @@
 //! `eigengait sliding samples|generated`: foot-sliding tables (`metrics::sliding`).
 //!
-//! samples: every sample of the model against the raw capture it was cut from; the check is
-//! rebuilt <= raw x 1.25 + 1 cm, on both measures.
+//! samples: every sample of the model against the raw capture it was cut from, both at the
+//! capture's rate; the checks are issue 7's rebuilt <= raw and the older <= raw x 1.25 + 1 cm,
+//! on both measures, against the raw as captured and levelled (`metrics::samples`).
 //! generated: gaits of a GA run exported with and without `--foot-lock`.
 
 use super::CmdResult;
 use crate::model_file::load_model;
 use eigengait_core::dataset;
 use eigengait_core::export::{self, ExportOptions};
-use eigengait_core::metrics::samples::{per_sample, within_raw, SampleSliding};
+use eigengait_core::metrics::samples::{no_more_than_raw, per_sample, within_raw, SampleSliding};
 use eigengait_core::metrics::sliding;
 use eigengait_core::metrics::sliding::Sliding;
 use eigengait_core::reconstruct::{self, Base};
 use eigengait_core::sampler::{Generator, Params};
 use std::path::Path;
 
-pub fn samples(model: &Path, data: &Path, json: bool) -> CmdResult {
-    let model = load_model(model)?;
-    let rows = per_sample(&dataset::list(data)?, &model)?;
+pub fn samples(model: &Path, data: &Path, json: bool, baseline: Option<&Path>) -> CmdResult {
+    let trials = dataset::list(data)?;
+    let rows = per_sample(&trials, &load_model(model)?)?;
+    let before = match baseline {
+        Some(b) => Some(per_sample(&trials, &load_model(b)?)?),
+        None => None,
+    };
+    if let Some(b) = &before {
+        if b.len() != rows.len() || b.iter().zip(&rows).any(|(x, y)| x.source != y.source) {
+            return Err(format!(
+                "--baseline {}: its samples are not the model's ({} against {})",
+                baseline.unwrap_or(model).display(),
+                b.len(),
+                rows.len()
+            )
+            .into());
+        }
+    }
     if json {
         println!("{}", serde_json::to_string(&rows)?);
         return Ok(());
     }
-    println!("| sample | toe travel cm, raw | rebuilt | skate cm, raw | rebuilt | skate ratio, raw | rebuilt |");
-    println!("|---|---:|---:|---:|---:|---:|---:|");
-    for r in &rows {
+    let fps: Vec<u32> = rows.iter().map(|r| r.fps).collect();
+    println!(
+        "centimetres per cycle, all at the capture's rate ({}-{} fps); raw as captured, levelled on its floor plane{}",
+        fps.iter().min().unwrap_or(&0),
+        fps.iter().max().unwrap_or(&0),
+        if before.is_some() { "; before = the baseline model, after = this one" } else { "" }
+    );
+    let cols = if before.is_some() { "before | after" } else { "rebuilt" };
+    let rule = if before.is_some() { "---:|---:" } else { "---:" };
+    println!("| sample | toe travel: raw | levelled | {cols} | skate: raw | levelled | {cols} |");
+    println!("|---|---:|---:|{rule}|---:|---:|{rule}|");
+    for (i, r) in rows.iter().enumerate() {
+        let cell = |f: fn(&Sliding) -> f64| {
+            let after = format!("{:.1}", 100.0 * f(&r.rebuilt));
+            match &before {
+                Some(b) => format!("{:.1} | {after}", 100.0 * f(&b[i].rebuilt)),
+                None => after,
+            }
+        };
         println!(
-            "| {} | {:.1} | {:.1} | {:.1} | {:.1} | {:.3} | {:.3} |",
+            "| {} | {:.1} | {:.1} | {} | {:.1} | {:.1} | {} |",
             r.source,
             100.0 * r.raw.toe_travel,
-            100.0 * r.rebuilt.toe_travel,
+            100.0 * r.raw_levelled.toe_travel,
+            cell(|s| s.toe_travel),
             100.0 * r.raw.skate,
-            100.0 * r.rebuilt.skate,
-            r.raw.skate_ratio,
-            r.rebuilt.skate_ratio
+            100.0 * r.raw_levelled.skate,
+            cell(|s| s.skate)
         );
     }
-    let pass = |f: fn(&Sliding) -> f64| {
-        let ok: Vec<&SampleSliding> =
-            rows.iter().filter(|r| within_raw(f(&r.rebuilt), f(&r.raw))).collect();
-        let failed: Vec<&str> = rows
-            .iter()
-            .filter(|r| !within_raw(f(&r.rebuilt), f(&r.raw)))
-            .map(|r| r.source.as_str())
-            .collect();
-        (ok.len(), failed.join(" "))
-    };
-    let n = rows.len();
-    let (toe, toe_failed) = pass(|s| s.toe_travel);
-    let (skate, skate_failed) = pass(|s| s.skate);
     println!();
-    println!("within raw x 1.25 + 1 cm: toe travel {toe}/{n} (not: {toe_failed}); skate {skate}/{n} (not: {skate_failed})");
-    let median = |f: fn(&SampleSliding) -> f64| {
+    let mut sets: Vec<(&str, &[SampleSliding])> = vec![("", &rows)];
+    if let Some(b) = &before {
+        sets = vec![("before: ", b), ("after: ", &rows)];
+    }
+    for (name, set) in sets {
+        for (bar, test) in [
+            ("no more than raw", no_more_than_raw as fn(f64, f64) -> bool),
+            ("within raw x 1.25 + 1 cm", within_raw),
+        ] {
+            for (against, raw) in [
+                ("as captured", (|r: &SampleSliding| r.raw) as fn(&SampleSliding) -> Sliding),
+                ("levelled", |r: &SampleSliding| r.raw_levelled),
+            ] {
+                let count = |f: fn(&Sliding) -> f64| {
+                    let failed: Vec<&str> = set
+                        .iter()
+                        .filter(|r| !test(f(&r.rebuilt), f(&raw(r))))
+                        .map(|r| r.source.trim_end_matches(".bvh").trim_end_matches(".amc"))
+                        .collect();
+                    format!(
+                        "{}/{} (not: {})",
+                        set.len() - failed.len(),
+                        set.len(),
+                        failed.join(" ")
+                    )
+                };
+                println!(
+                    "- {name}{bar}, raw {against}: toe travel {}; skate {}",
+                    count(|s| s.toe_travel),
+                    count(|s| s.skate)
+                );
+            }
+        }
+    }
+    let median = |f: &dyn Fn(&SampleSliding) -> f64| {
         let mut v: Vec<f64> = rows.iter().map(f).collect();
         v.sort_by(f64::total_cmp);
-        v[v.len() / 2]
+        100.0 * v[v.len() / 2]
     };
     println!(
-        "median per cycle: toe travel raw {:.1} cm, rebuilt {:.1} cm; skate raw {:.1} cm, rebuilt {:.1} cm",
-        100.0 * median(|r| r.raw.toe_travel),
-        100.0 * median(|r| r.rebuilt.toe_travel),
-        100.0 * median(|r| r.raw.skate),
-        100.0 * median(|r| r.rebuilt.skate)
+        "- median per cycle: toe travel raw {:.1} cm (levelled {:.1}), rebuilt {:.1} cm; skate raw {:.1} cm (levelled {:.1}), rebuilt {:.1} cm",
+        median(&|r| r.raw.toe_travel),
+        median(&|r| r.raw_levelled.toe_travel),
+        median(&|r| r.rebuilt.toe_travel),
+        median(&|r| r.raw.skate),
+        median(&|r| r.raw_levelled.skate),
+        median(&|r| r.rebuilt.skate)
     );
     Ok(())
 }

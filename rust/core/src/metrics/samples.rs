@@ -1,25 +1,53 @@
 //! Foot sliding of every sample of a model against the raw capture segment it was cut from:
 //! the capture on the subject's own skeleton at its own rate, and the sample rebuilt with all
-//! its components on the model's skeleton, as a file written from it plays (one cycle, its
-//! 64 frames and the step into the next loop).
+//! its components on the model's skeleton, as a file written from it plays, resampled to the
+//! capture's rate (`export::resample`, one cycle and the step into the next loop).
+//!
+//! Both measures (`sliding`) count steps whose ends are near the floor, so they depend on the
+//! frame rate: a step is counted only when both its ends are in the band, and a coarser clip
+//! loses a part-step wherever a foot crosses the band's edge (the 64 frames of a cycle, about
+//! 58 a second for a walk, count up to a tenth less than 120). Raw and rebuilt are therefore
+//! measured at the same rate, the capture's.
+//!
+//! The raw segment is measured twice: as captured (issue 7's measure: the floor is the clip's
+//! lowest foot joint) and levelled (turned so the plane through its planted feet is level,
+//! `metrics::floor`). Subjects 02, 07 and 08 were
+//! captured on a floor rising 1.5-2 cm a metre along the walk: measured against one lowest
+//! point, their later steps stand up to 3 cm higher, so less of each swing falls within the
+//! 5 cm band and the capture looks cleaner than the same motion on a level floor.
 
+use super::floor;
 use super::sliding::{self, Sliding};
+use crate::cycles::Looped;
 use crate::dataset::Trial;
+use crate::export::resample::resample;
 use crate::model::Model;
 use crate::motion::CMU_UNITS_TO_METRES;
 use crate::reconstruct::{self, Base};
+use crate::skeleton::Skeleton;
 use crate::{features, skeleton, Error, Result};
+use glam::DVec3;
 use serde::Serialize;
 
-/// Issue 7's allowance over the raw capture: x 1.25 + 1 cm.
+/// Issue 7's allowance over the raw capture used until now: x 1.25 + 1 cm.
 pub fn within_raw(rebuilt: f64, raw: f64) -> bool {
     rebuilt <= raw * 1.25 + 0.01
+}
+
+/// Issue 7's bar: no more than the raw capture.
+pub fn no_more_than_raw(rebuilt: f64, raw: f64) -> bool {
+    rebuilt <= raw
 }
 
 #[derive(Debug, Clone, Serialize)]
 pub struct SampleSliding {
     pub source: String,
+    /// Frames per second both are measured at (the capture's).
+    pub fps: u32,
+    /// The capture as it was recorded.
     pub raw: Sliding,
+    /// The capture turned onto a level floor.
+    pub raw_levelled: Sliding,
     pub rebuilt: Sliding,
 }
 
@@ -34,34 +62,50 @@ pub fn per_sample(trials: &[Trial], model: &Model) -> Result<Vec<SampleSliding>>
             let trial = trials.iter().find(|t| t.source == s.source).ok_or_else(|| {
                 Error::Data(format!("{}: the data holds no trial of this name", s.source))
             })?;
+            let motion = skeleton::retarget(&trial.load()?, CMU_UNITS_TO_METRES)?;
+            let fps = (1.0 / motion.frame_time).round().max(1.0) as u32;
+            let (raw, raw_levelled) = raw(&motion, s.start_frame, s.end_frame);
             Ok(SampleSliding {
                 source: s.source.clone(),
-                raw: raw(trial, s.start_frame, s.end_frame)?,
-                rebuilt: rebuilt(model, j)?,
+                fps,
+                raw,
+                raw_levelled,
+                rebuilt: rebuilt(model, j, fps)?,
             })
         })
         .collect()
 }
 
-/// The capture's frames start..=end (end is the next cycle's first frame). A wrapped cycle's
-/// end lies past the clip: the clip's last period stands in for it.
-fn raw(trial: &Trial, start: usize, end: usize) -> Result<Sliding> {
-    let motion = skeleton::retarget(&trial.load()?, CMU_UNITS_TO_METRES)?;
+/// The capture's frames start..=end (end is the next cycle's first frame), as captured and
+/// levelled. A wrapped cycle's end lies past the clip: the clip's last period stands in for it.
+fn raw(motion: &crate::skeleton::Motion, start: usize, end: usize) -> (Sliding, Sliding) {
     let period = end - start;
     let last = motion.frames.len() - 1;
     let start = start.min(last.saturating_sub(period));
-    let world: Vec<_> = motion.frames[start..=(start + period).min(last)]
+    let world: Vec<Vec<DVec3>> = motion.frames[start..=(start + period).min(last)]
         .iter()
         .map(|p| motion.skeleton.world(p).0)
         .collect();
     let cycles = (world.len() - 1) as f64 / period as f64;
-    Ok(sliding::measure(&world, motion.frame_time, cycles))
+    let turn = floor::levelling(floor::slope(&floor::foot_tracks(motion), motion.frame_time));
+    let level: Vec<Vec<DVec3>> =
+        world.iter().map(|w| w.iter().map(|p| turn * *p).collect()).collect();
+    (
+        sliding::measure(&world, motion.frame_time, cycles),
+        sliding::measure(&level, motion.frame_time, cycles),
+    )
 }
 
-fn rebuilt(model: &Model, j: usize) -> Result<Sliding> {
+/// Sample j rebuilt with all its components, resampled to `fps`.
+fn rebuilt(model: &Model, j: usize, fps: u32) -> Result<Sliding> {
     let x = reconstruct::features(model, &[], Base::Sample(j))?;
-    let motion = reconstruct::motion(model, &x, 2)?;
-    let world: Vec<_> =
-        motion.frames[..=features::FRAMES].iter().map(|p| model.skeleton().world(p).0).collect();
-    Ok(sliding::measure(&world, motion.frame_time, 1.0))
+    let cycle = features::decode(&x)?;
+    Ok(of_loop(&resample(&Looped::from_cycle(&cycle), fps), model.skeleton()))
+}
+
+/// One cycle of a loop and the step into the next, on `skeleton`.
+fn of_loop(looped: &Looped, skeleton: &Skeleton) -> Sliding {
+    let n = looped.len() as i64;
+    let world: Vec<Vec<DVec3>> = (0..=n).map(|k| skeleton.world(&looped.at(k)).0).collect();
+    sliding::measure(&world, looped.duration / n as f64, 1.0)
 }
