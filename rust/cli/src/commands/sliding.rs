@@ -47,25 +47,29 @@ pub fn samples(model: &Path, data: &Path, json: bool, baseline: Option<&Path>) -
     );
     let cols = if before.is_some() { "before | after" } else { "rebuilt" };
     let rule = if before.is_some() { "---:|---:" } else { "---:" };
-    println!("| sample | toe travel: raw | levelled | {cols} | skate: raw | levelled | {cols} |");
-    println!("|---|---:|---:|{rule}|---:|---:|{rule}|");
+    println!(
+        "| sample | toe travel: raw | levelled | {cols} | skate: raw | levelled | {cols} | planted slip: raw | {cols} |"
+    );
+    println!("|---|---:|---:|{rule}|---:|---:|{rule}|---:|{rule}|");
     for (i, r) in rows.iter().enumerate() {
-        let cell = |f: fn(&Sliding) -> f64| {
-            let after = format!("{:.1}", 100.0 * f(&r.rebuilt));
+        let cell = |f: &dyn Fn(&SampleSliding) -> f64| {
+            let after = format!("{:.1}", 100.0 * f(r));
             match &before {
-                Some(b) => format!("{:.1} | {after}", 100.0 * f(&b[i].rebuilt)),
+                Some(b) => format!("{:.1} | {after}", 100.0 * f(&b[i])),
                 None => after,
             }
         };
         println!(
-            "| {} | {:.1} | {:.1} | {} | {:.1} | {:.1} | {} |",
+            "| {} | {:.1} | {:.1} | {} | {:.1} | {:.1} | {} | {:.1} | {} |",
             r.source,
             100.0 * r.raw.toe_travel,
             100.0 * r.raw_levelled.toe_travel,
-            cell(|s| s.toe_travel),
+            cell(&|s| s.rebuilt.toe_travel),
             100.0 * r.raw.skate,
             100.0 * r.raw_levelled.skate,
-            cell(|s| s.skate)
+            cell(&|s| s.rebuilt.skate),
+            100.0 * r.raw_stance,
+            cell(&|s| s.rebuilt_stance)
         );
     }
     println!();
@@ -102,6 +106,17 @@ pub fn samples(model: &Path, data: &Path, json: bool, baseline: Option<&Path>) -
                 );
             }
         }
+        let planted: Vec<&str> = set
+            .iter()
+            .filter(|r| !no_more_than_raw(r.rebuilt_stance, r.raw_stance))
+            .map(|r| r.source.trim_end_matches(".bvh").trim_end_matches(".amc"))
+            .collect();
+        println!(
+            "- {name}planted slip no more than raw: {}/{} (not: {})",
+            set.len() - planted.len(),
+            set.len(),
+            planted.join(" ")
+        );
     }
     let median = |f: &dyn Fn(&SampleSliding) -> f64| {
         let mut v: Vec<f64> = rows.iter().map(f).collect();
@@ -109,13 +124,15 @@ pub fn samples(model: &Path, data: &Path, json: bool, baseline: Option<&Path>) -
         100.0 * v[v.len() / 2]
     };
     println!(
-        "- median per cycle: toe travel raw {:.1} cm (levelled {:.1}), rebuilt {:.1} cm; skate raw {:.1} cm (levelled {:.1}), rebuilt {:.1} cm",
+        "- median per cycle: toe travel raw {:.1} cm (levelled {:.1}), rebuilt {:.1} cm; skate raw {:.1} cm (levelled {:.1}), rebuilt {:.1} cm; planted slip raw {:.1} cm, rebuilt {:.1} cm",
         median(&|r| r.raw.toe_travel),
         median(&|r| r.raw_levelled.toe_travel),
         median(&|r| r.rebuilt.toe_travel),
         median(&|r| r.raw.skate),
         median(&|r| r.raw_levelled.skate),
-        median(&|r| r.rebuilt.skate)
+        median(&|r| r.rebuilt.skate),
+        median(&|r| r.raw_stance),
+        median(&|r| r.rebuilt_stance)
     );
     Ok(())
 }

@@ -24,9 +24,9 @@ use crate::export::resample::resample;
 use crate::model::Model;
 use crate::motion::CMU_UNITS_TO_METRES;
 use crate::reconstruct::{self, Base};
-use crate::skeleton::Skeleton;
-use crate::{features, skeleton, Error, Result};
-use glam::DVec3;
+use crate::skeleton::{Motion, Pose};
+use crate::{cycles, features, skeleton, Error, Result};
+use glam::{DQuat, DVec3};
 use serde::Serialize;
 
 /// Issue 7's allowance over the raw capture used until now: x 1.25 + 1 cm.
@@ -49,6 +49,10 @@ pub struct SampleSliding {
     /// The capture turned onto a level floor.
     pub raw_levelled: Sliding,
     pub rebuilt: Sliding,
+    /// Planted slip per cycle (`sliding::stance_slip`, metres) of the capture and of the
+    /// rebuilt sample, both with the contacts found on the capture (the rebuilt's by phase).
+    pub raw_stance: f64,
+    pub rebuilt_stance: f64,
 }
 
 /// Every sample of `model` against its trial in `trials`.
@@ -64,21 +68,49 @@ pub fn per_sample(trials: &[Trial], model: &Model) -> Result<Vec<SampleSliding>>
             })?;
             let motion = skeleton::retarget(&trial.load()?, CMU_UNITS_TO_METRES)?;
             let fps = (1.0 / motion.frame_time).round().max(1.0) as u32;
-            let (raw, raw_levelled) = raw(&motion, s.start_frame, s.end_frame);
+            let (raw, raw_levelled, raw_stance) = raw(&motion, s.start_frame, s.end_frame)?;
+            let contact = by_phase(&motion, s.start_frame, s.end_frame)?;
+            let (rebuilt, rebuilt_stance) = rebuilt(model, j, fps, &contact)?;
             Ok(SampleSliding {
                 source: s.source.clone(),
                 fps,
                 raw,
                 raw_levelled,
-                rebuilt: rebuilt(model, j, fps)?,
+                rebuilt,
+                raw_stance,
+                rebuilt_stance,
             })
         })
         .collect()
 }
 
+/// Per frame of the clip, whether each foot (left, right) is in contact (`cycles::contacts`,
+/// on the clip without the blank frames some captures start with, which count as none).
+fn contacts(motion: &Motion) -> Result<Vec<[bool; 2]>> {
+    let blank = |p: &Pose| {
+        p.root_position == DVec3::ZERO && p.rotations.iter().all(|q| *q == DQuat::IDENTITY)
+    };
+    let first = motion.frames.iter().position(|p| !blank(p)).unwrap_or(0);
+    let trimmed = Motion { frames: motion.frames[first..].to_vec(), ..motion.clone() };
+    let c = cycles::contacts(&trimmed)?;
+    let mut flags = vec![[false; 2]; first];
+    flags.extend(c.left.iter().zip(&c.right).map(|(&l, &r)| [l, r]));
+    Ok(flags)
+}
+
+/// The capture's contacts at the cycle's start..=end frames by phase: a wrapped cycle's frames
+/// past the clip are those one period earlier, as the cycle was made (`cycles::extract`).
+fn by_phase(motion: &Motion, start: usize, end: usize) -> Result<Vec<[bool; 2]>> {
+    let flags = contacts(motion)?;
+    let period = end - start;
+    Ok((start..=end).map(|f| flags[if f < flags.len() { f } else { f - period }]).collect())
+}
+
 /// The capture's frames start..=end (end is the next cycle's first frame), as captured and
-/// levelled. A wrapped cycle's end lies past the clip: the clip's last period stands in for it.
-fn raw(motion: &crate::skeleton::Motion, start: usize, end: usize) -> (Sliding, Sliding) {
+/// levelled, and its planted slip. A wrapped cycle's end lies past the clip: the clip's last
+/// period stands in for it.
+fn raw(motion: &Motion, start: usize, end: usize) -> Result<(Sliding, Sliding, f64)> {
+    let flags = contacts(motion)?;
     let period = end - start;
     let last = motion.frames.len() - 1;
     let start = start.min(last.saturating_sub(period));
@@ -90,22 +122,28 @@ fn raw(motion: &crate::skeleton::Motion, start: usize, end: usize) -> (Sliding, 
     let turn = floor::levelling(floor::slope(&floor::foot_tracks(motion), motion.frame_time));
     let level: Vec<Vec<DVec3>> =
         world.iter().map(|w| w.iter().map(|p| turn * *p).collect()).collect();
-    (
+    let contact = &flags[start..start + world.len()];
+    Ok((
         sliding::measure(&world, motion.frame_time, cycles),
         sliding::measure(&level, motion.frame_time, cycles),
-    )
+        sliding::stance_slip(&world, contact, cycles),
+    ))
 }
 
-/// Sample j rebuilt with all its components, resampled to `fps`.
-fn rebuilt(model: &Model, j: usize, fps: u32) -> Result<Sliding> {
+/// Sample j rebuilt with all its components, resampled to `fps`, and its planted slip with
+/// `contact` (one cycle of flags at the capture's rate) by phase.
+fn rebuilt(model: &Model, j: usize, fps: u32, contact: &[[bool; 2]]) -> Result<(Sliding, f64)> {
     let x = reconstruct::features(model, &[], Base::Sample(j))?;
     let cycle = features::decode(&x)?;
-    Ok(of_loop(&resample(&Looped::from_cycle(&cycle), fps), model.skeleton()))
-}
-
-/// One cycle of a loop and the step into the next, on `skeleton`.
-fn of_loop(looped: &Looped, skeleton: &Skeleton) -> Sliding {
+    let looped = resample(&Looped::from_cycle(&cycle), fps);
     let n = looped.len() as i64;
-    let world: Vec<Vec<DVec3>> = (0..=n).map(|k| skeleton.world(&looped.at(k)).0).collect();
-    sliding::measure(&world, looped.duration / n as f64, 1.0)
+    let world: Vec<Vec<DVec3>> = (0..=n).map(|k| model.skeleton().world(&looped.at(k)).0).collect();
+    let period = (contact.len() - 1) as f64;
+    let phased: Vec<[bool; 2]> = (0..=n as usize)
+        .map(|i| contact[((i as f64 * period / n as f64).round() as usize).min(contact.len() - 1)])
+        .collect();
+    Ok((
+        sliding::measure(&world, looped.duration / n as f64, 1.0),
+        sliding::stance_slip(&world, &phased, 1.0),
+    ))
 }

@@ -73,3 +73,29 @@ pub fn measure(world: &[Vec<DVec3>], frame_time: f64, cycles: f64) -> Sliding {
         skate_ratio: skating_steps as f64 / steps as f64,
     }
 }
+
+/// Planted slip per cycle (metres, both feet): over the steps in which a foot is in contact at
+/// both ends (`contact[f]`: left, right), the horizontal travel of the slower of its ankle and
+/// toe, the point it stands on (a foot rolls over its heel, then its toe). What an animator
+/// sees as a sliding foot, without the swing that the two measures above also count when it
+/// passes low. `world` and `contact` have one entry per frame.
+pub fn stance_slip(world: &[Vec<DVec3>], contact: &[[bool; 2]], cycles: f64) -> f64 {
+    let horizontal = |a: DVec3, b: DVec3| (b.x - a.x).hypot(b.z - a.z);
+    let steps = world.len().min(contact.len()).saturating_sub(1);
+    if cycles <= 0.0 {
+        return 0.0;
+    }
+    let mut slip = 0.0;
+    for f in 0..steps {
+        for (side, joints) in [[LEFT_ANKLE, LEFT_TOE], [RIGHT_ANKLE, RIGHT_TOE]].iter().enumerate()
+        {
+            if contact[f][side] && contact[f + 1][side] {
+                slip += joints
+                    .iter()
+                    .map(|&j| horizontal(world[f][j], world[f + 1][j]))
+                    .fold(f64::INFINITY, f64::min);
+            }
+        }
+    }
+    slip / cycles
+}
