@@ -1,18 +1,22 @@
 //! Foot contacts, one gait cycle from a left heel strike to the next, resampled to 64 frames.
 //!
-//! Works on a canonical motion in metres. The floor of a trial is estimated from the data
-//! (a low percentile of the feet's heights); a foot is in contact while its ankle or toe is
-//! near its own planted height and slow; a heel strike is the first frame of a contact.
-//! Each cycle is closed into a seamless loop (`seam`).
+//! Works on a canonical motion in metres. A trial is first turned so that the plane through its
+//! planted feet is level (`floor`); its floor is then its lowest foot joint. A foot is in
+//! contact while its ankle or toe is near its own planted height and slow; a heel strike is the
+//! first frame of a contact. Each cycle is closed into a seamless loop (`seam`), and keeps its
+//! subject's feet as captured (`plant::FootPaths`) for retargeting (`plant::onto`).
 
-use crate::skeleton::{Motion, Pose, LEFT_ANKLE, LEFT_TOE, RIGHT_ANKLE, RIGHT_TOE};
+use crate::skeleton::{Motion, Pose};
 use crate::{Error, Result};
 use glam::{DQuat, DVec3};
 use seam::Seam;
 
+pub mod floor;
 mod looped;
+pub mod plant;
 mod seam;
 pub use looped::Looped;
+pub use plant::FootPaths;
 
 /// Frames per cycle (the paper's 64): every cycle is resampled to this many poses.
 pub const FRAMES: usize = 64;
@@ -27,9 +31,8 @@ pub(crate) const MIN_CONTACT: f64 = 0.025;
 pub(crate) const MIN_SWING: f64 = 0.1;
 /// Which percentile of a joint's height stands for "on the ground" (robust to a few spikes).
 pub const LOW_PERCENTILE: f64 = 0.02;
-/// Some captures' floors are not level (08_05 rises 4 cm over 2.5 s), so the floor is
-/// estimated per frame from the lowest foot heights within this many seconds either side:
-/// long enough to hold a full cycle, so each foot is planted somewhere in the window.
+/// A joint's planted height is its lowest within this many seconds either side: long enough to
+/// hold a full cycle, so each foot is planted somewhere in the window.
 const FLOOR_WINDOW: f64 = 0.7;
 /// A clean cycle lasts between these (seconds) and moves the root at least `MIN_TRAVEL` m.
 const MIN_DURATION: f64 = 0.3;
@@ -49,18 +52,6 @@ pub struct Cycle {
     pub heading_change: f64,
 }
 
-impl Cycle {
-    /// The same cycle for a skeleton `factor` times as large: root translation scales, angles
-    /// and timing do not.
-    pub fn scaled(mut self, factor: f64) -> Cycle {
-        for p in &mut self.frames {
-            p.root_position *= factor;
-        }
-        self.forward_displacement *= factor;
-        self
-    }
-}
-
 /// A cycle with where it came from in the source (motion frames, 0-based, after any T-pose).
 #[derive(Debug, Clone)]
 pub struct Found {
@@ -70,18 +61,21 @@ pub struct Found {
     /// Completed from one cycle earlier (see `extract`).
     pub wrapped: bool,
     pub cycle: Cycle,
+    /// The subject's own feet over the cycle as captured, before the loop is closed.
+    pub feet: FootPaths,
 }
 
-/// Per-frame contact flags of both feet and the floor height (metres) under each frame.
+/// Per-frame contact flags of both feet and the floor height (metres).
 #[derive(Debug, Clone)]
 pub struct Contacts {
-    pub floor: Vec<f64>,
+    /// The lowest foot joint of the trial: on a levelled motion (`floor::level`), the floor.
+    pub floor: f64,
     pub left: Vec<bool>,
     pub right: Vec<bool>,
 }
 
 /// Per frame, whether each foot is in contact (its ankle or toe low and slow, near its lowest
-/// height around that frame) and the floor height under it.
+/// height around that frame), and the floor height.
 ///
 /// # Errors
 /// `Error::Data` when the motion has too few frames for a gait cycle.
@@ -90,15 +84,7 @@ pub fn contacts(motion: &Motion) -> Result<Contacts> {
     if n < 8 {
         return Err(Error::Data(format!("only {n} frames: too short for a gait cycle")));
     }
-    let feet = [LEFT_ANKLE, LEFT_TOE, RIGHT_ANKLE, RIGHT_TOE];
-    let track: Vec<[DVec3; 4]> = motion
-        .frames
-        .iter()
-        .map(|p| {
-            let (pos, _) = motion.skeleton.world(p);
-            feet.map(|j| pos[j])
-        })
-        .collect();
+    let track = floor::foot_tracks(motion);
     let dt = motion.frame_time;
     // At most n: a tiny frame time from a file must not overflow f + w below.
     let w = ((FLOOR_WINDOW / dt).round() as usize).min(n);
@@ -115,8 +101,7 @@ pub fn contacts(motion: &Motion) -> Result<Contacts> {
                 .collect()
         })
         .collect();
-    let floor: Vec<f64> =
-        (0..n).map(|f| (0..4).map(|k| planted[k][f]).fold(f64::INFINITY, f64::min)).collect();
+    let floor = planted.iter().flatten().copied().fold(f64::INFINITY, f64::min);
     let near = |f: usize, k: usize| {
         let (a, b) = (f.saturating_sub(1), (f + 1).min(n - 1));
         let d = track[b][k] - track[a][k];
@@ -183,11 +168,11 @@ pub fn extract(motion: &Motion, all: bool) -> Result<Vec<Found>> {
             f + 1
         )));
     }
-    let trimmed = Motion {
+    let trimmed = floor::level(&Motion {
         skeleton: motion.skeleton.clone(),
         frame_time: motion.frame_time,
         frames: motion.frames[first..=last].to_vec(),
-    };
+    });
     let mut found = extract_from(&trimmed, all)?;
     for f in &mut found {
         f.start_frame += first;
@@ -261,8 +246,9 @@ fn clean(
             Some(_) => 1,
             None => right.iter().filter(|&&r| r > s0 && r < s1).count(),
         };
-        let timeline = Timeline::new(motion, &c.floor, wrap.unwrap_or((s0, s1)), wrap.is_some());
-        let cycle = resample(&timeline, s0, s1);
+        let timeline = Timeline::new(motion, c.floor, wrap.unwrap_or((s0, s1)), wrap.is_some());
+        let (cycle, mut feet) = resample(&timeline, s0, s1);
+        feet.contact = contact_by_phase(c, s0, s1, wrap);
         let problem = if !(MIN_DURATION..=MAX_DURATION).contains(&duration) {
             Some(format!("lasts {duration:.2} s"))
         } else if rights != 1 {
@@ -275,7 +261,8 @@ fn clean(
         match problem {
             Some(p) => reasons.push(format!("frames {s0}-{s1} {p}")),
             None => {
-                found.push(Found { start_frame: s0, end_frame: s1, wrapped: wrap.is_some(), cycle })
+                let wrapped = wrap.is_some();
+                found.push(Found { start_frame: s0, end_frame: s1, wrapped, cycle, feet })
             }
         }
     }
@@ -287,7 +274,7 @@ fn clean(
 /// `wrapped`, the motion past `b` is the period's start moved on by one period.
 struct Timeline<'a> {
     motion: &'a Motion,
-    floor: &'a [f64],
+    floor: f64,
     period: (usize, usize),
     wrapped: bool,
     /// The rigid motion of the root over the period: a turn about +Y, from a's root to b's.
@@ -298,14 +285,14 @@ struct Timeline<'a> {
 }
 
 impl<'a> Timeline<'a> {
-    fn new(motion: &'a Motion, floor: &'a [f64], (a, b): (usize, usize), wrapped: bool) -> Self {
+    fn new(motion: &'a Motion, floor: f64, (a, b): (usize, usize), wrapped: bool) -> Self {
         let (fa, fb) = (&motion.frames[a], &motion.frames[b]);
         let turn = DQuat::from_rotation_y(facing(fb.rotations[0]) - facing(fa.rotations[0]));
         // The start as the next loop plays it: turned with the root's heading.
         let mut start = fa.clone();
         start.rotations[0] = turn * start.rotations[0];
         let seam =
-            Seam::between(fb, fb.root_position.y - floor[b], &start, fa.root_position.y - floor[a]);
+            Seam::between(fb, fb.root_position.y - floor, &start, fa.root_position.y - floor);
         Timeline {
             motion,
             floor,
@@ -318,8 +305,9 @@ impl<'a> Timeline<'a> {
         }
     }
 
-    /// The pose (world root) and the floor height at frame time `t`.
-    fn at(&self, t: f64) -> (Pose, f64) {
+    /// The pose (world root) and the floor height at frame time `t`; `closed`: with its share
+    /// of the seam taken off.
+    fn at(&self, t: f64, closed: bool) -> (Pose, f64) {
         let (a, b) = self.period;
         let moved = self.wrapped && t > b as f64;
         let t = if moved { t - (b - a) as f64 } else { t };
@@ -329,41 +317,63 @@ impl<'a> Timeline<'a> {
         let (p, q) = (&self.motion.frames[i], &self.motion.frames[j]);
         let rotations = p.rotations.iter().zip(&q.rotations).map(|(x, y)| x.slerp(*y, u)).collect();
         let mut pose = Pose { root_position: p.root_position.lerp(q.root_position, u), rotations };
-        self.seam.close(&mut pose, (t - a as f64) / (b - a) as f64);
+        if closed {
+            self.seam.close(&mut pose, (t - a as f64) / (b - a) as f64);
+        }
         if moved {
             let shifted = self.to + self.turn * (pose.root_position - self.from);
             pose.root_position = DVec3::new(shifted.x, pose.root_position.y, shifted.z);
             pose.rotations[0] = self.turn * pose.rotations[0];
         }
-        let floor = self.floor[i] + u * (self.floor[j] - self.floor[i]);
-        (pose, floor)
+        (pose, self.floor)
     }
 }
 
 /// Frame times s0..s1 resampled to FRAMES poses (slerp rotations, lerp root), closed into a
-/// loop by the timeline, and moved into the cycle's frame.
-fn resample(timeline: &Timeline, s0: usize, s1: usize) -> Cycle {
-    let (first, _) = timeline.at(s0 as f64);
-    let (last, _) = timeline.at(s1 as f64);
+/// loop by the timeline, and moved into the cycle's frame; with the feet at the same times
+/// (and at s1) as captured, in the same frame.
+fn resample(timeline: &Timeline, s0: usize, s1: usize) -> (Cycle, FootPaths) {
+    let (first, _) = timeline.at(s0 as f64, true);
+    let (last, _) = timeline.at(s1 as f64, true);
     let start = first.root_position;
     let travel = DVec3::new(last.root_position.x - start.x, 0.0, last.root_position.z - start.z);
     let to_cycle = DQuat::from_rotation_y(-travel.x.atan2(travel.z));
-    let frames = (0..FRAMES)
-        .map(|f| {
-            let (mut pose, floor) =
-                timeline.at(s0 as f64 + f as f64 * (s1 - s0) as f64 / FRAMES as f64);
-            let p = to_cycle * (pose.root_position - start);
-            pose.root_position = DVec3::new(p.x, pose.root_position.y - floor, p.z);
-            pose.rotations[0] = (to_cycle * pose.rotations[0]).normalize();
-            pose
-        })
-        .collect();
-    Cycle {
+    let pose = |f: usize, closed: bool| {
+        let (mut pose, floor) =
+            timeline.at(s0 as f64 + f as f64 * (s1 - s0) as f64 / FRAMES as f64, closed);
+        let p = to_cycle * (pose.root_position - start);
+        pose.root_position = DVec3::new(p.x, pose.root_position.y - floor, p.z);
+        pose.rotations[0] = (to_cycle * pose.rotations[0]).normalize();
+        pose
+    };
+    let frames = (0..FRAMES).map(|f| pose(f, true)).collect();
+    let captured: Vec<Pose> = (0..=FRAMES).map(|f| pose(f, false)).collect();
+    let cycle = Cycle {
         frames,
         forward_displacement: travel.length(),
         duration: (s1 - s0) as f64 * timeline.motion.frame_time,
         heading_change: wrap_angle(facing(last.rotations[0]) - facing(first.rotations[0])),
-    }
+    };
+    (cycle, FootPaths::of(&timeline.motion.skeleton, &captured))
+}
+
+/// Each foot's contact flags (left, right) at the cycle's FRAMES + 1 frame times, the nearest
+/// source frame's; past a wrapped period's end, those one period earlier.
+fn contact_by_phase(
+    c: &Contacts,
+    s0: usize,
+    s1: usize,
+    wrap: Option<(usize, usize)>,
+) -> [Vec<bool>; 2] {
+    let frame = |f: usize| {
+        let t = (s0 as f64 + f as f64 * (s1 - s0) as f64 / FRAMES as f64).round() as usize;
+        match wrap {
+            Some((a, b)) if t > b => t - (b - a),
+            _ => t,
+        }
+        .min(c.left.len() - 1)
+    };
+    [&c.left, &c.right].map(|flags| (0..=FRAMES).map(|f| flags[frame(f)]).collect())
 }
 
 /// Yaw (radians about +Y) of a rotation's +Z axis.

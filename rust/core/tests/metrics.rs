@@ -51,7 +51,9 @@ fn the_data_own_samples_measure_clean() {
     // the foot is already (or still) within 5 cm of the floor while moving faster than
     // 0.5 m/s, so the literal measure counts a few frames around each landing.
     assert!(mean_of(&own, |m| m.skating_fraction) < 0.15);
-    assert!(worst_of(&own, |m| m.penetration_cm) < 3.0);
+    // 3.05 cm (a toe at push-off, below the data's 2nd-percentile planted height); 2.9 cm
+    // before the retargeting kept each subject's foot heights (issue 7).
+    assert!(worst_of(&own, |m| m.penetration_cm) < 3.5);
     assert!(own.iter().all(|m| m.out_of_range_frames == 0), "the ranges come from these samples");
 }
 

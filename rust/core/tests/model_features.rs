@@ -66,7 +66,8 @@ fn a_fourier_model_with_every_harmonic_rebuilds_the_time_models_joint_positions(
         1e3 * worst
     );
     assert!(worst < 1e-3, "worst joint {worst} m");
-    // With 16 harmonics the samples lose their finest detail: under a millimetre on average.
+    // With 16 harmonics the samples lose their finest detail: about a millimetre on average
+    // (1.00 mm since the planted feet stop dead at each contact, issue 7; 0.58 mm before).
     let h16 = build::fit_features(cycles, FeatureKind::Fourier { harmonics: 16 }).unwrap();
     let mut mean16 = 0.0;
     for j in 0..time.sample_count() {
@@ -76,7 +77,7 @@ fn a_fourier_model_with_every_harmonic_rebuilds_the_time_models_joint_positions(
             reconstruct::position_error(&time, &a, &b).unwrap().0 / time.sample_count() as f64;
     }
     eprintln!("H = 16 against the time model: mean {:.3} mm", 1e3 * mean16);
-    assert!(mean16 < 1e-3 && mean16 > 1e-5, "mean {mean16} m");
+    assert!(mean16 < 1.5e-3 && mean16 > 1e-5, "mean {mean16} m");
 }
 
 /// Per frame f of one cycle played twice: the worst joint's step (cm) from frame f to f + 1.

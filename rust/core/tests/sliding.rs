@@ -72,12 +72,25 @@ fn each_sample_slides_per_cycle_no_more_than_its_raw_capture() {
             counts.push((n - t.len(), n - k.len()));
         }
     }
-    // Issue 7 asks for every sample within "no more than raw" (counts[0]); that is not
-    // reached. Measured at this commit, both at the capture's rate: strictly, 42 and 42 of 87
-    // against the raw as captured, 58 and 56 against it levelled; with the older allowance
-    // 76 and 65, and 86 and 85. These bounds keep it from getting worse.
-    let achieved = [(42, 42), (58, 56), (76, 65), (86, 85)];
+    // Issue 7 asks for every sample within "no more than raw" by both measures (counts[0]).
+    // Measured at this commit, both at the capture's rate (toe travel, skate, of 87): strictly,
+    // 64 and 54 against the raw as captured, 85 and 71 against it levelled; with the older
+    // allowance 66 and 65, and 87 and 87. Not reached for every sample; these bounds keep it
+    // from getting worse (docs/figures-model.md says which samples fail and why).
+    let achieved = [(64, 54), (85, 71), (66, 65), (87, 87)];
     for (got, want) in counts.iter().zip(achieved) {
         assert!(got.0 >= want.0 && got.1 >= want.1, "{counts:?} against {achieved:?}");
     }
+    // Where a foot stands (the planted slip), every sample slides no more than its capture.
+    let planted: Vec<&str> = rows
+        .iter()
+        .filter(|r| !no_more_than_raw(r.rebuilt_stance, r.raw_stance))
+        .map(|r| r.source.as_str())
+        .collect();
+    eprintln!(
+        "planted slip no more than raw: {}/{n} (not: {})",
+        n - planted.len(),
+        planted.join(" ")
+    );
+    assert!(planted.is_empty(), "{planted:?}");
 }

@@ -11,14 +11,13 @@
 //!
 //! The raw segment is measured twice: as captured (issue 7's measure: the floor is the clip's
 //! lowest foot joint) and levelled (turned so the plane through its planted feet is level,
-//! `metrics::floor`). Subjects 02, 07 and 08 were
+//! `cycles::floor`, as the pipeline does before it cuts the cycle). Subjects 02, 07 and 08 were
 //! captured on a floor rising 1.5-2 cm a metre along the walk: measured against one lowest
 //! point, their later steps stand up to 3 cm higher, so less of each swing falls within the
 //! 5 cm band and the capture looks cleaner than the same motion on a level floor.
 
-use super::floor;
 use super::sliding::{self, Sliding};
-use crate::cycles::Looped;
+use crate::cycles::{floor, Looped};
 use crate::dataset::Trial;
 use crate::export::resample::resample;
 use crate::model::Model;

@@ -1,10 +1,11 @@
 //! Building the model from a data folder: trials -> canonical motions -> cycles -> features -> PCA.
 //!
-//! Every subject has its own skeleton; the model has one, the trial-wise mean. Each cycle's
-//! root translation (and forward displacement) is scaled by mean leg length / the subject's,
-//! so that the model's skeleton keeps its feet on the floor when it replays the cycle.
+//! Every subject has its own skeleton; the model has one, the trial-wise mean. Each cycle is
+//! moved onto it with the subject's stride and footprints kept (`cycles::plant`), so that the
+//! model's skeleton plants its feet where the subject did when it replays the cycle.
 
 use super::{unpack, Layout, Model, Ranges, Sample, Stored, Weights};
+use crate::cycles::plant::{self, Planted};
 use crate::cycles::{self, Cycle};
 use crate::dataset::{self, Trial};
 use crate::features::{self, FeatureKind, Transform, FRAMES, PER_FRAME};
@@ -26,6 +27,8 @@ pub struct SampleCycle {
     pub sample: Sample,
     pub skeleton: Skeleton,
     pub cycle: Cycle,
+    /// The subject's feet as captured over the cycle (`cycles::plant`).
+    pub feet: cycles::FootPaths,
 }
 
 #[derive(Debug, Clone)]
@@ -71,6 +74,7 @@ pub fn collect(
                 },
                 skeleton: motion.skeleton.clone(),
                 cycle: f.cycle,
+                feet: f.feet,
             })),
             Err(e) => left_out.push(LeftOut { source: t.source.clone(), reason: e.to_string() }),
         }
@@ -116,14 +120,12 @@ pub fn fit_features(cycles: &[SampleCycle], features: FeatureKind) -> Result<Mod
     features.validate()?;
     let skeletons: Vec<Skeleton> = cycles.iter().map(|c| c.skeleton.clone()).collect();
     let skeleton = Skeleton::mean(&skeletons)?;
+    let planted = Planted::mean(&cycles.iter().map(|c| c.feet.planted()).collect::<Vec<_>>());
     let time: Vec<Vec<f64>> = cycles
         .iter()
         .map(|c| {
-            let scale = skeleton.leg_length() / c.skeleton.leg_length();
-            let x: Vec<f64> = features::encode(&c.cycle.clone().scaled(scale))
-                .iter()
-                .map(|&v| v as f64)
-                .collect();
+            let (cycle, _) = plant::onto(&c.cycle, &c.feet, (&c.skeleton, &skeleton), planted);
+            let x: Vec<f64> = features::encode(&cycle).iter().map(|&v| v as f64).collect();
             check_root_height(&x, &c.sample)?;
             Ok(x)
         })

@@ -1,12 +1,13 @@
 //! The floor a capture's feet stand on: a plane fitted through the planted foot joints, and the
-//! turn that makes it level.
+//! motion turned so that plane is level.
 //!
-//! Capture floors are not always level with the capture's Y axis: subjects 02, 07 and 08 walk
-//! on a floor rising 1.5-2 cm a metre along the walk (08_10's left foot lands 3.3 cm higher one
-//! stride later). One slope is fitted for the trial, with one height per joint (an ankle stands
-//! higher than a toe); turning the whole motion by `levelling` is rigid, so every planted foot
-//! stays where it was and every height above the floor is as the subject had it.
-//! `metrics::samples` measures a capture both as recorded and levelled this way.
+//! Capture floors are not always level with the capture's Y axis (08_10's left foot lands
+//! 3.3 cm higher one stride later; 08_05 rises 4 cm over 2.5 s). A floor height estimated frame
+//! by frame follows that slope in steps of centimetres within a cycle, moving the whole body
+//! up and down under planted feet. A plane through the planted joints instead (one slope for
+//! the trial, one height per joint: an ankle stands higher than a toe) is removed by one rigid
+//! turn of the whole motion, which keeps every planted foot where it was and every height above
+//! the floor as the subject had it.
 
 use crate::skeleton::{Motion, LEFT_ANKLE, LEFT_TOE, RIGHT_ANKLE, RIGHT_TOE};
 use glam::{DQuat, DVec3};
@@ -95,4 +96,15 @@ fn bounded(a: f64, b: f64) -> (f64, f64) {
 /// The turn that makes the plane of slope (a, b) level.
 pub fn levelling((a, b): (f64, f64)) -> DQuat {
     DQuat::from_rotation_arc(DVec3::new(-a, 1.0, -b).normalize(), DVec3::Y)
+}
+
+/// `motion` turned about the origin so that its feet's floor plane is level.
+pub fn level(motion: &Motion) -> Motion {
+    let turn = levelling(slope(&foot_tracks(motion), motion.frame_time));
+    let mut out = motion.clone();
+    for p in &mut out.frames {
+        p.root_position = turn * p.root_position;
+        p.rotations[0] = (turn * p.rotations[0]).normalize();
+    }
+    out
 }

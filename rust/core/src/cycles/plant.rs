@@ -1,0 +1,303 @@
+//! Retargeting a cycle onto another skeleton with the subject's feet kept where they were: the
+//! contact cleanup of the data set build.
+//!
+//! A cycle moved onto longer or shorter legs cannot keep both its joint angles and its
+//! footprints: with the angles kept the feet slide (they travel with the new legs' stride,
+//! not the root's), with the root's travel scaled by leg length the feet travel further than
+//! the subject's did. So the cycle keeps the subject's stride and footprints and the legs give
+//! way: the root travels as the subject did (its height above the floor scaled by leg length,
+//! lowered where a leg would have to be straighter than the subject's), each toe joint follows
+//! the subject's toe as captured (`FootPaths`, before the loop was closed), the ankle stands at
+//! its captured height with the new foot's length between them, and two-bone IK of hip and knee
+//! (`bend`, its knee kept on the side the captured knee bends to) puts the ankle there.
+//!
+//! Planted feet: while a foot is in contact (found on the capture, `cycles::contacts`), the
+//! point it stands on (the slower of ankle and toe: heel, then ball) is held still; the
+//! capture's own slip there (mocap noise, the foot settling) is taken out.
+//!
+//! Closing the loop: one stride of a person does not end exactly where the next begins, so
+//! each foot's path misses its own start, one cycle on, by a few millimetres to centimetres
+//! (plus the slip taken out). That mismatch is taken off while that foot is in the air and
+//! high (both its ankle and its toe above the 5 cm bands within which the sliding measures
+//! count a foot as on the floor, or as high as the swing goes where it goes no higher),
+//! weighted by how high, so planted feet do not move and the correction is not on the floor.
+
+use crate::footlock::Leg;
+use crate::skeleton::{
+    rotation_vector, Pose, Skeleton, LEFT_ANKLE, LEFT_TOE, RIGHT_ANKLE, RIGHT_TOE,
+};
+use glam::{DQuat, DVec3};
+
+use super::{Cycle, FRAMES};
+
+/// Metres above the lowest foot joint (toe) and above the ankle's own lowest within which the
+/// sliding measures (`metrics::sliding`) count a foot as on the floor: corrections go above.
+const BAND: f64 = 0.05;
+/// Where a swing never rises that far, the share of its highest point that counts instead.
+const HIGH_SHARE: f64 = 0.6;
+/// The straightest a retargeted leg is asked to be (hip-to-ankle over thigh + shin): a fully
+/// straight leg has no knee direction left for the IK.
+const STRAIGHTEST: f64 = 0.999;
+
+/// The subject's feet over one cycle as captured, in the cycle's frame (metres, y above the
+/// floor): for frames 0..=FRAMES (the last is where the next cycle begins, as captured), per
+/// side (left, right), the toe joint's position, the ankle's and the foot's world rotation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FootPaths {
+    pub toe: [Vec<DVec3>; 2],
+    pub ankle: [Vec<DVec3>; 2],
+    pub foot: [Vec<DQuat>; 2],
+    /// Hip-to-ankle distance over the leg's length (thigh + shin), 0..=1: how straight it is.
+    pub extension: [Vec<f64>; 2],
+    /// Whether the foot is in contact (`cycles::contacts` on the capture).
+    pub contact: [Vec<bool>; 2],
+}
+
+const SIDES: [(usize, usize); 2] = [(LEFT_ANKLE, LEFT_TOE), (RIGHT_ANKLE, RIGHT_TOE)];
+const LEGS: [Leg; 2] = [
+    Leg { hip: LEFT_ANKLE - 2, knee: LEFT_ANKLE - 1, ankle: LEFT_ANKLE },
+    Leg { hip: RIGHT_ANKLE - 2, knee: RIGHT_ANKLE - 1, ankle: RIGHT_ANKLE },
+];
+
+impl FootPaths {
+    /// The feet of `poses` (FRAMES + 1 poses on `skeleton`).
+    pub fn of(skeleton: &Skeleton, poses: &[Pose]) -> FootPaths {
+        let mut paths = FootPaths {
+            toe: [Vec::new(), Vec::new()],
+            ankle: [Vec::new(), Vec::new()],
+            foot: [Vec::new(), Vec::new()],
+            extension: [Vec::new(), Vec::new()],
+            contact: [vec![false; poses.len()], vec![false; poses.len()]],
+        };
+        for p in poses {
+            let (pos, rot) = skeleton.world(p);
+            for (s, &(ankle, toe)) in SIDES.iter().enumerate() {
+                paths.toe[s].push(pos[toe]);
+                paths.ankle[s].push(pos[ankle]);
+                paths.foot[s].push(rot[ankle]);
+                let (hip, knee) = (LEGS[s].hip, LEGS[s].knee);
+                let length = skeleton.offset(knee).length() + skeleton.offset(ankle).length();
+                paths.extension[s].push((pos[ankle] - pos[hip]).length() / length);
+            }
+        }
+        paths
+    }
+}
+
+/// How high (metres above the floor) a foot's ankle and toe joints stand when planted: the
+/// `cycles::LOW_PERCENTILE` of their heights over a cycle. Skeletons put these joints at
+/// different heights above the sole (a subject's ankle marker, an AMC foot bone), so a cycle
+/// moved onto another skeleton keeps its feet's heights relative to these.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Planted {
+    pub ankle: f64,
+    pub toe: f64,
+}
+
+impl Planted {
+    /// The mean of several (the model's, from its samples'); zero for none.
+    pub fn mean(all: &[Planted]) -> Planted {
+        let n = all.len().max(1) as f64;
+        Planted {
+            ankle: all.iter().map(|p| p.ankle).sum::<f64>() / n,
+            toe: all.iter().map(|p| p.toe).sum::<f64>() / n,
+        }
+    }
+}
+
+impl FootPaths {
+    /// This cycle's planted heights, both feet.
+    pub fn planted(&self) -> Planted {
+        let low = |paths: &[Vec<DVec3>; 2]| {
+            let y = paths.iter().flat_map(|p| p[..FRAMES].iter().map(|v| v.y)).collect();
+            super::percentile(y, super::LOW_PERCENTILE)
+        };
+        Planted { ankle: low(&self.ankle), toe: low(&self.toe) }
+    }
+}
+
+/// `cycle` (on `from`, the subject's skeleton) on `to`, its feet following `feet` with the
+/// loop closed in the air, their joints as high above their planted heights as captured, over
+/// `planted` (the heights the joints of `to` stand at). Returns the cycle and the worst
+/// distance (metres) by which a toe missed its target (a leg too short to reach).
+pub fn onto(
+    cycle: &Cycle,
+    feet: &FootPaths,
+    (from, to): (&Skeleton, &Skeleton),
+    planted: Planted,
+) -> (Cycle, f64) {
+    let k = to.leg_length() / from.leg_length();
+    let step = DQuat::from_rotation_y(cycle.heading_change);
+    let displacement = DVec3::new(0.0, 0.0, cycle.forward_displacement);
+    let floor = (0..2)
+        .flat_map(|s| feet.toe[s].iter().chain(&feet.ankle[s]))
+        .map(|p| p.y)
+        .fold(f64::INFINITY, f64::min);
+    let own = feet.planted();
+    let raise = |(toe, ankle): (Vec<DVec3>, Vec<DVec3>)| {
+        let up = |v: Vec<DVec3>, by: f64| -> Vec<DVec3> {
+            v.into_iter().map(|p| p + DVec3::Y * by).collect()
+        };
+        (up(toe, planted.toe - own.toe), up(ankle, planted.ankle - own.ankle))
+    };
+    let paths = [raise(pinned(feet, 0)), raise(pinned(feet, 1))];
+    // Per side: the share of the seam's mismatch taken off by each frame, and the mismatch of
+    // toe and ankle.
+    let closing: Vec<(Vec<f64>, DVec3, DVec3, DVec3)> = (0..2)
+        .map(|s| {
+            let (toe, ankle) = &paths[s];
+            let miss = |p: &[DVec3]| p[FRAMES] - (displacement + step * p[0]);
+            let turn = rotation_vector(feet.foot[s][FRAMES] * (step * feet.foot[s][0]).inverse());
+            (shares(&feet.toe[s], &feet.ankle[s], floor), miss(toe), miss(ankle), turn)
+        })
+        .collect();
+    let offset = to.offset(LEFT_TOE);
+    let offsets = [offset, to.offset(RIGHT_TOE)];
+    let mut worst = 0.0f64;
+    let frames = cycle
+        .frames
+        .iter()
+        .enumerate()
+        .map(|(f, p)| {
+            let mut pose = p.clone();
+            let mut targets = [DVec3::ZERO; 2];
+            let mut ankles = [DVec3::ZERO; 2];
+            let mut rotations = [DQuat::IDENTITY; 2];
+            for s in 0..2 {
+                let (w, toe_miss, ankle_miss, turn) = &closing[s];
+                let captured =
+                    (DQuat::from_scaled_axis(-w[f] * *turn) * feet.foot[s][f]).normalize();
+                targets[s] = paths[s].0[f] + correction(*toe_miss, w[f]);
+                let ankle = paths[s].1[f] + correction(*ankle_miss, w[f]);
+                // The new foot from the toe back to the ankle's height, along the subject's
+                // foot seen from above: both joints at the heights they were captured at.
+                let length = offsets[s].length();
+                let rise = (targets[s].y - ankle.y).clamp(-length, length);
+                let ahead = (targets[s] - ankle).with_y(0.0).try_normalize().unwrap_or_else(|| {
+                    (captured * offsets[s]).with_y(0.0).try_normalize().unwrap_or(DVec3::Z)
+                });
+                let along = (ahead * (length * length - rise * rise).sqrt()
+                    + DVec3::new(0.0, rise, 0.0))
+                    / length;
+                ankles[s] = targets[s] - along * length;
+                let now = (captured * offsets[s]).normalize();
+                rotations[s] = (DQuat::from_rotation_arc(now, along) * captured).normalize();
+            }
+            // The hips as high as leg length scales them, lowered where a leg would have to be
+            // straighter than the subject's was.
+            let highest = (0..2)
+                .map(|s| {
+                    let hip = pose.rotations[0] * to.offset(LEGS[s].hip);
+                    let across = (pose.root_position + hip - ankles[s]).with_y(0.0).length();
+                    let length =
+                        to.offset(LEGS[s].knee).length() + to.offset(LEGS[s].ankle).length();
+                    let reach = feet.extension[s][f].min(STRAIGHTEST) * length;
+                    ankles[s].y - hip.y + (reach * reach - across * across).max(0.0).sqrt()
+                })
+                .fold(f64::INFINITY, f64::min);
+            pose.root_position.y = (pose.root_position.y * k).min(highest);
+            let (pos, rot) = to.world(&pose);
+            for s in 0..2 {
+                bend(to, &mut pose, LEGS[s], ankles[s], rotations[s], (&pos, &rot));
+            }
+            let (after, _) = to.world(&pose);
+            for (s, &(_, toe)) in SIDES.iter().enumerate() {
+                worst = worst.max((after[toe] - targets[s]).length());
+            }
+            pose
+        })
+        .collect();
+    (Cycle { frames, ..cycle.clone() }, worst)
+}
+
+/// Two-bone IK: turns `pose`'s hip and knee so that the ankle lands on `target` (as near as
+/// the leg's length allows) and sets the ankle so that the foot's world rotation is `foot`.
+/// The knee bends towards the thigh's own front (its +Z, as the rest pose faces), not in the
+/// plane the pose's knee happens to bend in: a nearly straight leg's bending plane is noise,
+/// and following it folded 07_12's right knee backwards for a few frames.
+/// `(pos, rot)`: the pose's world positions and rotations before the change.
+fn bend(
+    skeleton: &Skeleton,
+    pose: &mut Pose,
+    leg: Leg,
+    target: DVec3,
+    foot: DQuat,
+    (pos, rot): (&[DVec3], &[DQuat]),
+) {
+    let (h, k) = (pos[leg.hip], pos[leg.knee]);
+    let (l1, l2) = (skeleton.offset(leg.knee).length(), skeleton.offset(leg.ankle).length());
+    let slack = 1e-6;
+    let to = target - h;
+    let d = to.length().clamp((l1 - l2).abs() + slack, l1 + l2 - slack);
+    let axis = to.try_normalize().unwrap_or(DVec3::NEG_Y);
+    let off_line = |v: DVec3| (v - axis * v.dot(axis)).try_normalize();
+    let side = off_line(rot[leg.hip] * DVec3::Z).or_else(|| off_line(rot[0] * DVec3::Z));
+    let side = side.unwrap_or(DVec3::Z);
+    // The hip's angle between the thigh and the hip-to-ankle line (law of cosines).
+    let cos = ((l1 * l1 + d * d - l2 * l2) / (2.0 * l1 * d)).clamp(-1.0, 1.0);
+    let knee = h + l1 * (cos * axis + (1.0 - cos * cos).sqrt() * side);
+    let ankle = h + axis * d;
+    let parent = rot[skeleton.parent(leg.hip).unwrap_or(0)];
+    let thigh = (DQuat::from_rotation_arc((k - h).normalize(), (knee - h).normalize())
+        * rot[leg.hip])
+        .normalize();
+    let carried = thigh * rot[leg.hip].inverse() * rot[leg.knee];
+    let shin_now = (carried * skeleton.offset(leg.ankle)).normalize();
+    let shin =
+        (DQuat::from_rotation_arc(shin_now, (ankle - knee).normalize()) * carried).normalize();
+    pose.rotations[leg.hip] = (parent.inverse() * thigh).normalize();
+    pose.rotations[leg.knee] = (thigh.inverse() * shin).normalize();
+    pose.rotations[leg.ankle] = (shin.inverse() * foot).normalize();
+}
+
+/// Side `s`'s toe path with its planted slip taken out: while the foot is in contact at both
+/// ends of a step, the whole foot is moved back by that step's horizontal travel of whichever
+/// of ankle and toe moved less (the point it stands on), so that point stands still. The
+/// offset gathered stays until the next contact; the seam closing takes it off in the swing.
+fn pinned(feet: &FootPaths, s: usize) -> (Vec<DVec3>, Vec<DVec3>) {
+    let horizontal = |v: DVec3| v.with_y(0.0);
+    let mut offset = DVec3::ZERO;
+    let (mut toe, mut ankle) = (vec![feet.toe[s][0]], vec![feet.ankle[s][0]]);
+    for f in 0..FRAMES {
+        if feet.contact[s][f] && feet.contact[s][f + 1] {
+            let a = horizontal(feet.ankle[s][f + 1] - feet.ankle[s][f]);
+            let t = horizontal(feet.toe[s][f + 1] - feet.toe[s][f]);
+            offset -= if a.length() < t.length() { a } else { t };
+        }
+        toe.push(feet.toe[s][f + 1] + offset);
+        ankle.push(feet.ankle[s][f + 1] + offset);
+    }
+    (toe, ankle)
+}
+
+/// What a foot's path is moved by at share `w` of its seam mismatch `miss` (the captured end
+/// less where the next cycle starts): across the floor, the end is brought onto the start;
+/// in height, the higher of the two footprints is brought down onto the lower, so that no
+/// planted foot stands higher than captured and the floor stays where the capture had it.
+fn correction(miss: DVec3, w: f64) -> DVec3 {
+    let y = if miss.y > 0.0 { -w * miss.y } else { (1.0 - w) * miss.y };
+    DVec3::new(-w * miss.x, y, -w * miss.z)
+}
+
+/// For frames 0..FRAMES, the share (0 to 1, rising) of a foot's seam mismatch taken off by
+/// then: cumulative over the frames where both its toe (above the floor) and its ankle (above
+/// its own lowest) are above the band, weighted by how far above.
+fn shares(toe: &[DVec3], ankle: &[DVec3], floor: f64) -> Vec<f64> {
+    let toe_h: Vec<f64> = toe[..FRAMES].iter().map(|p| p.y - floor).collect();
+    let low = ankle[..FRAMES].iter().map(|p| p.y).fold(f64::INFINITY, f64::min);
+    let ankle_h: Vec<f64> = ankle[..FRAMES].iter().map(|p| p.y - low).collect();
+    let band = |h: &[f64]| BAND.min(HIGH_SHARE * h.iter().copied().fold(0.0, f64::max));
+    let (bt, ba) = (band(&toe_h), band(&ankle_h));
+    let weight: Vec<f64> =
+        (0..FRAMES).map(|f| (toe_h[f] - bt).min(ankle_h[f] - ba).max(0.0)).collect();
+    let total: f64 = weight.iter().sum();
+    let mut shares = Vec::with_capacity(FRAMES);
+    let mut sum = 0.0;
+    for (f, w) in weight.iter().enumerate() {
+        // A share reached at the frame's middle: half of its own weight counts.
+        let share = if total > 0.0 { (sum + 0.5 * w) / total } else { f as f64 / FRAMES as f64 };
+        shares.push(share);
+        sum += w;
+    }
+    shares
+}
