@@ -51,8 +51,8 @@ fn the_data_own_samples_measure_clean() {
     // the foot is already (or still) within 5 cm of the floor while moving faster than
     // 0.5 m/s, so the literal measure counts a few frames around each landing.
     assert!(mean_of(&own, |m| m.skating_fraction) < 0.15);
-    // 3.05 cm (a toe at push-off, below the data's 2nd-percentile planted height); 2.9 cm
-    // before the retargeting kept each subject's foot heights (issue 7).
+    // 3.05 cm (02_03's left toe in mid-stance, as captured, below the floor); 2.9 cm before
+    // the retargeting kept each subject's foot heights (issue 7).
     assert!(worst_of(&own, |m| m.penetration_cm) < 3.5);
     assert!(own.iter().all(|m| m.out_of_range_frames == 0), "the ranges come from these samples");
 }
@@ -67,8 +67,10 @@ fn scores_at_5_sigma_measure_worse() {
         mean_of(&pushed, |m| m.out_of_range_frames as f64)
             > mean_of(&own, |m| m.out_of_range_frames as f64) + 5.0
     );
+    // On average: the worst of both is one captured toe (02_03's left toe, 3.05 cm below the
+    // floor in mid-stance), which the pushed copy of that sample keeps.
     assert!(
-        worst_of(&pushed, |m| m.penetration_cm) > worst_of(&own, |m| m.penetration_cm),
+        mean_of(&pushed, |m| m.penetration_cm) > mean_of(&own, |m| m.penetration_cm),
         "penetration grows"
     );
     assert!(

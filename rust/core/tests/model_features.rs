@@ -67,7 +67,7 @@ fn a_fourier_model_with_every_harmonic_rebuilds_the_time_models_joint_positions(
     );
     assert!(worst < 1e-3, "worst joint {worst} m");
     // With 16 harmonics the samples lose their finest detail: about a millimetre on average
-    // (1.00 mm since the planted feet stop dead at each contact, issue 7; 0.58 mm before).
+    // (1.10 mm since the planted feet stand still through each contact, issue 7; 0.58 before).
     let h16 = build::fit_features(cycles, FeatureKind::Fourier { harmonics: 16 }).unwrap();
     let mut mean16 = 0.0;
     for j in 0..time.sample_count() {

@@ -38,6 +38,10 @@ const HIGH_SHARE: f64 = 0.6;
 /// The straightest a retargeted leg is asked to be (hip-to-ankle over thigh + shin): a fully
 /// straight leg has no knee direction left for the IK.
 const STRAIGHTEST: f64 = 0.999;
+/// Where the subject's leg was bent more than this, the new leg may still be this straight:
+/// the two skeletons' hips stand apart by their pelvises, so matching a bent leg's extension
+/// exactly sinks the hips where the pelvis puts the new hip further from the foot.
+const LEAST_STRAIGHT: f64 = 0.95;
 
 /// The subject's feet over one cycle as captured, in the cycle's frame (metres, y above the
 /// floor): for frames 0..=FRAMES (the last is where the next cycle begins, as captured), per
@@ -140,7 +144,9 @@ pub fn onto(
         };
         (up(toe, planted.toe - own.toe), up(ankle, planted.ankle - own.ankle))
     };
-    let paths = [raise(pinned(feet, 0)), raise(pinned(feet, 1))];
+    let swing: Vec<Vec<f64>> =
+        (0..2).map(|s| shares(&feet.toe[s], &feet.ankle[s], floor)).collect();
+    let paths = [raise(pinned(feet, 0, &swing[0])), raise(pinned(feet, 1, &swing[1]))];
     // Per side: the share of the seam's mismatch taken off by each frame, and the mismatch of
     // toe and ankle.
     let closing: Vec<(Vec<f64>, DVec3, DVec3, DVec3)> = (0..2)
@@ -148,7 +154,7 @@ pub fn onto(
             let (toe, ankle) = &paths[s];
             let miss = |p: &[DVec3]| p[FRAMES] - (displacement + step * p[0]);
             let turn = rotation_vector(feet.foot[s][FRAMES] * (step * feet.foot[s][0]).inverse());
-            (shares(&feet.toe[s], &feet.ankle[s], floor), miss(toe), miss(ankle), turn)
+            (swing[s].clone(), miss(toe), miss(ankle), turn)
         })
         .collect();
     let offset = to.offset(LEFT_TOE);
@@ -191,7 +197,7 @@ pub fn onto(
                     let across = (pose.root_position + hip - ankles[s]).with_y(0.0).length();
                     let length =
                         to.offset(LEGS[s].knee).length() + to.offset(LEGS[s].ankle).length();
-                    let reach = feet.extension[s][f].min(STRAIGHTEST) * length;
+                    let reach = feet.extension[s][f].clamp(LEAST_STRAIGHT, STRAIGHTEST) * length;
                     ankles[s].y - hip.y + (reach * reach - across * across).max(0.0).sqrt()
                 })
                 .fold(f64::INFINITY, f64::min);
@@ -250,24 +256,66 @@ fn bend(
     pose.rotations[leg.ankle] = (shin.inverse() * foot).normalize();
 }
 
-/// Side `s`'s toe path with its planted slip taken out: while the foot is in contact at both
-/// ends of a step, the whole foot is moved back by that step's horizontal travel of whichever
-/// of ankle and toe moved less (the point it stands on), so that point stands still. The
-/// offset gathered stays until the next contact; the seam closing takes it off in the swing.
-fn pinned(feet: &FootPaths, s: usize) -> (Vec<DVec3>, Vec<DVec3>) {
+/// Side `s`'s toe and ankle paths with their planted slip taken out. While the foot is in
+/// contact at both ends of a step, the whole foot is moved back by that step's horizontal
+/// travel of whichever of ankle and toe moved less (the point it stands on), so that point
+/// stands still, where the capture had it at the contact's middle frame (a landing foot still
+/// slides a few centimetres before it settles; held where it first touched, the stance would
+/// stand that far behind the body). Between contacts the foot goes from one contact's shift to
+/// the next one's while it is high (`swing`: the foot's shares, `shares`); the seam closing
+/// takes off what is left.
+fn pinned(feet: &FootPaths, s: usize, swing: &[f64]) -> (Vec<DVec3>, Vec<DVec3>) {
     let horizontal = |v: DVec3| v.with_y(0.0);
-    let mut offset = DVec3::ZERO;
-    let (mut toe, mut ankle) = (vec![feet.toe[s][0]], vec![feet.ankle[s][0]]);
+    let contact = &feet.contact[s];
+    // The slip gathered so far, taken off: constant between contacts.
+    let mut off = vec![DVec3::ZERO];
     for f in 0..FRAMES {
-        if feet.contact[s][f] && feet.contact[s][f + 1] {
+        let mut o = off[f];
+        if contact[f] && contact[f + 1] {
             let a = horizontal(feet.ankle[s][f + 1] - feet.ankle[s][f]);
             let t = horizontal(feet.toe[s][f + 1] - feet.toe[s][f]);
-            offset -= if a.length() < t.length() { a } else { t };
+            o -= if a.length() < t.length() { a } else { t };
         }
-        toe.push(feet.toe[s][f + 1] + offset);
-        ankle.push(feet.ankle[s][f + 1] + offset);
+        off.push(o);
     }
-    (toe, ankle)
+    // Each contact (first and last frame) and how far it moves on to its middle frame.
+    let mut runs: Vec<(usize, usize, DVec3)> = Vec::new();
+    let mut f = 0;
+    while f <= FRAMES {
+        if contact[f] {
+            let start = f;
+            while f < FRAMES && contact[f + 1] {
+                f += 1;
+            }
+            runs.push((start, f, off[start] - off[(start + f) / 2]));
+        }
+        f += 1;
+    }
+    // The share of the way from one contact's shift to the next at frame f of a gap a..b.
+    let share = |f: usize, a: usize, b: usize| {
+        let at = |g: usize| swing[g.min(FRAMES - 1)];
+        let span = at(b) - at(a);
+        if span > 1e-9 {
+            ((at(f) - at(a)) / span).clamp(0.0, 1.0)
+        } else {
+            (f - a) as f64 / (b - a).max(1) as f64
+        }
+    };
+    let shift = |f: usize| -> DVec3 {
+        match runs.iter().position(|r| r.1 >= f) {
+            None => runs.last().map_or(DVec3::ZERO, |r| r.2),
+            Some(i) if runs[i].0 <= f => runs[i].2,
+            Some(0) => runs[0].2,
+            Some(i) => {
+                let (prev, next) = (runs[i - 1], runs[i]);
+                prev.2.lerp(next.2, share(f, prev.1, next.0))
+            }
+        }
+    };
+    let moved = |path: &[DVec3]| -> Vec<DVec3> {
+        (0..=FRAMES).map(|f| path[f] + off[f] + shift(f)).collect()
+    };
+    (moved(&feet.toe[s]), moved(&feet.ankle[s]))
 }
 
 /// What a foot's path is moved by at share `w` of its seam mismatch `miss` (the captured end
