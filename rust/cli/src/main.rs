@@ -77,17 +77,25 @@ enum SlidingCommand {
         #[arg(long)]
         json: bool,
     },
+    /// What --foot-lock does: every sample and the gaits of a GA run, locked against unlocked
+    /// (sliding, joint acceleration, pins, floor, root drop).
+    Footlock(GaitRun),
     /// Gaits of a GA run exported with and without --foot-lock.
-    Generated {
-        #[arg(long)]
-        model: Option<PathBuf>,
-        #[arg(long, default_value_t = 200)]
-        count: usize,
-        #[arg(long, default_value_t = 1)]
-        seed: u64,
-        #[arg(long, default_value_t = 30)]
-        fps: u32,
-    },
+    Generated(GaitRun),
+}
+
+/// The gaits a sliding table measures: a GA run of `count` (default parameters, `seed`), each
+/// exported at `fps`.
+#[derive(clap::Args)]
+struct GaitRun {
+    #[arg(long)]
+    model: Option<PathBuf>,
+    #[arg(long, default_value_t = 200)]
+    count: usize,
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    #[arg(long, default_value_t = 30)]
+    fps: u32,
 }
 
 #[derive(Subcommand)]
@@ -157,9 +165,12 @@ fn main() {
         Command::Sliding { command: SlidingCommand::Samples { model, data, json } } => {
             commands::sliding::samples(&model_path(model), &data, json)
         }
-        Command::Sliding { command: SlidingCommand::Generated { model, count, seed, fps } } => {
-            commands::sliding::generated(&model_path(model), count, seed, fps)
-        }
+        Command::Sliding {
+            command: SlidingCommand::Footlock(GaitRun { model, count, seed, fps }),
+        } => commands::footlock::run(&model_path(model), count, seed, fps),
+        Command::Sliding {
+            command: SlidingCommand::Generated(GaitRun { model, count, seed, fps }),
+        } => commands::sliding::generated(&model_path(model), count, seed, fps),
         Command::Metrics(args) => commands::metrics::run(args),
     };
     if let Err(e) = result {

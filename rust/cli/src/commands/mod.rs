@@ -1,6 +1,7 @@
 //! One module per command family.
 pub mod evaluate;
 pub mod export;
+pub mod footlock;
 pub mod generate;
 pub mod metrics;
 pub mod model;

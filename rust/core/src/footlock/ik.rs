@@ -1,8 +1,24 @@
 //! Two-bone IK for a leg: the thigh and shin turn so that the ankle reaches a target, the
-//! knee bending in the plane it already bends in, and the foot keeps its world orientation.
+//! knee bending about its own hinge, and the foot keeps its world orientation.
 
 use crate::skeleton::{Pose, Skeleton};
 use glam::{DQuat, DVec3};
+
+/// Share of the leg's length (thigh + shin) up to which a target is reached exactly; beyond
+/// it the distance reached approaches the full length without getting there (1.2 mm short at
+/// 98 % of an 83 cm leg).
+pub const SOFT_FROM: f64 = 0.97;
+
+/// The hip-to-ankle distance reached for a target `d` metres from the hip, on a leg `length`
+/// long: `d` up to SOFT_FROM of it, then easing toward `length` (C1).
+pub fn soft(d: f64, length: f64) -> f64 {
+    let from = SOFT_FROM * length;
+    if d <= from {
+        return d;
+    }
+    let room = length - from;
+    from + room * (1.0 - (-(d - from) / room).exp())
+}
 
 /// The three joints of a leg (canonical indices): hip (UpLeg), knee (Leg), ankle (Foot).
 #[derive(Debug, Clone, Copy)]
@@ -13,8 +29,15 @@ pub struct Leg {
 }
 
 /// Turns `pose`'s hip and knee so that the ankle lands on `target` (world, metres), as near as
-/// the leg's length allows, and sets the ankle's local rotation so the foot's world rotation is
+/// the leg's length allows (soft IK: a target past SOFT_FROM of the leg's length is met a
+/// little short, the leg straightening smoothly rather than snapping straight), and sets the ankle's local rotation so the foot's world rotation is
 /// unchanged. `world`/`rot`: the pose's world positions and rotations before the change.
+///
+/// The knee bends about the thigh's lateral axis (its hinge: +X at rest), by the angle that
+/// puts the ankle at the target's distance from the hip (bending forward, as a knee does);
+/// then the whole leg swings about the hip onto the target. A fixed hinge keeps the knee from
+/// flipping sideways where the leg is nearly straight (there the plane of hip, knee and ankle
+/// is undefined).
 pub fn reach(
     skeleton: &Skeleton,
     pose: &mut Pose,
@@ -23,22 +46,31 @@ pub fn reach(
     world: &[DVec3],
     rot: &[DQuat],
 ) {
-    let (h, k, a) = (world[leg.hip], world[leg.knee], world[leg.ankle]);
+    let (h, k) = (world[leg.hip], world[leg.knee]);
     let parent = rot[skeleton.parent(leg.hip).unwrap_or(0)];
     let (w1, w2, w3) = (rot[leg.hip], rot[leg.knee], rot[leg.ankle]);
-    let l1 = skeleton.offset(leg.knee).length();
-    let l2 = skeleton.offset(leg.ankle).length();
-    let slack = 1e-6;
-    let d = (target - h).length().clamp((l1 - l2).abs() + slack, l1 + l2 - slack);
-    // The knee's interior angle now and as the distance needs it (law of cosines).
-    let (u, v) = (h - k, a - k);
-    let now = u.angle_between(v);
-    let wanted = ((l1 * l1 + l2 * l2 - d * d) / (2.0 * l1 * l2)).clamp(-1.0, 1.0).acos();
-    // A straight leg has no bending plane: flex about the thigh's own lateral axis (+X at rest,
-    // facing +Z), negated so that a smaller angle bends the knee forward.
-    let axis = u.cross(v).try_normalize().unwrap_or_else(|| -(w1 * DVec3::X));
-    let bend = DQuat::from_axis_angle(axis, wanted - now);
-    let w2_bent = bend * w2;
+    let shin = w2 * skeleton.offset(leg.ankle);
+    let (l1, l2) = (skeleton.offset(leg.knee).length(), shin.length());
+    let axis = (w1 * DVec3::X).normalize();
+    // |p + R(theta) shin| = d, with p = knee - hip and R a turn about `axis` (Rodrigues):
+    // a cos(theta) + b sin(theta) = c.
+    let p = k - h;
+    let along = p.dot(axis) * axis.dot(shin);
+    let a = p.dot(shin) - along;
+    let b = p.dot(axis.cross(shin));
+    let d = soft((target - h).length(), l1 + l2);
+    let c = 0.5 * (d * d - p.length_squared() - shin.length_squared()) - along;
+    let r = a.hypot(b);
+    // At theta = phi the shin lines up with the thigh (the straight leg); the knee flexes by a
+    // turn about +X (the shin swings back), so the bent solution is phi + spread, never the
+    // knee bent backwards.
+    let theta = if r > 1e-12 {
+        let spread = (c / r).clamp(-1.0, 1.0).acos();
+        b.atan2(a) + spread
+    } else {
+        0.0
+    };
+    let w2_bent = DQuat::from_axis_angle(axis, theta) * w2;
     let ankle_bent = k + w2_bent * skeleton.offset(leg.ankle);
     let swing = DQuat::from_rotation_arc(
         (ankle_bent - h).normalize(),

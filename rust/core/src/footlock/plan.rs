@@ -1,0 +1,174 @@
+//! Where one foot's ankle goes on every frame of the loop: held still in its contacts, eased
+//! into and out of them, and carried from one contact's correction to the next while the foot
+//! is in the air.
+//!
+//! Only the horizontal position is corrected: a planted foot's drift is horizontal, and its
+//! height stays the gait's (the foot rolls from heel to toe and peels off as the gait has it),
+//! only lifted where an ankle or toe would go below the floor.
+
+use super::contacts::Contact;
+use super::pins::{approach, held, offset, pins_of, place, Planted};
+use super::span::Span;
+use super::{Pin, FEET, FLOOR};
+use glam::DVec3;
+
+/// Seconds over which a foot leaving its pin speeds up from rest to the gait's pace, so it
+/// does not start moving in one frame.
+pub const EASE: f64 = 0.05;
+/// Seconds over which a landing foot slows evenly to rest before a contact (the terminal
+/// swing's own deceleration, made to end at the pin instead of sliding on).
+pub const LANDING: f64 = 0.2;
+/// Seconds over which, at the least, the correction is carried from one contact to the next:
+/// where the foot is in the air only briefly, the carry spreads into the frames around it.
+const CARRY: f64 = 0.2;
+/// Metres over which the floor's lift fades in, so a foot that grazes the floor is raised
+/// smoothly rather than with a kink.
+const FLOOR_SOFT: f64 = 0.003;
+
+/// One foot's plan: the ankle's target per loop frame (loop coordinates), whether the foot is
+/// pinned there, and its pins.
+pub struct FootPlan {
+    pub targets: Vec<DVec3>,
+    pub pinned: Vec<bool>,
+    pub pins: Vec<Pin>,
+}
+
+/// The plan for foot `foot` (index into `FEET`) with contacts `contacts`; `air`: per loop
+/// frame, whether the foot is in the air (`Span::air`).
+pub fn foot(span: &Span, foot: usize, contacts: &[Contact], air: &[bool]) -> FootPlan {
+    let (leg, toe) = FEET[foot];
+    let n = span.n;
+    // Frames of easing into each contact: a share of the gap before it.
+    let m = contacts.len();
+    let ease = |gap: i64| ((EASE / span.dt).round() as i64).min(gap / 3);
+    let landing = |gap: i64| ((LANDING / span.dt).round() as i64).min(gap / 3);
+    let mut planted: Vec<Planted> = (0..m)
+        .map(|i| {
+            let before = contacts[(i + m - 1) % m].end as i64 - if i == 0 { n } else { 0 };
+            place(span, foot, &contacts[i], landing(contacts[i].start as i64 - before), air)
+        })
+        .collect();
+    // The first contact again one cycle on: the last gap's neighbour.
+    let first = planted[0];
+    let shift = |p: Option<DVec3>| p.map(|p| span.shifted(p, 1));
+    planted.push(Planted {
+        start: first.start + n,
+        end: first.end + n,
+        toe_from: first.toe_from + n,
+        ease_in: first.ease_in,
+        heel: shift(first.heel),
+        ball: shift(first.ball),
+    });
+    let mut targets = vec![DVec3::ZERO; n as usize];
+    let mut set = |k: i64, horizontal: DVec3| {
+        let gait = span.at(k, leg.ankle);
+        let mut ankle = DVec3::new(horizontal.x, gait.y, horizontal.z);
+        let low = ankle.y.min(ankle.y + span.at(k, toe).y - gait.y);
+        ankle.y += soft_lift(FLOOR - low);
+        targets[k.rem_euclid(n) as usize] = span.back(k, ankle);
+    };
+    let mut pins = Vec::new();
+    let mut pinned = vec![false; n as usize];
+    for w in planted.windows(2) {
+        let (p, next) = (w[0], w[1]);
+        for k in p.start - approach(air, n, p.start)..p.end {
+            pinned[k.rem_euclid(n) as usize] = true;
+        }
+        for k in p.start..p.end {
+            set(k, held(span, foot, &p, k));
+        }
+        pins.extend(pins_of(span, foot, &p));
+        let gap = next.start - p.end;
+        let (ease_out, ease_in) = (ease(gap), next.ease_in);
+        // The joint each side holds (the toe at lift-off, unless the contact never got onto
+        // it; the ankle at landing, unless it lands on the toe) and where it is held.
+        let lift = if p.ball.is_some() { toe } else { leg.ankle };
+        let land = if next.heel.is_some() { leg.ankle } else { toe };
+        let held_at = |c: &Planted, j: usize, k: i64| {
+            held(span, foot, c, k) + if j == toe { offset(span, foot, k) } else { DVec3::ZERO }
+        };
+        // Each side follows the gait along its own path on a warped clock: at lift-off the
+        // held joint starts from rest and speeds up evenly to the gait's pace (ending
+        // ease_out / 2 frames behind it, made up in the air), at landing it slows evenly to
+        // rest (ease_in / 2 frames short of where the gait would be), so the foot is never
+        // faster than the gait's while it is near the floor. `c_out`/`c_in` put each on its pin.
+        let (eo, ei) = (ease_out as f64, ease_in as f64);
+        let clock_out = |k: i64| {
+            let u = (k - p.end + 1) as f64 / eo.max(1.0);
+            if ease_out == 0 || u >= 1.0 {
+                k as f64 - eo / 2.0
+            } else {
+                (p.end - 1) as f64 + eo * u * u / 2.0
+            }
+        };
+        let clock_in = |k: i64| {
+            let u = (k - (next.start - ease_in)) as f64 / ei.max(1.0);
+            if ease_in == 0 || u <= 0.0 {
+                k as f64
+            } else {
+                (next.start - ease_in) as f64 + ei * (u - u * u / 2.0)
+            }
+        };
+        let reference = |j: usize, t: f64, k: i64| {
+            span.at_time(t, j) - if j == toe { offset(span, foot, k) } else { DVec3::ZERO }
+        };
+        let c_out = held_at(&p, lift, p.end - 1) - span.at(p.end - 1, lift);
+        let c_in = held_at(&next, land, next.start) - span.at_time(clock_in(next.start), land);
+        let carried = ((CARRY / span.dt).round() as i64).max(1);
+        let (from, to) = carry(air, n, p.end + ease_out, next.start - ease_in, carried);
+        for k in p.end..next.start {
+            let leaving = reference(lift, clock_out(k), k) + c_out;
+            let landing = reference(land, clock_in(k), k) + c_in;
+            // From one to the other while the foot is in the air.
+            let u = (k - from + 1) as f64 / (to - from + 1) as f64;
+            set(k, leaving.lerp(landing, smoothstep(u)));
+        }
+    }
+    FootPlan { targets, pinned, pins }
+}
+
+/// The frames `from..to` over which the correction is carried from one contact's to the next:
+/// the longest run of air frames within `lo..hi`, widened evenly to at least `least` frames
+/// where `lo..hi` has room (a foot only briefly clear of the floor still gets a smooth carry),
+/// all of `lo..hi` when no frame in it is in the air.
+fn carry(air: &[bool], n: i64, lo: i64, hi: i64, least: i64) -> (i64, i64) {
+    let is_air = |k: i64| air[k.rem_euclid(n) as usize];
+    let (mut best, mut run) = ((lo, lo), lo);
+    for k in lo..hi {
+        if !is_air(k) {
+            run = k + 1;
+        } else if k + 1 - run > best.1 - best.0 {
+            best = (run, k + 1);
+        }
+    }
+    if best.1 <= best.0 {
+        return (lo, hi.max(lo));
+    }
+    let (mut from, mut to) = best;
+    while to - from < least && (from > lo || to < hi) {
+        if from > lo {
+            from -= 1;
+        }
+        if to - from < least && to < hi {
+            to += 1;
+        }
+    }
+    (from, to)
+}
+
+/// How far a foot whose lowest joint is `under` metres below the floor is raised: all of it
+/// from FLOOR_SOFT under, nothing from FLOOR_SOFT above, smoothly (C1) in between.
+fn soft_lift(under: f64) -> f64 {
+    if under >= FLOOR_SOFT {
+        under
+    } else if under <= -FLOOR_SOFT {
+        0.0
+    } else {
+        (under + FLOOR_SOFT).powi(2) / (4.0 * FLOOR_SOFT)
+    }
+}
+
+pub fn smoothstep(x: f64) -> f64 {
+    let x = x.clamp(0.0, 1.0);
+    x * x * (3.0 - 2.0 * x)
+}
