@@ -4,21 +4,16 @@
 # few joints are at a few frames (metres, in glTF's axes: Y up) as Blender poses them.
 # Usage: blender -b --factory-startup --python tests/blender/import_glb.py -- FILE.glb FPS F1,F2..
 import json
+import os
 import sys
 
 import bpy
-import numpy
 
-# Blender 3.4's glTF add-on still says numpy.bool, which numpy 1.24 (Debian 12) removed.
-if not hasattr(numpy, "bool"):
-    numpy.bool = bool
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from glb_scene import args, open_glb  # noqa: E402
 
-path, fps, frames = sys.argv[sys.argv.index("--") + 1 :][:3]
-bpy.ops.wm.read_factory_settings(use_empty=True)
-scene = bpy.context.scene
-# The importer turns key times into frames at the scene's rate: set it to the file's first.
-scene.render.fps, scene.render.fps_base = int(fps), 1.0
-bpy.ops.import_scene.gltf(filepath=path)
+path, fps, frames = args()[:3]
+scene = open_glb(path, fps)
 
 armatures = [o for o in bpy.data.objects if o.type == "ARMATURE"]
 meshes = [o for o in bpy.data.objects if o.type == "MESH"]
