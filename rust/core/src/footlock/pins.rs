@@ -12,6 +12,10 @@ use glam::DVec3;
 const PIN_PLACES: [f64; 5] = [0.5, 0.25, 0.75, 0.0, 1.0];
 /// Metres of extra root drop a pin place may need over the best place and still be taken.
 const DROP_TOLERANCE: f64 = 0.001;
+/// Metres: a held joint this close above its planted height is settled onto it (`settle`).
+const SETTLE: f64 = 0.0025;
+/// Seconds either side of the roll from heel to toe over which their settling blends.
+const ROLL: f64 = 0.05;
 
 /// A contact with its pins, in the coordinates of the endless loop (frames may pass the cycle).
 #[derive(Clone, Copy)]
@@ -22,7 +26,8 @@ pub struct Planted {
     pub toe_from: i64,
     /// Frames over which the foot slows into the contact.
     pub ease_in: i64,
-    /// Horizontal pins (y unused): the ankle while on the heel, the toe while on the toe.
+    /// Pins: the ankle while on the heel, the toe while on the toe; x and z where they hold
+    /// the joint, y its planted height (its lowest over the phase, never below the floor).
     pub heel: Option<DVec3>,
     pub ball: Option<DVec3>,
 }
@@ -66,6 +71,13 @@ pub fn place(span: &Span, foot: usize, c: &Contact, ease_in: i64, air: &[bool]) 
             }
             _ => (None, Some(span.at_time(landed, toe).lerp(span.at(e - 1, toe), lambda))),
         };
+        let planted = |p: DVec3, joint: usize, r: std::ops::Range<i64>| {
+            let low = r.map(|k| span.at(k, joint).y).fold(f64::INFINITY, f64::min);
+            DVec3::new(p.x, low.max(FLOOR), p.z)
+        };
+        let toe_from = if t > s { t } else { s };
+        let heel = heel.map(|a| planted(a, leg.ankle, s..if ball.is_some() { t } else { e }));
+        let ball = ball.map(|b| planted(b, toe, toe_from..e));
         Planted { start: s, end: e, toe_from: t, ease_in, heel, ball }
     };
     // The root drop a placement needs over the contact and its approach (carried there by
@@ -107,20 +119,47 @@ pub fn approach(air: &[bool], n: i64, start: i64) -> i64 {
 
 /// The pins of a placed contact, each with its planted height (the joint's lowest over its
 /// phase, never below the floor).
-pub fn pins_of(span: &Span, foot: usize, p: &Planted) -> Vec<Pin> {
+pub fn pins_of(p: &Planted, foot: usize) -> Vec<Pin> {
     let (leg, toe) = FEET[foot];
-    let pin = |joint: usize, at: DVec3, frames: std::ops::Range<i64>| {
-        let low = frames.clone().map(|k| span.at(k, joint).y).fold(f64::INFINITY, f64::min);
-        Pin { foot, joint, frames, point: DVec3::new(at.x, low.max(FLOOR), at.z) }
-    };
     let mut pins = Vec::new();
     let toe_from = if p.heel.is_some() { p.toe_from } else { p.start };
     if let Some(a) = p.heel {
         let end = if p.ball.is_some() { p.toe_from } else { p.end };
-        pins.push(pin(leg.ankle, a, p.start..end));
+        pins.push(Pin { foot, joint: leg.ankle, frames: p.start..end, point: a });
     }
     if let Some(b) = p.ball {
-        pins.push(pin(toe, b, toe_from..p.end));
+        pins.push(Pin { foot, joint: toe, frames: toe_from..p.end, point: b });
     }
     pins
+}
+
+/// How far the held joint is brought down toward its planted height at frame `k` (metres,
+/// <= 0; the ankle's target moves by it): a joint within a few millimetres of its planted height
+/// is settled onto it (C1, the gap h becoming h^2 / 4 SETTLE), one the gait lifts further
+/// rises with the gait, SETTLE below it. Across the roll from heel to toe the two blend over
+/// ROLL seconds either side of `toe_from`.
+pub fn settle(span: &Span, foot: usize, p: &Planted, k: i64) -> f64 {
+    let (leg, toe) = FEET[foot];
+    let down = |joint: usize, pin: DVec3| {
+        let h = span.at(k, joint).y - pin.y;
+        if h <= 0.0 {
+            0.0
+        } else if h < 2.0 * SETTLE {
+            h * h / (4.0 * SETTLE) - h
+        } else {
+            -SETTLE
+        }
+    };
+    match (p.heel, p.ball) {
+        (Some(a), None) => down(leg.ankle, a),
+        (None, Some(b)) => down(toe, b),
+        (Some(a), Some(b)) => {
+            let roll = ((ROLL / span.dt).round() as i64).max(1);
+            let w = (k - (p.toe_from - roll)) as f64 / (2 * roll) as f64;
+            let w = w.clamp(0.0, 1.0);
+            let w = w * w * (3.0 - 2.0 * w);
+            down(leg.ankle, a) * (1.0 - w) + down(toe, b) * w
+        }
+        (None, None) => 0.0,
+    }
 }

@@ -7,7 +7,7 @@
 //! only lifted where an ankle or toe would go below the floor.
 
 use super::contacts::Contact;
-use super::pins::{approach, held, offset, pins_of, place, Planted};
+use super::pins::{approach, held, offset, pins_of, place, settle, Planted};
 use super::span::Span;
 use super::{Pin, FEET, FLOOR};
 use glam::DVec3;
@@ -60,9 +60,9 @@ pub fn foot(span: &Span, foot: usize, contacts: &[Contact], air: &[bool]) -> Foo
         ball: shift(first.ball),
     });
     let mut targets = vec![DVec3::ZERO; n as usize];
-    let mut set = |k: i64, horizontal: DVec3| {
+    let mut set = |k: i64, horizontal: DVec3, down: f64| {
         let gait = span.at(k, leg.ankle);
-        let mut ankle = DVec3::new(horizontal.x, gait.y, horizontal.z);
+        let mut ankle = DVec3::new(horizontal.x, gait.y + down, horizontal.z);
         let low = ankle.y.min(ankle.y + span.at(k, toe).y - gait.y);
         ankle.y += soft_lift(FLOOR - low);
         targets[k.rem_euclid(n) as usize] = span.back(k, ankle);
@@ -75,9 +75,9 @@ pub fn foot(span: &Span, foot: usize, contacts: &[Contact], air: &[bool]) -> Foo
             pinned[k.rem_euclid(n) as usize] = true;
         }
         for k in p.start..p.end {
-            set(k, held(span, foot, &p, k));
+            set(k, held(span, foot, &p, k), settle(span, foot, &p, k));
         }
-        pins.extend(pins_of(span, foot, &p));
+        pins.extend(pins_of(&p, foot));
         let gap = next.start - p.end;
         let (ease_out, ease_in) = (ease(gap), next.ease_in);
         // The joint each side holds (the toe at lift-off, unless the contact never got onto
@@ -121,7 +121,12 @@ pub fn foot(span: &Span, foot: usize, contacts: &[Contact], air: &[bool]) -> Foo
             let landing = reference(land, clock_in(k), k) + c_in;
             // From one to the other while the foot is in the air.
             let u = (k - from + 1) as f64 / (to - from + 1) as f64;
-            set(k, leaving.lerp(landing, smoothstep(u)));
+            // The settling fades out over the lift-off and in over the landing.
+            let w_out = smoothstep(1.0 - (k - p.end + 1) as f64 / (ease_out + 1) as f64);
+            let w_in = smoothstep(1.0 - (next.start - k) as f64 / (ease_in + 1) as f64);
+            let down = settle(span, foot, &p, p.end - 1) * w_out
+                + settle(span, foot, &next, next.start) * w_in;
+            set(k, leaving.lerp(landing, smoothstep(u)), down);
         }
     }
     FootPlan { targets, pinned, pins }
