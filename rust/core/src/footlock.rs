@@ -3,14 +3,18 @@
 //! Each foot's contacts are found on the loop (`contacts`). Within a contact the foot first
 //! stands on its heel (the ankle is held), then rolls onto its toe (the toe is held where the
 //! roll puts it), keeping the world orientation the gait gives it, so only the leg above the
-//! ankle changes (`plan`). A pin holds its joint's horizontal position; the height stays the
-//! gait's, lifted only to keep the ankle and toe on or above the floor (y = 0, the cycle
-//! frame's floor). The foot eases into a pin over `EASE` before the contact and out of it
-//! after; the rest of the correction (the drift a pin took out) is carried from one contact to
-//! the next while the foot is in the air, where neither sliding measure counts it. Each pin is
-//! placed along the contact's drift where the leg can reach it, and where a straight leg still
-//! falls short the root comes down, smoothly (`pelvis`). The loop stays a loop: everything is
-//! planned on the endless loop and each frame's result moved back into the cycle.
+//! ankle changes (`pins`, `plan`). A pin holds its joint's horizontal position; its height is
+//! the gait's, settled onto the planted height where the gait is within a few millimetres of
+//! it, and no ankle or toe goes below the floor (y = 0, the cycle frame's floor): a held heel
+//! pitches the foot up where its toe would dip under, anything else is raised. The landing foot
+//! slows evenly to rest along its own path over `LANDING`, the lifting one speeds up from rest
+//! over `EASE`, and the rest of the correction (the drift a pin took out) is carried from one
+//! contact to the next while the foot is in the air, where neither sliding measure counts it.
+//! Each pin is placed along the contact's drift where the leg can reach it, and where a
+//! straight leg still falls short the root comes down, smoothly (`pelvis`); the knee bends
+//! about its hinge, softly near full extension (`ik`). The loop stays a loop: everything is
+//! planned on the endless loop and each frame's result moved back into the cycle. `check`
+//! measures what a lock did.
 
 pub mod check;
 mod contacts;
@@ -75,6 +79,7 @@ pub fn lock(looped: &Looped, skeleton: &Skeleton) -> Result<Locked> {
     let mut found: [Vec<Contact>; 2] = [Vec::new(), Vec::new()];
     let mut targets: [Vec<DVec3>; 2] = [Vec::new(), Vec::new()];
     let mut pinned: [Vec<bool>; 2] = [Vec::new(), Vec::new()];
+    let mut pitch: [Vec<f64>; 2] = [Vec::new(), Vec::new()];
     let mut pins = Vec::new();
     for (foot, &(leg, toe)) in FEET.iter().enumerate() {
         let track = |j: usize| (-1..=n).map(|k| span.at(k, j)).collect::<Vec<_>>();
@@ -88,6 +93,7 @@ pub fn lock(looped: &Looped, skeleton: &Skeleton) -> Result<Locked> {
         let planned = plan::foot(&span, foot, &contacts, &span.air(leg.ankle, toe, &feet));
         targets[foot] = planned.targets;
         pinned[foot] = planned.pinned;
+        pitch[foot] = planned.pitch;
         pins.extend(planned.pins);
         found[foot] = contacts;
     }
@@ -104,8 +110,9 @@ pub fn lock(looped: &Looped, skeleton: &Skeleton) -> Result<Locked> {
     for (i, pose) in out.frames.iter_mut().enumerate() {
         pose.root_position.y -= root_drop[i];
         let (pos, rot) = skeleton.world(pose);
-        for (foot, &(leg, _)) in FEET.iter().enumerate() {
+        for (foot, &(leg, toe)) in FEET.iter().enumerate() {
             reach(skeleton, pose, leg, targets[foot][i], &pos, &rot);
+            ik::pitch(skeleton, pose, leg, toe, pitch[foot][i]);
         }
     }
     Ok(Locked { looped: out, contacts: found, pins, root_drop })

@@ -69,6 +69,14 @@ fn every_pinned_joint_frame_is_within_5_mm_of_its_pin_and_no_foot_goes_below_the
             "{name}: a pinned joint {:.1} mm from its pin",
             1000.0 * c.pin_miss
         );
+        // Heights: on the frames where the gait's own joint is within 5 mm of its planted
+        // height, the joint is on its pin in 3D too (settled, and pitched rather than raised
+        // where the toe would dip under the floor).
+        assert!(
+            c.planted_miss < 0.005,
+            "{name}: a planted joint {:.1} mm from its pin",
+            1000.0 * c.planted_miss
+        );
         assert!(
             c.lowest >= FLOOR - 1e-9,
             "{name}: an ankle or toe {:.2} mm below the floor",

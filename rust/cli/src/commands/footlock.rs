@@ -76,7 +76,7 @@ fn report(name: &str, checks: &[eigengait_core::Result<Check>], fps: u32) {
         most(|c| c.acceleration[1] / c.acceleration[0])
     );
     println!(
-        "{pinned} pinned joint-frames, the farthest {:.2} mm from its pin horizontally ({:.1} mm in 3D on planted frames, heights being the gait's); lowest ankle or toe {:.2} mm above the floor; root lowered at most {:.1} cm",
+        "{pinned} pinned joint-frames, the farthest {:.2} mm from its pin horizontally, {:.1} mm in 3D on the frames where the gait's own joint is within 5 mm of its planted height; lowest ankle or toe {:.3} mm above the floor; root lowered at most {:.1} cm",
         1000.0 * most(|c| c.pin_miss),
         1000.0 * most(|c| c.planted_miss),
         1000.0 * lowest,

@@ -82,3 +82,15 @@ pub fn reach(
     pose.rotations[leg.knee] = (w1_new.inverse() * w2_new).normalize();
     pose.rotations[leg.ankle] = (w2_new.inverse() * w3).normalize();
 }
+
+/// Pitches the foot of `pose` by `theta` (radians, toe up) about the ankle and the foot's
+/// lateral axis (perpendicular to the ankle-to-toe line, horizontal); the ankle stays put.
+pub fn pitch(skeleton: &Skeleton, pose: &mut Pose, leg: Leg, toe: usize, theta: f64) {
+    if theta == 0.0 {
+        return;
+    }
+    let (pos, rot) = skeleton.world(pose);
+    let Some(axis) = (pos[toe] - pos[leg.ankle]).cross(DVec3::Y).try_normalize() else { return };
+    let foot = DQuat::from_axis_angle(axis, theta) * rot[leg.ankle];
+    pose.rotations[leg.ankle] = (rot[leg.knee].inverse() * foot).normalize();
+}

@@ -1,10 +1,11 @@
-//! Where one foot's ankle goes on every frame of the loop: held still in its contacts, eased
-//! into and out of them, and carried from one contact's correction to the next while the foot
-//! is in the air.
+//! Where one foot's ankle goes on every frame of the loop, and the foot's pitch: held still
+//! in its contacts, eased into and out of them, and carried from one contact's correction to
+//! the next while the foot is in the air.
 //!
-//! Only the horizontal position is corrected: a planted foot's drift is horizontal, and its
-//! height stays the gait's (the foot rolls from heel to toe and peels off as the gait has it),
-//! only lifted where an ankle or toe would go below the floor.
+//! The correction is horizontal: a planted foot's drift is horizontal, and the height stays
+//! the gait's (the foot rolls from heel to toe and peels off as the gait has it), settled onto
+//! the planted height (`pins::settle`) and kept off the floor: by pitching the foot up about a
+//! held heel, by raising it elsewhere.
 
 use super::contacts::Contact;
 use super::pins::{approach, held, offset, pins_of, place, settle, Planted};
@@ -18,6 +19,8 @@ pub const EASE: f64 = 0.05;
 /// Seconds over which a landing foot slows evenly to rest before a contact (the terminal
 /// swing's own deceleration, made to end at the pin instead of sliding on).
 pub const LANDING: f64 = 0.2;
+/// Seconds over which a pitch the heel needed eases out once the toe is held.
+const ROLL_PITCH: f64 = 0.1;
 /// Seconds over which, at the least, the correction is carried from one contact to the next:
 /// where the foot is in the air only briefly, the carry spreads into the frames around it.
 const CARRY: f64 = 0.2;
@@ -29,6 +32,9 @@ const FLOOR_SOFT: f64 = 0.003;
 /// pinned there, and its pins.
 pub struct FootPlan {
     pub targets: Vec<DVec3>,
+    /// Per loop frame, the foot's pitch (radians, toe up, about its lateral axis) over the
+    /// gait's, set after the leg reaches its target (`ik::pitch`).
+    pub pitch: Vec<f64>,
     pub pinned: Vec<bool>,
     pub pins: Vec<Pin>,
 }
@@ -60,13 +66,48 @@ pub fn foot(span: &Span, foot: usize, contacts: &[Contact], air: &[bool]) -> Foo
         ball: shift(first.ball),
     });
     let mut targets = vec![DVec3::ZERO; n as usize];
-    let mut set = |k: i64, horizontal: DVec3, down: f64| {
+    let mut pitch = vec![0.0; n as usize];
+    // The ankle's target at frame k from where it is held horizontally, how far it settles,
+    // and how the foot keeps its toe off the floor (`Hold`); returns the foot's pitch.
+    let aim = |k: i64, horizontal: DVec3, down: f64, hold: Hold| -> (DVec3, f64) {
         let gait = span.at(k, leg.ankle);
-        let mut ankle = DVec3::new(horizontal.x, gait.y + down, horizontal.z);
-        let low = ankle.y.min(ankle.y + span.at(k, toe).y - gait.y);
-        ankle.y += soft_lift(FLOOR - low);
-        targets[k.rem_euclid(n) as usize] = span.back(k, ankle);
+        let off = offset(span, foot, k);
+        match hold {
+            Hold::Heel => {
+                let mut ankle = DVec3::new(horizontal.x, gait.y + down, horizontal.z);
+                ankle.y += soft_lift(FLOOR - ankle.y);
+                let toe_y = ankle.y + off.y;
+                (ankle, tilt(off, toe_y + soft_lift(FLOOR - toe_y) - ankle.y))
+            }
+            Hold::Toe(theta) => {
+                let toe_y = gait.y + off.y + down;
+                let at = DVec3::new(horizontal.x + off.x, 0.0, horizontal.z + off.z);
+                let mut ankle =
+                    at + DVec3::Y * (toe_y + soft_lift(FLOOR - toe_y)) - turned(off, theta);
+                ankle.y += soft_lift(FLOOR - ankle.y);
+                (ankle, theta)
+            }
+            Hold::Free(theta) => {
+                let mut ankle = DVec3::new(horizontal.x, gait.y + down, horizontal.z);
+                let low = ankle.y.min(ankle.y + off.y);
+                ankle.y += soft_lift(FLOOR - low);
+                (ankle, theta)
+            }
+        }
     };
+    let mut set = |k: i64, (ankle, theta): (DVec3, f64)| {
+        targets[k.rem_euclid(n) as usize] = span.back(k, ankle);
+        pitch[k.rem_euclid(n) as usize] = theta;
+        theta
+    };
+    // The pitch a contact lands with (its heel held at its first frame).
+    let landing_pitch = |c: &Planted| match c.heel {
+        Some(_) => {
+            aim(c.start, held(span, foot, c, c.start), settle(span, foot, c, c.start), Hold::Heel).1
+        }
+        None => 0.0,
+    };
+    let roll = ((ROLL_PITCH / span.dt).round() as i64).max(1);
     let mut pins = Vec::new();
     let mut pinned = vec![false; n as usize];
     for w in planted.windows(2) {
@@ -74,8 +115,22 @@ pub fn foot(span: &Span, foot: usize, contacts: &[Contact], air: &[bool]) -> Foo
         for k in p.start - approach(air, n, p.start)..p.end {
             pinned[k.rem_euclid(n) as usize] = true;
         }
+        // On the heel the foot pitches up where its toe would dip under the floor; once the
+        // toe is held, that pitch eases out over ROLL_PITCH, the foot turning about its toe.
+        let (mut heel_pitch, mut theta) = (0.0, 0.0);
         for k in p.start..p.end {
-            set(k, held(span, foot, &p, k), settle(span, foot, &p, k));
+            let hold = if p.heel.is_some() && (k < p.toe_from || p.ball.is_none()) {
+                Hold::Heel
+            } else {
+                Hold::Toe(
+                    heel_pitch
+                        * (1.0 - smoothstep((k - p.toe_from + 1) as f64 / (roll + 1) as f64)),
+                )
+            };
+            theta = set(k, aim(k, held(span, foot, &p, k), settle(span, foot, &p, k), hold));
+            if matches!(hold, Hold::Heel) {
+                heel_pitch = theta;
+            }
         }
         pins.extend(pins_of(&p, foot));
         let gap = next.start - p.end;
@@ -126,10 +181,39 @@ pub fn foot(span: &Span, foot: usize, contacts: &[Contact], air: &[bool]) -> Foo
             let w_in = smoothstep(1.0 - (next.start - k) as f64 / (ease_in + 1) as f64);
             let down = settle(span, foot, &p, p.end - 1) * w_out
                 + settle(span, foot, &next, next.start) * w_in;
-            set(k, leaving.lerp(landing, smoothstep(u)), down);
+            let theta = theta * w_out + landing_pitch(&next) * w_in;
+            set(k, aim(k, leaving.lerp(landing, smoothstep(u)), down, Hold::Free(theta)));
         }
     }
-    FootPlan { targets, pinned, pins }
+    FootPlan { targets, pinned, pitch, pins }
+}
+
+/// How a frame's foot keeps its toe off the floor: held on its heel (it pitches up about the
+/// ankle), held on its toe with a pitch easing out (the ankle placed so the toe stays on its
+/// pin), or free (the whole foot raised, at a given pitch).
+#[derive(Clone, Copy)]
+enum Hold {
+    Heel,
+    Toe(f64),
+    Free(f64),
+}
+
+/// The pitch (radians, about the foot's lateral axis, toe up) that brings a foot whose toe is
+/// `off` from the ankle to a toe `rise` metres above the ankle; 0 when it is there already.
+fn tilt(off: DVec3, rise: f64) -> f64 {
+    let r = off.length();
+    if r == 0.0 || rise <= off.y {
+        return 0.0;
+    }
+    (rise / r).clamp(-1.0, 1.0).asin() - (off.y / r).clamp(-1.0, 1.0).asin()
+}
+
+/// `off` (toe from ankle) pitched by `theta` about the foot's lateral axis.
+pub fn turned(off: DVec3, theta: f64) -> DVec3 {
+    match off.cross(DVec3::Y).try_normalize() {
+        Some(axis) if theta != 0.0 => glam::DQuat::from_axis_angle(axis, theta) * off,
+        _ => off,
+    }
 }
 
 /// The frames `from..to` over which the correction is carried from one contact's to the next:
