@@ -7,13 +7,31 @@ use eigengait_core::model::Model;
 use eigengait_core::sampler::{Generator, Method, Params};
 use std::time::Instant;
 
-/// CPU time this thread has run, ns (Linux's schedstat; 0 elsewhere): steadier than the wall
-/// clock on a machine shared with other work.
+/// CPU time this thread has run, ns, steadier than the wall clock on a machine shared with
+/// other work: clock_gettime(CLOCK_THREAD_CPUTIME_ID) (Linux's schedstat file is only updated
+/// at scheduler ticks, 4 ms here, too coarse for runs of a few tens of ms); 0 elsewhere.
+#[cfg(target_os = "linux")]
 fn cpu_ns() -> u64 {
-    std::fs::read_to_string("/proc/thread-self/schedstat")
-        .ok()
-        .and_then(|s| s.split_whitespace().next().and_then(|v| v.parse().ok()))
-        .unwrap_or(0)
+    #[repr(C)]
+    struct Timespec {
+        sec: i64,
+        nsec: i64,
+    }
+    extern "C" {
+        fn clock_gettime(clock: i32, ts: *mut Timespec) -> i32;
+    }
+    const CLOCK_THREAD_CPUTIME_ID: i32 = 3;
+    let mut ts = Timespec { sec: 0, nsec: 0 };
+    // SAFETY: glibc's clock_gettime with a valid clock id writes one timespec.
+    if unsafe { clock_gettime(CLOCK_THREAD_CPUTIME_ID, &mut ts) } == 0 {
+        ts.sec as u64 * 1_000_000_000 + ts.nsec as u64
+    } else {
+        0
+    }
+}
+#[cfg(not(target_os = "linux"))]
+fn cpu_ns() -> u64 {
+    0
 }
 
 fn main() {

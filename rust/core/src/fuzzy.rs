@@ -16,7 +16,6 @@
 //! whose dimension-0 centres all lie farther than that are not touched at all (tiles are sorted
 //! on dimension 0). Nothing is approximated: the result equals the literal equations up to
 //! rounding, 1e-12 (tests compare with a naive implementation). Ties go to the lowest j.
-//! Tried and dropped: an f32 pre-filter with an exact f64 recheck (slower in WebAssembly).
 //!
 //! Layout: samples sorted on their dimension-0 centre (sorted row r is sample `order[r]`) are
 //! grouped in tiles of LANES = 8; `tiles` holds, per tile and per dimension i, the 8 normalised
@@ -34,8 +33,10 @@ use crate::{Error, Result};
 
 mod kernel;
 mod lanes;
-#[cfg(target_arch = "x86_64")]
+#[cfg(any(target_arch = "x86_64", all(target_arch = "wasm32", target_feature = "simd128")))]
 mod screen;
+#[cfg(any(target_arch = "x86_64", all(target_arch = "wasm32", target_feature = "simd128")))]
+mod wide;
 use kernel::Goal;
 pub use kernel::Kernel;
 
@@ -75,8 +76,8 @@ pub struct Rules {
     /// Sorted row r is sample `order[r]`; sample j is row `rank[j]`.
     order: Vec<usize>,
     rank: Vec<usize>,
-    /// The centres again in f32 for the screening kernels (x86-64 only).
-    #[cfg(target_arch = "x86_64")]
+    /// The centres again for the screening kernels (x86-64 and WebAssembly SIMD only).
+    #[cfg(any(target_arch = "x86_64", all(target_arch = "wasm32", target_feature = "simd128")))]
     narrow: screen::Narrow,
     /// The search kernel (results are the same with every kernel; see `fuzzy/kernel.rs`).
     kernel: Kernel,
@@ -168,8 +169,11 @@ impl Rules {
         for (r, &j) in order.iter().enumerate() {
             rank[j] = r;
         }
-        #[cfg(target_arch = "x86_64")]
-        let narrow = screen::Narrow::new(|j, i| raw[j * dims + i] * inv_width[i], m, dims);
+        #[cfg(any(
+            target_arch = "x86_64",
+            all(target_arch = "wasm32", target_feature = "simd128")
+        ))]
+        let narrow = screen::Narrow::new(|r, i| raw[order[r] * dims + i] * inv_width[i], m, dims);
         let kernel = Kernel::best();
         Ok(Rules {
             m,
@@ -181,7 +185,10 @@ impl Rules {
             tile_c0,
             order,
             rank,
-            #[cfg(target_arch = "x86_64")]
+            #[cfg(any(
+                target_arch = "x86_64",
+                all(target_arch = "wasm32", target_feature = "simd128")
+            ))]
             narrow,
             kernel,
             scores: raw,

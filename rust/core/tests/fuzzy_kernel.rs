@@ -1,6 +1,7 @@
-//! The evaluation's search kernels (scalar, tiled, and natively AVX2 / AVX-512 f32 screens with
-//! an exact recheck) give the same bits: on many points of every kind (uniform in eq. 12's
-//! range, near samples, on samples, halfway between two samples where ties fall, far out, huge),
+//! The evaluation's search kernels (scalar, tiled, and natively AVX2 / AVX-512 screens on an i16
+//! grid with an exact recheck) give the same bits: on many points of every kind (uniform in
+//! eq. 12's range, near samples, on samples, halfway between two samples where ties fall, a
+//! hair from halfway, far out, huge),
 //! for rule bases of 39 and 87 samples (one, several and a partial f32 block) and several dims;
 //! and whole GA and direct runs give the same set with every kernel.
 
@@ -18,7 +19,7 @@ fn points(rules: &Rules, n: usize, rng: &mut ChaCha8Rng) -> Vec<Vec<f64>> {
     let (lo, hi) = initial_range(rules);
     let m = rules.sample_count();
     (0..n)
-        .map(|v| match v % 6 {
+        .map(|v| match v % 7 {
             0 => (0..dims).map(|i| rng.gen_range(lo[i]..hi[i])).collect(),
             1 => {
                 let j = rng.gen_range(0..m);
@@ -36,6 +37,13 @@ fn points(rules: &Rules, n: usize, rng: &mut ChaCha8Rng) -> Vec<Vec<f64>> {
                 a.iter().zip(b).map(|(a, b)| 0.5 * (a + b)).collect()
             }
             4 => (0..dims).map(|i| 3.0 * rng.gen_range(lo[i]..hi[i])).collect(),
+            5 => {
+                // Two samples a hair apart in distance: far below the screens' grid step,
+                // so only the exact recheck can tell them apart.
+                let (a, b) = (rules.centre(rng.gen_range(0..m)), rules.centre(rng.gen_range(0..m)));
+                let w = rules.width();
+                (0..dims).map(|i| 0.5 * (a[i] + b[i]) + rng.gen_range(-1e-9..1e-9) * w[i]).collect()
+            }
             _ => (0..dims).map(|i| if i == v % dims { 1e9 } else { 0.0 }).collect(),
         })
         .collect()

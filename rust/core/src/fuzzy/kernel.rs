@@ -1,7 +1,8 @@
 //! The nearest-sample search behind the evaluation, in interchangeable kernels that give the
-//! same bits: a scalar one (sample by sample) and the tiled one (8 samples a vector), compiled
-//! once for the build's baseline (SSE2 natively, simd128 in WebAssembly when the build enables
-//! it) and again with AVX2 and AVX-512 natively, picked at run time from what the CPU has.
+//! same bits: a scalar one (sample by sample), the tiled one (8 samples a vector, in f64, for
+//! the build's baseline: SSE2 natively, simd128 in WebAssembly when the build enables it), and
+//! the f32 screens with an exact f64 recheck (`fuzzy/screen.rs`): AVX2 and AVX-512 natively,
+//! picked at run time from what the CPU has, and simd128 in the WebAssembly SIMD build.
 //!
 //! Every kernel computes the same function: among the samples whose normalised Chebyshev
 //! distance d_j = max_i |u_i - c_ij| is at most `limit`, the one with the smallest d_j, the
@@ -11,8 +12,8 @@
 //! provably lie farther than the best found so far. Tests compare the kernels on many points.
 
 use super::lanes::{self, Lanes};
-#[cfg(target_arch = "x86_64")]
-use super::screen;
+#[cfg(any(target_arch = "x86_64", all(target_arch = "wasm32", target_feature = "simd128")))]
+use super::wide;
 use super::{Rules, LANES};
 
 /// A search kernel (all give identical results; they differ in speed only).
@@ -23,11 +24,13 @@ pub enum Kernel {
     Scalar,
     /// Tiles of 8 samples in the build's own vector width (SSE2; simd128 in a SIMD wasm build).
     Tiled,
-    /// Every sample in f32, 8 lanes a vector, then an exact f64 recheck of the few nearest
-    /// (`fuzzy/screen.rs`; x86-64 with AVX2 only).
+    /// Every sample on an i16 grid, 16 lanes a vector, then an exact f64 recheck of the few
+    /// nearest (`fuzzy/screen.rs`; x86-64 with AVX2 only).
     Avx2,
-    /// The same with 16 lanes a vector (x86-64 with AVX-512F only).
+    /// The same with 32 lanes a vector (x86-64 with AVX-512BW only).
     Avx512,
+    /// The same screen in i16x8 vectors (the WebAssembly SIMD build only).
+    Simd128,
 }
 
 impl Kernel {
@@ -37,6 +40,7 @@ impl Kernel {
             Kernel::Tiled => "tiled",
             Kernel::Avx2 => "avx2",
             Kernel::Avx512 => "avx512",
+            Kernel::Simd128 => "simd128",
         }
     }
 
@@ -47,20 +51,24 @@ impl Kernel {
             #[cfg(target_arch = "x86_64")]
             Kernel::Avx2 => std::arch::is_x86_feature_detected!("avx2"),
             #[cfg(target_arch = "x86_64")]
-            Kernel::Avx512 => std::arch::is_x86_feature_detected!("avx512f"),
+            Kernel::Avx512 => std::arch::is_x86_feature_detected!("avx512bw"),
             #[cfg(not(target_arch = "x86_64"))]
             Kernel::Avx2 | Kernel::Avx512 => false,
+            Kernel::Simd128 => cfg!(all(target_arch = "wasm32", target_feature = "simd128")),
         }
     }
 
     /// The fastest kernel this CPU can run.
     pub fn best() -> Kernel {
-        [Kernel::Avx512, Kernel::Avx2].into_iter().find(|k| k.available()).unwrap_or(Kernel::Tiled)
+        [Kernel::Avx512, Kernel::Avx2, Kernel::Simd128]
+            .into_iter()
+            .find(|k| k.available())
+            .unwrap_or(Kernel::Tiled)
     }
 
     /// Every kernel this CPU can run, scalar first.
     pub fn all_available() -> Vec<Kernel> {
-        [Kernel::Scalar, Kernel::Tiled, Kernel::Avx2, Kernel::Avx512]
+        [Kernel::Scalar, Kernel::Tiled, Kernel::Avx2, Kernel::Avx512, Kernel::Simd128]
             .into_iter()
             .filter(|k| k.available())
             .collect()
@@ -108,6 +116,11 @@ impl Rules {
             Kernel::Avx512 => unsafe { self.search_avx512(u, hints, limit, goal) },
             #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
             // SAFETY: this build was compiled with simd128, so the module only loads where it exists.
+            Kernel::Simd128 => unsafe {
+                self.search_screened::<wide::Wide128>(u, hints, limit, goal)
+            },
+            #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+            // SAFETY: as above.
             _ => unsafe { self.search_tiled::<lanes::Simd128>(u, hints, limit, goal) },
             #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
             // SAFETY: the portable lanes use no instruction the build's baseline lacks.
@@ -118,15 +131,13 @@ impl Rules {
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     unsafe fn search_avx2(&self, u: &[f64], hints: &[usize], limit: f64, goal: Goal) -> Found {
-        let _ = hints;
-        self.search_screened::<screen::Wide256>(u, limit, goal)
+        self.search_screened::<wide::Wide256>(u, hints, limit, goal)
     }
 
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx512f")]
+    #[target_feature(enable = "avx512bw")]
     unsafe fn search_avx512(&self, u: &[f64], hints: &[usize], limit: f64, goal: Goal) -> Found {
-        let _ = hints;
-        self.search_screened::<screen::Wide512>(u, limit, goal)
+        self.search_screened::<wide::Wide512>(u, hints, limit, goal)
     }
 
     /// The reference: every sample in turn, each dropped once a dimension puts it past the bound.

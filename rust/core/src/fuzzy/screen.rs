@@ -1,59 +1,111 @@
-//! The wide native kernels: every sample's distance in f32 (16 lanes a vector, no branch), then
-//! the exact f64 distance of only the few samples that f32 cannot tell apart from the nearest.
+//! The screening kernels (AVX-512BW and AVX2 natively, simd128 in WebAssembly): every sample's
+//! distance on a quantised grid in i16, 32 samples a block, no branch; then the exact f64
+//! distance of only the samples the grid cannot tell apart from the nearest (about 1.3 an
+//! evaluation in a GA run).
 //!
-//! Exactness: with N = max_i |u_i| + max_ij |c_ij|, each f32 difference is within 2.01 N 2^-24
-//! of the exact one (two roundings to f32 and one of the subtraction), and abs and max keep the
-//! bound, so |D32_j - d_j| <= E with E = 4 N 2^-24 (and an absolute floor for subnormals). The
-//! true winner j* then has D32_j* <= min_k D32_k + 2E and D32_j* <= limit + E; every sample
-//! passing both is re-measured exactly and offered, so the answer is the exact one (ties to the
-//! lowest j). For the box count, every d_j <= limit has D32_j <= limit + E, so none is missed.
-//! Scores too large for f32 (N >= 1e6), and rule bases over 128 samples, take the tiled kernel.
+//! Why a grid: a distance is a maximum of absolute differences, which integers compute
+//! exactly, and i16 holds twice the lanes of f32 (one AVX-512 register holds 32 samples, so
+//! the 87 samples are 3 blocks of one subtract, one abs and one max per dimension). Early
+//! exit was tried and measured: with the parents' winners as the bound, a quarter of the lanes
+//! still survive 4 dimensions and the branches cost more than the dimensions they skip; and
+//! with the whole screen done, measuring the hints first is wasted work.
+//!
+//! Exactness: normalised values x within the grid's reach R are stored as q(x) = round(x S),
+//! S = 16383 / R, so |q(x) - x S| <= 1/2 (plus S R 2^-53 for the product's rounding) and the
+//! grid distance Q_j = max_i |q(u_i) - q(c_ij)| has |Q_j - S d_j| <= E = 1.01. Hence a sample
+//! with Q_j > S limit + E lies beyond the limit, and a sample with Q_j > min_k Q_k + 2E lies
+//! farther than the sample reaching min_k Q_k. Every sample passing both is re-measured
+//! exactly and offered, so the answer is the exact one (ties to the lowest j). For the box
+//! count, every d_j <= limit has Q_j <= S limit + E, so none is missed. A point with a value
+//! beyond R (far outside every support) takes the tiled kernel, as do rule bases over 128
+//! samples or 64 dimensions.
 
 use super::kernel::{Found, Goal};
-use super::Rules;
+use super::wide::{Wide, WIDE};
+use super::{Rules, LANES};
 
-/// Samples per f32 block: one 512-bit vector.
-pub(super) const WIDE: usize = 16;
 /// Blocks held in registers (128 samples) and dimensions; larger rule bases take the tiled kernel.
-const MAX_BLOCKS: usize = 8;
+const MAX_BLOCKS: usize = 4;
 const MAX_DIMS: usize = 64;
-/// Centre of the padding lanes (f32): never within reach.
-pub(super) const PAD32: f32 = 1e30;
+/// The grid's largest value: differences of two values in +-GRID fit in i16.
+const GRID: f64 = 16383.0;
+/// The bound E on |Q_j - S d_j| (grid units): 1 and a margin for the products' rounding.
+const E: f64 = 1.01;
+/// Centre of the padding lanes: farther than any bound from every point on the grid.
+const PAD: i16 = i16::MIN;
 
-/// The f32 copy of the normalised centres: blocks of WIDE samples in sample order (lane l of
-/// block b is sample b WIDE + l), `dims` rows of WIDE each (index (b dims + i) WIDE + l).
+/// The centres again for the screen, in the tiles' sorted order (row r is sample `order[r]`):
+/// `grid` in blocks of WIDE rows (index (b dims + i) WIDE + l for row b WIDE + l), and `rows`
+/// in f64 row by row, `stride` values each (dims rounded up to 8, padded with 0, which adds
+/// nothing to a maximum of absolute values), for the exact recheck.
 #[derive(Debug, Clone)]
 pub(super) struct Narrow {
-    pub centres: Vec<f32>,
-    /// max_ij |c_ij| over the real samples.
-    pub max_abs: f64,
+    grid: Vec<i16>,
+    rows: Vec<f64>,
+    stride: usize,
+    /// The grid's reach R (normalised units) and scale S = GRID / R.
+    reach: f64,
+    scale: f64,
 }
 
 impl Narrow {
-    pub fn new(tiles_f64: impl Fn(usize, usize) -> f64, m: usize, dims: usize) -> Narrow {
+    /// From `centre(r, i)`, the normalised centre of sorted row r in dimension i.
+    pub fn new(centre: impl Fn(usize, usize) -> f64, m: usize, dims: usize) -> Narrow {
         let blocks = m.div_ceil(WIDE);
-        let mut centres = vec![PAD32; blocks * dims * WIDE];
+        let stride = dims.div_ceil(LANES) * LANES;
+        let mut rows = vec![0.0; m * stride];
         let mut max_abs = 0.0f64;
-        for j in 0..m {
+        for r in 0..m {
             for i in 0..dims {
-                let c = tiles_f64(j, i);
-                max_abs = max_abs.max(c.abs());
-                centres[((j / WIDE) * dims + i) * WIDE + j % WIDE] = c as f32;
+                rows[r * stride + i] = centre(r, i);
+                max_abs = max_abs.max(centre(r, i).abs());
             }
         }
-        Narrow { centres, max_abs }
+        // Every support (centre +- 1) lies inside the reach, with room to spare.
+        let reach = max_abs + 2.0;
+        let scale = GRID / reach;
+        let mut grid = vec![PAD; blocks * dims * WIDE];
+        for r in 0..m {
+            for i in 0..dims {
+                grid[((r / WIDE) * dims + i) * WIDE + r % WIDE] =
+                    quantise(rows[r * stride + i], scale);
+            }
+        }
+        Narrow { grid, rows, stride, reach, scale }
+    }
+
+    /// The exact Chebyshev distance from `u` (padded with 0 to `stride`) to sorted row `r`:
+    /// LANES running maxima (which the compiler keeps in vectors), then their maximum.
+    #[inline(always)]
+    fn exact(&self, u: &[f64; MAX_DIMS], r: usize) -> f64 {
+        let row = &self.rows[r * self.stride..(r + 1) * self.stride];
+        let mut m = [0.0f64; LANES];
+        for (c, v) in row.chunks_exact(LANES).zip(u.chunks_exact(LANES)) {
+            for l in 0..LANES {
+                let a = (v[l] - c[l]).abs();
+                m[l] = if a > m[l] { a } else { m[l] };
+            }
+        }
+        // A tree of maxima (which stays in vectors) rather than a chain through every lane.
+        let max = |a: f64, b: f64| if b > a { b } else { a };
+        let h: [f64; 4] = std::array::from_fn(|l| max(m[l], m[l + 4]));
+        max(max(h[0], h[2]), max(h[1], h[3]))
+    }
+
+    /// The grid bound of an exact distance `d`: floor(S d + E), capped to i16.
+    #[inline(always)]
+    fn bound(&self, d: f64) -> i32 {
+        (self.scale * d + E).floor().min(i16::MAX as f64) as i32
     }
 }
 
-/// Sixteen f32 lanes; implementations only run where the CPU has their instructions.
-pub(super) trait Wide: Copy {
-    unsafe fn zero() -> Self;
-    /// max(self, |u - c|) lane by lane.
-    unsafe fn sub_abs_max(self, c: *const f32, u: f32) -> Self;
-    /// Bit l set when lane l <= `bound`.
-    unsafe fn le_mask(self, bound: f32) -> u32;
-    unsafe fn min_lane(self) -> f32;
-    unsafe fn min(self, other: Self) -> Self;
+/// x on the grid of scale `s` (|x s| <= GRID): x s rounded to the nearest integer, ties to
+/// even, by adding 1.5 2^52 (which leaves the integer in the low mantissa bits); plain
+/// arithmetic, unlike a saturating cast, so the compiler keeps it in vectors.
+#[inline(always)]
+fn quantise(x: f64, s: f64) -> i16 {
+    const SHIFT: f64 = 6_755_399_441_055_744.0;
+    (x * s + SHIFT).to_bits() as i16
 }
 
 impl Rules {
@@ -63,79 +115,36 @@ impl Rules {
     pub(super) unsafe fn search_screened<W: Wide>(
         &self,
         u: &[f64],
+        hints: &[usize],
         limit: f64,
         goal: Goal,
     ) -> Found {
         let nw = &self.narrow;
         let dims = self.dims;
         let blocks = self.m.div_ceil(WIDE);
-        let mut mu = 0.0f64;
-        let mut u32s = [0.0f32; MAX_DIMS];
-        for (v, &ui) in u32s.iter_mut().zip(u) {
-            let a = ui.abs();
-            mu = if a > mu { a } else { mu };
-            *v = ui as f32;
+        if blocks > MAX_BLOCKS || dims > MAX_DIMS {
+            return self.search_tiled::<super::lanes::Portable>(u, hints, limit, goal);
         }
-        // `mu` is never NaN (the vector was checked); 1e6 keeps the f32 error bound small.
-        if blocks > MAX_BLOCKS || dims > MAX_DIMS || mu >= 1e6 {
-            return self.search_tiled::<super::lanes::Portable>(u, &[], limit, goal);
+        let (mut u64s, mut uq) = ([0.0f64; MAX_DIMS], [0i16; MAX_DIMS]);
+        // No branch per value, so that this stays in vectors.
+        let mut outside = false;
+        for ((&x, q), w) in u.iter().zip(uq.iter_mut()).zip(u64s.iter_mut()) {
+            *w = x;
+            *q = quantise(x, nw.scale);
+            outside |= (x.abs() > nw.reach) | x.is_nan();
         }
-        let e = 4.0 * (mu + nw.max_abs) * f64::powi(2.0, -24) + 1e-30;
-        // The block count as a constant, so that the per-block accumulators live in registers.
-        match blocks {
-            1 => self.screen::<W, 1>(u, &u32s, e, limit, goal),
-            2 => self.screen::<W, 2>(u, &u32s, e, limit, goal),
-            3 => self.screen::<W, 3>(u, &u32s, e, limit, goal),
-            4 => self.screen::<W, 4>(u, &u32s, e, limit, goal),
-            5 => self.screen::<W, 5>(u, &u32s, e, limit, goal),
-            6 => self.screen::<W, 6>(u, &u32s, e, limit, goal),
-            7 => self.screen::<W, 7>(u, &u32s, e, limit, goal),
-            _ => self.screen::<W, 8>(u, &u32s, e, limit, goal),
+        if outside {
+            return self.search_tiled::<super::lanes::Portable>(u, hints, limit, goal);
         }
-    }
-
-    #[inline(always)]
-    unsafe fn screen<W: Wide, const B: usize>(
-        &self,
-        u: &[f64],
-        u32s: &[f32; MAX_DIMS],
-        e: f64,
-        limit: f64,
-        goal: Goal,
-    ) -> Found {
-        let dims = self.dims;
-        // Dimension-major: one broadcast per dimension feeds every block's independent chain.
-        let mut d = [W::zero(); B];
-        let centres = self.narrow.centres.as_ptr();
-        for (i, &ui) in u32s[..dims].iter().enumerate() {
-            for (b, db) in d.iter_mut().enumerate() {
-                *db = db.sub_abs_max(centres.add((b * dims + i) * WIDE), ui);
-            }
-        }
-        let bound = match goal {
-            Goal::Nearest => {
-                let min32 = d[1..].iter().fold(d[0], |a, &b| a.min(b)).min_lane();
-                (min32 as f64 + 2.0 * e).min(limit + e)
-            }
-            Goal::Count => limit + e,
-        };
-        // Rounded up to f32, so that no lane within the bound compares false.
-        let bound32 = next_up_f32(bound);
+        // The hints are not needed: the whole screen finds the nearest's neighbourhood itself.
         let mut f = Found { d: limit, j: usize::MAX, count: 0 };
-        for (b, db) in d.iter().enumerate() {
-            let mut mask = db.le_mask(bound32);
-            while mask != 0 {
-                let j = b * WIDE + mask.trailing_zeros() as usize;
-                mask &= mask - 1;
-                if j >= self.m {
-                    break;
-                }
-                let dj = self.distance(u, self.rank[j]);
-                if dj <= limit {
-                    f.count += 1;
-                    f.offer(dj, j);
-                }
-            }
+        // The block count as a constant, so that the per-block accumulators live in registers.
+        let s = Screen { rules: self, u64s: &u64s, uq: &uq, limit, goal };
+        match blocks {
+            1 => s.run::<W, 1>(&mut f),
+            2 => s.run::<W, 2>(&mut f),
+            3 => s.run::<W, 3>(&mut f),
+            _ => s.run::<W, 4>(&mut f),
         }
         if goal == Goal::Nearest {
             f.count = 0;
@@ -144,84 +153,49 @@ impl Rules {
     }
 }
 
-/// The smallest f32 >= x (x finite or infinite, not NaN).
-fn next_up_f32(x: f64) -> f32 {
-    let y = x as f32;
-    if (y as f64) >= x {
-        y
-    } else {
-        f32::from_bits(if y >= 0.0 { y.to_bits() + 1 } else { y.to_bits() - 1 })
-    }
+/// One screened search: the point in f64 and on the grid, and what is sought.
+struct Screen<'a> {
+    rules: &'a Rules,
+    u64s: &'a [f64; MAX_DIMS],
+    uq: &'a [i16; MAX_DIMS],
+    limit: f64,
+    goal: Goal,
 }
 
-#[cfg(target_arch = "x86_64")]
-pub(super) use x86::{Wide256, Wide512};
-
-#[cfg(target_arch = "x86_64")]
-mod x86 {
-    use super::Wide;
-    use std::arch::x86_64::*;
-
-    #[derive(Clone, Copy)]
-    pub struct Wide512(__m512);
-
-    impl Wide for Wide512 {
-        #[inline(always)]
-        unsafe fn zero() -> Self {
-            Wide512(_mm512_setzero_ps())
+impl Screen<'_> {
+    #[inline(always)]
+    unsafe fn run<W: Wide, const B: usize>(&self, f: &mut Found) {
+        let rules = self.rules;
+        let nw = &rules.narrow;
+        let dims = rules.dims;
+        let grid = nw.grid.as_ptr();
+        let mut d = [W::zero(); B];
+        for (i, &q) in self.uq[..dims].iter().enumerate() {
+            for (b, db) in d.iter_mut().enumerate() {
+                *db = db.sub_abs_max(grid.add((b * dims + i) * WIDE), q);
+            }
         }
-        #[inline(always)]
-        unsafe fn sub_abs_max(self, c: *const f32, u: f32) -> Self {
-            let v = _mm512_abs_ps(_mm512_sub_ps(_mm512_set1_ps(u), _mm512_loadu_ps(c)));
-            Wide512(_mm512_max_ps(v, self.0))
+        let mut stop = nw.bound(self.limit);
+        if self.goal == Goal::Nearest {
+            let least = d[1..].iter().fold(d[0], |a, &b| a.min(b)).min_lane() as i32;
+            // Q_j > min Q + 2E means Q_j >= min Q + 3 on the integer grid.
+            stop = stop.min(least + 2);
         }
-        #[inline(always)]
-        unsafe fn le_mask(self, bound: f32) -> u32 {
-            _mm512_cmp_ps_mask::<_CMP_LE_OQ>(self.0, _mm512_set1_ps(bound)) as u32
-        }
-        #[inline(always)]
-        unsafe fn min_lane(self) -> f32 {
-            _mm512_reduce_min_ps(self.0)
-        }
-        #[inline(always)]
-        unsafe fn min(self, other: Self) -> Self {
-            Wide512(_mm512_min_ps(self.0, other.0))
-        }
-    }
-
-    #[derive(Clone, Copy)]
-    pub struct Wide256(__m256, __m256);
-
-    impl Wide for Wide256 {
-        #[inline(always)]
-        unsafe fn zero() -> Self {
-            Wide256(_mm256_setzero_ps(), _mm256_setzero_ps())
-        }
-        #[inline(always)]
-        unsafe fn sub_abs_max(self, c: *const f32, u: f32) -> Self {
-            let (u, sign) = (_mm256_set1_ps(u), _mm256_set1_ps(-0.0));
-            let v0 = _mm256_andnot_ps(sign, _mm256_sub_ps(u, _mm256_loadu_ps(c)));
-            let v1 = _mm256_andnot_ps(sign, _mm256_sub_ps(u, _mm256_loadu_ps(c.add(8))));
-            Wide256(_mm256_max_ps(v0, self.0), _mm256_max_ps(v1, self.1))
-        }
-        #[inline(always)]
-        unsafe fn le_mask(self, bound: f32) -> u32 {
-            let b = _mm256_set1_ps(bound);
-            let m0 = _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_LE_OQ>(self.0, b)) as u32;
-            let m1 = _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_LE_OQ>(self.1, b)) as u32;
-            m0 | (m1 << 8)
-        }
-        #[inline(always)]
-        unsafe fn min_lane(self) -> f32 {
-            let m = _mm256_min_ps(self.0, self.1);
-            let m = _mm_min_ps(_mm256_castps256_ps128(m), _mm256_extractf128_ps::<1>(m));
-            let m = _mm_min_ps(m, _mm_movehl_ps(m, m));
-            let m = _mm_min_ss(m, _mm_shuffle_ps::<1>(m, m));
-            _mm_cvtss_f32(m)
-        }
-        #[inline(always)]
-        unsafe fn min(self, other: Self) -> Self {
-            Wide256(_mm256_min_ps(self.0, other.0), _mm256_min_ps(self.1, other.1))
+        let stop = stop as i16;
+        for (b, db) in d.iter().enumerate() {
+            let mut mask = db.le_mask(stop);
+            while mask != 0 {
+                let r = b * WIDE + mask.trailing_zeros() as usize;
+                mask &= mask - 1;
+                if r >= rules.m {
+                    break;
+                }
+                let dj = nw.exact(self.u64s, r);
+                if dj <= self.limit {
+                    f.count += 1;
+                    f.offer(dj, rules.order[r]);
+                }
+            }
         }
     }
 }
