@@ -7,8 +7,9 @@
 use crate::fuzzy::Evaluation;
 use crate::{Error, Result};
 use rand::Rng;
-use std::collections::HashMap;
-use std::hash::{BuildHasherDefault, Hasher};
+use table::{Probe, Table};
+
+mod table;
 
 /// Checks the culling threshold: Y >= t must leave a region of positive volume.
 ///
@@ -44,24 +45,9 @@ pub(crate) fn index(rng: &mut impl Rng, n: usize) -> usize {
     rng.gen_range(0..n as u32) as usize
 }
 
-/// Passes an already well-mixed u64 through.
-#[derive(Default)]
-pub(crate) struct PassHasher(u64);
-impl Hasher for PassHasher {
-    fn finish(&self) -> u64 {
-        self.0
-    }
-    fn write(&mut self, _: &[u8]) {
-        unreachable!("only u64 keys are hashed")
-    }
-    fn write_u64(&mut self, v: u64) {
-        self.0 = v;
-    }
-}
-
 /// A well-mixed 64-bit key of a vector's bits: four independent lanes (dimension i feeds lane
 /// i % 4) folded at the end, so the chain of dependent multiplies is a quarter as long.
-fn key(x: &[f64]) -> u64 {
+pub(crate) fn key(x: &[f64]) -> u64 {
     const MUL: u64 = 0xFF51_AFD7_ED55_8CCD;
     let mut h = [
         0x9E37_79B9_7F4A_7C15u64,
@@ -82,32 +68,32 @@ fn key(x: &[f64]) -> u64 {
 
 /// Accepted individuals, distinct bit for bit, in the order they were accepted.
 /// Layout: `scores` is accepted x dims row-major (score units); `y` and `sample` one per individual.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 pub struct Accepted {
     dims: usize,
     scores: Vec<f64>,
     y: Vec<f64>,
     sample: Vec<Option<usize>>,
-    seen: HashMap<u64, u32, BuildHasherDefault<PassHasher>>,
-    /// Indices whose key collided with another vector's (practically never used).
-    spill: Vec<u32>,
+    /// The keys of the accepted rows (numbered from 0) and the banned ones (from MAX_TARGET).
+    seen: Table,
     /// Vectors that are never accepted (the samples' own scores).
     banned: Vec<f64>,
 }
 
 impl Accepted {
     pub fn new(dims: usize) -> Accepted {
-        Accepted { dims, ..Default::default() }
+        Accepted::with_capacity(dims, 0)
     }
-    /// Room for `n` individuals up front: no copying as the set grows, no rehashing.
+    /// Room for `n` individuals (and a few banned vectors) up front: no copying as the set
+    /// grows, no rehashing.
     pub fn with_capacity(dims: usize, n: usize) -> Accepted {
         Accepted {
             dims,
             scores: Vec::with_capacity(n * dims),
             y: Vec::with_capacity(n),
             sample: Vec::with_capacity(n),
-            seen: HashMap::with_capacity_and_hasher(n, Default::default()),
-            ..Default::default()
+            seen: Table::with_capacity(n + 128),
+            banned: vec![],
         }
     }
     pub fn len(&self) -> usize {
@@ -137,50 +123,76 @@ impl Accepted {
     }
     /// Marks the samples' own score vectors as not to be accepted.
     pub fn ban(&mut self, x: &[f64]) {
-        // In the same key table as the accepted, under indices counted down from u32::MAX, so
-        // that one probe checks both; a key two samples share goes to the spill list.
-        let b = (self.banned.len() / self.dims) as u32;
-        self.banned.extend_from_slice(x);
-        match self.seen.entry(key(x)) {
-            std::collections::hash_map::Entry::Occupied(_) => self.spill.push(u32::MAX - b),
-            std::collections::hash_map::Entry::Vacant(slot) => {
-                slot.insert(u32::MAX - b);
-            }
+        let b = self.banned.len() / self.dims;
+        if self.find(x, key(x)).is_err() {
+            self.banned.extend_from_slice(x);
+            self.record(x, (MAX_TARGET + b) as u32);
         }
     }
 
     /// Adds `x` if it is new; returns whether it was added. One probe of the key table (which
-    /// also holds the banned vectors); a vector whose key is taken by another (practically
-    /// never) goes to the spill list.
+    /// also holds the banned vectors).
     pub fn insert(&mut self, x: &[f64], e: Evaluation) -> bool {
-        let k = key(x);
-        let dims = self.dims;
-        let (scores, banned) = (&self.scores, &self.banned);
-        let same = |i: u32| {
-            let (rows, r) = if i as usize >= MAX_TARGET {
-                (banned, (u32::MAX - i) as usize)
-            } else {
-                (scores, i as usize)
+        self.insert_keyed(x, key(x), e)
+    }
+
+    /// `insert` with `x`'s key already computed (by a sampler's chunk, on its own thread).
+    pub(crate) fn insert_keyed(&mut self, x: &[f64], k: u64, e: Evaluation) -> bool {
+        match self.find(x, k) {
+            Ok(_) => false,
+            Err((slot, k)) => {
+                let row = self.len() as u32;
+                self.seen.fill(slot, k, row);
+                self.push(x, e);
+                true
+            }
+        }
+    }
+
+    /// Brings the key table's slots for `keys` into the cache (see `Table::warm`).
+    pub(crate) fn warm(&self, keys: &[u64]) {
+        self.seen.warm(keys.iter().copied());
+    }
+
+    /// The row holding `x` (banned rows from MAX_TARGET), or the vacant slot of its key and the key.
+    fn find(&mut self, x: &[f64], k: u64) -> std::result::Result<u32, (usize, u64)> {
+        if self.seen.full() {
+            self.rebuild();
+        }
+        let (dims, scores, banned) = (self.dims, &self.scores, &self.banned);
+        let same = |row: u32| {
+            let (rows, r) = match (row as usize).checked_sub(MAX_TARGET) {
+                Some(b) => (banned, b),
+                None => (scores, row as usize),
             };
             &rows[r * dims..(r + 1) * dims] == x
         };
-        if self.spill.iter().any(|&i| same(i)) {
-            return false;
+        match self.seen.probe(k, same) {
+            Probe::Found(row) => Ok(row),
+            Probe::Vacant(slot) => Err((slot, k)),
         }
-        let i = self.len() as u32;
-        match self.seen.entry(k) {
-            std::collections::hash_map::Entry::Occupied(o) => {
-                if same(*o.get()) {
-                    return false;
-                }
-                self.spill.push(i);
-            }
-            std::collections::hash_map::Entry::Vacant(slot) => {
-                slot.insert(i);
-            }
+    }
+
+    /// Records row `row` holding `x` (whose probe found no match).
+    fn record(&mut self, x: &[f64], row: u32) {
+        let k = key(x);
+        if let Probe::Vacant(slot) = self.seen.probe(k, |_| false) {
+            self.seen.fill(slot, k, row);
         }
-        self.push(x, e);
-        true
+    }
+
+    /// The key table again with twice the room, from the rows themselves.
+    fn rebuild(&mut self) {
+        let rows = self.len() + self.banned.len() / self.dims.max(1);
+        self.seen = Table::with_capacity(2 * rows + 128);
+        for r in 0..self.len() {
+            let x = self.scores[r * self.dims..(r + 1) * self.dims].to_vec();
+            self.record(&x, r as u32);
+        }
+        for b in 0..self.banned.len() / self.dims.max(1) {
+            let x = self.banned[b * self.dims..(b + 1) * self.dims].to_vec();
+            self.record(&x, (MAX_TARGET + b) as u32);
+        }
     }
 
     /// Appends without the distinctness check: only for the sigma sampler, whose listing is

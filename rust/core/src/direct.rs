@@ -18,7 +18,7 @@
 //! seed (see `streams`), so chunks can be proposed on any number of threads and are merged in
 //! order: the same set for the same seed whatever the thread count.
 
-use crate::accepted::{check_target, check_threshold, index, Accepted};
+use crate::accepted::{check_target, check_threshold, index, key, Accepted};
 use crate::blend::Blend;
 use crate::fuzzy::{Evaluation, Rules};
 use crate::streams::{chunk_rng, Stream, Workers};
@@ -50,6 +50,8 @@ pub struct Direct {
 struct Kept {
     x: Vec<f64>,
     judged: Vec<(usize, Evaluation)>,
+    /// Each kept row's key in the accepted set (computed on the chunk's thread).
+    keys: Vec<u64>,
 }
 
 impl Direct {
@@ -129,8 +131,9 @@ impl Direct {
             let dims = self.rules.dims();
             for k in &kept {
                 let before = self.evaluations;
-                for (x, &(p, e)) in k.x.chunks_exact(dims).zip(&k.judged) {
-                    self.accepted.insert(x, e);
+                self.accepted.warm(&k.keys);
+                for ((x, &(p, e)), &key) in k.x.chunks_exact(dims).zip(&k.judged).zip(&k.keys) {
+                    self.accepted.insert_keyed(x, key, e);
                     if self.done() {
                         self.evaluations = before + p + 1;
                         return true;
@@ -148,7 +151,12 @@ impl Direct {
         let dims = self.rules.dims();
         let mut rng = chunk_rng(self.seed, c as u64 + 1);
         let (mut x, mut centre, mut u) = (vec![0.0; dims], vec![0.0; dims], vec![0.0; dims]);
-        let mut kept = Kept { x: Vec::new(), judged: Vec::new() };
+        // Room for every proposal up front: about 80% are kept, and growing copies them.
+        let mut kept = Kept {
+            x: Vec::with_capacity(CHUNK * dims),
+            judged: Vec::with_capacity(CHUNK),
+            keys: Vec::with_capacity(CHUNK),
+        };
         for p in 0..CHUNK {
             self.propose_centre(&mut rng, &mut centre);
             for i in 0..dims {
@@ -162,6 +170,7 @@ impl Direct {
             if let Some((d, j)) = nearest.filter(|&(d, _)| 1.0 - d >= self.threshold) {
                 kept.x.extend_from_slice(&x);
                 kept.judged.push((p, Evaluation { y: 1.0 - d, sample: Some(j) }));
+                kept.keys.push(key(&x));
             }
         }
         kept

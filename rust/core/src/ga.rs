@@ -258,13 +258,15 @@ impl Ga {
         next.clear();
         next_sample.clear();
         'merge: for chunk in &chunks {
-            for (c, judged) in chunk.children.chunks_exact(dims).zip(&chunk.judged) {
+            self.accepted.warm(&chunk.keys);
+            let children = chunk.children.chunks_exact(dims).zip(&chunk.judged).zip(&chunk.keys);
+            for ((c, judged), &k) in children {
                 if self.done() {
                     break 'merge;
                 }
                 self.evaluations += 1;
                 let Some(e) = *judged else { continue };
-                if self.accepted.insert(c, e) {
+                if self.accepted.insert_keyed(c, k, e) {
                     if initial {
                         self.initial_survivors += 1;
                     }

@@ -3,7 +3,7 @@
 //! chunk's own random stream so that chunks can run on any thread (see `streams`).
 
 use super::{GaParams, Init, Mutation};
-use crate::accepted::index;
+use crate::accepted::{index, key};
 use crate::blend::Blend;
 use crate::fuzzy::{Evaluation, Rules};
 use crate::streams::{chunk_rng, Stream};
@@ -32,10 +32,11 @@ pub(super) struct Brood<'a> {
 }
 
 /// A chunk's children (rows of `dims`, score units) with each one's evaluation, `None` when
-/// it fails eq. 13.
+/// it fails eq. 13, and each one's key in the accepted set (computed here, on the chunk's thread).
 pub(super) struct Chunk {
     pub children: Vec<f64>,
     pub judged: Vec<Option<Evaluation>>,
+    pub keys: Vec<u64>,
 }
 
 impl Brood<'_> {
@@ -71,7 +72,8 @@ impl Brood<'_> {
             .zip(&hints)
             .map(|(c, h)| self.rules.judge(c, &mut u, h, self.p.threshold))
             .collect();
-        Chunk { children, judged }
+        let keys = children.chunks_exact(dims).map(key).collect();
+        Chunk { children, judged, keys }
     }
 
     /// One draw per eq. 12, literal or grouped by rule (see [`Init`]), or grouped by blended

@@ -1,0 +1,86 @@
+//! The accepted set's key table: which score vectors it already holds. A flat open-addressed
+//! table probed linearly (in place of a general hash map, whose entry API and 16-byte buckets
+//! cost about 60 ns an insert in the profile), split in two so that the probe stays in cache:
+//! a 16-bit tag per slot (the table is at most half full: 2^18 tags, 512 KB, for 100,000
+//! individuals), read on every probe, and the row number per slot, read only when a tag
+//! matches (once in 65,535 probes of another vector) and written on an insert.
+//!
+//! The slot comes from the key's high bits, the tag from its low bits (0: empty). A tag match
+//! is confirmed by comparing the rows themselves, so distinct vectors that share a key are
+//! both kept: correctness never rests on the key.
+
+/// Where a probe ended: at the row holding the vector, or at the empty slot it would take.
+pub(super) enum Probe {
+    Found(u32),
+    Vacant(usize),
+}
+
+#[derive(Debug, Clone)]
+pub(super) struct Table {
+    tags: Vec<u16>,
+    rows: Vec<u32>,
+    /// 64 - log2(slots): the key's high bits pick the slot.
+    shift: u32,
+    entries: usize,
+}
+
+impl Table {
+    /// Room for `n` rows at most half full (at least 16 slots).
+    pub fn with_capacity(n: usize) -> Table {
+        let len = (2 * n).next_power_of_two().max(16);
+        Table {
+            tags: vec![0; len],
+            rows: vec![0; len],
+            shift: 64 - len.trailing_zeros(),
+            entries: 0,
+        }
+    }
+
+    /// Whether one more entry would pass half full (then rebuild with twice the capacity).
+    pub fn full(&self) -> bool {
+        2 * (self.entries + 1) > self.tags.len()
+    }
+
+    /// Looks `key` up; `same(row)` tells whether the row of a matching tag holds the vector
+    /// sought.
+    #[inline]
+    pub fn probe(&self, key: u64, same: impl Fn(u32) -> bool) -> Probe {
+        let mask = self.tags.len() - 1;
+        let tag = tag(key);
+        let mut s = (key >> self.shift) as usize;
+        loop {
+            let t = self.tags[s];
+            if t == 0 {
+                return Probe::Vacant(s);
+            }
+            if t == tag && same(self.rows[s]) {
+                return Probe::Found(self.rows[s]);
+            }
+            s = (s + 1) & mask;
+        }
+    }
+
+    /// Reads the first tag each key probes, all at once, so that the cache misses overlap
+    /// instead of each insert waiting on its own (the table is too large to stay cached while
+    /// the set's rows stream out).
+    pub fn warm(&self, keys: impl Iterator<Item = u64>) {
+        let mut any = 0u16;
+        for key in keys {
+            any |= self.tags[(key >> self.shift) as usize];
+        }
+        std::hint::black_box(any);
+    }
+
+    /// Puts `row` with `key` in the vacant slot a probe of `key` returned.
+    #[inline]
+    pub fn fill(&mut self, slot: usize, key: u64, row: u32) {
+        self.tags[slot] = tag(key);
+        self.rows[slot] = row;
+        self.entries += 1;
+    }
+}
+
+/// A key's tag: its low 16 bits, never 0 (the empty slot).
+fn tag(key: u64) -> u16 {
+    (key as u16).max(1)
+}
