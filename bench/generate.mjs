@@ -22,6 +22,9 @@ const TARGETS = [1000, 10000, 100000];
 const PAPER = { 1000: [77, '34 s'], 10000: [787, '5 min 38 s'], 100000: [7698, '55 min 10 s'] };
 // What docs/figures-ga.md printed before issue 12 (best of 3 seeds, same machine kind).
 const OLD = { 1000: [0.00077, 0.0014], 10000: [0.0091, 0.016], 100000: [0.075, 0.156] };
+// What it printed after issue 12's first round (f32 screen natively, tiled f64 in wasm; median
+// of 5 seeds at load average 10.6): native 1 thread, wasm.
+const ROUND1 = { 1000: [0.0005, 0.0009], 10000: [0.014, 0.0214], 100000: [0.089, 0.235] };
 const MODEL = at('public/models/gait.egm');
 const CORES = cpus().length;
 
@@ -68,7 +71,7 @@ console.log(
   `Table 1 reproduced (GA, n 20, alpha 2, threshold 0.01; model: ${model.sampleCount} samples; median of ${REPEATS} seeds, range in brackets; ${CORES} cores, load average ${loadavg()[0].toFixed(1)})`,
 );
 console.log(
-  `${pad('target', 7)} | ${pad('paper gens', 10)} ${pad('paper time', 11)} | ${pad('gens', 4)} ${pad('evals', 7)} | ${pad('native 1 thread', 26)} ${pad(`native ${CORES} threads`, 26)} | ${pad('wasm', 26)} | ${pad('before: native, wasm', 20)}${base ? ` | ${pad('baseline build: native, wasm (same run)', 44)}` : ''}`,
+  `${pad('target', 7)} | ${pad('paper gens', 10)} ${pad('paper time', 11)} | ${pad('gens', 4)} ${pad('evals', 7)} | ${pad('native 1 thread', 26)} ${pad(`native ${CORES} threads`, 26)} | ${pad('wasm', 26)} | ${pad('before: native, wasm', 20)} | ${pad('first round: native, wasm', 25)}${base ? ` | ${pad('baseline build: native, wasm (same run)', 44)}` : ''}`,
 );
 for (const t of TARGETS) {
   const one = median((s) => native('ga', t, s, 1));
@@ -81,7 +84,7 @@ for (const t of TARGETS) {
     b = ` | ${pad(spread(bn), 22)} ${pad(spread(bw), 21)}`;
   }
   console.log(
-    `${pad(t, 7)} | ${pad(PAPER[t][0], 10)} ${pad(PAPER[t][1], 11)} | ${pad(one.generations, 4)} ${pad(one.evaluations, 7)} | ${pad(spread(one), 26)} ${pad(spread(all), 26)} | ${pad(spread(w), 26)} | ${pad(`${secs(OLD[t][0])}, ${secs(OLD[t][1])}`, 20)}${b}`,
+    `${pad(t, 7)} | ${pad(PAPER[t][0], 10)} ${pad(PAPER[t][1], 11)} | ${pad(one.generations, 4)} ${pad(one.evaluations, 7)} | ${pad(spread(one), 26)} ${pad(spread(all), 26)} | ${pad(spread(w), 26)} | ${pad(`${secs(OLD[t][0])}, ${secs(OLD[t][1])}`, 20)} | ${pad(`${secs(ROUND1[t][0])}, ${secs(ROUND1[t][1])}`, 25)}${b}`,
   );
 }
 
@@ -132,7 +135,9 @@ console.log(
     }
     console.log(`${pad(m, 7)} | ${cells.join(' ')} | ${sets.every((x) => x === sets[0])}`);
   }
-  console.log('(x: speed-up over 1 thread; more threads than cores only share them)');
+  console.log(
+    `(x: speed-up over 1 thread; this machine has ${CORES} cores, shared with whatever else runs on it (load average ${loadavg()[0].toFixed(1)}), so a second thread shows at most what a free second core gives and more threads than cores only share them)`,
+  );
 }
 
 // Baseline in the same run: the literal equations 6-9 (every rule, every dimension) in plain
