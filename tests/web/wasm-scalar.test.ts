@@ -1,6 +1,6 @@
-// The scalar WebAssembly build (for browsers without SIMD128) against the SIMD one: the same
-// sets for the same seed (GA and direct) and the same evaluations, bit for bit; and the probe
-// that picks between them says yes in Node 20, which has SIMD.
+// The scalar WebAssembly build (for browsers without SIMD128, tiled search) against the SIMD one
+// (i16 screen): the same sets for the same seed (GA and direct) and the same evaluations, bit
+// for bit; and the probe that picks between them says yes in Node 20, which has SIMD.
 import { existsSync, readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { hasSimd } from '../../web/src/wasmurl';
@@ -34,6 +34,8 @@ describe.skipIf(!here)('scalar WebAssembly build', async () => {
       const params = JSON.stringify({ method, target: 3000, seed: 42 });
       const a = new simd.wasm.Generator(simd.model, params);
       const b = new scalar.Generator(model, params);
+      // The SIMD build searches with its i16 screen, the scalar build with the tiled search.
+      expect([a.kernel, b.kernel]).toEqual(['simd128', 'tiled']);
       while (!a.step(1000));
       while (!b.step(1000));
       expect(b.accepted).toBe(3000);

@@ -64,6 +64,12 @@ impl Generator {
     pub fn evaluations(&self) -> usize {
         self.inner.evaluations()
     }
+    /// The evaluation's search kernel: "simd128" in the SIMD build, "tiled" in the scalar one
+    /// (the set does not depend on it; tests check the builds agree).
+    #[wasm_bindgen(getter)]
+    pub fn kernel(&self) -> String {
+        self.inner.rules().kernel().name().into()
+    }
 
     /// accepted x dims, row-major, score units.
     pub fn scores(&self) -> Vec<f64> {
