@@ -60,13 +60,16 @@ impl Table {
         }
     }
 
-    /// Reads the first tag each key probes, all at once, so that the cache misses overlap
+    /// Reads the first tag and row slot each key probes, all at once, so that the cache misses overlap
     /// instead of each insert waiting on its own (the table is too large to stay cached while
     /// the set's rows stream out).
     pub fn warm(&self, keys: impl Iterator<Item = u64>) {
-        let mut any = 0u16;
+        let mut any = 0u32;
         for key in keys {
-            any |= self.tags[(key >> self.shift) as usize];
+            let s = (key >> self.shift) as usize;
+            // The row slot too: an insert writes it, and a write to a line not in the cache
+            // holds up every store behind it.
+            any |= self.tags[s] as u32 | self.rows[s];
         }
         std::hint::black_box(any);
     }
