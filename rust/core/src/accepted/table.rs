@@ -60,9 +60,9 @@ impl Table {
         }
     }
 
-    /// Reads the first tag and row slot each key probes, all at once, so that the cache misses overlap
-    /// instead of each insert waiting on its own (the table is too large to stay cached while
-    /// the set's rows stream out).
+    /// Reads the first tag and row slot each key probes, all at once, so that the cache misses
+    /// overlap instead of each insert waiting on its own (the table is too large to stay cached
+    /// while the set's rows stream out).
     pub fn warm(&self, keys: impl Iterator<Item = u64>) {
         let mut any = 0u32;
         for key in keys {
