@@ -34,6 +34,7 @@ pub use inference::Inference;
 use crate::model::Model;
 use crate::{Error, Result};
 
+mod batch;
 mod kernel;
 mod lanes;
 #[cfg(any(target_arch = "x86_64", all(target_arch = "wasm32", target_feature = "simd128")))]
@@ -308,11 +309,26 @@ impl Rules {
         hints: &[usize],
         threshold: f64,
     ) -> Option<Evaluation> {
+        self.judge_with(x, u, hints, threshold, |u, hints, limit| {
+            self.search(u, hints, limit, Goal::Nearest)
+        })
+    }
+
+    /// `judge` with the search given (`fuzzy/batch.rs` passes one kernel's, to inline it).
+    #[inline(always)]
+    fn judge_with(
+        &self,
+        x: &[f64],
+        u: &mut [f64],
+        hints: &[usize],
+        threshold: f64,
+        search: impl Fn(&[f64], &[usize], f64) -> kernel::Found,
+    ) -> Option<Evaluation> {
         self.normalise(x, u);
         // Distances strictly below 1 give Y > 0; a margin of a few ulps keeps the pruning from
         // dropping a sample whose Y rounds to exactly the threshold.
         let limit = if threshold > 0.0 { (1.0 - threshold) * (1.0 + 1e-12) } else { 1.0 };
-        let f = self.search(u, hints, limit, Goal::Nearest);
+        let f = search(u, hints, limit);
         if f.j == usize::MAX {
             return None;
         }
@@ -352,6 +368,7 @@ impl Rules {
         }
     }
 
+    #[inline(always)]
     fn normalise(&self, x: &[f64], u: &mut [f64]) {
         for ((ui, xi), iw) in u.iter_mut().zip(x).zip(&self.inv_width) {
             *ui = xi * iw;

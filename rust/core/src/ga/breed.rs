@@ -66,12 +66,7 @@ impl Brood<'_> {
                 }
             }
         }
-        let mut u = vec![0.0; dims];
-        let judged = children
-            .chunks_exact(dims)
-            .zip(&hints)
-            .map(|(c, h)| self.rules.judge(c, &mut u, h, self.p.threshold))
-            .collect();
+        let judged = self.rules.judge_rows(&children, &hints, self.p.threshold);
         let keys = children.chunks_exact(dims).map(key).collect();
         Chunk { children, judged, keys }
     }
