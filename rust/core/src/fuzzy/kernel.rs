@@ -1,8 +1,9 @@
 //! The nearest-sample search behind the evaluation, in interchangeable kernels that give the
 //! same bits: a scalar one (sample by sample), the tiled one (8 samples a vector, in f64, for
 //! the build's baseline: SSE2 natively, simd128 in WebAssembly when the build enables it), and
-//! the f32 screens with an exact f64 recheck (`fuzzy/screen.rs`): AVX2 and AVX-512 natively,
-//! picked at run time from what the CPU has, and simd128 in the WebAssembly SIMD build.
+//! the screens on an i16 grid with an exact f64 recheck (`fuzzy/screen.rs`): AVX2 and AVX-512
+//! natively, picked at run time from what the CPU has, and simd128 in the WebAssembly SIMD
+//! build.
 //!
 //! Every kernel computes the same function: among the samples whose normalised Chebyshev
 //! distance d_j = max_i |u_i - c_ij| is at most `limit`, the one with the smallest d_j, the
