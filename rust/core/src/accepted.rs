@@ -154,7 +154,8 @@ impl Accepted {
         self.seen.warm(keys.iter().copied());
     }
 
-    /// The row holding `x` (banned rows from MAX_TARGET), or the vacant slot of its key and the key.
+    /// The row holding `x` (banned rows from MAX_TARGET), or the vacant slot of its key, and
+    /// the key.
     fn find(&mut self, x: &[f64], k: u64) -> std::result::Result<u32, (usize, u64)> {
         if self.seen.full() {
             self.rebuild();

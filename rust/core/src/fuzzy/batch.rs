@@ -42,7 +42,7 @@ impl Rules {
             // SAFETY: as above, with AVX2.
             Kernel::Avx2 => unsafe { self.judge_rows_avx2(rows, hints, threshold) },
             #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-            // SAFETY: this build was compiled with simd128, so the module only loads where it exists.
+            // SAFETY: this build was compiled with simd128: the module only loads where it exists.
             Kernel::Simd128 => self.judge_each(rows, hints, threshold, |u, h, l| unsafe {
                 self.search_screened::<wide::Wide128>(u, h, l, Goal::Nearest)
             }),
