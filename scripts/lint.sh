@@ -21,3 +21,12 @@ node_modules/.bin/tsc -p tsconfig.json
 echo "== cargo clippy (every crate and target, warnings are errors)"
 # The release profile, like cargo test --release: one target/release tree for both.
 cargo clippy --quiet --release --manifest-path rust/Cargo.toml --workspace --all-targets -- -D warnings
+
+echo "== cargo clippy for WebAssembly (the SIMD and the scalar build compile different kernels)"
+# The same flags and target folders as scripts/build-wasm.sh, so its caches serve both.
+RUSTFLAGS="-C target-feature=+simd128" cargo clippy --quiet --release \
+  --manifest-path rust/Cargo.toml -p eigengait-wasm -p eigengait-core \
+  --target wasm32-unknown-unknown -- -D warnings
+RUSTFLAGS="" CARGO_TARGET_DIR=rust/target/wasm-scalar cargo clippy --quiet --release \
+  --manifest-path rust/Cargo.toml -p eigengait-wasm -p eigengait-core \
+  --target wasm32-unknown-unknown -- -D warnings

@@ -157,7 +157,8 @@ impl Generator {
         match &mut self.inner {
             Inner::Ga(g) => g.set_workers(Workers::new(threads)?),
             Inner::Direct(d) => d.set_workers(Workers::new(threads)?),
-            Inner::Sigma { .. } => drop(Workers::new(threads)?),
+            // No chunks to share out: the count is still checked, as for the others.
+            Inner::Sigma { .. } => Workers::new(threads).map(|_| ())?,
         }
         Ok(())
     }
