@@ -10,20 +10,22 @@
 //!
 //! Because 1 - t is decreasing in t, mu_j = max(0, 1 - d_j) with d_j = max_i |x_i - a_ij| / w_i,
 //! the Chebyshev distance in score space normalised by w. Y is therefore 1 minus the distance to
-//! the nearest sample, and the evaluation is a nearest-neighbour search that stops early: the
-//! samplers measure the parent's winner first, a tile of 8 samples is dropped as soon as every
-//! one of its lanes exceeds the best distance so far (checked every 4 dimensions), and tiles
-//! whose dimension-0 centres all lie farther than that are not touched at all (tiles are sorted
-//! on dimension 0). Nothing is approximated: the result equals the literal equations up to
-//! rounding, 1e-12 (tests compare with a naive implementation). Ties go to the lowest j.
-//! Tried and dropped: an f32 pre-filter with an exact f64 recheck (slower in WebAssembly).
+//! the nearest sample, and the evaluation is a nearest-neighbour search. Where the CPU has wide
+//! vectors (AVX2, AVX-512, WebAssembly simd128) it screens every sample on an i16 grid and
+//! re-measures exactly only the samples the grid cannot tell from the nearest
+//! (`fuzzy/screen.rs`); elsewhere the tiled search stops early: the samplers measure the
+//! parent's winner first, a tile of 8 samples is dropped as soon as every one of its lanes
+//! exceeds the best distance so far (checked every 4 dimensions), and tiles whose dimension-0
+//! centres all lie farther than that are not touched at all (tiles are sorted on dimension 0).
+//! Nothing is approximated: the result equals the literal equations up to rounding, 1e-12
+//! (tests compare with a naive implementation). Ties go to the lowest j.
 //!
 //! Layout: samples sorted on their dimension-0 centre (sorted row r is sample `order[r]`) are
 //! grouped in tiles of LANES = 8; `tiles` holds, per tile and per dimension i, the 8 normalised
 //! centres a_ij / w_i side by side (index (tile * dims + i) * 8 + lane; padding lanes hold 1e300).
-//! The inner loop is then one subtract-abs-max over 8 lanes per dimension, which compilers
-//! vectorise (SSE2, AVX2 or AVX-512 natively, picked at run time; simd128 in WebAssembly); the
-//! kernels and why they agree bit for bit are in `fuzzy/kernel.rs`.
+//! The tiled inner loop is then one subtract-abs-max over 8 lanes per dimension, which compilers
+//! vectorise (SSE2 natively; simd128 in WebAssembly); the kernels and why they agree bit for
+//! bit are in `fuzzy/kernel.rs`.
 
 mod inference;
 
@@ -32,10 +34,13 @@ pub use inference::Inference;
 use crate::model::Model;
 use crate::{Error, Result};
 
+mod batch;
 mod kernel;
 mod lanes;
-#[cfg(target_arch = "x86_64")]
+#[cfg(any(target_arch = "x86_64", all(target_arch = "wasm32", target_feature = "simd128")))]
 mod screen;
+#[cfg(any(target_arch = "x86_64", all(target_arch = "wasm32", target_feature = "simd128")))]
+mod wide;
 use kernel::Goal;
 pub use kernel::Kernel;
 
@@ -75,8 +80,8 @@ pub struct Rules {
     /// Sorted row r is sample `order[r]`; sample j is row `rank[j]`.
     order: Vec<usize>,
     rank: Vec<usize>,
-    /// The centres again in f32 for the screening kernels (x86-64 only).
-    #[cfg(target_arch = "x86_64")]
+    /// The centres again for the screening kernels (x86-64 and WebAssembly SIMD only).
+    #[cfg(any(target_arch = "x86_64", all(target_arch = "wasm32", target_feature = "simd128")))]
     narrow: screen::Narrow,
     /// The search kernel (results are the same with every kernel; see `fuzzy/kernel.rs`).
     kernel: Kernel,
@@ -168,8 +173,11 @@ impl Rules {
         for (r, &j) in order.iter().enumerate() {
             rank[j] = r;
         }
-        #[cfg(target_arch = "x86_64")]
-        let narrow = screen::Narrow::new(|j, i| raw[j * dims + i] * inv_width[i], m, dims);
+        #[cfg(any(
+            target_arch = "x86_64",
+            all(target_arch = "wasm32", target_feature = "simd128")
+        ))]
+        let narrow = screen::Narrow::new(|r, i| raw[order[r] * dims + i] * inv_width[i], m, dims);
         let kernel = Kernel::best();
         Ok(Rules {
             m,
@@ -181,7 +189,10 @@ impl Rules {
             tile_c0,
             order,
             rank,
-            #[cfg(target_arch = "x86_64")]
+            #[cfg(any(
+                target_arch = "x86_64",
+                all(target_arch = "wasm32", target_feature = "simd128")
+            ))]
             narrow,
             kernel,
             scores: raw,
@@ -298,11 +309,26 @@ impl Rules {
         hints: &[usize],
         threshold: f64,
     ) -> Option<Evaluation> {
+        self.judge_with(x, u, hints, threshold, |u, hints, limit| {
+            self.search(u, hints, limit, Goal::Nearest)
+        })
+    }
+
+    /// `judge` with the search given (`fuzzy/batch.rs` passes one kernel's, to inline it).
+    #[inline(always)]
+    fn judge_with(
+        &self,
+        x: &[f64],
+        u: &mut [f64],
+        hints: &[usize],
+        threshold: f64,
+        search: impl Fn(&[f64], &[usize], f64) -> kernel::Found,
+    ) -> Option<Evaluation> {
         self.normalise(x, u);
         // Distances strictly below 1 give Y > 0; a margin of a few ulps keeps the pruning from
         // dropping a sample whose Y rounds to exactly the threshold.
         let limit = if threshold > 0.0 { (1.0 - threshold) * (1.0 + 1e-12) } else { 1.0 };
-        let f = self.search(u, hints, limit, Goal::Nearest);
+        let f = search(u, hints, limit);
         if f.j == usize::MAX {
             return None;
         }
@@ -342,6 +368,7 @@ impl Rules {
         }
     }
 
+    #[inline(always)]
     fn normalise(&self, x: &[f64], u: &mut [f64]) {
         for ((ui, xi), iw) in u.iter_mut().zip(x).zip(&self.inv_width) {
             *ui = xi * iw;
