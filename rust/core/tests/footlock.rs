@@ -151,10 +151,10 @@ fn blends_add_no_hitch_and_the_loop_stays_a_loop() {
         let ratio =
             at.iter().map(|c| c.2.acceleration[1] / c.2.acceleration[0]).fold(0.0, f64::max);
         eprintln!("{fps} fps: largest joint acceleration {unlocked:.0} m/s^2 unlocked, {locked:.0} locked; at most {ratio:.2}x a sample's own");
-        // The jerkiest frame of the locked set is within 5 % of the unlocked set's (measured:
-        // +1.9 % at 30 fps, -37 % at 120), and no sample's largest acceleration grows past
-        // 2.5 times its own (measured: 1.68x at 30 fps, 1.99x at 120, where a gentle gait's
-        // 29-42 m/s^2 becomes 49-83, below other gaits' own).
+        // The jerkiest frame of the locked set is within 5 % of the unlocked set's (measured
+        // on the rebuilt model: 126 against 134 m/s^2 at 30 fps, 862 against 985 at 120), and
+        // no sample's largest acceleration grows past 2.5 times its own (measured: 1.65x at
+        // 30 fps, 1.87x at 120, a gentle gait's own being below other gaits').
         assert!(locked <= 1.05 * unlocked, "{fps} fps: {locked} against {unlocked} m/s^2");
         assert!(ratio < 2.5, "{fps} fps: a sample's largest acceleration grew {ratio}x");
     }

@@ -14,8 +14,11 @@ use super::{Pin, FEET, FLOOR};
 use glam::DVec3;
 
 /// Seconds over which a foot leaving its pin speeds up from rest to the gait's pace, so it
-/// does not start moving in one frame.
-pub const EASE: f64 = 0.05;
+/// does not start moving in one frame (one frame at 30 fps, four at 120). The foot ends the
+/// ease half of it behind the gait, which has its toe already pushing off: at 0.05 s (two
+/// frames at 30 fps) a run's (09_06) held-back foot went out of the leg's reach and its knee
+/// snapped back, 144 m/s^2 against the unlocked samples' largest 134.
+pub const EASE: f64 = 0.034;
 /// Seconds over which a landing foot slows evenly to rest before a contact (the terminal
 /// swing's own deceleration, made to end at the pin instead of sliding on).
 pub const LANDING: f64 = 0.2;
@@ -171,21 +174,50 @@ pub fn foot(span: &Span, foot: usize, contacts: &[Contact], air: &[bool]) -> Foo
         let c_in = held_at(&next, land, next.start) - span.at_time(clock_in(next.start), land);
         let carried = ((CARRY / span.dt).round() as i64).max(1);
         let (from, to) = carry(air, n, p.end + ease_out, next.start - ease_in, carried);
+        // Each side's target less the gait's ankle: the leaving side lags the gait and the
+        // landing side leads it, both by the gait's pace at the time, which changes fast in
+        // the swing; blended frame by frame (one path, then the other) that moved a walk's
+        // swinging foot 8 cm behind and 15 cm ahead of the gait within five frames, a hitch.
+        // So in the air the difference goes from the leaving side's to the landing side's
+        // along one cubic (Hermite, matching both sides' values and rates at its ends).
+        let gait = |k: i64| span.at(k, leg.ankle);
+        let off_out = |k: i64| reference(lift, clock_out(k), k) + c_out - gait(k);
+        let off_in = |k: i64| reference(land, clock_in(k), k) + c_in - gait(k);
+        let (k0, k1) = (from - 1, to);
+        let ends = [
+            (off_out(k0), off_out(k0) - off_out(k0 - 1)),
+            (off_in(k1), off_in(k1 + 1) - off_in(k1)),
+        ];
         for k in p.end..next.start {
-            let leaving = reference(lift, clock_out(k), k) + c_out;
-            let landing = reference(land, clock_in(k), k) + c_in;
-            // From one to the other while the foot is in the air.
-            let u = (k - from + 1) as f64 / (to - from + 1) as f64;
+            let u = (k - k0) as f64 / (k1 - k0) as f64;
+            let horizontal = if u <= 0.0 {
+                off_out(k)
+            } else if u >= 1.0 {
+                off_in(k)
+            } else {
+                hermite(ends, u, (k1 - k0) as f64)
+            } + gait(k);
             // The settling fades out over the lift-off and in over the landing.
             let w_out = smoothstep(1.0 - (k - p.end + 1) as f64 / (ease_out + 1) as f64);
             let w_in = smoothstep(1.0 - (next.start - k) as f64 / (ease_in + 1) as f64);
             let down = settle(span, foot, &p, p.end - 1) * w_out
                 + settle(span, foot, &next, next.start) * w_in;
             let theta = theta * w_out + landing_pitch(&next) * w_in;
-            set(k, aim(k, leaving.lerp(landing, smoothstep(u)), down, Hold::Free(theta)));
+            set(k, aim(k, horizontal, down, Hold::Free(theta)));
         }
     }
     FootPlan { targets, pinned, pitch, pins }
+}
+
+/// The cubic through `ends` (value and rate per frame at u = 0 and at u = 1) at `u`, over a
+/// span of `frames` frames.
+fn hermite(ends: [(DVec3, DVec3); 2], u: f64, frames: f64) -> DVec3 {
+    let [(p0, m0), (p1, m1)] = ends;
+    let (u2, u3) = (u * u, u * u * u);
+    p0 * (2.0 * u3 - 3.0 * u2 + 1.0)
+        + m0 * frames * (u3 - 2.0 * u2 + u)
+        + p1 * (3.0 * u2 - 2.0 * u3)
+        + m1 * frames * (u3 - u2)
 }
 
 /// How a frame's foot keeps its toe off the floor: held on its heel (it pitches up about the
