@@ -27,7 +27,7 @@ mod span;
 pub use contacts::Contact;
 pub use ik::{reach, Leg};
 pub use ik::{soft, SOFT_FROM};
-pub use plan::{smoothstep, EASE, LANDING};
+pub use plan::{EASE, LANDING};
 
 use crate::cycles::Looped;
 use crate::skeleton::{Skeleton, LEFT_ANKLE, LEFT_TOE, RIGHT_ANKLE, RIGHT_TOE};

@@ -8,8 +8,7 @@
 //! way: the root travels as the subject did (its height above the floor scaled by leg length,
 //! lowered where a leg would have to be straighter than the subject's), each toe joint follows
 //! the subject's toe as captured (`FootPaths`, before the loop was closed), the ankle stands at
-//! its captured height with the new foot's length between them (a steep foot pointing the
-//! captured way instead), and two-bone IK of hip and knee
+//! its captured height with the new foot's length between them, and two-bone IK of hip and knee
 //! (`bend`, its knee kept on the side the captured knee bends to) puts the ankle there.
 //!
 //! Planted feet: while a foot is in contact (found on the capture, `cycles::contacts`), the
@@ -23,7 +22,7 @@
 //! count a foot as on the floor, or as high as the swing goes where it goes no higher),
 //! weighted by how high, so planted feet do not move and the correction is not on the floor.
 
-use crate::footlock::{smoothstep, Leg};
+use crate::footlock::Leg;
 use crate::skeleton::{
     rotation_vector, Pose, Skeleton, LEFT_ANKLE, LEFT_TOE, RIGHT_ANKLE, RIGHT_TOE,
 };
@@ -43,11 +42,6 @@ const STRAIGHTEST: f64 = 0.999;
 /// the two skeletons' hips stand apart by their pelvises, so matching a bent leg's extension
 /// exactly sinks the hips where the pelvis puts the new hip further from the foot.
 const LEAST_STRAIGHT: f64 = 0.95;
-
-/// Toe above or below the ankle (a share of the foot's length) from which a rebuilt foot turns
-/// from keeping the ankle's captured height to pointing the way the captured foot points; all
-/// the way by 2/3 of the rest of the way to vertical.
-const STEEP: f64 = 0.7;
 
 /// The subject's feet over one cycle as captured, in the cycle's frame (metres, y above the
 /// floor): for frames 0..=FRAMES (the last is where the next cycle begins, as captured), per
@@ -188,16 +182,9 @@ pub fn onto(
                 let ahead = (targets[s] - ankle).with_y(0.0).try_normalize().unwrap_or_else(|| {
                     (captured * offsets[s]).with_y(0.0).try_normalize().unwrap_or(DVec3::Z)
                 });
-                let level = (ahead * (length * length - rise * rise).sqrt()
+                let along = (ahead * (length * length - rise * rise).sqrt()
                     + DVec3::new(0.0, rise, 0.0))
                     / length;
-                // A steep foot (a run's, hanging in the swing) points the captured way instead:
-                // at the captured height the ankle stands sqrt(length^2 - rise^2) off the toe's
-                // vertical, never less, so where the captured toe passed under the ankle the
-                // ankle jumped across it (6 cm in one frame, 09_11's left foot).
-                let pointing = (targets[s] - ankle).try_normalize().unwrap_or(level);
-                let w = smoothstep((rise.abs() / length - STEEP) / (1.0 - STEEP) * 1.5);
-                let along = level.lerp(pointing, w).try_normalize().unwrap_or(level);
                 ankles[s] = targets[s] - along * length;
                 let now = (captured * offsets[s]).normalize();
                 rotations[s] = (DQuat::from_rotation_arc(now, along) * captured).normalize();

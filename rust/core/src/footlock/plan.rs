@@ -289,7 +289,6 @@ fn soft_lift(under: f64) -> f64 {
     }
 }
 
-/// 3x^2 - 2x^3 of x clamped to 0..=1: from 0 to 1 with no slope at either end.
 pub fn smoothstep(x: f64) -> f64 {
     let x = x.clamp(0.0, 1.0);
     x * x * (3.0 - 2.0 * x)
