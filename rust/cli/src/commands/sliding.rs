@@ -86,19 +86,8 @@ pub fn samples(model: &Path, data: &Path, json: bool, baseline: Option<&Path>) -
                 ("as captured", (|r: &SampleSliding| r.raw) as fn(&SampleSliding) -> Sliding),
                 ("levelled", |r: &SampleSliding| r.raw_levelled),
             ] {
-                let count = |f: fn(&Sliding) -> f64| {
-                    let failed: Vec<&str> = set
-                        .iter()
-                        .filter(|r| !test(f(&r.rebuilt), f(&raw(r))))
-                        .map(|r| r.source.trim_end_matches(".bvh").trim_end_matches(".amc"))
-                        .collect();
-                    format!(
-                        "{}/{} (not: {})",
-                        set.len() - failed.len(),
-                        set.len(),
-                        failed.join(" ")
-                    )
-                };
+                let count =
+                    |f: fn(&Sliding) -> f64| passing(set, |r| test(f(&r.rebuilt), f(&raw(r))));
                 println!(
                     "- {name}{bar}, raw {against}: toe travel {}; skate {}",
                     count(|s| s.toe_travel),
@@ -106,16 +95,9 @@ pub fn samples(model: &Path, data: &Path, json: bool, baseline: Option<&Path>) -
                 );
             }
         }
-        let planted: Vec<&str> = set
-            .iter()
-            .filter(|r| !no_more_than_raw(r.rebuilt_stance, r.raw_stance))
-            .map(|r| r.source.trim_end_matches(".bvh").trim_end_matches(".amc"))
-            .collect();
         println!(
-            "- {name}planted slip no more than raw: {}/{} (not: {})",
-            set.len() - planted.len(),
-            set.len(),
-            planted.join(" ")
+            "- {name}planted slip no more than raw: {}",
+            passing(set, |r| no_more_than_raw(r.rebuilt_stance, r.raw_stance))
         );
     }
     let median = |f: &dyn Fn(&SampleSliding) -> f64| {
@@ -135,6 +117,16 @@ pub fn samples(model: &Path, data: &Path, json: bool, baseline: Option<&Path>) -
         median(&|r| r.rebuilt_stance)
     );
     Ok(())
+}
+
+/// "passed/all (not: the samples that fail)", samples named without their file extension.
+fn passing(set: &[SampleSliding], passes: impl Fn(&SampleSliding) -> bool) -> String {
+    let failed: Vec<&str> = set
+        .iter()
+        .filter(|r| !passes(r))
+        .map(|r| r.source.trim_end_matches(".bvh").trim_end_matches(".amc"))
+        .collect();
+    format!("{}/{} (not: {})", set.len() - failed.len(), set.len(), failed.join(" "))
 }
 
 /// Sliding of one exported file, measured on what it holds: its frames and the closing frame
