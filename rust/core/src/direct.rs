@@ -22,7 +22,7 @@ use crate::accepted::{check_target, check_threshold, index, key, Accepted};
 use crate::blend::Blend;
 use crate::fuzzy::{Evaluation, Rules};
 use crate::streams::{chunk_rng, Stream, Workers};
-use crate::{Error, Result};
+use crate::Result;
 use rand::distributions::{Distribution, Uniform};
 
 /// Proposals per chunk: each chunk draws from its own stream (see `streams`).
@@ -70,12 +70,7 @@ impl Direct {
         check_target(target)?;
         check_threshold(threshold)?;
         if let Some(b) = &blend {
-            if let Some(&j) = b.walks.iter().chain(&b.runs).find(|&&j| j >= rules.sample_count()) {
-                return Err(Error::param(
-                    "blend",
-                    format!("sample {j} is out of range 0..{}", rules.sample_count()),
-                ));
-            }
+            b.check(rules.sample_count())?;
         }
         let half = rules
             .width()
@@ -184,11 +179,10 @@ impl Direct {
                 centre.copy_from_slice(self.rules.centre(j));
             }
             Some(bl) => {
-                let w = bl.walks[index(rng, bl.walks.len())];
-                let r = bl.runs[index(rng, bl.runs.len())];
+                let (w, r) = bl.pick(rng);
                 let (aw, ar) = (self.rules.centre(w), self.rules.centre(r));
                 for i in 0..centre.len() {
-                    centre[i] = (1.0 - bl.b) * aw[i] + bl.b * ar[i];
+                    centre[i] = bl.mix(aw[i], ar[i]);
                 }
             }
         }

@@ -174,12 +174,7 @@ impl Ga {
             accepted.ban(rules.centre(j));
         }
         if let Some(b) = &blend {
-            if let Some(&j) = b.walks.iter().chain(&b.runs).find(|&&j| j >= rules.sample_count()) {
-                return Err(Error::param(
-                    "blend",
-                    format!("sample {j} is out of range 0..{}", rules.sample_count()),
-                ));
-            }
+            b.check(rules.sample_count())?;
         }
         let rng = chunk_rng(p.seed, 0);
         Ok(Ga {

@@ -77,11 +77,10 @@ impl Brood<'_> {
         let dims = self.rules.dims();
         let (w, r) = (self.rules.width(), self.reach);
         if let Some(bl) = self.blend {
-            let wi = bl.walks[index(rng, bl.walks.len())];
-            let ri = bl.runs[index(rng, bl.runs.len())];
+            let (wi, ri) = bl.pick(rng);
             let (aw, ar) = (self.rules.centre(wi), self.rules.centre(ri));
             for i in 0..dims {
-                let c = (1.0 - bl.b) * aw[i] + bl.b * ar[i];
+                let c = bl.mix(aw[i], ar[i]);
                 children.push(rng.gen_range(c - r * w[i]..=c + r * w[i]));
             }
             return if bl.b < 0.5 { [wi, ri] } else { [ri, wi] };
