@@ -33,7 +33,7 @@ pub(crate) const MIN_SWING: f64 = 0.1;
 pub const LOW_PERCENTILE: f64 = 0.02;
 /// A joint's planted height is its lowest within this many seconds either side: long enough to
 /// hold a full cycle, so each foot is planted somewhere in the window.
-const FLOOR_WINDOW: f64 = 0.7;
+pub(crate) const FLOOR_WINDOW: f64 = 0.7;
 /// A clean cycle lasts between these (seconds) and moves the root at least `MIN_TRAVEL` m.
 const MIN_DURATION: f64 = 0.3;
 const MAX_DURATION: f64 = 2.0;
@@ -182,7 +182,7 @@ pub fn extract(motion: &Motion, all: bool) -> Result<Vec<Found>> {
 }
 
 /// A frame with the root at the origin and every rotation the identity: no data.
-fn is_blank(pose: &Pose) -> bool {
+pub(crate) fn is_blank(pose: &Pose) -> bool {
     pose.root_position == DVec3::ZERO && pose.rotations.iter().all(|q| *q == DQuat::IDENTITY)
 }
 

@@ -9,14 +9,15 @@
 //! turn of the whole motion, which keeps every planted foot where it was and every height above
 //! the floor as the subject had it.
 
+use super::FLOOR_WINDOW;
 use crate::skeleton::{Motion, LEFT_ANKLE, LEFT_TOE, RIGHT_ANKLE, RIGHT_TOE};
 use glam::{DQuat, DVec3};
 
 /// A joint sample counts as planted for the fit below this horizontal speed (m/s) ...
 const PLANTED_SPEED: f64 = 0.3;
-/// ... and within this height (metres) of its lowest level within `WINDOW` seconds.
+/// ... and within this height (metres) of its lowest level within `FLOOR_WINDOW` seconds (the
+/// window `cycles::contacts` takes a joint's planted height over).
 const PLANTED_HEIGHT: f64 = 0.02;
-const WINDOW: f64 = 0.7;
 /// A fitted slope steeper than this (rise per metre) is not a floor but a bad fit: keep level.
 const MAX_SLOPE: f64 = 0.1;
 /// Metres of spread (RMS) below which the planted points do not fix the slope in a direction.
@@ -42,7 +43,7 @@ pub fn slope(track: &[[DVec3; 4]], dt: f64) -> (f64, f64) {
     if n < 3 {
         return (0.0, 0.0);
     }
-    let w = ((WINDOW / dt).round() as usize).clamp(1, n);
+    let w = ((FLOOR_WINDOW / dt).round() as usize).clamp(1, n);
     // Centred per joint, so each joint keeps its own height and only the slope is shared.
     let (mut sxx, mut sxz, mut szz, mut sxy, mut szy) = (0.0, 0.0, 0.0, 0.0, 0.0);
     let mut count = 0usize;

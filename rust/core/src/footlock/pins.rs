@@ -155,9 +155,7 @@ pub fn settle(span: &Span, foot: usize, p: &Planted, k: i64) -> f64 {
         (None, Some(b)) => down(toe, b),
         (Some(a), Some(b)) => {
             let roll = ((ROLL / span.dt).round() as i64).max(1);
-            let w = (k - (p.toe_from - roll)) as f64 / (2 * roll) as f64;
-            let w = w.clamp(0.0, 1.0);
-            let w = w * w * (3.0 - 2.0 * w);
+            let w = super::plan::smoothstep((k - (p.toe_from - roll)) as f64 / (2 * roll) as f64);
             down(leg.ankle, a) * (1.0 - w) + down(toe, b) * w
         }
         (None, None) => 0.0,

@@ -23,9 +23,9 @@ use crate::export::resample::resample;
 use crate::model::Model;
 use crate::motion::CMU_UNITS_TO_METRES;
 use crate::reconstruct::{self, Base};
-use crate::skeleton::{Motion, Pose};
+use crate::skeleton::Motion;
 use crate::{cycles, features, skeleton, Error, Result};
-use glam::{DQuat, DVec3};
+use glam::DVec3;
 use serde::Serialize;
 
 /// Issue 7's allowance over the raw capture used until now: x 1.25 + 1 cm.
@@ -67,8 +67,9 @@ pub fn per_sample(trials: &[Trial], model: &Model) -> Result<Vec<SampleSliding>>
             })?;
             let motion = skeleton::retarget(&trial.load()?, CMU_UNITS_TO_METRES)?;
             let fps = (1.0 / motion.frame_time).round().max(1.0) as u32;
-            let (raw, raw_levelled, raw_stance) = raw(&motion, s.start_frame, s.end_frame)?;
-            let contact = by_phase(&motion, s.start_frame, s.end_frame)?;
+            let flags = contacts(&motion)?;
+            let (raw, raw_levelled, raw_stance) = raw(&motion, &flags, s.start_frame, s.end_frame);
+            let contact = by_phase(&flags, s.start_frame, s.end_frame);
             let (rebuilt, rebuilt_stance) = rebuilt(model, j, fps, &contact)?;
             Ok(SampleSliding {
                 source: s.source.clone(),
@@ -86,10 +87,7 @@ pub fn per_sample(trials: &[Trial], model: &Model) -> Result<Vec<SampleSliding>>
 /// Per frame of the clip, whether each foot (left, right) is in contact (`cycles::contacts`,
 /// on the clip without the blank frames some captures start with, which count as none).
 fn contacts(motion: &Motion) -> Result<Vec<[bool; 2]>> {
-    let blank = |p: &Pose| {
-        p.root_position == DVec3::ZERO && p.rotations.iter().all(|q| *q == DQuat::IDENTITY)
-    };
-    let first = motion.frames.iter().position(|p| !blank(p)).unwrap_or(0);
+    let first = motion.frames.iter().position(|p| !cycles::is_blank(p)).unwrap_or(0);
     let trimmed = Motion { frames: motion.frames[first..].to_vec(), ..motion.clone() };
     let c = cycles::contacts(&trimmed)?;
     let mut flags = vec![[false; 2]; first];
@@ -99,17 +97,16 @@ fn contacts(motion: &Motion) -> Result<Vec<[bool; 2]>> {
 
 /// The capture's contacts at the cycle's start..=end frames by phase: a wrapped cycle's frames
 /// past the clip are those one period earlier, as the cycle was made (`cycles::extract`).
-fn by_phase(motion: &Motion, start: usize, end: usize) -> Result<Vec<[bool; 2]>> {
-    let flags = contacts(motion)?;
+fn by_phase(flags: &[[bool; 2]], start: usize, end: usize) -> Vec<[bool; 2]> {
     let period = end - start;
-    Ok((start..=end).map(|f| flags[if f < flags.len() { f } else { f - period }]).collect())
+    (start..=end).map(|f| flags[if f < flags.len() { f } else { f - period }]).collect()
 }
 
 /// The capture's frames start..=end (end is the next cycle's first frame), as captured and
 /// levelled, and its planted slip. A wrapped cycle's end lies past the clip: the clip's last
 /// period stands in for it.
-fn raw(motion: &Motion, start: usize, end: usize) -> Result<(Sliding, Sliding, f64)> {
-    let flags = contacts(motion)?;
+/// `flags` are the clip's contacts (`contacts`).
+fn raw(motion: &Motion, flags: &[[bool; 2]], start: usize, end: usize) -> (Sliding, Sliding, f64) {
     let period = end - start;
     let last = motion.frames.len() - 1;
     let start = start.min(last.saturating_sub(period));
@@ -122,11 +119,11 @@ fn raw(motion: &Motion, start: usize, end: usize) -> Result<(Sliding, Sliding, f
     let level: Vec<Vec<DVec3>> =
         world.iter().map(|w| w.iter().map(|p| turn * *p).collect()).collect();
     let contact = &flags[start..start + world.len()];
-    Ok((
+    (
         sliding::measure(&world, motion.frame_time, cycles),
         sliding::measure(&level, motion.frame_time, cycles),
         sliding::stance_slip(&world, contact, cycles),
-    ))
+    )
 }
 
 /// Sample j rebuilt with all its components, resampled to `fps`, and its planted slip with
