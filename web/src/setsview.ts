@@ -69,37 +69,17 @@ function filterRow(filter: MemberFilter, changed: () => void): HTMLDivElement {
     filter.gait = gait.value as MemberFilter['gait'];
     changed();
   });
+  const bound = (id: string, init: number, step: number, key: 'yMin' | 'speedMin' | 'speedMax') =>
+    numberInput(id, init, step, (v) => {
+      filter[key] = v;
+      changed();
+    });
   return el(
     'div',
     { className: 'row filters' },
-    el(
-      'label',
-      {},
-      'Y ≥ ',
-      numberInput('filter-ymin', 0, 0.05, (v) => {
-        filter.yMin = v;
-        changed();
-      }),
-    ),
-    el(
-      'label',
-      {},
-      'speed ',
-      numberInput('filter-smin', 0, 0.1, (v) => {
-        filter.speedMin = v;
-        changed();
-      }),
-    ),
-    el(
-      'label',
-      {},
-      '– ',
-      numberInput('filter-smax', 100, 0.1, (v) => {
-        filter.speedMax = v;
-        changed();
-      }),
-      ' m/s',
-    ),
+    el('label', {}, 'Y ≥ ', bound('filter-ymin', 0, 0.05, 'yMin')),
+    el('label', {}, 'speed ', bound('filter-smin', 0, 0.1, 'speedMin')),
+    el('label', {}, '– ', bound('filter-smax', 100, 0.1, 'speedMax'), ' m/s'),
     el('label', {}, gait),
   );
 }

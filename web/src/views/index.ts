@@ -94,10 +94,13 @@ export function createViews(d: Deps) {
       )
     : null;
   // Clear of the playback bar and, above it, the folded control panel (css: body[data-view]).
+  let barHeight = -1;
   const screen = new Screen(d.view.renderer, d.model, d.stage, 7, () => {
-    // An opened panel may cover the views.
+    // An opened panel may cover the views. Written only on a change: a style write before the
+    // next frame's layout read would lay the page out again.
     const bar = playback.root.offsetHeight;
-    document.body.style.setProperty('--bar-h', `${bar}px`);
+    if (bar !== barHeight) document.body.style.setProperty('--bar-h', `${bar}px`);
+    barHeight = bar;
     return bar + 16;
   });
   const bands = createDataBands(d.model, d.tables);

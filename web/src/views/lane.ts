@@ -3,6 +3,7 @@
 //! speed, like a treadmill, so a planted foot that does not slide stays on its grid line.
 //! The character faces +X; distances in metres, the cycle position as a phase 0..1.
 
+import type { Base } from '../generation';
 import * as THREE from 'three';
 import { DURATION_RANGE } from '../crowd/characters';
 import { createCrowd, type Crowd, type CrowdModel } from '../crowd/index';
@@ -17,7 +18,7 @@ export interface Gait {
 }
 
 export interface LaneModel extends CrowdModel {
-  features(scores: Float64Array, sample: number, mode: 'sample' | 'mean'): Float32Array;
+  features(scores: Float64Array, sample: number, mode: Base): Float32Array;
 }
 
 /** Grid cell, metres: small enough to read a stride off, large enough to see at 1024 x 768. */
@@ -72,11 +73,7 @@ export class Lane {
       g.dims,
     );
     this.crowd.setCount(1);
-    const f = this.model.features(
-      Float64Array.from(g.scores),
-      g.sample,
-      g.sample >= 0 ? 'sample' : 'mean',
-    );
+    const f = this.model.features(Float64Array.from(g.scores), g.sample, 'winner');
     const n = f.length;
     // The same clamp the crowd applies, so phase and pose agree.
     this.duration = Math.min(DURATION_RANGE[1], Math.max(DURATION_RANGE[0], f[n - 2]));

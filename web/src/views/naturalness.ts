@@ -2,6 +2,7 @@
 //! (metricsJson) of each individual, against the band the real samples themselves span.
 //! Measuring takes a few milliseconds a gait, so it runs in small slices between frames.
 
+import type { ModelLike } from '../generation';
 import type { ModelTables } from '../tables';
 
 /** The measured figures the crowd can be coloured by, with the unit and how far past the data's band is "red". */
@@ -33,9 +34,7 @@ export const FIGURES = {
 } as const;
 export type FigureName = keyof typeof FIGURES;
 
-export interface MetricsModel {
-  metricsJson(scores: Float64Array, sample: number, mode: 'sample' | 'mean'): string;
-}
+export type MetricsModel = ModelLike;
 
 /** The middle 90% of the real samples' values of one figure, [5th, 95th percentile]. */
 export type Band = [number, number];
@@ -49,10 +48,7 @@ export function measureOne(
   scores: Float64Array,
   sample: number,
 ): Record<string, number> {
-  return JSON.parse(model.metricsJson(scores, sample, sample >= 0 ? 'sample' : 'mean')) as Record<
-    string,
-    number
-  >;
+  return JSON.parse(model.metricsJson(scores, sample, 'winner')) as Record<string, number>;
 }
 
 /** Figures of `count` gaits, row(i) giving each one's scores and base sample; stops early when `stale()`. */

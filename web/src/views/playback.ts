@@ -2,6 +2,8 @@
 //! URL), frame steps and a scrub bar over one gait cycle; keys as in video players (space plays
 //! and pauses, left/right step a frame, up/down change the speed).
 
+import { el } from '../dom';
+
 /** Speeds offered by the menu and the up/down keys, times real time. */
 export const SPEEDS = [0.1, 0.25, 0.5, 1, 1.5, 2] as const;
 /** Frames per gait cycle (the model's F): a frame step in solo and compare is 1/64 of a cycle. */
@@ -22,13 +24,6 @@ export interface Playback {
   /** Called when the scrub bar is dragged (phase 0..1); playback pauses. */
   onScrub(f: (phase: number) => void): void;
   readonly root: HTMLElement;
-}
-
-function el<K extends keyof HTMLElementTagNameMap>(
-  tag: K,
-  props: Partial<HTMLElementTagNameMap[K]> = {},
-): HTMLElementTagNameMap[K] {
-  return Object.assign(document.createElement(tag), props);
 }
 
 /** `onSpeed` hears every change of speed (for the URL); `initial` is the URL's speed. */

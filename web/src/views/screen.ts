@@ -50,6 +50,7 @@ export class Screen {
   private cycles = 0;
   private titles: string[] = [];
   private placed = '';
+  private readonly size = new THREE.Vector2();
 
   /** `insets()`: CSS pixels kept clear at the bottom for the playback bar and the folded panel. */
   constructor(
@@ -75,7 +76,8 @@ export class Screen {
     this.titles = shown.map((s) => s.title);
     this.viewports = shown.length === 1 ? soloLayout() : compareLayout(shown.length);
     this.labels.hidden = false;
-    this.writeLabels();
+    const { size, inset, key } = this.layout();
+    this.writeLabels(size, inset, key);
   }
 
   hide(): void {
@@ -102,10 +104,21 @@ export class Screen {
     this.cycles += dt / lead.duration + frames / framesPerCycle;
   }
 
+  /** The canvas size and the inset under the views (read once a frame: the inset reads the
+   *  page's layout), and a key that changes when either does. */
+  private layout(): { size: THREE.Vector2; inset: number; key: string } {
+    const size = this.renderer.getSize(this.size);
+    const inset = this.bottomInset();
+    return { size, inset, key: `${size.x}x${size.y}/${inset}` };
+  }
+
   /** A viewport's box in CSS pixels of the canvas (x, y from the top, width, height). */
-  private pixels(box: [number, number, number, number]): [number, number, number, number] {
-    const size = this.renderer.getSize(new THREE.Vector2());
-    const h = Math.max(1, size.y - this.bottomInset());
+  private pixels(
+    box: [number, number, number, number],
+    size: THREE.Vector2,
+    inset: number,
+  ): [number, number, number, number] {
+    const h = Math.max(1, size.y - inset);
     return [
       Math.round(box[0] * size.x),
       Math.round(box[1] * h),
@@ -115,9 +128,8 @@ export class Screen {
   }
 
   render(): void {
-    const size = this.renderer.getSize(new THREE.Vector2());
-    const key = `${size.x}x${size.y}/${this.bottomInset()}`;
-    if (key !== this.placed) this.writeLabels();
+    const { size, inset, key } = this.layout();
+    if (key !== this.placed) this.writeLabels(size, inset, key);
     // The canvas outside the viewports (under the bar) in the scene's colour.
     this.renderer.setClearColor(0xe9edf2);
     this.renderer.clear();
@@ -125,7 +137,7 @@ export class Screen {
     for (let i = 0; i < this.titles.length; i++) this.lanes[i].setCycles(this.cycles);
     this.renderer.setScissorTest(true);
     for (const v of this.viewports) {
-      const [x, top, width, height] = this.pixels(v.box);
+      const [x, top, width, height] = this.pixels(v.box, size, inset);
       const y = size.y - top - height;
       aspect(v.camera, width / Math.max(1, height));
       this.renderer.setViewport(x, y, width, height);
@@ -144,7 +156,7 @@ export class Screen {
     if (!v) return null;
     const bones = this.lanes[i].crowd.readBones(0);
     const size = this.renderer.getSize(new THREE.Vector2());
-    const [, vTop, , vHeight] = this.pixels(v.box);
+    const [, vTop, , vHeight] = this.pixels(v.box, size, this.bottomInset());
     let top = Infinity,
       bottom = -Infinity;
     const p = new THREE.Vector3();
@@ -158,9 +170,8 @@ export class Screen {
   }
 
   /** Titles over the top of each column, view names inside each view. */
-  private writeLabels(): void {
+  private writeLabels(size: THREE.Vector2, inset: number, placed: string): void {
     this.labels.replaceChildren();
-    const size = this.renderer.getSize(new THREE.Vector2());
     const put = (text: string, left: number, top: number, width: number, cls: string) => {
       const d = document.createElement('div');
       d.className = cls;
@@ -177,10 +188,10 @@ export class Screen {
     });
     for (const v of this.viewports) {
       if (!v.label) continue;
-      const [x, y, w] = this.pixels(v.box);
+      const [x, y, w] = this.pixels(v.box, size, inset);
       put(v.label, x, y, w, 'view-label');
     }
-    this.placed = `${size.x}x${size.y}/${this.bottomInset()}`;
+    this.placed = placed;
   }
 }
 
