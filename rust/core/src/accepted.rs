@@ -124,9 +124,9 @@ impl Accepted {
     /// Marks the samples' own score vectors as not to be accepted.
     pub fn ban(&mut self, x: &[f64]) {
         let b = self.banned.len() / self.dims;
-        if self.find(x, key(x)).is_err() {
+        if let Err((slot, k)) = self.find(x, key(x)) {
             self.banned.extend_from_slice(x);
-            self.record(x, (MAX_TARGET + b) as u32);
+            self.seen.fill(slot, k, (MAX_TARGET + b) as u32);
         }
     }
 
@@ -174,26 +174,16 @@ impl Accepted {
         }
     }
 
-    /// Records row `row` holding `x` (whose probe found no match).
-    fn record(&mut self, x: &[f64], row: u32) {
-        let k = key(x);
-        if let Probe::Vacant(slot) = self.seen.probe(k, |_| false) {
-            self.seen.fill(slot, k, row);
-        }
-    }
-
     /// The key table again with twice the room, from the rows themselves.
     fn rebuild(&mut self) {
-        let rows = self.len() + self.banned.len() / self.dims.max(1);
-        self.seen = Table::with_capacity(2 * rows + 128);
-        for r in 0..self.len() {
-            let x = self.scores[r * self.dims..(r + 1) * self.dims].to_vec();
-            self.record(&x, r as u32);
+        let dims = self.dims.max(1);
+        let (accepted, banned) = (self.scores.chunks_exact(dims), self.banned.chunks_exact(dims));
+        let mut seen = Table::with_capacity(2 * (accepted.len() + banned.len()) + 128);
+        let ids = (0..accepted.len()).chain(MAX_TARGET..MAX_TARGET + banned.len());
+        for (x, id) in accepted.chain(banned).zip(ids) {
+            seen.add(key(x), id as u32);
         }
-        for b in 0..self.banned.len() / self.dims.max(1) {
-            let x = self.banned[b * self.dims..(b + 1) * self.dims].to_vec();
-            self.record(&x, (MAX_TARGET + b) as u32);
-        }
+        self.seen = seen;
     }
 
     /// Appends without the distinctness check: only for the sigma sampler, whose listing is

@@ -20,29 +20,36 @@
 
 use crate::accepted::{check_target, check_threshold, index, key, Accepted};
 use crate::blend::Blend;
-use crate::fuzzy::{Evaluation, Rules};
+use crate::fuzzy::{Evaluation, Job, Rules, Search};
 use crate::streams::{chunk_rng, Stream, Workers};
 use crate::Result;
 use rand::distributions::{Distribution, Uniform};
 
 /// Proposals per chunk: each chunk draws from its own stream (see `streams`).
 const CHUNK: usize = 1024;
+/// Chunks a thread proposes at once (with more than one thread).
+const AHEAD: usize = 4;
 
 /// One run of the direct (or blend) sampler, advanced in chunks of proposals.
 pub struct Direct {
-    rules: Rules,
+    draw: Draw,
     target: usize,
+    /// Chunks proposed so far.
+    chunks: usize,
+    workers: Workers,
+    pub accepted: Accepted,
+    pub evaluations: usize,
+}
+
+/// What a chunk's proposals are drawn from (read by every chunk, on any thread).
+struct Draw {
+    rules: Rules,
     seed: u64,
     threshold: f64,
     blend: Option<Blend>,
     /// Uniform draws in +- the box half-widths (1 - t) alpha sigma_i, shrunk slightly (score
     /// units), one per dimension, set up once rather than at every draw.
     half: Vec<Uniform<f64>>,
-    /// Chunks proposed so far.
-    chunks: usize,
-    workers: Workers,
-    pub accepted: Accepted,
-    pub evaluations: usize,
 }
 
 /// A chunk's kept proposals: rows of `dims` with their evaluations and their proposal numbers
@@ -83,12 +90,8 @@ impl Direct {
             accepted.ban(rules.centre(j));
         }
         Ok(Direct {
-            rules,
+            draw: Draw { rules, seed, threshold, blend, half },
             target,
-            seed,
-            threshold,
-            blend,
-            half,
             chunks: 0,
             workers: Workers::default(),
             accepted,
@@ -97,11 +100,11 @@ impl Direct {
     }
 
     pub fn rules(&self) -> &Rules {
-        &self.rules
+        &self.draw.rules
     }
     /// The rules, to choose their search kernel (results do not change).
     pub fn rules_mut(&mut self) -> &mut Rules {
-        &mut self.rules
+        &mut self.draw.rules
     }
     /// Runs the chunks on `workers` (results do not change).
     pub fn set_workers(&mut self, workers: Workers) {
@@ -113,39 +116,96 @@ impl Direct {
 
     /// Judges whole chunks of proposals until at least `max_evaluations` were judged in this
     /// call or the target is reached; returns whether the run is finished. With several
-    /// threads, that many chunks are proposed at once and merged in order.
+    /// threads, a few chunks a thread are proposed at once and each merged in order as soon
+    /// as it is in (the proposals do not depend on the set, so the threads keep proposing
+    /// while the set grows).
     pub fn step(&mut self, max_evaluations: usize) -> bool {
         let start = self.evaluations;
+        let dims = self.draw.rules.dims();
         while !self.done()
             && (self.evaluations == start || self.evaluations - start < max_evaluations)
         {
             let first = self.chunks;
-            let batch = self.workers.threads();
-            let kept = self.workers.map(batch, |c| self.propose(first + c));
-            self.chunks += batch;
-            let dims = self.rules.dims();
-            for k in &kept {
-                let before = self.evaluations;
-                self.accepted.warm(&k.keys);
-                for ((x, &(p, e)), &key) in k.x.chunks_exact(dims).zip(&k.judged).zip(&k.keys) {
-                    self.accepted.insert_keyed(x, key, e);
-                    if self.done() {
-                        self.evaluations = before + p + 1;
-                        return true;
+            let threads = self.workers.threads();
+            // Alone, one chunk at a time; with threads, up to AHEAD chunks a thread, but no
+            // more than the target needs at an acceptance of one half, so that a small target
+            // is not drawn many times over.
+            let needed = (self.target - self.accepted.len()).div_ceil(CHUNK / 2);
+            let batch = if threads > 1 { needed.clamp(threads, AHEAD * threads) } else { 1 };
+            let (draw, target) = (&self.draw, self.target);
+            let (accepted, evaluations) = (&mut self.accepted, &mut self.evaluations);
+            let mut finished = false;
+            self.workers.map_merge(
+                batch,
+                |c| draw.propose(first + c),
+                |_, k| {
+                    let before = *evaluations;
+                    accepted.warm(&k.keys);
+                    for ((x, &(p, e)), &key) in k.x.chunks_exact(dims).zip(&k.judged).zip(&k.keys) {
+                        accepted.insert_keyed(x, key, e);
+                        if accepted.len() >= target {
+                            *evaluations = before + p + 1;
+                            finished = true;
+                            return false;
+                        }
                     }
-                }
-                self.evaluations = before + CHUNK;
+                    *evaluations = before + CHUNK;
+                    true
+                },
+            );
+            self.chunks += batch;
+            if finished {
+                return true;
             }
         }
         self.done()
     }
+}
 
+impl Draw {
     /// Chunk `c`'s CHUNK proposals, from stream c + 1: the ones kept (Y >= threshold, and for
     /// a point in several boxes, the 1 / count draw won).
     fn propose(&self, c: usize) -> Kept {
-        let dims = self.rules.dims();
-        let mut rng = chunk_rng(self.seed, c as u64 + 1);
-        let (mut x, mut centre, mut u) = (vec![0.0; dims], vec![0.0; dims], vec![0.0; dims]);
+        self.rules.run(Proposals { draw: self, c })
+    }
+
+    /// Draws the next proposal into `x`: a box centre (a sample, or a blend of a walk and a
+    /// run), then a uniform point in the box round it.
+    #[inline(always)]
+    fn propose_point(&self, rng: &mut Stream, x: &mut [f64]) {
+        match &self.blend {
+            None => {
+                let a = self.rules.centre(index(rng, self.rules.sample_count()));
+                for ((xi, &ai), half) in x.iter_mut().zip(a).zip(&self.half) {
+                    *xi = ai + half.sample(rng);
+                }
+            }
+            Some(bl) => {
+                let (w, r) = bl.pick(rng);
+                let (aw, ar) = (self.rules.centre(w), self.rules.centre(r));
+                for (i, (xi, half)) in x.iter_mut().zip(&self.half).enumerate() {
+                    *xi = bl.mix(aw[i], ar[i]) + half.sample(rng);
+                }
+            }
+        }
+    }
+}
+
+/// One chunk's proposals, drawn and counted in one loop with the search inlined (see
+/// `fuzzy::Job`).
+struct Proposals<'a> {
+    draw: &'a Draw,
+    c: usize,
+}
+
+impl Job for Proposals<'_> {
+    type Out = Kept;
+    #[inline(always)]
+    fn run<S: Search>(self, s: &S) -> Kept {
+        let (run, c) = (self.draw, self.c);
+        let dims = run.rules.dims();
+        let mut rng = chunk_rng(run.seed, c as u64 + 1);
+        let (mut x, mut u) = (vec![0.0; dims], vec![0.0; dims]);
         // Room for every proposal up front: about 80% are kept, and growing copies them.
         let mut kept = Kept {
             x: Vec::with_capacity(CHUNK * dims),
@@ -153,38 +213,18 @@ impl Direct {
             keys: Vec::with_capacity(CHUNK),
         };
         for p in 0..CHUNK {
-            self.propose_centre(&mut rng, &mut centre);
-            for i in 0..dims {
-                x[i] = centre[i] + self.half[i].sample(&mut rng);
-            }
+            run.propose_point(&mut rng, &mut x);
             // The tolerance matches the shrink above: every box that could hold x counts.
-            let (count, nearest) = self.rules.boxes_holding(&x, &mut u, 1.0 - self.threshold);
-            if self.blend.is_none() && count > 1 && index(&mut rng, count) != 0 {
+            let (count, nearest) = s.boxes_holding(&x, &mut u, 1.0 - run.threshold);
+            if run.blend.is_none() && count > 1 && index(&mut rng, count) != 0 {
                 continue;
             }
-            if let Some((d, j)) = nearest.filter(|&(d, _)| 1.0 - d >= self.threshold) {
+            if let Some((d, j)) = nearest.filter(|&(d, _)| 1.0 - d >= run.threshold) {
                 kept.x.extend_from_slice(&x);
                 kept.judged.push((p, Evaluation { y: 1.0 - d, sample: Some(j) }));
                 kept.keys.push(key(&x));
             }
         }
         kept
-    }
-
-    /// Writes the next box centre into `centre`.
-    fn propose_centre(&self, rng: &mut Stream, centre: &mut [f64]) {
-        match &self.blend {
-            None => {
-                let j = index(rng, self.rules.sample_count());
-                centre.copy_from_slice(self.rules.centre(j));
-            }
-            Some(bl) => {
-                let (w, r) = bl.pick(rng);
-                let (aw, ar) = (self.rules.centre(w), self.rules.centre(r));
-                for i in 0..centre.len() {
-                    centre[i] = bl.mix(aw[i], ar[i]);
-                }
-            }
-        }
     }
 }

@@ -36,12 +36,12 @@ use crate::{Error, Result};
 
 mod batch;
 mod kernel;
+pub(crate) use batch::{Job, Search};
 mod lanes;
 #[cfg(any(target_arch = "x86_64", all(target_arch = "wasm32", target_feature = "simd128")))]
 mod screen;
 #[cfg(any(target_arch = "x86_64", all(target_arch = "wasm32", target_feature = "simd128")))]
 mod wide;
-use kernel::Goal;
 pub use kernel::Kernel;
 
 /// The paper's default number of dimensions (components) the rules cover.
@@ -279,7 +279,8 @@ impl Rules {
     pub fn evaluate(&self, x: &[f64]) -> Result<Evaluation> {
         self.check(x)?;
         let mut u = vec![0.0; self.dims];
-        Ok(self.judge(x, &mut u, &[], 0.0).unwrap_or(Evaluation { y: 0.0, sample: None }))
+        let e = Search::judge(self, x, &mut u, &[], 0.0);
+        Ok(e.unwrap_or(Evaluation { y: 0.0, sample: None }))
     }
 
     /// Membership M_ij(x_i) of equation 6.
@@ -298,23 +299,8 @@ impl Rules {
             .collect())
     }
 
-    /// Fast path for the samplers, on an already checked vector: `None` when Y < `threshold`
-    /// (then Y is not computed exactly); otherwise the exact evaluation. `u` is scratch space of
-    /// `dims` values; `hints` are samples likely to be near (the parents' winners), tried first
-    /// so that the tiles after them can be dropped early.
-    pub(crate) fn judge(
-        &self,
-        x: &[f64],
-        u: &mut [f64],
-        hints: &[usize],
-        threshold: f64,
-    ) -> Option<Evaluation> {
-        self.judge_with(x, u, hints, threshold, |u, hints, limit| {
-            self.search(u, hints, limit, Goal::Nearest)
-        })
-    }
-
-    /// `judge` with the search given (`fuzzy/batch.rs` passes one kernel's, to inline it).
+    /// The evaluation of an already checked vector with `search`: `None` when Y < `threshold`
+    /// (then Y is not computed exactly); otherwise the exact evaluation (see `Search::judge`).
     #[inline(always)]
     fn judge_with(
         &self,
@@ -339,18 +325,32 @@ impl Rules {
         Some(Evaluation { y, sample: Some(f.j) })
     }
 
-    /// The rules whose boxes d_j <= `bound` hold `x` (for the direct sampler): how many, and
-    /// the nearest (lowest j on ties) with its distance. When Y >= 1 - `bound`, that nearest
-    /// box is the winner of equation 9, so one pass gives both the count and the evaluation.
-    pub(crate) fn boxes_holding(
+    /// The box count of `x` with `search` (see `Search::boxes_holding`).
+    #[inline(always)]
+    fn boxes_with(
         &self,
         x: &[f64],
         u: &mut [f64],
         bound: f64,
+        search: impl Fn(&[f64], f64) -> kernel::Found,
     ) -> (usize, Option<(f64, usize)>) {
         self.normalise(x, u);
-        let f = self.search(u, &[], bound, Goal::Count);
+        let f = search(u, bound);
         (f.count, (f.j != usize::MAX).then_some((f.d, f.j)))
+    }
+
+    /// The rules whose boxes d_j <= `bound` hold `x` (`dims` scores, score units): how many,
+    /// and the nearest (lowest j on ties) with its normalised distance d_j. The direct
+    /// sampler's count, for tests and teaching.
+    ///
+    /// # Errors
+    /// As `check`, or `Error::Param` when `bound` is not in (0, 1].
+    pub fn count_boxes(&self, x: &[f64], bound: f64) -> Result<(usize, Option<(f64, usize)>)> {
+        self.check(x)?;
+        if !(bound > 0.0 && bound <= 1.0) {
+            return Err(Error::param("bound", format!("must be in (0, 1] (got {bound})")));
+        }
+        Ok(Search::boxes_holding(self, x, &mut vec![0.0; self.dims], bound))
     }
 
     /// Marks in `covered` (sample order) every rule whose support holds `x` (mu_j > 0).

@@ -247,29 +247,34 @@ impl Ga {
             generation: self.generations,
             n,
         };
-        let chunks = self.workers.map(n.div_ceil(breed::CHUNK), |k| brood.chunk(k, initial));
         // The last generation's buffers, reused: no fresh pages every generation.
         let (mut next, mut next_sample) = std::mem::take(&mut self.spare);
         next.clear();
         next_sample.clear();
-        'merge: for chunk in &chunks {
-            self.accepted.warm(&chunk.keys);
+        let target = self.p.target;
+        let (accepted, evaluations) = (&mut self.accepted, &mut self.evaluations);
+        let survivors = &mut self.initial_survivors;
+        // Each chunk is merged in order as soon as it is in, while later chunks still run.
+        let each = |k| brood.chunk(k, initial);
+        self.workers.map_merge(n.div_ceil(breed::CHUNK), each, |_, chunk| {
+            accepted.warm(&chunk.keys);
             let children = chunk.children.chunks_exact(dims).zip(&chunk.judged).zip(&chunk.keys);
             for ((c, judged), &k) in children {
-                if self.done() {
-                    break 'merge;
+                if accepted.len() >= target {
+                    return false;
                 }
-                self.evaluations += 1;
+                *evaluations += 1;
                 let Some(e) = *judged else { continue };
-                if self.accepted.insert_keyed(c, k, e) {
+                if accepted.insert_keyed(c, k, e) {
                     if initial {
-                        self.initial_survivors += 1;
+                        *survivors += 1;
                     }
                     next.extend_from_slice(c);
                     next_sample.push(e.sample.unwrap_or(0));
                 }
             }
-        }
+            true
+        });
         if initial && self.p.init == Init::Samples {
             for j in 0..self.rules.sample_count() {
                 next.extend_from_slice(self.rules.centre(j));

@@ -90,13 +90,47 @@ impl Workers {
         }
     }
 
-    /// `f(0), f(1), ..., f(n - 1)`, in that order whatever thread ran each.
-    pub(crate) fn map<R: Send>(&self, n: usize, f: impl Fn(usize) -> R + Sync + Send) -> Vec<R> {
+    /// `merge(k, f(k))` for k = 0, 1, ... in that order on the calling thread, until `merge`
+    /// returns false. With worker threads the `f(k)` run on them, and each result is merged
+    /// as soon as it and those before it are in, so that merging (which must be in order, on
+    /// one thread) overlaps the chunks still running instead of waiting for all of them; a
+    /// result after a stop is dropped. Alone, `f(k + 1)` starts after `merge(k, ..)` and none
+    /// runs after a stop.
+    pub(crate) fn map_merge<R: Send>(
+        &self,
+        n: usize,
+        f: impl Fn(usize) -> R + Sync + Send,
+        mut merge: impl FnMut(usize, R) -> bool,
+    ) {
         #[cfg(not(target_arch = "wasm32"))]
         if let Some(pool) = &self.pool {
-            use rayon::prelude::*;
-            return pool.install(|| (0..n).into_par_iter().map(&f).collect());
+            let (tx, rx) = std::sync::mpsc::channel();
+            let f = &f;
+            pool.in_place_scope(|s| {
+                for k in 0..n {
+                    let tx = tx.clone();
+                    // A send only fails once the merge stopped listening: the result is unwanted.
+                    s.spawn(move |_| drop(tx.send((k, f(k)))));
+                }
+                drop(tx);
+                let mut waiting: Vec<Option<R>> = (0..n).map(|_| None).collect();
+                let mut next = 0;
+                for (k, r) in rx.iter() {
+                    waiting[k] = Some(r);
+                    while let Some(r) = waiting.get_mut(next).and_then(Option::take) {
+                        if !merge(next, r) {
+                            return;
+                        }
+                        next += 1;
+                    }
+                }
+            });
+            return;
         }
-        (0..n).map(f).collect()
+        for k in 0..n {
+            if !merge(k, f(k)) {
+                return;
+            }
+        }
     }
 }

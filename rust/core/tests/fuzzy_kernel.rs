@@ -3,7 +3,8 @@
 //! eq. 12's range, near samples, on samples, halfway between two samples where ties fall, a
 //! hair from halfway, far out, huge),
 //! for rule bases of 39 and 87 samples (one, several and a partial f32 block) and several dims;
-//! and whole GA and direct runs give the same set with every kernel.
+//! the direct sampler's box count likewise, on both sides of box borders; and whole GA and
+//! direct runs give the same set with every kernel.
 
 #[path = "sampler_support/mod.rs"]
 mod support;
@@ -111,6 +112,64 @@ fn unavailable_kernels_are_refused_by_name() {
             Err(e) => {
                 assert!(!k.available());
                 assert!(e.to_string().contains(k.name()), "{e}");
+            }
+        }
+    }
+}
+
+/// The direct sampler's box count (`Rules::count_boxes`) is the scalar kernel's with every
+/// kernel: at proposals (uniform in a box round a sample) and at points found by bisection a
+/// hair either side of where a box's border crosses a line, so that a sample lies within a
+/// grid step of the bound, where the screens must re-measure rather than count.
+#[test]
+fn every_kernel_counts_the_scalar_boxes() {
+    let kernels = Kernel::all_available();
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    for (m, k, dims, alpha) in [(87, 30, 20, 2.0), (39, 30, 20, 2.0), (16, 8, 7, 3.0)] {
+        let s = support::synthetic(m, k, 9);
+        let mut rules = Rules::new(&s.scores, s.m, s.k, &s.sigma, dims, alpha).unwrap();
+        let w = rules.width().to_vec();
+        let mut cases = vec![];
+        let mut borders = 0;
+        for v in 0..3000 {
+            let bound = [0.99, 0.9, 0.5, 1.0][v % 4];
+            let j = rng.gen_range(0..m);
+            let a = rules.centre(j).to_vec();
+            let dir: Vec<f64> = (0..dims).map(|i| rng.gen_range(-1.0..1.0) * w[i]).collect();
+            let at = |t: f64| -> Vec<f64> { (0..dims).map(|i| a[i] + t * dir[i]).collect() };
+            cases.push((at(rng.gen_range(0.0..bound)), bound));
+            // Bisection on the scalar count between the centre and far out.
+            rules.set_kernel(Kernel::Scalar).unwrap();
+            let count = |rules: &Rules, t: f64| rules.count_boxes(&at(t), bound).unwrap().0;
+            let (mut lo, mut hi) = (0.0, 3.0);
+            if count(&rules, lo) == count(&rules, hi) {
+                continue;
+            }
+            for _ in 0..80 {
+                let mid = 0.5 * (lo + hi);
+                if count(&rules, mid) == count(&rules, lo) {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            borders += 1;
+            cases.push((at(lo), bound));
+            cases.push((at(hi), bound));
+        }
+        assert!(borders > 1000, "bisection must find box borders (found {borders})");
+        rules.set_kernel(Kernel::Scalar).unwrap();
+        let want: Vec<_> = cases.iter().map(|(x, b)| rules.count_boxes(x, *b).unwrap()).collect();
+        assert!(want.iter().filter(|w| w.0 > 1).count() > 500, "points must lie in several boxes");
+        for &kernel in &kernels[1..] {
+            rules.set_kernel(kernel).unwrap();
+            for ((x, b), w) in cases.iter().zip(&want) {
+                let got = rules.count_boxes(x, *b).unwrap();
+                assert_eq!(
+                    (got.0, got.1.map(|(d, j)| (d.to_bits(), j))),
+                    (w.0, w.1.map(|(d, j)| (d.to_bits(), j))),
+                    "{kernel:?} at {x:?}, bound {b} (m {m}, dims {dims})"
+                );
             }
         }
     }

@@ -74,6 +74,13 @@ impl Table {
         std::hint::black_box(any);
     }
 
+    /// Adds `row` with `key`, a row known to hold a vector not in the table.
+    pub fn add(&mut self, key: u64, row: u32) {
+        if let Probe::Vacant(slot) = self.probe(key, |_| false) {
+            self.fill(slot, key, row);
+        }
+    }
+
     /// Puts `row` with `key` in the vacant slot a probe of `key` returned.
     #[inline]
     pub fn fill(&mut self, slot: usize, key: u64, row: u32) {

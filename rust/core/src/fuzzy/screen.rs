@@ -16,7 +16,9 @@
 //! with Q_j > S limit + E lies beyond the limit, and a sample with Q_j > min_k Q_k + 2E lies
 //! farther than the sample reaching min_k Q_k. Every sample passing both is re-measured
 //! exactly and offered, so the answer is the exact one (ties to the lowest j). For the box
-//! count, every d_j <= limit has Q_j <= S limit + E, so none is missed. A point with a value
+//! count, every d_j <= limit has Q_j <= S limit + E, so none is missed, and a sample with
+//! Q_j <= S limit - E - 1 has d_j < limit, so it is counted without being re-measured: only the
+//! samples between the two (about none a point) and the nearest's neighbourhood are. A point with a value
 //! beyond R (far outside every support) takes the tiled kernel, as do rule bases over 128
 //! samples or 64 dimensions.
 
@@ -97,6 +99,13 @@ impl Narrow {
     fn bound(&self, d: f64) -> i32 {
         (self.scale * d + E).floor().min(i16::MAX as f64) as i32
     }
+
+    /// The largest grid distance that proves d_j <= `d`: floor(S d - E) less one step for the
+    /// rounding of S d itself (negative when none does).
+    #[inline(always)]
+    fn sure(&self, d: f64) -> i32 {
+        ((self.scale * d - E).floor() - 1.0).clamp(-1.0, i16::MAX as f64 - 1.0) as i32
+    }
 }
 
 /// x on the grid of scale `s` (|x s| <= GRID): x s rounded to the nearest integer, ties to
@@ -175,20 +184,37 @@ impl Screen<'_> {
                 *db = db.sub_abs_max(grid.add((b * dims + i) * WIDE), q);
             }
         }
-        let mut stop = nw.bound(self.limit);
-        if self.goal == Goal::Nearest {
-            let least = d[1..].iter().fold(d[0], |a, &b| a.min(b)).min_lane() as i32;
-            // Q_j > min Q + 2E means Q_j >= min Q + 3 on the integer grid.
-            stop = stop.min(least + 2);
-        }
-        let stop = stop as i16;
+        // Samples the grid cannot place beyond the limit, and those it cannot tell from the
+        // nearest: only these are re-measured (and counted, for the box count).
+        let reach = nw.bound(self.limit);
+        let least = d[1..].iter().fold(d[0], |a, &b| a.min(b)).min_lane() as i32;
+        // Q_j > min Q + 2E means Q_j >= min Q + 3 on the integer grid.
+        let near = reach.min(least + 2) as i16;
+        // For the box count, the samples the grid places within the limit for certain
+        // (Q_j <= S limit - E, one step of margin) are counted without re-measuring unless
+        // they could be the nearest: in a direct proposal about 0.85 boxes beside the
+        // nearest's hold the point. Their grid distances are read lane by lane, which costs
+        // less than two more masks a block in simd128.
+        let count = self.goal == Goal::Count;
+        let (sure, reach) = (nw.sure(self.limit) as i16, reach as i16);
         for (b, db) in d.iter().enumerate() {
-            let mut mask = db.le_mask(stop);
+            // Padding lanes never pass: their grid distance is at least 2^15 - GRID, and every
+            // limit is at most 1 (S limit <= GRID / 2).
+            let mut mask = db.le_mask(if count { reach } else { near });
+            if mask == 0 {
+                continue;
+            }
+            let q = if count { db.to_array() } else { [0; WIDE] };
             while mask != 0 {
-                let r = b * WIDE + mask.trailing_zeros() as usize;
+                let l = mask.trailing_zeros() as usize;
+                let r = b * WIDE + l;
                 mask &= mask - 1;
                 if r >= rules.m {
                     break;
+                }
+                if count && q[l] <= sure && q[l] > near {
+                    f.count += 1;
+                    continue;
                 }
                 let dj = nw.exact(self.u64s, r);
                 if dj <= self.limit {

@@ -21,6 +21,8 @@ pub(super) trait Wide: Copy {
     unsafe fn le_mask(self, bound: i16) -> u32;
     /// The smallest lane (all lanes are >= 0).
     unsafe fn min_lane(self) -> i16;
+    /// The lanes, lane l at index l.
+    unsafe fn to_array(self) -> [i16; WIDE];
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -66,6 +68,12 @@ mod x86 {
             );
             min8(_mm_min_epi16(_mm256_castsi256_si128(m), _mm256_extracti128_si256::<1>(m)))
         }
+        #[inline(always)]
+        unsafe fn to_array(self) -> [i16; super::WIDE] {
+            let mut a = [0; super::WIDE];
+            _mm512_storeu_si512(a.as_mut_ptr() as *mut _, self.0);
+            a
+        }
     }
 
     #[derive(Clone, Copy)]
@@ -102,6 +110,13 @@ mod x86 {
         unsafe fn min_lane(self) -> i16 {
             let m = _mm256_min_epi16(self.0, self.1);
             min8(_mm_min_epi16(_mm256_castsi256_si128(m), _mm256_extracti128_si256::<1>(m)))
+        }
+        #[inline(always)]
+        unsafe fn to_array(self) -> [i16; super::WIDE] {
+            let mut a = [0; super::WIDE];
+            _mm256_storeu_si256(a.as_mut_ptr() as *mut __m256i, self.0);
+            _mm256_storeu_si256(a.as_mut_ptr().add(16) as *mut __m256i, self.1);
+            a
         }
     }
 }
@@ -156,6 +171,14 @@ mod wasm {
             let m = i16x8_min(m, i32x4_shuffle::<1, 0, 3, 2>(m, m));
             let m = i16x8_min(m, i16x8_shuffle::<1, 0, 3, 2, 5, 4, 7, 6>(m, m));
             i16x8_extract_lane::<0>(m)
+        }
+        #[inline(always)]
+        unsafe fn to_array(self) -> [i16; super::WIDE] {
+            let mut a = [0; super::WIDE];
+            for (k, &dk) in self.0.iter().enumerate() {
+                v128_store(a.as_mut_ptr().add(8 * k) as *mut v128, dk);
+            }
+            a
         }
     }
 }
