@@ -279,7 +279,7 @@ impl Rules {
     pub fn evaluate(&self, x: &[f64]) -> Result<Evaluation> {
         self.check(x)?;
         let mut u = vec![0.0; self.dims];
-        let e = Search::judge(self, x, &mut u, &[], 0.0);
+        let e = self.searcher().judge(x, &mut u, &[], 0.0);
         Ok(e.unwrap_or(Evaluation { y: 0.0, sample: None }))
     }
 
@@ -350,7 +350,7 @@ impl Rules {
         if !(bound > 0.0 && bound <= 1.0) {
             return Err(Error::param("bound", format!("must be in (0, 1] (got {bound})")));
         }
-        Ok(Search::boxes_holding(self, x, &mut vec![0.0; self.dims], bound))
+        Ok(self.searcher().boxes_holding(x, &mut vec![0.0; self.dims], bound))
     }
 
     /// Marks in `covered` (sample order) every rule whose support holds `x` (mu_j > 0).

@@ -4,16 +4,13 @@
 //! evaluation. The GA's children are judged this way, and the direct sampler's proposals drawn
 //! and counted. Results are `judge`'s and `boxes_holding`'s.
 
-use super::kernel::Goal;
+use super::kernel::{Found, Goal};
 #[cfg(any(target_arch = "x86_64", all(target_arch = "wasm32", target_feature = "simd128")))]
-use super::{
-    kernel::{Found, Kernel},
-    wide,
-};
+use super::{kernel::Kernel, wide};
 use super::{Evaluation, Rules};
 
-/// The evaluation with one kernel's search, for a [`Job`]'s loop; `Rules` itself searches
-/// with its kernel chosen at each call.
+/// The evaluation with one kernel's search, for a [`Job`]'s loop (`Rules::searcher` chooses
+/// the kernel at each call instead).
 pub(crate) trait Search {
     /// The evaluation of an already checked vector: `None` when Y < `threshold` (then Y is
     /// not computed exactly); otherwise the exact evaluation. `u` is scratch space of `dims`
@@ -41,13 +38,11 @@ pub(crate) trait Job {
 }
 
 /// The rules searched by `find`, one kernel's search.
-#[cfg(any(target_arch = "x86_64", all(target_arch = "wasm32", target_feature = "simd128")))]
 struct With<'a, F> {
     rules: &'a Rules,
     find: F,
 }
 
-#[cfg(any(target_arch = "x86_64", all(target_arch = "wasm32", target_feature = "simd128")))]
 impl<F: Fn(&[f64], &[usize], f64, Goal) -> Found> Search for With<'_, F> {
     #[inline(always)]
     fn judge(
@@ -62,21 +57,6 @@ impl<F: Fn(&[f64], &[usize], f64, Goal) -> Found> Search for With<'_, F> {
     #[inline(always)]
     fn boxes_holding(&self, x: &[f64], u: &mut [f64], bound: f64) -> (usize, Option<(f64, usize)>) {
         self.rules.boxes_with(x, u, bound, |u, l| (self.find)(u, &[], l, Goal::Count))
-    }
-}
-
-impl Search for Rules {
-    fn judge(
-        &self,
-        x: &[f64],
-        u: &mut [f64],
-        hints: &[usize],
-        threshold: f64,
-    ) -> Option<Evaluation> {
-        self.judge_with(x, u, hints, threshold, |u, h, l| self.search(u, h, l, Goal::Nearest))
-    }
-    fn boxes_holding(&self, x: &[f64], u: &mut [f64], bound: f64) -> (usize, Option<(f64, usize)>) {
-        self.boxes_with(x, u, bound, |u, l| self.search(u, &[], l, Goal::Count))
     }
 }
 
@@ -111,7 +91,15 @@ impl Rules {
                 rules: self,
                 find: |u: &[f64], h: &[usize], l: f64, g: Goal| self.search_simd128(u, h, l, g),
             }),
-            _ => job.run(self),
+            _ => job.run(&self.searcher()),
+        }
+    }
+
+    /// The rules with their kernel chosen at each call (for single evaluations).
+    pub(super) fn searcher(&self) -> impl Search + '_ {
+        With {
+            rules: self,
+            find: |u: &[f64], h: &[usize], l: f64, g: Goal| self.search(u, h, l, g),
         }
     }
 
