@@ -5,7 +5,8 @@
 // printed before issue 12 (docs/figures-ga.md); then the direct sampler beside the GA, and the
 // native thread scaling with a check that every thread count gives the same set.
 // Each figure is the median of REPEATS runs on seeds 1..REPEATS, with the range.
-// A benchmark, not a test. Usage: node bench/generate.mjs [--repeats R]
+// A benchmark, not a test. Usage: node bench/generate.mjs [--repeats R] [--threads 1,2]
+//   --threads LIST: only the thread scaling, at those thread counts.
 //   BASELINE_CLI=path/to/an/older/eigengait BASELINE_PKG=path/to/its/web/pkg: time that build too,
 //   in the same run, side by side (its own seeds' sets, so evaluations may differ).
 import { execFileSync } from 'node:child_process';
@@ -67,6 +68,49 @@ const pad = (s, n) => String(s).padStart(n);
 const secs = (s) => (s < 0.1 ? `${(s * 1000).toFixed(1)} ms` : `${s.toFixed(3)} s`);
 const spread = (r) => `${secs(r.seconds)} (${secs(r.min)}-${secs(r.max)})`;
 
+/** Thread scaling natively (100,000 accepted): for each seed every thread count in turn (so a
+ * change in the machine's load falls on all of them alike), the median per count, and whether
+ * seed 1 gives the same set file on every count; with BASELINE_CLI, that build's too. */
+function scaling(counts) {
+  const dir = mkdtempSync(join(tmpdir(), 'eg-threads-'));
+  const clis = [['this build', at('rust/target/release/eigengait')]];
+  if (process.env.BASELINE_CLI) clis.push(['baseline build', process.env.BASELINE_CLI]);
+  console.log(
+    `\nThread scaling natively (100,000 accepted, median of ${REPEATS} seeds, interleaved; seed 1 for the set check; ${CORES} cores on this machine, load average ${loadavg()[0].toFixed(1)})`,
+  );
+  console.log(
+    `${pad('method', 7)} | ${pad('build', 14)} | ${counts.map((c) => pad(`${c} thread${c > 1 ? 's' : ''}`, 24)).join(' ')} | same set for every count`,
+  );
+  for (const m of ['ga', 'direct']) {
+    for (const [name, cli] of clis) {
+      const runs = counts.map(() => []);
+      for (let seed = 1; seed <= REPEATS; seed++)
+        for (const [i, c] of counts.entries())
+          runs[i].push(native(m, 100000, seed, c, cli).seconds);
+      const med = runs.map((r) => r.sort((a, b) => a - b)[Math.floor(r.length / 2)]);
+      const cells = med.map((t) => pad(`${secs(t)} x${(med[0] / t).toFixed(2)}`, 24));
+      const sets = counts.map((c) => {
+        const out = join(dir, `${m}-${c}.json`);
+        native(m, 100000, 1, c, cli, out);
+        return readFileSync(out, 'utf8');
+      });
+      console.log(
+        `${pad(m, 7)} | ${pad(name, 14)} | ${cells.join(' ')} | ${sets.every((x) => x === sets[0])}`,
+      );
+    }
+  }
+  console.log(
+    `(x: speed-up over 1 thread; this machine has ${CORES} cores, shared with whatever else runs on it (load average ${loadavg()[0].toFixed(1)}), so a second thread shows at most what a free second core gives and more threads than cores only share them)`,
+  );
+}
+
+// --threads 1,2: the thread scaling alone (for a quiet machine), at those counts.
+const only = process.argv.indexOf('--threads');
+if (only > 0) {
+  scaling(process.argv[only + 1].split(',').map(Number));
+  process.exit(0);
+}
+
 console.log(
   `Table 1 reproduced (GA, n 20, alpha 2, threshold 0.01; model: ${model.sampleCount} samples; median of ${REPEATS} seeds, range in brackets; ${CORES} cores, load average ${loadavg()[0].toFixed(1)})`,
 );
@@ -111,34 +155,7 @@ console.log(
   '(native seconds: generation only, as the CLI reports; wasm seconds: wall time of constructor + steps)',
 );
 
-// Thread scaling natively: the same seed on 1, 2, ... threads must give the same set file.
-{
-  const dir = mkdtempSync(join(tmpdir(), 'eg-threads-'));
-  const counts = [...new Set([1, 2, 4, CORES])].sort((a, b) => a - b);
-  console.log(
-    `\nThread scaling natively (100,000 accepted, seed 1 for the set check; ${CORES} cores on this machine)`,
-  );
-  console.log(
-    `${pad('method', 7)} | ${counts.map((c) => pad(`${c} thread${c > 1 ? 's' : ''}`, 24)).join(' ')} | same set for every count`,
-  );
-  for (const m of ['ga', 'direct']) {
-    const cells = [];
-    const sets = [];
-    let first = null;
-    for (const c of counts) {
-      const r = median((s) => native(m, 100000, s, c));
-      first ??= r.seconds;
-      cells.push(pad(`${secs(r.seconds)} x${(first / r.seconds).toFixed(2)}`, 24));
-      const out = join(dir, `${m}-${c}.json`);
-      native(m, 100000, 1, c, undefined, out);
-      sets.push(readFileSync(out, 'utf8'));
-    }
-    console.log(`${pad(m, 7)} | ${cells.join(' ')} | ${sets.every((x) => x === sets[0])}`);
-  }
-  console.log(
-    `(x: speed-up over 1 thread; this machine has ${CORES} cores, shared with whatever else runs on it (load average ${loadavg()[0].toFixed(1)}), so a second thread shows at most what a free second core gives and more threads than cores only share them)`,
-  );
-}
+scaling([...new Set([1, 2, 4, CORES])].sort((a, b) => a - b));
 
 // Baseline in the same run: the literal equations 6-9 (every rule, every dimension) in plain
 // JavaScript against GaitModel.evaluate (the tiled search, no hint, no threshold) on the same

@@ -90,32 +90,46 @@ impl Workers {
         }
     }
 
-    /// `merge(k, f(k))` for k = 0, 1, ... in that order on the calling thread, until `merge`
-    /// returns false. With worker threads the `f(k)` run on them, and each result is merged
-    /// as soon as it and those before it are in, so that merging (which must be in order, on
-    /// one thread) overlaps the chunks still running instead of waiting for all of them; a
-    /// result after a stop is dropped. Alone, `f(k + 1)` starts after `merge(k, ..)` and none
-    /// runs after a stop.
+    /// `merge(k, f(k))` for k = 0, 1, ... in that order, until `merge` returns false. With
+    /// worker threads the `f(k)` run on them, and each result is merged as soon as it and
+    /// those before it are in, so that merging (which must be in order, on one thread)
+    /// overlaps the chunks still running instead of waiting for all of them; the merging
+    /// thread is one of the workers and runs chunks itself while nothing is ready to merge,
+    /// so N threads keep N cores busy. A result after a stop is dropped. Alone, `f(k + 1)`
+    /// starts after `merge(k, ..)` and none runs after a stop.
     pub(crate) fn map_merge<R: Send>(
         &self,
         n: usize,
         f: impl Fn(usize) -> R + Sync + Send,
-        mut merge: impl FnMut(usize, R) -> bool,
+        mut merge: impl FnMut(usize, R) -> bool + Send,
     ) {
         #[cfg(not(target_arch = "wasm32"))]
         if let Some(pool) = &self.pool {
+            use std::sync::mpsc::TryRecvError;
             let (tx, rx) = std::sync::mpsc::channel();
             let f = &f;
-            pool.in_place_scope(|s| {
+            pool.scope_fifo(move |s| {
                 for k in 0..n {
                     let tx = tx.clone();
                     // A send only fails once the merge stopped listening: the result is unwanted.
-                    s.spawn(move |_| drop(tx.send((k, f(k)))));
+                    s.spawn_fifo(move |_| drop(tx.send((k, f(k)))));
                 }
                 drop(tx);
                 let mut waiting: Vec<Option<R>> = (0..n).map(|_| None).collect();
                 let mut next = 0;
-                for (k, r) in rx.iter() {
+                while next < n {
+                    let (k, r) = match rx.try_recv() {
+                        Ok(got) => got,
+                        // Nothing in: run a chunk here, or wait once none is left to run.
+                        Err(TryRecvError::Empty) => match rayon::yield_now() {
+                            Some(rayon::Yield::Executed) => continue,
+                            _ => match rx.recv() {
+                                Ok(got) => got,
+                                Err(_) => return,
+                            },
+                        },
+                        Err(TryRecvError::Disconnected) => return,
+                    };
                     waiting[k] = Some(r);
                     while let Some(r) = waiting.get_mut(next).and_then(Option::take) {
                         if !merge(next, r) {
