@@ -11,27 +11,27 @@ import sys
 # generation loop, while a draw or operator keeps its own copies (crossover is a copy).
 RANDOM = re.compile(r"rand_chacha|rand_core|rand_xoshiro|[Xx]oshiro|SplitMix|ppv_lite86|distributions::uniform|^(next_u64|next_u32|gen_index) \(inlined\)|\brand::|accepted::(index|shuffle)|^(index|shuffle|draw_u32|unit|uniform|Stream\w*) \(inlined\)|\brng::")
 EVALUATION = re.compile(r"eigengait_core::fuzzy|^(judge|tile_distances|lane_max|distance|boxes_holding|normalise)\b")
-OPERATORS = re.compile(r"ga::Ga>?::(breed|draw_initial|pairs)|ga::breed::|direct::Direct>?::propose|^(breed|draw_initial|propose_centre|cross|pairs|propose)\b")
+OPERATORS = re.compile(r"ga::Ga>?::(breed|draw_initial|pairs)|ga::breed::|direct::(Direct|Draw)>?::propose|direct::Proposals|^(breed|draw_initial|propose_centre|propose_point|cross|pairs|propose)\b")
 MEMORY = re.compile(r"mem(cpy|move|set)|realloc|malloc|_int_|finish_grow|page_fault|clear_page|append_elements|spec_extend|raw_vec|do_anonymous|mem_cgroup|rmqueue|alloc_pages")
 DUPLICATE = re.compile(r"accepted::(key|Accepted>?::(insert|known))|hashbrown|^(key|known|insert) \(inlined\)")
 ORDER = ["evaluation", "duplicate check", "random numbers", "operators", "memory", "bookkeeping"]
 
 
 def phase(groups):
-    """groups: the sample's frames grouped by address, innermost first; the frames of one
-    group are one instruction's inline chain, so a group names its phase whatever its order."""
+    """groups: the sample's frames grouped by address, innermost first (within a group, one
+    instruction's inline chain, innermost first). The innermost frame that names a phase
+    decides, so that a draw or an operator inlined into a loop named after the evaluation
+    (the samplers' loops compiled per kernel, `fuzzy::Job`) is charged to itself."""
     memory = False
     for group in groups:
-        text = " | ".join(group)
-        for name, rx in (("random numbers", RANDOM), ("evaluation", EVALUATION)):
-            if rx.search(text):
-                return name
-        if any(MEMORY.search(f) for f in group):
-            memory = True
-        if DUPLICATE.search(text):
-            return "memory" if memory else "duplicate check"
-        if OPERATORS.search(text):
-            return "operators"
+        for f in group:
+            for name, rx in (("random numbers", RANDOM), ("operators", OPERATORS), ("evaluation", EVALUATION)):
+                if rx.search(f):
+                    return name
+            if MEMORY.search(f):
+                memory = True
+            if DUPLICATE.search(f):
+                return "memory" if memory else "duplicate check"
     return "memory" if memory else "bookkeeping"
 
 
