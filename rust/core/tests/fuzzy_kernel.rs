@@ -158,6 +158,10 @@ fn every_kernel_counts_the_scalar_boxes() {
             cases.push((at(hi), bound));
         }
         assert!(borders > 1000, "bisection must find box borders (found {borders})");
+        for bad in [0.0, 1.5, f64::NAN] {
+            let e = rules.count_boxes(rules.centre(0), bad).unwrap_err().to_string();
+            assert!(e.contains("bound") && e.contains("(0, 1]"), "{e}");
+        }
         rules.set_kernel(Kernel::Scalar).unwrap();
         let want: Vec<_> = cases.iter().map(|(x, b)| rules.count_boxes(x, *b).unwrap()).collect();
         assert!(want.iter().filter(|w| w.0 > 1).count() > 500, "points must lie in several boxes");
