@@ -8,6 +8,7 @@
 //! of the two moves faster than 0.5 m/s: a planted foot rolls over its heel or its toe, so one
 //! of them stands still, and a swinging toe that passes low over the floor is not skating.
 
+pub mod acceleration;
 pub mod samples;
 pub mod sliding;
 

@@ -9,11 +9,15 @@ use super::CmdResult;
 use crate::model_file::load_model;
 use eigengait_core::dataset;
 use eigengait_core::export::{self, ExportOptions};
-use eigengait_core::metrics::samples::{no_more_than_raw, per_sample, within_raw, SampleSliding};
+use eigengait_core::metrics::acceleration::Peak;
+use eigengait_core::metrics::samples::{
+    no_more_than_raw, per_sample, within_raw, SampleSliding, SLOW_FPS,
+};
 use eigengait_core::metrics::sliding;
 use eigengait_core::metrics::sliding::Sliding;
 use eigengait_core::reconstruct::{self, Base};
 use eigengait_core::sampler::{Generator, Params};
+use eigengait_core::skeleton::JOINTS;
 use std::path::Path;
 
 pub fn samples(model: &Path, data: &Path, json: bool, baseline: Option<&Path>) -> CmdResult {
@@ -99,6 +103,13 @@ pub fn samples(model: &Path, data: &Path, json: bool, baseline: Option<&Path>) -
             "- {name}planted slip no more than raw: {}",
             passing(set, |r| no_more_than_raw(r.rebuilt_stance, r.raw_stance))
         );
+        for (i, rate) in [(0, format!("{} fps", fps[0])), (1, format!("{SLOW_FPS} fps"))] {
+            println!(
+                "- {name}largest joint acceleration no more than raw's, {rate}: {}; {}",
+                passing(set, |r| no_more_than_raw(r.rebuilt_peak[i].value, r.raw_peak[i].value)),
+                peaks(set, i)
+            );
+        }
     }
     let median = |f: &dyn Fn(&SampleSliding) -> f64| {
         let mut v: Vec<f64> = rows.iter().map(f).collect();
@@ -117,6 +128,22 @@ pub fn samples(model: &Path, data: &Path, json: bool, baseline: Option<&Path>) -
         median(&|r| r.rebuilt_stance)
     );
     Ok(())
+}
+
+/// The largest and median peak acceleration of the set's raw segments and rebuilt samples at
+/// rate `i` (`SampleSliding::raw_peak`), the largest named by sample, joint and frame.
+fn peaks(set: &[SampleSliding], i: usize) -> String {
+    let side = |f: &dyn Fn(&SampleSliding) -> Peak| {
+        let mut v: Vec<f64> = set.iter().map(|r| f(r).value).collect();
+        v.sort_by(f64::total_cmp);
+        let top = set.iter().max_by(|a, b| f(a).value.total_cmp(&f(b).value));
+        let at = top.map_or(String::new(), |r| {
+            let p = f(r);
+            format!(" at {} {} frame {}", r.source, JOINTS[p.joint].0, p.frame)
+        });
+        format!("largest {:.0} m/s^2{at}, median {:.0}", v[v.len() - 1], v[v.len() / 2])
+    };
+    format!("raw {}; rebuilt {}", side(&|r| r.raw_peak[i]), side(&|r| r.rebuilt_peak[i]))
 }
 
 /// "passed/all (not: the samples that fail)", samples named without their file extension.

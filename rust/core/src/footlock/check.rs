@@ -4,6 +4,7 @@
 
 use super::{lock, Locked, FEET};
 use crate::cycles::Looped;
+use crate::metrics::acceleration;
 use crate::metrics::sliding::{self, Sliding};
 use crate::skeleton::Skeleton;
 use crate::Result;
@@ -45,7 +46,7 @@ pub fn check(looped: &Looped, skeleton: &Skeleton) -> Result<Check> {
     };
     let sliding = [looped, &locked.looped].map(|l| sliding::measure(&world(l, 0, n + 1), dt, 1.0));
     let acceleration =
-        [looped, &locked.looped].map(|l| largest_acceleration(&world(l, -1, n + 1), dt));
+        [looped, &locked.looped].map(|l| acceleration::largest(&world(l, -1, n + 1), dt));
     let (mut pin_miss, mut planted_miss, mut pinned_frames, mut planted_frames) =
         (0.0f64, 0.0f64, 0, 0);
     for pin in &locked.pins {
@@ -80,16 +81,4 @@ pub fn check(looped: &Looped, skeleton: &Skeleton) -> Result<Check> {
         planted_frames,
         lowest,
     })
-}
-
-/// The largest |p[k+1] - 2 p[k] + p[k-1]| / dt^2 over joints and the frames 1..len-1 of
-/// `world` (frame positions, metres).
-pub fn largest_acceleration(world: &[Vec<DVec3>], dt: f64) -> f64 {
-    (1..world.len().saturating_sub(1))
-        .flat_map(|k| {
-            (0..world[k].len())
-                .map(move |j| (world[k + 1][j] - 2.0 * world[k][j] + world[k - 1][j]).length())
-        })
-        .fold(0.0, f64::max)
-        / (dt * dt)
 }

@@ -16,6 +16,7 @@
 //! point, their later steps stand up to 3 cm higher, so less of each swing falls within the
 //! 5 cm band and the capture looks cleaner than the same motion on a level floor.
 
+use super::acceleration::{self, Peak};
 use super::sliding::{self, Sliding};
 use crate::cycles::{floor, Looped};
 use crate::dataset::Trial;
@@ -52,7 +53,16 @@ pub struct SampleSliding {
     /// rebuilt sample, both with the contacts found on the capture (the rebuilt's by phase).
     pub raw_stance: f64,
     pub rebuilt_stance: f64,
+    /// The largest joint acceleration (`acceleration::peak`) of the capture segment and of the
+    /// rebuilt loop (its seam included), at the capture's rate and at `SLOW_FPS` (the capture
+    /// taking every n-th frame, the largest over where the first is taken; the loop
+    /// resampled). The capture's frame of a peak at `SLOW_FPS` counts in its own rate's frames.
+    pub raw_peak: [Peak; 2],
+    pub rebuilt_peak: [Peak; 2],
 }
+
+/// The export's default rate, at which the peaks are also measured.
+pub const SLOW_FPS: u32 = 30;
 
 /// Every sample of `model` against its trial in `trials`.
 ///
@@ -68,9 +78,10 @@ pub fn per_sample(trials: &[Trial], model: &Model) -> Result<Vec<SampleSliding>>
             let motion = skeleton::retarget(&trial.load()?, CMU_UNITS_TO_METRES)?;
             let fps = (1.0 / motion.frame_time).round().max(1.0) as u32;
             let flags = contacts(&motion)?;
-            let (raw, raw_levelled, raw_stance) = raw(&motion, &flags, s.start_frame, s.end_frame);
+            let (raw, raw_levelled, raw_stance, raw_peak) =
+                raw(&motion, &flags, s.start_frame, s.end_frame);
             let contact = by_phase(&flags, s.start_frame, s.end_frame);
-            let (rebuilt, rebuilt_stance) = rebuilt(model, j, fps, &contact)?;
+            let (rebuilt, rebuilt_stance, rebuilt_peak) = rebuilt(model, j, fps, &contact)?;
             Ok(SampleSliding {
                 source: s.source.clone(),
                 fps,
@@ -79,6 +90,8 @@ pub fn per_sample(trials: &[Trial], model: &Model) -> Result<Vec<SampleSliding>>
                 rebuilt,
                 raw_stance,
                 rebuilt_stance,
+                raw_peak,
+                rebuilt_peak,
             })
         })
         .collect()
@@ -103,10 +116,15 @@ fn by_phase(flags: &[[bool; 2]], start: usize, end: usize) -> Vec<[bool; 2]> {
 }
 
 /// The capture's frames start..=end (end is the next cycle's first frame), as captured and
-/// levelled, and its planted slip. A wrapped cycle's end lies past the clip: the clip's last
+/// levelled, its planted slip and its peak accelerations. A wrapped cycle's end lies past the clip: the clip's last
 /// period stands in for it.
 /// `flags` are the clip's contacts (`contacts`).
-fn raw(motion: &Motion, flags: &[[bool; 2]], start: usize, end: usize) -> (Sliding, Sliding, f64) {
+fn raw(
+    motion: &Motion,
+    flags: &[[bool; 2]],
+    start: usize,
+    end: usize,
+) -> (Sliding, Sliding, f64, [Peak; 2]) {
     let period = end - start;
     let last = motion.frames.len() - 1;
     let start = start.min(last.saturating_sub(period));
@@ -119,16 +137,32 @@ fn raw(motion: &Motion, flags: &[[bool; 2]], start: usize, end: usize) -> (Slidi
     let level: Vec<Vec<DVec3>> =
         world.iter().map(|w| w.iter().map(|p| turn * *p).collect()).collect();
     let contact = &flags[start..start + world.len()];
+    let every = ((1.0 / motion.frame_time) / f64::from(SLOW_FPS)).round().max(1.0) as usize;
+    // Every phase of the coarser rate: where its frames fall is chance, and the loop's fall
+    // where the export puts them.
+    let slow = (0..every)
+        .map(|phase| {
+            let w: Vec<Vec<DVec3>> = world.iter().skip(phase).step_by(every).cloned().collect();
+            acceleration::peak(&w, motion.frame_time * every as f64)
+        })
+        .fold(Peak::default(), |a, b| if b.value > a.value { b } else { a });
     (
         sliding::measure(&world, motion.frame_time, cycles),
         sliding::measure(&level, motion.frame_time, cycles),
         sliding::stance_slip(&world, contact, cycles),
+        [acceleration::peak(&world, motion.frame_time), slow],
     )
 }
 
-/// Sample j rebuilt with all its components, resampled to `fps`, and its planted slip with
-/// `contact` (one cycle of flags at the capture's rate) by phase.
-fn rebuilt(model: &Model, j: usize, fps: u32, contact: &[[bool; 2]]) -> Result<(Sliding, f64)> {
+/// Sample j rebuilt with all its components, resampled to `fps`, its planted slip with
+/// `contact` (one cycle of flags at the capture's rate) by phase, and its peak accelerations
+/// over the endless loop at `fps` and `SLOW_FPS`.
+fn rebuilt(
+    model: &Model,
+    j: usize,
+    fps: u32,
+    contact: &[[bool; 2]],
+) -> Result<(Sliding, f64, [Peak; 2])> {
     let x = reconstruct::features(model, &[], Base::Sample(j))?;
     let cycle = features::decode(&x)?;
     let looped = resample(&Looped::from_cycle(&cycle), fps);
@@ -138,8 +172,16 @@ fn rebuilt(model: &Model, j: usize, fps: u32, contact: &[[bool; 2]]) -> Result<(
     let phased: Vec<[bool; 2]> = (0..=n as usize)
         .map(|i| contact[((i as f64 * period / n as f64).round() as usize).min(contact.len() - 1)])
         .collect();
+    let peak = |fps: u32| {
+        let l = resample(&Looped::from_cycle(&cycle), fps);
+        let n = l.len() as i64;
+        let world: Vec<Vec<DVec3>> =
+            (-1..=n + 1).map(|k| model.skeleton().world(&l.at(k)).0).collect();
+        acceleration::peak(&world, l.duration / n as f64)
+    };
     Ok((
         sliding::measure(&world, looped.duration / n as f64, 1.0),
         sliding::stance_slip(&world, &phased, 1.0),
+        [peak(fps), peak(SLOW_FPS)],
     ))
 }
