@@ -29,6 +29,18 @@ pub(crate) const CONTACT_SPEED: f64 = 0.9;
 /// split one contact in two where the heel has lifted and the toe is not yet low enough.
 pub(crate) const MIN_CONTACT: f64 = 0.025;
 pub(crate) const MIN_SWING: f64 = 0.1;
+/// Metres above the clip's lowest foot joint within which a toe counts as on the floor, and
+/// above its own lowest height within which a foot joint does: the bands of the sliding
+/// measures (`metrics::sliding`), which the pipeline keeps its corrections above (`plant`).
+pub const TOE_BAND: f64 = 0.05;
+pub const GROUND_BAND: f64 = 0.05;
+
+/// The easing 3x^2 - 2x^3 of x clamped to 0..=1 (flat at both ends).
+pub fn smoothstep(x: f64) -> f64 {
+    let x = x.clamp(0.0, 1.0);
+    x * x * (3.0 - 2.0 * x)
+}
+
 /// Which percentile of a joint's height stands for "on the ground" (robust to a few spikes).
 pub const LOW_PERCENTILE: f64 = 0.02;
 /// A joint's planted height is its lowest within this many seconds either side: long enough to

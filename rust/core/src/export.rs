@@ -131,15 +131,24 @@ pub fn prepare_features(
     options: &ExportOptions,
 ) -> Result<Prepared> {
     options.validate()?;
-    let mut cycle = features::decode(x)?;
+    prepare(&cycle_of(model, x, options.fps)?, model.skeleton(), name, options)
+}
+
+/// The cycle an export of feature vector `x` at `fps` starts from: a Fourier model's decoded
+/// straight at the export's frames per cycle, any other's 64 frames.
+///
+/// # Errors
+/// `features::decode`'s for a feature vector of the wrong length.
+pub fn cycle_of(model: &Model, x: &[f32], fps: u32) -> Result<Cycle> {
+    let cycle = features::decode(x)?;
     if let FeatureKind::Fourier { .. } = model.features() {
-        let n = (cycle.duration * options.fps as f64).round();
+        let n = (cycle.duration * fps as f64).round();
         // Out-of-range durations are left for `prepare` to refuse with its own message.
         if cycle.duration > 0.0 && n <= MAX_FRAMES_PER_CYCLE {
-            cycle = features::decode_frames(x, frames_per_cycle(cycle.duration, options.fps))?;
+            return features::decode_frames(x, frames_per_cycle(cycle.duration, fps));
         }
     }
-    prepare(&cycle, model.skeleton(), name, options)
+    Ok(cycle)
 }
 
 /// Canonical poses as a SourceMotion in `units`.

@@ -24,8 +24,9 @@ mod pins;
 mod plan;
 mod span;
 
+pub use crate::skeleton::{Leg, FEET};
 pub use contacts::Contact;
-pub use ik::{reach, Leg};
+pub use ik::reach;
 pub use ik::{soft, SOFT_FROM};
 pub use plan::{EASE, LANDING};
 
@@ -38,11 +39,6 @@ use span::Span;
 /// Height of the floor in the cycle's frame, metres.
 pub const FLOOR: f64 = 0.0;
 
-/// The left and right leg and toe, canonical indices.
-pub const FEET: [(Leg, usize); 2] = [
-    (Leg { hip: 1, knee: 2, ankle: LEFT_ANKLE }, LEFT_TOE),
-    (Leg { hip: 5, knee: 6, ankle: RIGHT_ANKLE }, RIGHT_TOE),
-];
 const FOOT_NAMES: [&str; 2] = ["left", "right"];
 
 /// Where a joint was pinned: `joint` (an ankle or a toe) held at `point`'s horizontal position

@@ -47,6 +47,20 @@ pub const RIGHT_TOE: usize = 8;
 pub const LEFT_THIGH: usize = 2;
 pub const RIGHT_THIGH: usize = 6;
 
+/// The three joints of a leg (canonical indices): hip (UpLeg), knee (Leg), ankle (Foot).
+#[derive(Debug, Clone, Copy)]
+pub struct Leg {
+    pub hip: usize,
+    pub knee: usize,
+    pub ankle: usize,
+}
+
+/// The left and right leg and toe, canonical indices.
+pub const FEET: [(Leg, usize); 2] = [
+    (Leg { hip: 1, knee: 2, ankle: LEFT_ANKLE }, LEFT_TOE),
+    (Leg { hip: 5, knee: 6, ankle: RIGHT_ANKLE }, RIGHT_TOE),
+];
+
 /// Dropped joints may rotate by at most this much (degrees) before the fold into a child's
 /// offset would move that child: the CMU data writes exact zeros there.
 const FOLD_TOLERANCE_DEG: f64 = 1e-3;

@@ -4,8 +4,7 @@
 use super::CmdResult;
 use crate::model_file::load_model;
 use eigengait_core::cycles::Looped;
-use eigengait_core::export::{frames_per_cycle, resample::resample};
-use eigengait_core::features::{self, FeatureKind};
+use eigengait_core::export::{self, resample::resample};
 use eigengait_core::footlock::check::{check, Check};
 use eigengait_core::metrics::sliding::Sliding;
 use eigengait_core::model::Model;
@@ -15,11 +14,7 @@ use std::path::Path;
 
 /// The loop an export at `fps` starts from (as `export::prepare_features` builds it).
 fn export_loop(model: &Model, x: &[f32], fps: u32) -> eigengait_core::Result<Looped> {
-    let mut cycle = features::decode(x)?;
-    if let FeatureKind::Fourier { .. } = model.features() {
-        cycle = features::decode_frames(x, frames_per_cycle(cycle.duration, fps))?;
-    }
-    Ok(resample(&Looped::from_cycle(&cycle), fps))
+    Ok(resample(&Looped::from_cycle(&export::cycle_of(model, x, fps)?), fps))
 }
 
 pub fn run(model: &Path, count: usize, seed: u64, fps: u32) -> CmdResult {

@@ -22,17 +22,11 @@
 //! count a foot as on the floor, or as high as the swing goes where it goes no higher),
 //! weighted by how high, so planted feet do not move and the correction is not on the floor.
 
-use crate::footlock::Leg;
-use crate::skeleton::{
-    rotation_vector, Pose, Skeleton, LEFT_ANKLE, LEFT_TOE, RIGHT_ANKLE, RIGHT_TOE,
-};
+use crate::skeleton::{rotation_vector, Leg, Pose, Skeleton, FEET};
 use glam::{DQuat, DVec3};
 
-use super::{Cycle, FRAMES};
+use super::{Cycle, FRAMES, GROUND_BAND, TOE_BAND};
 
-/// Metres above the lowest foot joint (toe) and above the ankle's own lowest within which the
-/// sliding measures (`metrics::sliding`) count a foot as on the floor: corrections go above.
-const BAND: f64 = 0.05;
 /// Where a swing never rises that far, the share of its highest point that counts instead.
 const HIGH_SHARE: f64 = 0.6;
 /// The straightest a retargeted leg is asked to be (hip-to-ankle over thigh + shin): a fully
@@ -57,11 +51,9 @@ pub struct FootPaths {
     pub contact: [Vec<bool>; 2],
 }
 
-const SIDES: [(usize, usize); 2] = [(LEFT_ANKLE, LEFT_TOE), (RIGHT_ANKLE, RIGHT_TOE)];
-const LEGS: [Leg; 2] = [
-    Leg { hip: LEFT_ANKLE - 2, knee: LEFT_ANKLE - 1, ankle: LEFT_ANKLE },
-    Leg { hip: RIGHT_ANKLE - 2, knee: RIGHT_ANKLE - 1, ankle: RIGHT_ANKLE },
-];
+/// Per side (left, right): its ankle and toe, and its leg.
+const SIDES: [(usize, usize); 2] = [(FEET[0].0.ankle, FEET[0].1), (FEET[1].0.ankle, FEET[1].1)];
+const LEGS: [Leg; 2] = [FEET[0].0, FEET[1].0];
 
 impl FootPaths {
     /// The feet of `poses` (FRAMES + 1 poses on `skeleton`).
@@ -157,8 +149,7 @@ pub fn onto(
             (swing[s].clone(), miss(toe), miss(ankle), turn)
         })
         .collect();
-    let offset = to.offset(LEFT_TOE);
-    let offsets = [offset, to.offset(RIGHT_TOE)];
+    let offsets = SIDES.map(|(_, toe)| to.offset(toe));
     let mut worst = 0.0f64;
     let frames = cycle
         .frames
@@ -334,8 +325,8 @@ fn shares(toe: &[DVec3], ankle: &[DVec3], floor: f64) -> Vec<f64> {
     let toe_h: Vec<f64> = toe[..FRAMES].iter().map(|p| p.y - floor).collect();
     let low = ankle[..FRAMES].iter().map(|p| p.y).fold(f64::INFINITY, f64::min);
     let ankle_h: Vec<f64> = ankle[..FRAMES].iter().map(|p| p.y - low).collect();
-    let band = |h: &[f64]| BAND.min(HIGH_SHARE * h.iter().copied().fold(0.0, f64::max));
-    let (bt, ba) = (band(&toe_h), band(&ankle_h));
+    let band = |h: &[f64], b: f64| b.min(HIGH_SHARE * h.iter().copied().fold(0.0, f64::max));
+    let (bt, ba) = (band(&toe_h, TOE_BAND), band(&ankle_h, GROUND_BAND));
     let weight: Vec<f64> =
         (0..FRAMES).map(|f| (toe_h[f] - bt).min(ankle_h[f] - ba).max(0.0)).collect();
     let total: f64 = weight.iter().sum();

@@ -1,7 +1,7 @@
 //! Two-bone IK for a leg: the thigh and shin turn so that the ankle reaches a target, the
 //! knee bending about its own hinge, and the foot keeps its world orientation.
 
-use crate::skeleton::{Pose, Skeleton};
+use crate::skeleton::{Leg, Pose, Skeleton};
 use glam::{DQuat, DVec3};
 
 /// Share of the leg's length (thigh + shin) up to which a target is reached exactly; beyond
@@ -18,14 +18,6 @@ pub fn soft(d: f64, length: f64) -> f64 {
     }
     let room = length - from;
     from + room * (1.0 - (-(d - from) / room).exp())
-}
-
-/// The three joints of a leg (canonical indices): hip (UpLeg), knee (Leg), ankle (Foot).
-#[derive(Debug, Clone, Copy)]
-pub struct Leg {
-    pub hip: usize,
-    pub knee: usize,
-    pub ankle: usize,
 }
 
 /// Turns `pose`'s hip and knee so that the ankle lands on `target` (world, metres), as near as

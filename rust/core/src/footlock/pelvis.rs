@@ -2,8 +2,8 @@
 //! a pin the straight leg cannot reach is met by bending the walk a little lower rather than by
 //! leaving the foot short of it.
 
-use super::ik::Leg;
 use super::span::Span;
+use crate::skeleton::Leg;
 use glam::DVec3;
 
 /// Share of the leg's length (thigh + shin) the lock stretches a pinned leg to at most: the

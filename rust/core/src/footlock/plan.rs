@@ -289,7 +289,4 @@ fn soft_lift(under: f64) -> f64 {
     }
 }
 
-pub fn smoothstep(x: f64) -> f64 {
-    let x = x.clamp(0.0, 1.0);
-    x * x * (3.0 - 2.0 * x)
-}
+pub use crate::cycles::smoothstep;

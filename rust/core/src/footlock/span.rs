@@ -3,7 +3,7 @@
 //! can be read across the seam; and where each foot is in the air.
 
 use crate::cycles::Looped;
-use crate::metrics::sliding::{GROUND_BAND, TOE_BAND};
+use crate::cycles::{GROUND_BAND, TOE_BAND};
 use crate::skeleton::Skeleton;
 use glam::{DQuat, DVec3};
 

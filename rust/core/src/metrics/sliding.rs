@@ -16,10 +16,7 @@ use crate::skeleton::{LEFT_ANKLE, LEFT_TOE, RIGHT_ANKLE, RIGHT_TOE};
 use glam::DVec3;
 use serde::Serialize;
 
-/// Metres above the clip's lowest foot joint that a toe counts as on the floor.
-pub const TOE_BAND: f64 = 0.05;
-/// Metres above its own lowest height that a foot joint counts as on the floor.
-pub const GROUND_BAND: f64 = 0.05;
+pub use crate::cycles::{GROUND_BAND, TOE_BAND};
 /// Metres per second above which a foot joint on the floor skates.
 pub const SKATE_SPEED: f64 = 0.5;
 
