@@ -24,10 +24,10 @@ mod pins;
 mod plan;
 mod span;
 
+pub use crate::skeleton::{soft, SOFT_FROM};
 pub use crate::skeleton::{Leg, FEET};
 pub use contacts::Contact;
 pub use ik::reach;
-pub use ik::{soft, SOFT_FROM};
 pub use plan::{EASE, LANDING};
 
 use crate::cycles::Looped;

@@ -55,6 +55,22 @@ pub struct Leg {
     pub ankle: usize,
 }
 
+/// Soft IK (the foot lock's and the retargeting's): share of the leg's length (thigh + shin) up to which a target is reached exactly; beyond
+/// it the distance reached approaches the full length without getting there (1.2 mm short at
+/// 98 % of an 83 cm leg).
+pub const SOFT_FROM: f64 = 0.97;
+
+/// The hip-to-ankle distance reached for a target `d` metres from the hip, on a leg `length`
+/// long: `d` up to SOFT_FROM of it, then easing toward `length` (C1).
+pub fn soft(d: f64, length: f64) -> f64 {
+    let from = SOFT_FROM * length;
+    if d <= from {
+        return d;
+    }
+    let room = length - from;
+    from + room * (1.0 - (-(d - from) / room).exp())
+}
+
 /// The left and right leg and toe, canonical indices.
 pub const FEET: [(Leg, usize); 2] = [
     (Leg { hip: 1, knee: 2, ankle: LEFT_ANKLE }, LEFT_TOE),

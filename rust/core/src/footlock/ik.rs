@@ -1,24 +1,8 @@
 //! Two-bone IK for a leg: the thigh and shin turn so that the ankle reaches a target, the
 //! knee bending about its own hinge, and the foot keeps its world orientation.
 
-use crate::skeleton::{Leg, Pose, Skeleton};
+use crate::skeleton::{soft, Leg, Pose, Skeleton};
 use glam::{DQuat, DVec3};
-
-/// Share of the leg's length (thigh + shin) up to which a target is reached exactly; beyond
-/// it the distance reached approaches the full length without getting there (1.2 mm short at
-/// 98 % of an 83 cm leg).
-pub const SOFT_FROM: f64 = 0.97;
-
-/// The hip-to-ankle distance reached for a target `d` metres from the hip, on a leg `length`
-/// long: `d` up to SOFT_FROM of it, then easing toward `length` (C1).
-pub fn soft(d: f64, length: f64) -> f64 {
-    let from = SOFT_FROM * length;
-    if d <= from {
-        return d;
-    }
-    let room = length - from;
-    from + room * (1.0 - (-(d - from) / room).exp())
-}
 
 /// Turns `pose`'s hip and knee so that the ankle lands on `target` (world, metres), as near as
 /// the leg's length allows (soft IK: a target past SOFT_FROM of the leg's length is met a
