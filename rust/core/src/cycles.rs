@@ -320,8 +320,12 @@ impl<'a> Timeline<'a> {
     /// The pose (world root) and the floor height at frame time `t`; `closed`: with its share
     /// of the seam taken off.
     fn at(&self, t: f64, closed: bool) -> (Pose, f64) {
+        self.at_as(t, closed, self.wrapped && t > self.period.1 as f64)
+    }
+
+    /// As `at`, `moved` saying whether `t` is taken from one period earlier, moved on.
+    fn at_as(&self, t: f64, closed: bool, moved: bool) -> (Pose, f64) {
         let (a, b) = self.period;
-        let moved = self.wrapped && t > b as f64;
         let t = if moved { t - (b - a) as f64 } else { t };
         let last = self.motion.frames.len() - 1;
         let i = (t.floor() as usize).min(last);
@@ -350,23 +354,39 @@ fn resample(timeline: &Timeline, s0: usize, s1: usize) -> (Cycle, FootPaths) {
     let start = first.root_position;
     let travel = DVec3::new(last.root_position.x - start.x, 0.0, last.root_position.z - start.z);
     let to_cycle = DQuat::from_rotation_y(-travel.x.atan2(travel.z));
-    let pose = |f: usize, closed: bool| {
-        let (mut pose, floor) =
-            timeline.at(s0 as f64 + f as f64 * (s1 - s0) as f64 / FRAMES as f64, closed);
+    let time = |f: usize| s0 as f64 + f as f64 * (s1 - s0) as f64 / FRAMES as f64;
+    let in_cycle = |(mut pose, floor): (Pose, f64)| {
         let p = to_cycle * (pose.root_position - start);
         pose.root_position = DVec3::new(p.x, pose.root_position.y - floor, p.z);
         pose.rotations[0] = (to_cycle * pose.rotations[0]).normalize();
         pose
     };
+    let pose = |f: usize, closed: bool| in_cycle(timeline.at(time(f), closed));
     let frames = (0..FRAMES).map(|f| pose(f, true)).collect();
     let captured: Vec<Pose> = (0..=FRAMES).map(|f| pose(f, false)).collect();
+    let mut feet = FootPaths::of(&timeline.motion.skeleton, &captured);
+    if timeline.wrapped {
+        // Past the period's end the feet are one period earlier's, moved on: one stride does
+        // not end where the next began, so as captured each foot would jump there (a run's
+        // swinging toe by centimetres in one frame). The rest of the wrapped cycle continues
+        // from where the foot was at the period's end; the loop's ends then miss each other
+        // by that much instead, which `plant` closes in the air as it does for any cycle.
+        let b = timeline.period.1 as f64;
+        let ends = FootPaths::of(
+            &timeline.motion.skeleton,
+            &[false, true].map(|moved| in_cycle(timeline.at_as(b, false, moved))),
+        );
+        for f in (0..=FRAMES).filter(|&f| time(f) > b) {
+            feet.carry(f, &ends);
+        }
+    }
     let cycle = Cycle {
         frames,
         forward_displacement: travel.length(),
         duration: (s1 - s0) as f64 * timeline.motion.frame_time,
         heading_change: wrap_angle(facing(last.rotations[0]) - facing(first.rotations[0])),
     };
-    (cycle, FootPaths::of(&timeline.motion.skeleton, &captured))
+    (cycle, feet)
 }
 
 /// Each foot's contact flags (left, right) at the cycle's FRAMES + 1 frame times, the nearest

@@ -8,8 +8,11 @@
 //! way: the root travels as the subject did (its height above the floor scaled by leg length,
 //! lowered where a leg would have to be straighter than the subject's), each toe joint follows
 //! the subject's toe as captured (`FootPaths`, before the loop was closed), the ankle stands at
-//! its captured height with the new foot's length between them, and two-bone IK of hip and knee
-//! (`bend`, its knee kept on the side the captured knee bends to) puts the ankle there.
+//! its captured height with the new foot's length between them (a steep foot, as a run's hangs
+//! in the swing, pointing the captured way instead: `foot_along`), and two-bone IK of hip and
+//! knee (`bend`, its knee kept on the side the captured knee bends to) puts the ankle there.
+//! How straight the new leg may be eases towards straight rather than being clamped (`soft`):
+//! near straight the knee moves fastest for a change of reach.
 //!
 //! Planted feet: while a foot is in contact (found on the capture, `cycles::contacts`), the
 //! point it stands on (the slower of ankle and toe: heel, then ball) is held still; the
@@ -22,10 +25,10 @@
 //! count a foot as on the floor, or as high as the swing goes where it goes no higher),
 //! weighted by how high, so planted feet do not move and the correction is not on the floor.
 
-use crate::skeleton::{rotation_vector, Leg, Pose, Skeleton, FEET};
+use crate::skeleton::{rotation_vector, soft, Leg, Pose, Skeleton, FEET};
 use glam::{DQuat, DVec3};
 
-use super::{Cycle, FRAMES, GROUND_BAND, TOE_BAND};
+use super::{smoothstep, Cycle, FRAMES, GROUND_BAND, TOE_BAND};
 
 /// Where a swing never rises that far, the share of its highest point that counts instead.
 const HIGH_SHARE: f64 = 0.6;
@@ -36,6 +39,13 @@ const STRAIGHTEST: f64 = 0.999;
 /// the two skeletons' hips stand apart by their pelvises, so matching a bent leg's extension
 /// exactly sinks the hips where the pelvis puts the new hip further from the foot.
 const LEAST_STRAIGHT: f64 = 0.95;
+
+/// Cosines of a subject's foot's elevation (horizontal reach over length) from which a new
+/// foot turns from keeping the joints' captured heights towards pointing the captured way, and
+/// by which it points the captured way (`foot_along`): about 45 and 70 degrees from flat. A
+/// walking foot on the floor stays below 45 degrees until the toe pushes off.
+const STEEP: f64 = 0.7;
+const HANGING: f64 = 0.35;
 
 /// The subject's feet over one cycle as captured, in the cycle's frame (metres, y above the
 /// floor): for frames 0..=FRAMES (the last is where the next cycle begins, as captured), per
@@ -77,6 +87,19 @@ impl FootPaths {
             }
         }
         paths
+    }
+
+    /// Frame `f` moved on by what `ends` (two frames of feet) changes from its second frame to
+    /// its first: positions shifted, the foot turned. The leg's extension stays as captured:
+    /// it only caps how straight the new leg may be, which matters where a leg is straight
+    /// (landing, pushing off), and carried it would step there, at the loop's ends.
+    pub(crate) fn carry(&mut self, f: usize, ends: &FootPaths) {
+        for s in 0..2 {
+            self.toe[s][f] += ends.toe[s][0] - ends.toe[s][1];
+            self.ankle[s][f] += ends.ankle[s][0] - ends.ankle[s][1];
+            let turn = ends.foot[s][0] * ends.foot[s][1].inverse();
+            self.foot[s][f] = (turn * self.foot[s][f]).normalize();
+        }
     }
 }
 
@@ -166,16 +189,8 @@ pub fn onto(
                     (DQuat::from_scaled_axis(-w[f] * *turn) * feet.foot[s][f]).normalize();
                 targets[s] = paths[s].0[f] + correction(*toe_miss, w[f]);
                 let ankle = paths[s].1[f] + correction(*ankle_miss, w[f]);
-                // The new foot from the toe back to the ankle's height, along the subject's
-                // foot seen from above: both joints at the heights they were captured at.
                 let length = offsets[s].length();
-                let rise = (targets[s].y - ankle.y).clamp(-length, length);
-                let ahead = (targets[s] - ankle).with_y(0.0).try_normalize().unwrap_or_else(|| {
-                    (captured * offsets[s]).with_y(0.0).try_normalize().unwrap_or(DVec3::Z)
-                });
-                let along = (ahead * (length * length - rise * rise).sqrt()
-                    + DVec3::new(0.0, rise, 0.0))
-                    / length;
+                let along = foot_along(targets[s] - ankle, length, captured * offsets[s]);
                 ankles[s] = targets[s] - along * length;
                 let now = (captured * offsets[s]).normalize();
                 rotations[s] = (DQuat::from_rotation_arc(now, along) * captured).normalize();
@@ -188,7 +203,11 @@ pub fn onto(
                     let across = (pose.root_position + hip - ankles[s]).with_y(0.0).length();
                     let length =
                         to.offset(LEGS[s].knee).length() + to.offset(LEGS[s].ankle).length();
-                    let reach = feet.extension[s][f].clamp(LEAST_STRAIGHT, STRAIGHTEST) * length;
+                    // Eased towards straight, not clamped: near straight the knee moves
+                    // fastest for a change of reach, and a leg held at the clamp that then
+                    // follows the subject's bending jerked the knee (09_11, early swing).
+                    let share = soft(feet.extension[s][f].max(LEAST_STRAIGHT), STRAIGHTEST);
+                    let reach = share * length;
                     ankles[s].y - hip.y + (reach * reach - across * across).max(0.0).sqrt()
                 })
                 .fold(f64::INFINITY, f64::min);
@@ -205,6 +224,35 @@ pub fn onto(
         })
         .collect();
     (Cycle { frames, ..cycle.clone() }, worst)
+}
+
+/// The new foot's direction (unit, ankle to toe) for the subject's `captured` foot (toe less
+/// ankle, each at its height over the new skeleton's planted heights) on a foot `length` long;
+/// `fallback`: the direction its foot bone points, for a foot with no length.
+///
+/// A foot that is nearer flat than `STEEP` keeps both joints at their captured heights: the
+/// toe is where the subject's was, the ankle back from it along the subject's foot seen from
+/// above. That cannot follow a foot that hangs down past vertical (a run's in early swing: the
+/// toe passes under the ankle): at the captured height the new ankle stands
+/// sqrt(length^2 - rise^2) off the toe's vertical, never less, and where the subject's toe
+/// passed under its ankle the new ankle jumped across, 6 cm in one frame (09_11's left foot).
+/// So from `STEEP` towards `HANGING` the foot turns to point the way the subject's points,
+/// which passes through vertical smoothly; the blend goes by how steep the subject's foot is,
+/// so it is complete before the direction seen from above turns over.
+fn foot_along(captured: DVec3, length: f64, fallback: DVec3) -> DVec3 {
+    let Some(pointing) = captured.try_normalize() else {
+        return fallback.try_normalize().unwrap_or(DVec3::Z);
+    };
+    // The cosine of the foot's elevation: 1 flat, 0 vertical.
+    let flat = captured.with_y(0.0).length() / captured.length();
+    let w = smoothstep((STEEP - flat) / (STEEP - HANGING));
+    if w >= 1.0 {
+        return pointing;
+    }
+    let rise = captured.y.clamp(-length, length);
+    let ahead = captured.with_y(0.0).normalize();
+    let level = (ahead * (length * length - rise * rise).sqrt() + DVec3::Y * rise) / length;
+    level.lerp(pointing, w).normalize()
 }
 
 /// Two-bone IK: turns `pose`'s hip and knee so that the ankle lands on `target` (as near as
