@@ -93,13 +93,12 @@ fn feet_and_legs(model: &Model, dims: usize, push: impl Fn(usize, f64) -> f64) -
 
 /// What breaks when the first five scores go to +-5 sigma (alternating), on this model:
 /// every frame leaves the joint ranges the data spans, the loop seam grows, the feet miss the
-/// floor (most float: 36 of 87 pushed gaits have a foot that never comes within 2 cm of it,
-/// 2 of the samples), and the legs close on each other (52 of 87 bring two knees, ankles or
-/// toes within 5 cm, no sample does). Skating and sliding do not grow: those measures count a
-/// foot moving low over the floor, and a floating foot is not low. Nor does penetration in
-/// itself (how far a foot goes below its planted height): it grew here (mean 0.34 -> 0.56 cm)
-/// but fell on an earlier retargeting (0.29 -> 0.17-0.27 cm) while the feet floated more; the
-/// claim that holds is that the feet miss the floor, in either direction.
+/// floor (most float: a foot that never comes down to it), and the legs close on each other
+/// (knees, ankles or toes passing within a few centimetres). Skating and sliding do not grow:
+/// those measures count a foot moving low over the floor, and a floating foot is not low. Nor
+/// does penetration in itself (how far a foot goes below its planted height): it barely grows
+/// here (mean 0.29 -> 0.32 cm) and fell on an earlier retargeting (0.29 -> 0.17-0.27 cm) while
+/// the feet floated more; the claim that holds is that the feet miss the floor, either way.
 #[test]
 fn scores_at_5_sigma_measure_worse() {
     let model = model();
@@ -131,8 +130,8 @@ fn scores_at_5_sigma_measure_worse() {
         mean_of(&own, |m| m.penetration_cm),
         mean_of(&pushed, |m| m.penetration_cm)
     );
-    // Measured: 1.08 -> 2.15 cm and 10.8 -> 4.9 cm; on the model before this commit 1.06 ->
-    // 2.16 and 10.7 -> 6.1, with last session's steep-foot variant 1.06 -> 2.63 and 10.7 -> 5.5
+    // Measured: 1.06 -> 2.49 cm and 10.8 -> 4.8 cm; on the model before the retargeting fixes
+    // 1.06 -> 2.16 and 10.7 -> 6.1, with last session's steep-foot variant 1.06 -> 2.63 and 10.7 -> 5.5
     // (its penetration 0.29 -> 0.17 failed the old claim). The legs' claim is the model's since
     // the retargeting: before it (1b12f0a) the pushed legs came no closer (11.3 -> 10.6 cm),
     // while the feet missed the floor by far more (2.25 -> 12.8 cm).

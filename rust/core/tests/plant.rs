@@ -55,8 +55,7 @@ fn toes_land_on_their_targets_and_planted_feet_stand_still() {
     assert!(worst_miss < 1e-3, "a toe missed its target by {worst_miss} m");
     // The standing point is held still on the capture's feet; on the model's feet (another
     // length between ankle and toe) it can move a little where the heel lifts. Measured at this
-    // commit: 5 of 6,157 contact steps over 5 mm, 08_07's left foot (5.3-7.2 mm over four
-    // frames, where its wrapped cycle's feet now continue across the period's end instead of
-    // jumping there) and 32_01 (6.8 mm); before it 3, 08_07 10.0 and 18.2 mm, and 32_01.
-    assert!(over.len() <= 5 && worst_slip < 0.01, "{over:?}");
+    // commit: 1 of 6,157 contact steps over 5 mm, 32_01 (6.8 mm); before the wrapped cycles'
+    // feet continued across the period's end, 3, the others 08_07's (10.0 and 18.2 mm).
+    assert!(over.len() <= 1 && worst_slip < 0.01, "{over:?}");
 }

@@ -90,13 +90,16 @@ impl FootPaths {
     }
 
     /// Frame `f` moved on by what `ends` (two frames of feet) changes from its second frame to
-    /// its first: positions shifted, the foot turned. The leg's extension stays as captured:
-    /// it only caps how straight the new leg may be, which matters where a leg is straight
-    /// (landing, pushing off), and carried it would step there, at the loop's ends.
+    /// its first: positions shifted across the floor, the foot turned. Heights stay as
+    /// captured: a footprint one stride on can stand a few centimetres higher or lower, and
+    /// carried up it would hold a planted foot that far off the floor (08_07's left, 5 cm);
+    /// the seam closing brings heights together in the air. The leg's extension stays as
+    /// captured too: it only caps how straight the new leg may be, which matters where a leg
+    /// is straight (landing, pushing off), and carried it would step there, at the loop's ends.
     pub(crate) fn carry(&mut self, f: usize, ends: &FootPaths) {
         for s in 0..2 {
-            self.toe[s][f] += ends.toe[s][0] - ends.toe[s][1];
-            self.ankle[s][f] += ends.ankle[s][0] - ends.ankle[s][1];
+            self.toe[s][f] += (ends.toe[s][0] - ends.toe[s][1]).with_y(0.0);
+            self.ankle[s][f] += (ends.ankle[s][0] - ends.ankle[s][1]).with_y(0.0);
             let turn = ends.foot[s][0] * ends.foot[s][1].inverse();
             self.foot[s][f] = (turn * self.foot[s][f]).normalize();
         }
