@@ -96,9 +96,9 @@ fn feet_and_legs(model: &Model, dims: usize, push: impl Fn(usize, f64) -> f64) -
 /// floor (most float: a foot that never comes down to it), and the legs close on each other
 /// (knees, ankles or toes passing within a few centimetres). Skating and sliding do not grow:
 /// those measures count a foot moving low over the floor, and a floating foot is not low. Nor
-/// does penetration in itself (how far a foot goes below its planted height): it barely grows
-/// here (mean 0.29 -> 0.32 cm) and fell on an earlier retargeting (0.29 -> 0.17-0.27 cm) while
-/// the feet floated more; the claim that holds is that the feet miss the floor, either way.
+/// does penetration in itself (how far a foot goes below its planted height): here it falls
+/// (mean 0.20 -> 0.17 cm), as it did on an earlier retargeting (0.29 -> 0.17-0.27 cm), while
+/// the feet float more; the claim that holds is that the feet miss the floor, either way.
 #[test]
 fn scores_at_5_sigma_measure_worse() {
     let model = model();
@@ -130,7 +130,7 @@ fn scores_at_5_sigma_measure_worse() {
         mean_of(&own, |m| m.penetration_cm),
         mean_of(&pushed, |m| m.penetration_cm)
     );
-    // Measured: 1.06 -> 2.49 cm and 10.8 -> 4.8 cm; on the model before the retargeting fixes
+    // Measured: 0.84 -> 2.53 cm and 10.7 -> 4.7 cm; on the model before the retargeting fixes
     // 1.06 -> 2.16 and 10.7 -> 6.1, with last session's steep-foot variant 1.06 -> 2.63 and 10.7 -> 5.5
     // (its penetration 0.29 -> 0.17 failed the old claim). The legs' claim is the model's since
     // the retargeting: before it (1b12f0a) the pushed legs came no closer (11.3 -> 10.6 cm),

@@ -175,6 +175,10 @@ pub fn onto(
             (swing[s].clone(), miss(toe), miss(ankle), turn)
         })
         .collect();
+    // Per side, where the loop starts with the toe in the air (the left foot's heel strike):
+    // the share of the toe's height mismatch still on the start, falling as the toe comes down.
+    let landing: Vec<Option<Vec<f64>>> =
+        (0..2).map(|s| coming_down(&paths[s].0, planted.toe)).collect();
     let offsets = SIDES.map(|(_, toe)| to.offset(toe));
     let mut worst = 0.0f64;
     let frames = cycle
@@ -191,6 +195,13 @@ pub fn onto(
                 let captured =
                     (DQuat::from_scaled_axis(-w[f] * *turn) * feet.foot[s][f]).normalize();
                 targets[s] = paths[s].0[f] + correction(*toe_miss, w[f]);
+                if let Some(fade) = &landing[s] {
+                    // The end's toe height kept and the start's moved onto it while the toe
+                    // is still coming down, instead of the swing's end brought onto the start:
+                    // that lowered a landing foot's last few centimetres above the floor (by
+                    // 7 mm on 35_11), where a foot counts as skating.
+                    targets[s].y = paths[s].0[f].y + toe_miss.y * fade[f];
+                }
                 let ankle = paths[s].1[f] + correction(*ankle_miss, w[f]);
                 let length = offsets[s].length();
                 let along = foot_along(targets[s] - ankle, length, captured * offsets[s]);
@@ -358,6 +369,32 @@ fn pinned(feet: &FootPaths, s: usize, swing: &[f64]) -> (Vec<DVec3>, Vec<DVec3>)
         (0..=FRAMES).map(|f| path[f] + off[f] + shift(f)).collect()
     };
     (moved(&feet.toe[s]), moved(&feet.ankle[s]))
+}
+
+/// Toe heights above the planted height under which a toe counts as down, and over which at
+/// the loop's start it counts as in the air (metres).
+const DOWN: f64 = 0.005;
+const IN_THE_AIR: f64 = 0.02;
+
+/// Where a toe `path` (FRAMES + 1 frames) starts in the air, coming down (a heel strike; not a
+/// run's other foot, which starts its swing in the air): per frame, how much of its height
+/// above the planted height `planted` is left of the start's (1 at frame 0, falling, never
+/// rising, 0 from the frame it is down on). None where it starts down or going up.
+fn coming_down(path: &[DVec3], planted: f64) -> Option<Vec<f64>> {
+    let start = path[0].y - planted;
+    if start < IN_THE_AIR || path[1].y >= path[0].y {
+        return None;
+    }
+    let mut left = 1.0f64;
+    Some(
+        path.iter()
+            .map(|p| {
+                let h = p.y - planted;
+                left = if h < DOWN { 0.0 } else { left.min((h - DOWN) / (start - DOWN)) };
+                left
+            })
+            .collect(),
+    )
 }
 
 /// What a foot's path is moved by at share `w` of its seam mismatch `miss` (the captured end
