@@ -102,7 +102,7 @@ fn feet_and_legs(model: &Model, dims: usize, push: impl Fn(usize, f64) -> f64) -
 #[test]
 fn scores_at_5_sigma_measure_worse() {
     let model = model();
-    let push = |i: usize, s: f64| if i % 2 == 0 { 5.0 * s } else { -5.0 * s };
+    let push = |i: usize, s: f64| if i.is_multiple_of(2) { 5.0 * s } else { -5.0 * s };
     let own = measured(&model, 0, |_, a, _| a);
     let pushed = measured(&model, 5, |i, _, s| push(i, s));
     report("samples", &own);

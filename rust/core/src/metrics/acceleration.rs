@@ -15,11 +15,11 @@ pub struct Peak {
 /// The peak of `world` sampled every `dt` seconds.
 pub fn peak(world: &[Vec<DVec3>], dt: f64) -> Peak {
     let mut best = Peak::default();
-    for k in 1..world.len().saturating_sub(1) {
-        for j in 0..world[k].len() {
-            let a = (world[k + 1][j] - 2.0 * world[k][j] + world[k - 1][j]).length();
+    for (k, w) in world.windows(3).enumerate() {
+        for (j, &p) in w[1].iter().enumerate() {
+            let a = (w[2][j] - 2.0 * p + w[0][j]).length();
             if a > best.value {
-                best = Peak { value: a, joint: j, frame: k };
+                best = Peak { value: a, joint: j, frame: k + 1 };
             }
         }
     }
