@@ -111,4 +111,36 @@ describe('Runner', () => {
         .flat(),
     );
   });
+
+  it('starts the worker before the model is in, then sends it the model and the runs asked for meanwhile, in order', async () => {
+    const sent: string[] = [];
+    let made = 0;
+    let giveModel: (b: Uint8Array) => void = () => {};
+    const runner = new Runner(
+      () => {
+        made++;
+        return {
+          onmessage: null,
+          onerror: null,
+          postMessage: (m: { type: string }) => sent.push(m.type),
+          terminate() {},
+        } as unknown as Worker;
+      },
+      new Promise<Uint8Array>((resolve) => {
+        giveModel = resolve;
+      }),
+      { onProgress() {}, onResult() {}, onCancelled() {}, onError() {} },
+      recorder().make,
+    );
+    runner.run({}, 1);
+    runner.run({}, 1);
+    await settle();
+    expect(made).toBe(1);
+    expect(sent).toEqual([]);
+    giveModel(new Uint8Array(4));
+    await settle();
+    expect(sent).toEqual(['init', 'run', 'cancel', 'run']);
+    runner.run({}, 1);
+    expect(sent.slice(4)).toEqual(['cancel', 'run']);
+  });
 });

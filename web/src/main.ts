@@ -38,6 +38,8 @@ import { crowdNote, firstCrowdFailed } from './views/notes';
 
 /** Individuals whose quality figures are computed after each run. */
 const QUALITY_SAMPLE = 32;
+/** Longest wait for the worker's script to have run before the page builds its views, ms. */
+const WORKER_START_WAIT_MS = 300;
 /** Wait after the last edit before regenerating, milliseconds. */
 const DEBOUNCE_MS = 350;
 
@@ -136,43 +138,20 @@ async function start() {
   // The model comes first (its size checks the other parameters); the URL names which.
   const modelUrl = MODEL_FILES[parseQuery(location.search).params.model];
   // Time to first crowd (bench/first-crowd.mjs) is read from the eigengait: marks.
-  const bytes = await fetchModel(modelUrl);
-  performance.mark('eigengait:model-fetched');
-  const model = await loadModel(bytes, modelUrl);
-  performance.mark('eigengait:wasm-ready');
-  const k = model.componentCount;
-  const tables = tablesFromSummary(model.summaryJson());
-  let params: Params = paramsFromUrl(k);
-  document.getElementById('loading')?.remove();
-  showSampleCounts(tables);
-  const views = createTeachingViews(model, tables, () => params);
-  const { scree, scatter, membership } = views;
-
   let result: Result | null = null;
-  let resultParams: Params = params;
-  const stage = document.getElementById('stage') as HTMLElement;
-  const view = createView(stage, model, (i) => screens.pickCharacter(i));
-  const exportDialog = createExportDialog();
-  const exportOf = exportMember.bind(null, model);
-  const sets = createSetsView(document.getElementById('tab-set') as HTMLElement, {
-    dialog: exportDialog,
-    exportOf,
+  let resultParams: Params;
+  let params: Params;
+  // The worker starts before anything else, so that it fetches and compiles its WebAssembly
+  // while the page fetches the model and builds its views; it is handed the model once the page
+  // has checked it (a broken file is reported once, by the page).
+  let giveModel: (bytes: Uint8Array) => void = () => {};
+  const workerModel = new Promise<Uint8Array>((resolve) => {
+    giveModel = resolve;
   });
-  const picking = createPicking({
-    ...views,
-    model,
-    tables,
-    view,
-    sets,
-    exportDialog,
-    exportOf,
-    current: () => (result ? { result, params: resultParams } : null),
-  });
-
   const generation = { started: 0, done: 0 };
   const runner = new Runner(
     () => new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' }),
-    bytes,
+    workerModel,
     {
       onProgress: (p) => scatter.add(p),
       onResult: (r) => {
@@ -185,7 +164,10 @@ async function start() {
           // The first result is in; two frames on, the first frame that drew it is done.
           performance.mark('eigengait:first-result');
           requestAnimationFrame(() =>
-            requestAnimationFrame(() => performance.mark('eigengait:first-frame')),
+            requestAnimationFrame(() => {
+              performance.mark('eigengait:first-frame');
+              firstFrame();
+            }),
           );
         }
         result = r;
@@ -210,6 +192,55 @@ async function start() {
     },
     createProgressBar,
   );
+  const workerReady = runner.whenReady();
+  workerReady.then(
+    () => performance.mark('eigengait:worker-ready'),
+    () => {},
+  );
+  // What waits for the first crowd on screen (the breakdown's measuring, on this thread).
+  let firstFrame: () => void = () => {};
+  const firstCrowdShown = new Promise<void>((resolve) => {
+    firstFrame = resolve;
+  });
+
+  const bytes = await fetchModel(modelUrl);
+  performance.mark('eigengait:model-fetched');
+  const model = await loadModel(bytes, modelUrl);
+  performance.mark('eigengait:wasm-ready');
+  giveModel(bytes);
+  // The page's build below keeps its thread busy for a few hundred ms: what it posts to a worker
+  // whose script has not run yet would wait all that time (docs/figures-ga.md).
+  await runner.whenStarted(WORKER_START_WAIT_MS);
+  const k = model.componentCount;
+  const tables = tablesFromSummary(model.summaryJson());
+  params = paramsFromUrl(k);
+  // The first run goes to the worker before the page builds its views, so both work at once.
+  runner.run(generatorParams(params), QUALITY_SAMPLE);
+  generation.started++;
+  document.getElementById('loading')?.remove();
+  showSampleCounts(tables);
+  const views = createTeachingViews(model, tables, () => params);
+  const { scree, scatter, membership } = views;
+
+  const stage = document.getElementById('stage') as HTMLElement;
+  const view = createView(stage, model, (i) => screens.pickCharacter(i));
+  const exportDialog = createExportDialog();
+  const exportOf = exportMember.bind(null, model);
+  const sets = createSetsView(document.getElementById('tab-set') as HTMLElement, {
+    dialog: exportDialog,
+    exportOf,
+  });
+  const picking = createPicking({
+    ...views,
+    model,
+    tables,
+    view,
+    sets,
+    exportDialog,
+    exportOf,
+    current: () => (result ? { result, params: resultParams } : null),
+  });
+
   const regenerate = () => {
     scatter.clear();
     runner.run(generatorParams(params), QUALITY_SAMPLE);
@@ -276,6 +307,7 @@ async function start() {
     },
     () => screens.bands(),
     () => params,
+    firstCrowdShown,
   );
   const screens = createViews({
     model,
@@ -308,9 +340,7 @@ async function start() {
   };
   window.eigengait = handle;
   performance.mark('eigengait:views-built');
-  await runner.whenReady();
-  performance.mark('eigengait:worker-ready');
-  regenerate();
+  await workerReady;
 }
 
 start().catch((e) => {

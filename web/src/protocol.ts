@@ -47,6 +47,9 @@ export interface Result {
 }
 
 export type FromWorker =
+  /** The worker's script has run (sent from the task after it): a message posted to it now is
+   *  delivered at once, where one posted earlier waits for the page's thread to be free. */
+  | { type: 'started' }
   | { type: 'ready'; componentCount: number; sampleCount: number }
   | Progress
   | Result

@@ -4,7 +4,7 @@
 //! failed or cancelled run leaves the last good crowd in place.
 
 import type { RunStatus } from './progressbar';
-import type { FromWorker, Progress, Result } from './protocol';
+import type { FromWorker, Progress, Result, ToWorker } from './protocol';
 
 export interface RunnerHooks {
   onProgress(p: Progress): void;
@@ -26,15 +26,25 @@ export class Runner {
   private readonly status: RunStatus;
 
   private worker!: Worker;
+  /** The model file once it is in; until then messages wait in `held`. */
+  private modelBytes: Uint8Array | null = null;
+  private held: ToWorker[] = [];
+  private readonly started: Promise<void>;
+  private onStarted: () => void = () => {};
 
   constructor(
     private readonly makeWorker: () => Worker,
-    private readonly modelBytes: Uint8Array,
+    /** The model file, or its promise: the worker is started at once either way (it compiles
+     *  its WebAssembly meanwhile), and gets the model and any run asked for once it is in. */
+    modelBytes: Uint8Array | Promise<Uint8Array>,
     private readonly hooks: RunnerHooks,
     /** Builds what shows the run, given the cancel action (the page: createProgressBar). */
     makeStatus: (cancel: () => void) => RunStatus,
   ) {
     this.status = makeStatus(() => this.cancel());
+    this.started = new Promise((resolve) => {
+      this.onStarted = resolve;
+    });
     let resolveReady: (v: { componentCount: number; sampleCount: number }) => void = () => {};
     let rejectReady: (e: Error) => void = () => {};
     this.ready = new Promise((res, rej) => {
@@ -42,6 +52,16 @@ export class Runner {
       rejectReady = rej;
     });
     this.start(resolveReady, rejectReady);
+    // A model that never comes (the page failed to load it) leaves the worker idle: the page
+    // reports that failure itself.
+    void Promise.resolve(modelBytes).then(
+      (bytes) => {
+        this.modelBytes = bytes;
+        this.sendInit();
+        for (const m of this.held.splice(0)) this.worker.postMessage(m);
+      },
+      () => {},
+    );
   }
 
   /** A fresh worker with its own copy of the model; messages sent meanwhile wait in its queue. */
@@ -53,7 +73,8 @@ export class Runner {
     this.worker = worker;
     worker.onmessage = (ev: MessageEvent<FromWorker>) => {
       const m = ev.data;
-      if (m.type === 'ready') {
+      if (m.type === 'started') this.onStarted();
+      else if (m.type === 'ready') {
         this.crashes = 0;
         onReady(m);
       } else if (m.type === 'error' && m.id === null) {
@@ -64,12 +85,23 @@ export class Runner {
     worker.onerror = (ev) => {
       ev.preventDefault();
       const msg = `the generation worker crashed: ${ev.message || 'unknown error'}`;
+      this.onStarted(); // nobody waits for a worker that crashed
       onFail(new Error(msg));
       this.fail(msg, this.active || null);
       this.restart();
     };
-    const copy = this.modelBytes.slice().buffer;
-    worker.postMessage({ type: 'init', model: copy }, [copy]);
+    if (this.modelBytes) this.sendInit();
+  }
+
+  private sendInit() {
+    const copy = (this.modelBytes as Uint8Array).slice().buffer;
+    this.worker.postMessage({ type: 'init', model: copy }, [copy]);
+  }
+
+  /** Posts to the worker, or holds the message until the model is in (and init sent first). */
+  private post(msg: ToWorker) {
+    if (this.modelBytes) this.worker.postMessage(msg);
+    else this.held.push(msg);
   }
 
   /**
@@ -93,6 +125,15 @@ export class Runner {
     );
   }
 
+  /**
+   * Resolves once the worker's script has run (or it crashed), or after `waitMs`. Messages
+   * posted to a worker before then are held in the page's thread and delivered only when that
+   * thread is next free: a page that is about to be busy for a while waits for this first.
+   */
+  whenStarted(waitMs: number): Promise<void> {
+    return Promise.race([this.started, new Promise<void>((r) => setTimeout(r, waitMs))]);
+  }
+
   /** Resolves once the worker has its model; rejects when it could not load it. */
   whenReady() {
     return this.ready;
@@ -111,13 +152,13 @@ export class Runner {
     }
     this.active = id;
     this.status.started();
-    this.worker.postMessage({ type: 'run', id, params, qualitySample });
+    this.post({ type: 'run', id, params, qualitySample });
     return id;
   }
 
   cancel(): void {
     if (this.active === 0) return;
-    this.worker.postMessage({ type: 'cancel', id: this.active });
+    this.post({ type: 'cancel', id: this.active });
     this.hooks.onCancelled(this.active);
     this.active = 0;
     this.status.ended();

@@ -7,6 +7,12 @@ import { runGeneration } from './generation';
 import type { FromWorker, RunRequest, ToWorker } from './protocol';
 
 let model: GaitModel | null = null;
+// The module is fetched and compiled as soon as the worker starts, while the page is still
+// fetching the model file (time to first crowd, docs/figures-ga.md); `load` waits for it.
+const wasm = init({ module_or_path: wasmUrl });
+// Its failure is reported by `load`, when the model comes; not as an unhandled rejection before.
+wasm.catch(() => {});
+setTimeout(() => post({ type: 'started' }), 0);
 let cancelledId = -1;
 let running: Promise<void> = Promise.resolve();
 
@@ -28,7 +34,7 @@ self.onmessage = (ev: MessageEvent<ToWorker>) => {
 
 async function load(bytes: ArrayBuffer) {
   try {
-    await init({ module_or_path: wasmUrl });
+    await wasm;
     model = new GaitModel(new Uint8Array(bytes));
     post({ type: 'ready', componentCount: model.componentCount, sampleCount: model.sampleCount });
   } catch (e) {

@@ -125,6 +125,9 @@ export function createBreakdown(
   model: SigmaModel,
   bands: () => Promise<Record<FigureName, Band>>,
   params: () => Params,
+  /** Measuring waits for this (the page's first crowd on screen): its sigma runs and gaits run
+   *  on the page's thread and would otherwise delay the worker's start and the first frame. */
+  after: Promise<unknown> = Promise.resolve(),
 ) {
   const { root, text } = titledSection(
     parent,
@@ -209,6 +212,8 @@ export function createBreakdown(
     const mine = ++serial;
     text.textContent = 'Measuring the pushed gaits…';
     void (async () => {
+      await after;
+      if (mine !== serial) return;
       bandValues = await bands();
       const c = await measureCurve(model, p, () => mine !== serial);
       if (!c || mine !== serial) return;
