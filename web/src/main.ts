@@ -161,14 +161,16 @@ async function start() {
         }
         if (!result) {
           view.frameCrowd(params.crowd);
-          // The first result is in; two frames on, the first frame that drew it is done.
+          // The first result is in; once the view has drawn two more frames (it draws none
+          // while its shaders compile), the first frame that drew the crowd is on screen.
           performance.mark('eigengait:first-result');
-          requestAnimationFrame(() =>
-            requestAnimationFrame(() => {
-              performance.mark('eigengait:first-frame');
-              firstFrame();
-            }),
-          );
+          const drawn = view.frames() + 2;
+          const waitFrame = () => {
+            if (view.frames() < drawn) return requestAnimationFrame(waitFrame);
+            performance.mark('eigengait:first-frame');
+            firstFrame();
+          };
+          requestAnimationFrame(waitFrame);
         }
         result = r;
         resultParams = { ...params, comps: [...params.comps] };

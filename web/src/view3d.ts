@@ -63,7 +63,23 @@ export function createView(
   let driver: Driver | null = null;
   let frames = 0;
   let last = performance.now();
+  // The scene's shaders compile and link in the browser's GPU process (KHR_parallel_shader_compile)
+  // before the first draw, instead of the first draw stopping this thread until they are linked:
+  // meanwhile the page takes in the worker's first result (time to first crowd, docs/figures-ga.md).
+  let compiled = false;
+  renderer.compileAsync(scene, camera).then(
+    () => {
+      compiled = true;
+    },
+    () => {
+      compiled = true;
+    },
+  );
   const tick = () => {
+    if (!compiled) {
+      requestAnimationFrame(tick);
+      return;
+    }
     const now = performance.now();
     // Long pauses (a hidden tab) should not make everyone jump ahead.
     const dt = Math.min(0.1, (now - last) / 1000);
