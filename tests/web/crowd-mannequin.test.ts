@@ -79,6 +79,29 @@ describe('mannequin', () => {
     }
     expect(agree).toBe(body.index.length / 3);
   });
+  it('closes the toe joint: the foot and the toes meet in one ring, not two rings at an angle', () => {
+    for (const side of ['Left', 'Right']) {
+      const foot = skeleton.names.indexOf(`${side}Foot`),
+        toe = skeleton.names.indexOf(`${side}ToeBase`);
+      // The vertices shared half-and-half by the foot and the toe: the foot's last ring and end
+      // cap, the toes' first ring and start cap, SIDES vertices each.
+      const joint = new Set<string>();
+      let count = 0;
+      for (let v = 0; v < vertices; v++) {
+        const w = new Map<number, number>();
+        for (let k = 0; k < INFLUENCES; k++)
+          if (body.skinWeight[v * INFLUENCES + k] > 0)
+            w.set(body.skinIndex[v * INFLUENCES + k], body.skinWeight[v * INFLUENCES + k]);
+        if (w.size !== 2 || Math.abs((w.get(foot) ?? 0) - 0.5) > 1e-6) continue;
+        if (Math.abs((w.get(toe) ?? 0) - 0.5) > 1e-6) continue;
+        count++;
+        joint.add([0, 1, 2].map((c) => body.positions[v * 3 + c].toFixed(5)).join(','));
+      }
+      expect(count, side).toBe(24);
+      // Four rings of 6 on 6 places: the two tubes' rings are the same ellipse.
+      expect(joint.size, side).toBe(6);
+    }
+  });
 });
 
 describe('skeleton parsing', () => {

@@ -57,11 +57,41 @@ struct Ring {
     at: DVec3,
     radius: f64,
     weights: Weights,
+    /// The plane the ring lies in, by its normal, where two tubes meet at an angle (a mitre);
+    /// None: square to its tube.
+    mitre: Option<DVec3>,
 }
 
 struct Part {
     rings: Vec<Ring>,
     zone: Zone,
+    /// The rings' first axis (square to the tube), where a joint's two tubes must share it.
+    side: Option<DVec3>,
+}
+
+impl Part {
+    fn axis(&self) -> DVec3 {
+        (self.rings[self.rings.len() - 1].at - self.rings[0].at).normalize_or_zero()
+    }
+}
+
+/// Closes the joint between tube `a`'s last ring and tube `b`'s first (the toe: the foot meets
+/// the toes at an angle, and two rings square to their own tubes left a wedge open on top).
+/// Both rings lie in the plane halfway between the tubes and share their first axis, the
+/// tubes' common perpendicular; each ring is its circle slid along its own tube onto that
+/// plane, so the two rings are one ellipse, vertex for vertex.
+fn mitre(a: &mut Part, b: &mut Part) {
+    let (da, db) = (a.axis(), b.axis());
+    let side = da.cross(db);
+    if side.length() < 1e-6 {
+        return; // in line: square rings already meet
+    }
+    a.side = Some(side.normalize_or_zero());
+    b.side = a.side;
+    let plane = Some((da + db).normalize_or_zero());
+    let last = a.rings.len() - 1;
+    a.rings[last].mitre = plane;
+    b.rings[0].mitre = plane;
 }
 
 // Canonical joint indices (docs/CONTRACTS.md).
@@ -106,10 +136,12 @@ fn body_plan(s: &Skeleton) -> Vec<Part> {
         at,
         radius,
         weights: weights.to_vec(),
+        mitre: None,
     };
     // A limb bone from joint j to `to`: half-and-half weights at both ends close the elbow.
     let bone = |j: usize, to: DVec3, r0: f64, r1: f64, zone: Zone, child: Option<usize>| Part {
         zone,
+        side: None,
         rings: vec![
             ring(p(j), r0, &[(j, 0.5), (parent(j), 0.5)]),
             ring(p(j).lerp(to, 0.5), (r0 + r1) / 2.0, &[(j, 1.0)]),
@@ -123,8 +155,11 @@ fn body_plan(s: &Skeleton) -> Vec<Part> {
     for [up, knee, ankle, toe] in LEGS {
         parts.push(bone(up, p(knee), 0.085, 0.06, Zone::Trousers, Some(knee)));
         parts.push(bone(knee, p(ankle), 0.058, 0.045, Zone::Trousers, Some(ankle)));
-        parts.push(bone(ankle, p(toe), 0.05, 0.045, Zone::Shoes, Some(toe)));
-        parts.push(bone(toe, end(toe), 0.045, 0.035, Zone::Shoes, None));
+        let mut foot = bone(ankle, p(toe), 0.05, 0.045, Zone::Shoes, Some(toe));
+        let mut toes = bone(toe, end(toe), 0.045, 0.035, Zone::Shoes, None);
+        mitre(&mut foot, &mut toes);
+        parts.push(foot);
+        parts.push(toes);
     }
     for [arm, fore, hand] in ARMS {
         parts.push(bone(arm, p(fore), 0.055, 0.045, Zone::Shirt, Some(fore)));
@@ -135,6 +170,7 @@ fn body_plan(s: &Skeleton) -> Vec<Part> {
     let (left_hip, right_hip) = (p(LEGS[0][0]), p(LEGS[1][0]));
     parts.push(Part {
         zone: Zone::Trousers,
+        side: None,
         rings: vec![
             ring(left_hip, 0.1, &[(HIPS, 1.0)]),
             ring(left_hip.lerp(right_hip, 0.5), 0.13, &[(HIPS, 1.0)]),
@@ -144,6 +180,7 @@ fn body_plan(s: &Skeleton) -> Vec<Part> {
     let neck_base = p(NECK1);
     parts.push(Part {
         zone: Zone::Shirt,
+        side: None,
         rings: vec![
             ring(p(LOWER_BACK), 0.125, &[(HIPS, 0.5), (LOWER_BACK, 0.5)]),
             ring(p(SPINE), 0.13, &[(LOWER_BACK, 0.5), (SPINE, 0.5)]),
@@ -154,6 +191,7 @@ fn body_plan(s: &Skeleton) -> Vec<Part> {
     });
     parts.push(Part {
         zone: Zone::Shirt,
+        side: None,
         rings: vec![
             ring(p(LEFT_ARM), 0.06, &[(LEFT_SHOULDER, 0.5), (LEFT_ARM, 0.5)]),
             ring(p(LEFT_ARM).lerp(p(RIGHT_ARM), 0.5), 0.08, &[(SPINE1, 1.0)]),
@@ -165,6 +203,7 @@ fn body_plan(s: &Skeleton) -> Vec<Part> {
     let h = |t: f64| p(HEAD) + DVec3::new(0.0, head_length * t, 0.02);
     parts.push(Part {
         zone: Zone::Skin,
+        side: None,
         rings: [(0.0, 0.06), (0.35, 0.1), (0.8, 0.095), (1.0, 0.05)]
             .iter()
             .map(|&(t, r)| ring(h(t), r, &[(HEAD, 1.0)]))
@@ -234,24 +273,35 @@ impl Mannequin {
         (self.positions.len() - 1) as u16
     }
 
-    /// One ring of SIDES vertices around `ring.at`, in the plane of (e1, e2); `normal` None gives
-    /// each vertex its radial direction (the tube's side), Some a flat cap's.
-    fn ring(&mut self, ring: &Ring, e: (DVec3, DVec3), normal: Option<DVec3>, zone: Zone) -> u16 {
+    /// One ring of SIDES vertices around `ring.at`, on the circle in the plane of (e1, e2) or
+    /// slid along the tube's `axis` onto the ring's mitre plane; `normal` None gives each vertex
+    /// its radial direction (the tube's side), Some a flat cap's.
+    fn ring(
+        &mut self,
+        ring: &Ring,
+        (e, axis): ((DVec3, DVec3), DVec3),
+        normal: Option<DVec3>,
+        zone: Zone,
+    ) -> u16 {
         let first = self.positions.len() as u16;
         for k in 0..SIDES {
             let a = 2.0 * std::f64::consts::PI * k as f64 / SIDES as f64;
             let dir = e.0 * a.cos() + e.1 * a.sin();
-            self.vertex(ring.at + dir * ring.radius, normal.unwrap_or(dir), &ring.weights, zone);
+            let mut at = ring.at + dir * ring.radius;
+            if let Some(m) = ring.mitre {
+                at += axis * (-ring.radius * dir.dot(m) / axis.dot(m));
+            }
+            self.vertex(at, normal.unwrap_or(dir), &ring.weights, zone);
         }
         first
     }
 
     fn add_part(&mut self, part: &Part) {
         let (first, last) = (&part.rings[0], &part.rings[part.rings.len() - 1]);
-        let axis = (last.at - first.at).normalize_or_zero();
+        let axis = part.axis();
         let reference = if axis.y.abs() > 0.9 { DVec3::X } else { DVec3::Y };
-        let e1 = axis.cross(reference).normalize_or_zero();
-        let e = (e1, axis.cross(e1));
+        let e1 = part.side.unwrap_or_else(|| axis.cross(reference).normalize_or_zero());
+        let e = ((e1, axis.cross(e1)), axis);
         let starts: Vec<u16> =
             part.rings.iter().map(|r| self.ring(r, e, None, part.zone)).collect();
         let n = SIDES as u16;
@@ -264,7 +314,9 @@ impl Mannequin {
             }
         }
         // Flat caps close the tube ends (fans; their own vertices so the normals are flat).
-        for (ring, normal, flip) in [(first, -axis, true), (last, axis, false)] {
+        for (ring, normal, flip) in
+            [(first, -first.mitre.unwrap_or(axis), true), (last, last.mitre.unwrap_or(axis), false)]
+        {
             let base = self.ring(ring, e, Some(normal), part.zone);
             for k in 1..n - 1 {
                 self.triangles.push(if flip {

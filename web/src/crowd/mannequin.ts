@@ -29,10 +29,15 @@ interface Ring {
   at: Vec3;
   radius: number;
   weights: Weights;
+  /** The plane the ring lies in, by its normal, where two tubes meet at an angle (a mitre);
+   *  otherwise the ring is square to its tube. */
+  mitre?: Vec3;
 }
 interface Part {
   rings: Ring[];
   zone: number;
+  /** The rings' first axis (square to the tube), where a joint's two tubes must share it. */
+  side?: Vec3;
 }
 
 const sub = (a: Vec3, b: Vec3): Vec3 => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
@@ -45,6 +50,25 @@ const cross = (a: Vec3, b: Vec3): Vec3 => [
   a[0] * b[1] - a[1] * b[0],
 ];
 const norm = (a: Vec3): Vec3 => scale(a, 1 / (Math.hypot(a[0], a[1], a[2]) || 1));
+const dot = (a: Vec3, b: Vec3) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+const axisOf = (part: Part): Vec3 =>
+  norm(sub(part.rings[part.rings.length - 1].at, part.rings[0].at));
+
+/**
+ * Closes the joint between tube `a`'s last ring and tube `b`'s first (the toe: the foot meets
+ * the toes at an angle, and two rings square to their own tubes left a wedge open on top).
+ * Both rings lie in the plane halfway between the tubes and share their first axis, the
+ * tubes' common perpendicular; each ring is its circle slid along its own tube onto that
+ * plane, so the two rings are one ellipse, vertex for vertex.
+ */
+function mitre(a: Part, b: Part): void {
+  const da = axisOf(a),
+    db = axisOf(b);
+  const side = cross(da, db);
+  if (Math.hypot(...side) < 1e-6) return; // in line: square rings already meet
+  a.side = b.side = norm(side);
+  a.rings[a.rings.length - 1].mitre = b.rings[0].mitre = norm(add(da, db));
+}
 
 /** The body plan: which joints drive which tube, with radii in metres. */
 function bodyPlan(s: Skeleton): Part[] {
@@ -95,8 +119,10 @@ function bodyPlan(s: Skeleton): Part[] {
   ]) {
     parts.push(bone(up, p(knee), 0.085, 0.06, ZONE.trousers, knee));
     parts.push(bone(knee, p(ankle), 0.058, 0.045, ZONE.trousers, ankle));
-    parts.push(bone(ankle, p(toe), 0.05, 0.045, ZONE.shoes, toe));
-    parts.push(bone(toe, end(toe), 0.045, 0.035, ZONE.shoes, null));
+    const foot = bone(ankle, p(toe), 0.05, 0.045, ZONE.shoes, toe);
+    const toes = bone(toe, end(toe), 0.045, 0.035, ZONE.shoes, null);
+    mitre(foot, toes);
+    parts.push(foot, toes);
   }
   for (const [arm, fore, hand] of [
     [J.LeftArm, J.LeftForeArm, J.LeftHand],
@@ -214,19 +240,23 @@ export function buildMannequin(s: Skeleton): MannequinMesh {
     return pos.length / 3 - 1;
   };
   for (const part of bodyPlan(s)) {
-    const first = part.rings[0].at,
-      last = part.rings[part.rings.length - 1].at;
-    const axis = norm(sub(last, first));
+    const axis = axisOf(part);
     const ref: Vec3 = Math.abs(axis[1]) > 0.9 ? [1, 0, 0] : [0, 1, 0];
-    const e1 = norm(cross(axis, ref)),
+    const e1 = part.side ?? norm(cross(axis, ref)),
       e2 = cross(axis, e1);
+    // Vertex k of a ring: on its circle, or slid along the tube onto the ring's mitre plane.
+    const onRing = (ring: Ring, dir: Vec3): Vec3 => {
+      const at = add(ring.at, scale(dir, ring.radius));
+      if (!ring.mitre) return at;
+      return add(at, scale(axis, (-ring.radius * dot(dir, ring.mitre)) / dot(axis, ring.mitre)));
+    };
     const ringStart: number[] = [];
     for (const ring of part.rings) {
       ringStart.push(pos.length / 3);
       for (let k = 0; k < SIDES; k++) {
         const a = (2 * Math.PI * k) / SIDES;
         const dir = add(scale(e1, Math.cos(a)), scale(e2, Math.sin(a)));
-        vertex(add(ring.at, scale(dir, ring.radius)), dir, ring.at, ring.weights, part.zone);
+        vertex(onRing(ring, dir), dir, ring.at, ring.weights, part.zone);
       }
     }
     for (let r = 0; r + 1 < ringStart.length; r++) {
@@ -240,14 +270,14 @@ export function buildMannequin(s: Skeleton): MannequinMesh {
     }
     // Flat caps close the tube ends (fans; their own vertices so the normals are flat).
     for (const [ring, n, flip] of [
-      [part.rings[0], scale(axis, -1), true],
-      [part.rings[part.rings.length - 1], axis, false],
+      [part.rings[0], scale(part.rings[0].mitre ?? axis, -1), true],
+      [part.rings[part.rings.length - 1], part.rings[part.rings.length - 1].mitre ?? axis, false],
     ] as const) {
       const base = pos.length / 3;
       for (let k = 0; k < SIDES; k++) {
         const a = (2 * Math.PI * k) / SIDES;
         const dir = add(scale(e1, Math.cos(a)), scale(e2, Math.sin(a)));
-        vertex(add(ring.at, scale(dir, ring.radius)), n, ring.at, ring.weights, part.zone);
+        vertex(onRing(ring, dir), n, ring.at, ring.weights, part.zone);
       }
       for (let k = 1; k + 1 < SIDES; k++)
         idx.push(...(flip ? [base, base + k + 1, base + k] : [base, base + k, base + k + 1]));
