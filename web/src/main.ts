@@ -8,7 +8,7 @@ import { tablesFromSummary, type ModelTables } from './tables';
 import { exportMember } from './export';
 import { createExportDialog } from './exportdialog';
 import { errorText, notify, showFatal } from './errors';
-import { createPanel } from './panel';
+import { createPanel, NARROW_SCENE_PX } from './panel';
 import {
   crossCheck,
   generatorParams,
@@ -280,6 +280,14 @@ async function start() {
     timer = setTimeout(regenerate, DEBOUNCE_MS);
   };
   const panel = createPanel(document.getElementById('gui') as HTMLElement, params, k, update);
+  // On a narrow scene the quality box starts folded to its one-line summary, clear of the crowd.
+  if (stage.clientWidth < NARROW_SCENE_PX)
+    (document.getElementById('quality') as HTMLDetailsElement).open = false;
+  // The crowd is framed in the part of the scene the open control panel leaves free.
+  const insetPanel = () =>
+    view.setInset(panel.gui._closed ? 0 : panel.gui.domElement.offsetWidth + 8);
+  panel.gui.onOpenClose(() => insetPanel());
+  insetPanel();
   createBreaking(views.method, (change) => {
     const { params: next, messages } = withChange(params, change, k);
     for (const m of messages) notify(m, 'warn');

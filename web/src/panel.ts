@@ -11,6 +11,9 @@ export interface Panel {
   set(p: Params): void;
 }
 
+/** A scene narrower than this (px) starts with the overlays folded to what a demo needs. */
+export const NARROW_SCENE_PX = 900;
+
 type Editable = Omit<Params, 'comps'> & { comps: string };
 
 function numberRange(c: Controller, name: keyof Params, step?: number): Controller {
@@ -142,8 +145,12 @@ export function createPanel(
     'ground penetration (measured)': 'penetration',
     'foot sliding (measured)': 'sliding',
   });
-  // On a small screen the panel starts folded so that the crowd stays visible.
-  if (container.parentElement && container.parentElement.clientWidth < 560) gui.close();
+  // On a small screen the panel starts folded so that the crowd stays visible; on a narrow
+  // scene (a 1024 x 768 projector beside the side panel) only what a run is set with stays
+  // open (generation and crowd), the model, GA and sampler folders start folded.
+  const sceneWidth = container.parentElement?.clientWidth ?? Infinity;
+  if (sceneWidth < 560) gui.close();
+  else if (sceneWidth < NARROW_SCENE_PX) for (const f of [modelFolder, ga, sigma]) f.close();
   controllers.dims?.max(Math.min(componentCount, (SPECS.dims as { max: number }).max));
   showUsed();
 

@@ -19,6 +19,9 @@ export interface View3D {
   screenOf(i: number): [number, number] | null;
   /** Makes the default camera frame a crowd of this many characters. */
   frameCrowd(count: number): void;
+  /** Pixels at the scene's left covered by an overlay (the control panel): the default camera
+   *  centres its picture on the rest, so the crowd stands in the part that can be seen. */
+  setInset(px: number): void;
   /** Hands the clock and, when `draw` returns true, the picture to another view (views/). */
   setDriver(d: Driver | null): void;
 }
@@ -49,11 +52,17 @@ export function createView(
   controls.target.set(0, 0.9, 0);
   const crowd = createCrowd({ renderer, scene, model });
 
+  let inset = 0;
   const resize = () => {
     const w = stage.clientWidth || 640,
       h = stage.clientHeight || 480;
     renderer.setSize(w, h, false);
-    camera.aspect = w / h;
+    // The picture is the left w pixels of one (w + inset) wide, so its centre sits inset / 2 to
+    // the right (aspect is the full picture's; see PerspectiveCamera.setViewOffset).
+    const left = Math.min(inset, w / 2);
+    camera.aspect = (w + left) / h;
+    if (left > 0) camera.setViewOffset(w + left, h, 0, 0, w, h);
+    else camera.clearViewOffset();
     camera.updateProjectionMatrix();
   };
   new ResizeObserver(resize).observe(stage);
@@ -120,6 +129,11 @@ export function createView(
     frames: () => frames,
     setDriver(d) {
       driver = d;
+    },
+    setInset(px) {
+      if (px === inset) return;
+      inset = Math.max(0, px);
+      resize();
     },
     follow(i) {
       follower.follow(i ?? -1);

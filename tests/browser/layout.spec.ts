@@ -1,0 +1,77 @@
+// The default layout on a projector (1024 x 768) against a large screen (1920 x 1080): on the
+// narrow scene the quality box starts folded to its summary and the control panel keeps only
+// the generation and crowd folders open, and the camera centres the crowd in the part of the
+// scene the panel leaves free (folding the panel gives it the whole scene back); on a large
+// screen everything starts open.
+import { expect, test, type Page } from '@playwright/test';
+import type { AppHandle } from '../../web/src/handle';
+import { collectErrors, openApp, waitFrames } from './helpers';
+
+async function layout(page: Page) {
+  return page.evaluate(() => {
+    const eg = window.eigengait as AppHandle;
+    const gui = (document.getElementById('gui') as HTMLElement).getBoundingClientRect();
+    const scene = eg.view.renderer.domElement.getBoundingClientRect();
+    const folders = [
+      ...document.querySelectorAll('#gui .lil-gui.lil-root > .lil-children > .lil-gui'),
+    ]
+      .filter((f) => (f as HTMLElement).style.display !== 'none')
+      .map((f) => ({
+        title: f.querySelector(':scope > .lil-title')?.textContent?.trim() ?? '',
+        open: !f.classList.contains('lil-closed'),
+      }));
+    // Where the plaza's centre (the crowd walks around it; the camera looks at it) is drawn,
+    // in pixels from the scene's left: the world point (0, 0.9, 0) through view and projection.
+    const cam = eg.view.camera;
+    cam.updateMatrixWorld();
+    const m = cam.projectionMatrix.clone().multiply(cam.matrixWorldInverse).elements;
+    const [x, w] = [m[4] * 0.9 + m[12], m[7] * 0.9 + m[15]];
+    const centreX = ((x / w + 1) / 2) * scene.width;
+    return {
+      qualityOpen: (document.getElementById('quality') as HTMLDetailsElement).open,
+      folders,
+      panelRight: gui.right - scene.left,
+      sceneWidth: scene.width,
+      centreX,
+    };
+  });
+}
+
+test('at 1024 x 768 the quality box and the secondary folders start folded, the crowd stands clear of the panel', async ({
+  page,
+}) => {
+  const errors = collectErrors(page);
+  await page.setViewportSize({ width: 1024, height: 768 });
+  await openApp(page, 'crowd=40&target=200');
+  await waitFrames(page, 3);
+  const l = await layout(page);
+  expect(l.qualityOpen).toBe(false);
+  expect(l.folders).toEqual([
+    { title: 'Model', open: false },
+    { title: 'Generation', open: true },
+    { title: 'GA', open: false },
+    { title: 'Crowd', open: true },
+  ]);
+  // The free part of the scene is right of the panel; the crowd's centre is drawn in its middle.
+  expect(Math.abs(l.centreX - (l.panelRight + l.sceneWidth) / 2)).toBeLessThan(2);
+  // The quality box still opens, and folding the panel gives the crowd the whole scene again.
+  await page.locator('#quality summary').click();
+  expect(
+    await page.evaluate(() => (document.getElementById('quality') as HTMLDetailsElement).open),
+  ).toBe(true);
+  await page.locator('#gui .lil-gui.lil-root > .lil-title').click();
+  await waitFrames(page, 2);
+  const folded = await layout(page);
+  expect(Math.abs(folded.centreX - folded.sceneWidth / 2)).toBeLessThan(2);
+  expect(errors).toEqual([]);
+});
+
+test('at 1920 x 1080 everything starts open', async ({ page }) => {
+  await page.setViewportSize({ width: 1920, height: 1080 });
+  await openApp(page, 'crowd=40&target=200');
+  await waitFrames(page, 3);
+  const l = await layout(page);
+  expect(l.qualityOpen).toBe(true);
+  expect(l.folders.map((f) => f.title)).toEqual(['Model', 'Generation', 'GA', 'Crowd']);
+  expect(l.folders.every((f) => f.open)).toBe(true);
+});
