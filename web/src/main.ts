@@ -68,8 +68,9 @@ function showSampleCounts(tables: ModelTables): void {
   );
 }
 
-/** The teaching views (scree, scatter, memberships, inference) and the tabs that hold them,
- *  redrawn on a tab change and a resize; `params` gives the current alpha and dims. */
+/** The teaching views (scree, scatter, memberships, inference, and those added by drawWith)
+ *  and the tabs that hold them, redrawn on a tab change (a click or showTab) and a resize;
+ *  `params` gives the current alpha and dims. */
 function createTeachingViews(model: GaitModel, tables: ModelTables, params: () => Params) {
   const method = document.getElementById('tab-method') as HTMLElement;
   const infer: Infer = (x, alpha, dims) =>
@@ -96,17 +97,25 @@ function createTeachingViews(model: GaitModel, tables: ModelTables, params: () =
       harmonics.mark(scores, sample);
     },
   };
+  // Views made later (the breakdown, after the demonstration's buttons) join through drawWith.
+  const later: { draw(): void }[] = [];
   const drawViews = () => {
     harmonics.draw();
     scree.draw();
     scatter.draw();
     membership.draw();
     inference.draw();
+    for (const v of later) v.draw();
   };
   const showTab = setupTabs(drawViews);
   requestAnimationFrame(drawViews);
   window.addEventListener('resize', () => requestAnimationFrame(drawViews));
-  return { method, scree, scatter, membership: marked, inference, showTab };
+  /** Draws `v` with the teaching views from now on (a tab shown, a resize), first on the next frame. */
+  const drawWith = (v: { draw(): void }) => {
+    later.push(v);
+    requestAnimationFrame(() => v.draw());
+  };
+  return { method, scree, scatter, membership: marked, inference, showTab, drawWith };
 }
 
 /** Puts a finished run on the crowd; false (with a message) when it cannot, so the last good
@@ -330,10 +339,7 @@ async function start() {
     change,
     current: () => (result ? { result, params: resultParams } : null),
   });
-  requestAnimationFrame(() => breakdown.draw());
-  window.addEventListener('resize', () => requestAnimationFrame(() => breakdown.draw()));
-  for (const tab of document.querySelectorAll('#tabs button'))
-    tab.addEventListener('click', () => requestAnimationFrame(() => breakdown.draw()));
+  views.drawWith(breakdown);
   view.frameCrowd(params.crowd);
   // Handles for the browser tests and for people poking at the page from the console.
   const handle: AppHandle = {
