@@ -13,6 +13,7 @@ import {
   type FigureName,
   type MetricsModel,
 } from '../views/naturalness';
+import { individualOf } from '../views/compare';
 import { COLORS, frame, titledSection } from './chart';
 
 export interface SigmaModel extends MetricsModel {
@@ -62,10 +63,7 @@ export async function measureCurve(
     const figs = await measureMany(
       model,
       pick.length,
-      (c) => ({
-        scores: run.scores.slice(pick[c] * p.dims, (pick[c] + 1) * p.dims),
-        sample: run.sample[pick[c]],
-      }),
+      (c) => individualOf({ ...run, dims: p.dims }, pick[c]),
       stale,
     );
     if (!figs) return null;

@@ -36,7 +36,8 @@ function figuresLine(model: MetricsModel, scores: Float64Array, sample: number):
   }
 }
 
-export function individualOf(r: Result, i: number) {
+/** Individual i of a run's rows (scores are `dims` values a row). */
+export function individualOf(r: Pick<Result, 'scores' | 'sample' | 'y' | 'dims'>, i: number) {
   return {
     scores: r.scores.slice(i * r.dims, (i + 1) * r.dims),
     sample: r.sample[i],

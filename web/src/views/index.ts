@@ -9,7 +9,7 @@ import type { ColorMode, Params, ViewName } from '../params';
 import type { Result } from '../protocol';
 import type { ModelTables } from '../tables';
 import type { View3D } from '../view3d';
-import { shownFor } from './compare';
+import { individualOf, shownFor } from './compare';
 import {
   colourKey,
   createDataBands,
@@ -227,7 +227,7 @@ export function createViews(d: Deps) {
       const figs = await measureMany(
         d.model,
         n,
-        (i) => ({ scores: r.scores.slice(i * r.dims, (i + 1) * r.dims), sample: r.sample[i] }),
+        (i) => individualOf(r, i),
         () => mine !== colourSerial,
         (done) => {
           if (mine === colourSerial)
