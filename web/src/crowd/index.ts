@@ -22,8 +22,8 @@
 //!   crowd.individualOf(i)         individual that character i plays (index into setIndividuals).
 //!   crowd.highlight(i)            glow on one character (-1: none).
 //!   crowd.extent()                radius of the plaza in metres (for cameras).
-//!   crowd.stats() -> { drawCalls, cpuMs, characters, triangles, crowded }: draw calls the crowd adds
-//!     per frame (passes + mesh + shadow), CPU ms of the last update(), characters drawn,
+//!   crowd.stats() -> { drawCalls, characters, triangles, crowded }: draw calls the crowd adds
+//!     per frame (passes + mesh + shadow), characters drawn,
 //!     triangles per character, characters that found no free place on the plaza.
 //!   crowd.readBones(i) -> Float32Array: character i's bone texels read back from the GPU (for checks
 //!     only, it stalls): per joint j, texel 2j = world rotation quaternion (x, y, z, w), texel 2j+1 =
@@ -63,7 +63,6 @@ export type ColorMode = 'variety' | 'y';
 
 export interface CrowdStats {
   drawCalls: number;
-  cpuMs: number;
   characters: number;
   triangles: number;
   crowded: number;
@@ -122,7 +121,6 @@ export function createCrowd(opts: CrowdOptions): Crowd {
   let colorMode: ColorMode = 'variety';
   let colourValues: Float64Array | null = null;
   let time = 0;
-  let cpuMs = 0;
 
   function rebuild(): void {
     if (!individuals || !gait) return;
@@ -194,10 +192,8 @@ export function createCrowd(opts: CrowdOptions): Crowd {
       passes.run(renderer, time);
     },
     update(dt) {
-      const start = performance.now();
       if (Number.isFinite(dt) && dt > 0) time += Math.min(dt, 0.25); // a long stall does not jump the crowd
       passes.run(renderer, time);
-      cpuMs = performance.now() - start;
     },
     pick(ndcX, ndcY, camera) {
       if (!characters) return -1;
@@ -227,7 +223,7 @@ export function createCrowd(opts: CrowdOptions): Crowd {
       const meshCalls = n > 0 ? (mesh.castShadow && renderer.shadowMap.enabled ? 2 : 1) : 0;
       const triangles = body.index.length / 3;
       const crowded = characters?.layout.crowded ?? 0;
-      return { drawCalls: (n > 0 ? 2 : 0) + meshCalls, cpuMs, characters: n, triangles, crowded };
+      return { drawCalls: (n > 0 ? 2 : 0) + meshCalls, characters: n, triangles, crowded };
     },
     dispose() {
       scene.remove(mesh);
