@@ -33,6 +33,9 @@ export interface Driver {
   draw(): boolean;
 }
 
+/** Longest the view waits for its shaders before drawing anyway, ms. */
+const COMPILE_WAIT_MS = 3000;
+
 export function createView(
   stage: HTMLElement,
   model: CrowdModel,
@@ -76,14 +79,12 @@ export function createView(
   // before the first draw, instead of the first draw stopping this thread until they are linked:
   // meanwhile the page takes in the worker's first result (time to first crowd, docs/figures-ga.md).
   let compiled = false;
-  renderer.compileAsync(scene, camera).then(
-    () => {
-      compiled = true;
-    },
-    () => {
-      compiled = true;
-    },
-  );
+  const draw = () => {
+    compiled = true;
+  };
+  renderer.compileAsync(scene, camera).then(draw, draw);
+  // A program that never reports itself linked (a lost context) must not stop the view for good.
+  setTimeout(draw, COMPILE_WAIT_MS);
   const tick = () => {
     if (!compiled) {
       requestAnimationFrame(tick);
