@@ -9,6 +9,7 @@ import {
   distinctColours,
   meanAbsDiff,
   openApp,
+  openQuality,
   pickSomeone,
   waitForGenerations,
   waitFrames,
@@ -27,6 +28,7 @@ test('loads with no console errors and shows a crowd that moves', async ({ page 
   await waitFrames(page, 20);
   const later = await canvasPixels(page);
   expect(meanAbsDiff(first, later)).toBeGreaterThan(0.05);
+  await openQuality(page);
   await expect(page.locator('#quality-table')).toBeVisible();
   await expect(page.locator('footer')).toContainText('mocap.cs.cmu.edu');
   expect(errors).toEqual([]);

@@ -1,7 +1,7 @@
 // The GA folder of the panel: shown in GA mode only; a smaller population N makes the GA breed,
 // and the quality box says how many generations ran and why.
 import { expect, test } from '@playwright/test';
-import { collectErrors, openApp, waitForGenerations } from './helpers';
+import { collectErrors, openApp, openFolder, waitForGenerations } from './helpers';
 
 test('the GA folder sets the population, and the quality box counts the generations', async ({
   page,
@@ -12,6 +12,7 @@ test('the GA folder sets the population, and the quality box counts the generati
   // The default N = 128 is more than the 40 asked for: generation 0 is the whole run.
   await expect(quality).toContainText('all from generation 0 (its N = 128 draws');
   await expect(quality).toContainText('% of genes copied');
+  await openFolder(page, 'GA');
   const population = page
     .locator('.lil-controller', { hasText: 'population N' })
     .locator('input')

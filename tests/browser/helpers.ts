@@ -83,3 +83,19 @@ export async function pickSomeone(page: Page, count: number): Promise<boolean> {
   }
   return false;
 }
+
+/** Opens a folder of the control panel by clicking its title, as a user would, if it is folded
+ *  (on a narrow scene, as the tests' 960 x 600 window gives, the model and GA folders start so). */
+export async function openFolder(page: Page, title: string): Promise<void> {
+  const folder = page.locator('#gui .lil-gui.lil-root > .lil-children > .lil-gui', {
+    has: page.locator(':scope > .lil-title', { hasText: title }),
+  });
+  if (await folder.evaluate((f) => f.classList.contains('lil-closed')))
+    await folder.locator(':scope > .lil-title').click();
+}
+
+/** Unfolds the crowd-quality box by clicking its summary if it is folded (a narrow scene). */
+export async function openQuality(page: Page): Promise<void> {
+  if (!(await page.evaluate(() => (document.getElementById('quality') as HTMLDetailsElement).open)))
+    await page.locator('#quality summary').click();
+}

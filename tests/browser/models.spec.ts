@@ -7,6 +7,7 @@ import {
   collectErrors,
   distinctColours,
   openApp,
+  openFolder,
   pickSomeone,
   SMALL,
   waitFrames,
@@ -46,6 +47,7 @@ test('the harmonics view follows a picked character on a Fourier model', async (
 
 test('the panel model selector reloads the page onto the chosen model', async ({ page }) => {
   await openApp(page);
+  await openFolder(page, 'Model');
   const select = page.locator('.lil-controller', { hasText: 'PCA of' }).locator('select');
   await Promise.all([
     page.waitForEvent('load'),

@@ -146,11 +146,12 @@ export function createPanel(
     'foot sliding (measured)': 'sliding',
   });
   // On a small screen the panel starts folded so that the crowd stays visible; on a narrow
-  // scene (a 1024 x 768 projector beside the side panel) only what a run is set with stays
-  // open (generation and crowd), the model, GA and sampler folders start folded.
+  // scene (a 1024 x 768 projector beside the side panel) the model and GA folders (a reload's
+  // choice, and the GA's finer settings with their long help) start folded, one click away;
+  // generation, crowd and the sigma sampler's three controls (its mode's point) stay open.
   const sceneWidth = container.parentElement?.clientWidth ?? Infinity;
   if (sceneWidth < 560) gui.close();
-  else if (sceneWidth < NARROW_SCENE_PX) for (const f of [modelFolder, ga, sigma]) f.close();
+  else if (sceneWidth < NARROW_SCENE_PX) for (const f of [modelFolder, ga]) f.close();
   controllers.dims?.max(Math.min(componentCount, (SPECS.dims as { max: number }).max));
   showUsed();
 
