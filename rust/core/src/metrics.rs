@@ -8,6 +8,7 @@
 //! of the two moves faster than 0.5 m/s: a planted foot rolls over its heel or its toe, so one
 //! of them stands still, and a swinging toe that passes low over the floor is not skating.
 
+pub mod acceleration;
 pub mod samples;
 pub mod sliding;
 
@@ -20,7 +21,7 @@ use glam::DVec3;
 use serde::Serialize;
 
 /// A foot joint this close (metres) to its planted height is on the ground.
-pub const GROUND_BAND: f64 = 0.05;
+pub use crate::cycles::GROUND_BAND;
 /// A foot joint on the ground moving faster than this (m/s, horizontally) skates.
 pub const SKATE_SPEED: f64 = 0.5;
 /// Below this (radians) a rotation component is inside the data's range (f32 rounding).

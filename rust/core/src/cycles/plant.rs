@@ -8,8 +8,11 @@
 //! way: the root travels as the subject did (its height above the floor scaled by leg length,
 //! lowered where a leg would have to be straighter than the subject's), each toe joint follows
 //! the subject's toe as captured (`FootPaths`, before the loop was closed), the ankle stands at
-//! its captured height with the new foot's length between them, and two-bone IK of hip and knee
-//! (`bend`, its knee kept on the side the captured knee bends to) puts the ankle there.
+//! its captured height with the new foot's length between them (a steep foot, as a run's hangs
+//! in the swing, pointing the captured way instead: `foot_along`), and two-bone IK of hip and
+//! knee (`bend`, its knee kept on the side the captured knee bends to) puts the ankle there.
+//! How straight the new leg may be eases towards straight rather than being clamped (`soft`):
+//! near straight the knee moves fastest for a change of reach.
 //!
 //! Planted feet: while a foot is in contact (found on the capture, `cycles::contacts`), the
 //! point it stands on (the slower of ankle and toe: heel, then ball) is held still; the
@@ -22,17 +25,11 @@
 //! count a foot as on the floor, or as high as the swing goes where it goes no higher),
 //! weighted by how high, so planted feet do not move and the correction is not on the floor.
 
-use crate::footlock::Leg;
-use crate::skeleton::{
-    rotation_vector, Pose, Skeleton, LEFT_ANKLE, LEFT_TOE, RIGHT_ANKLE, RIGHT_TOE,
-};
+use crate::skeleton::{rotation_vector, soft, Leg, Pose, Skeleton, FEET};
 use glam::{DQuat, DVec3};
 
-use super::{Cycle, FRAMES};
+use super::{smoothstep, Cycle, FRAMES, GROUND_BAND, TOE_BAND};
 
-/// Metres above the lowest foot joint (toe) and above the ankle's own lowest within which the
-/// sliding measures (`metrics::sliding`) count a foot as on the floor: corrections go above.
-const BAND: f64 = 0.05;
 /// Where a swing never rises that far, the share of its highest point that counts instead.
 const HIGH_SHARE: f64 = 0.6;
 /// The straightest a retargeted leg is asked to be (hip-to-ankle over thigh + shin): a fully
@@ -42,6 +39,13 @@ const STRAIGHTEST: f64 = 0.999;
 /// the two skeletons' hips stand apart by their pelvises, so matching a bent leg's extension
 /// exactly sinks the hips where the pelvis puts the new hip further from the foot.
 const LEAST_STRAIGHT: f64 = 0.95;
+
+/// Cosines of a subject's foot's elevation (horizontal reach over length) from which a new
+/// foot turns from keeping the joints' captured heights towards pointing the captured way, and
+/// by which it points the captured way (`foot_along`): about 45 and 70 degrees from flat. A
+/// walking foot on the floor stays below 45 degrees until the toe pushes off.
+const STEEP: f64 = 0.7;
+const HANGING: f64 = 0.35;
 
 /// The subject's feet over one cycle as captured, in the cycle's frame (metres, y above the
 /// floor): for frames 0..=FRAMES (the last is where the next cycle begins, as captured), per
@@ -57,11 +61,9 @@ pub struct FootPaths {
     pub contact: [Vec<bool>; 2],
 }
 
-const SIDES: [(usize, usize); 2] = [(LEFT_ANKLE, LEFT_TOE), (RIGHT_ANKLE, RIGHT_TOE)];
-const LEGS: [Leg; 2] = [
-    Leg { hip: LEFT_ANKLE - 2, knee: LEFT_ANKLE - 1, ankle: LEFT_ANKLE },
-    Leg { hip: RIGHT_ANKLE - 2, knee: RIGHT_ANKLE - 1, ankle: RIGHT_ANKLE },
-];
+/// Per side (left, right): its ankle and toe, and its leg.
+const SIDES: [(usize, usize); 2] = [(FEET[0].0.ankle, FEET[0].1), (FEET[1].0.ankle, FEET[1].1)];
+const LEGS: [Leg; 2] = [FEET[0].0, FEET[1].0];
 
 impl FootPaths {
     /// The feet of `poses` (FRAMES + 1 poses on `skeleton`).
@@ -85,6 +87,22 @@ impl FootPaths {
             }
         }
         paths
+    }
+
+    /// Frame `f` moved on by what `ends` (two frames of feet) changes from its second frame to
+    /// its first: positions shifted across the floor, the foot turned. Heights stay as
+    /// captured: a footprint one stride on can stand a few centimetres higher or lower, and
+    /// carried up it would hold a planted foot that far off the floor (08_07's left, 5 cm);
+    /// the seam closing brings heights together in the air. The leg's extension stays as
+    /// captured too: it only caps how straight the new leg may be, which matters where a leg
+    /// is straight (landing, pushing off), and carried it would step there, at the loop's ends.
+    pub(crate) fn carry(&mut self, f: usize, ends: &FootPaths) {
+        for s in 0..2 {
+            self.toe[s][f] += (ends.toe[s][0] - ends.toe[s][1]).with_y(0.0);
+            self.ankle[s][f] += (ends.ankle[s][0] - ends.ankle[s][1]).with_y(0.0);
+            let turn = ends.foot[s][0] * ends.foot[s][1].inverse();
+            self.foot[s][f] = (turn * self.foot[s][f]).normalize();
+        }
     }
 }
 
@@ -157,8 +175,11 @@ pub fn onto(
             (swing[s].clone(), miss(toe), miss(ankle), turn)
         })
         .collect();
-    let offset = to.offset(LEFT_TOE);
-    let offsets = [offset, to.offset(RIGHT_TOE)];
+    // Per side, where the loop starts with the toe in the air (the left foot's heel strike):
+    // the share of the toe's height mismatch still on the start, falling as the toe comes down.
+    let landing: Vec<Option<Vec<f64>>> =
+        (0..2).map(|s| coming_down(&paths[s].0, planted.toe)).collect();
+    let offsets = SIDES.map(|(_, toe)| to.offset(toe));
     let mut worst = 0.0f64;
     let frames = cycle
         .frames
@@ -174,17 +195,16 @@ pub fn onto(
                 let captured =
                     (DQuat::from_scaled_axis(-w[f] * *turn) * feet.foot[s][f]).normalize();
                 targets[s] = paths[s].0[f] + correction(*toe_miss, w[f]);
+                if let Some(fade) = &landing[s] {
+                    // The end's toe height kept and the start's moved onto it while the toe
+                    // is still coming down, instead of the swing's end brought onto the start:
+                    // that lowered a landing foot's last few centimetres above the floor (by
+                    // 7 mm on 35_11), where a foot counts as skating.
+                    targets[s].y = paths[s].0[f].y + toe_miss.y * fade[f];
+                }
                 let ankle = paths[s].1[f] + correction(*ankle_miss, w[f]);
-                // The new foot from the toe back to the ankle's height, along the subject's
-                // foot seen from above: both joints at the heights they were captured at.
                 let length = offsets[s].length();
-                let rise = (targets[s].y - ankle.y).clamp(-length, length);
-                let ahead = (targets[s] - ankle).with_y(0.0).try_normalize().unwrap_or_else(|| {
-                    (captured * offsets[s]).with_y(0.0).try_normalize().unwrap_or(DVec3::Z)
-                });
-                let along = (ahead * (length * length - rise * rise).sqrt()
-                    + DVec3::new(0.0, rise, 0.0))
-                    / length;
+                let along = foot_along(targets[s] - ankle, length, captured * offsets[s]);
                 ankles[s] = targets[s] - along * length;
                 let now = (captured * offsets[s]).normalize();
                 rotations[s] = (DQuat::from_rotation_arc(now, along) * captured).normalize();
@@ -197,7 +217,11 @@ pub fn onto(
                     let across = (pose.root_position + hip - ankles[s]).with_y(0.0).length();
                     let length =
                         to.offset(LEGS[s].knee).length() + to.offset(LEGS[s].ankle).length();
-                    let reach = feet.extension[s][f].clamp(LEAST_STRAIGHT, STRAIGHTEST) * length;
+                    // Eased towards straight, not clamped: near straight the knee moves
+                    // fastest for a change of reach, and a leg held at the clamp that then
+                    // follows the subject's bending jerked the knee (09_11, early swing).
+                    let share = soft(feet.extension[s][f].max(LEAST_STRAIGHT), STRAIGHTEST);
+                    let reach = share * length;
                     ankles[s].y - hip.y + (reach * reach - across * across).max(0.0).sqrt()
                 })
                 .fold(f64::INFINITY, f64::min);
@@ -214,6 +238,35 @@ pub fn onto(
         })
         .collect();
     (Cycle { frames, ..cycle.clone() }, worst)
+}
+
+/// The new foot's direction (unit, ankle to toe) for the subject's `captured` foot (toe less
+/// ankle, each at its height over the new skeleton's planted heights) on a foot `length` long;
+/// `fallback`: the direction its foot bone points, for a foot with no length.
+///
+/// A foot that is nearer flat than `STEEP` keeps both joints at their captured heights: the
+/// toe is where the subject's was, the ankle back from it along the subject's foot seen from
+/// above. That cannot follow a foot that hangs down past vertical (a run's in early swing: the
+/// toe passes under the ankle): at the captured height the new ankle stands
+/// sqrt(length^2 - rise^2) off the toe's vertical, never less, and where the subject's toe
+/// passed under its ankle the new ankle jumped across, 6 cm in one frame (09_11's left foot).
+/// So from `STEEP` towards `HANGING` the foot turns to point the way the subject's points,
+/// which passes through vertical smoothly; the blend goes by how steep the subject's foot is,
+/// so it is complete before the direction seen from above turns over.
+fn foot_along(captured: DVec3, length: f64, fallback: DVec3) -> DVec3 {
+    let Some(pointing) = captured.try_normalize() else {
+        return fallback.try_normalize().unwrap_or(DVec3::Z);
+    };
+    // The cosine of the foot's elevation: 1 flat, 0 vertical.
+    let flat = captured.with_y(0.0).length() / captured.length();
+    let w = smoothstep((STEEP - flat) / (STEEP - HANGING));
+    if w >= 1.0 {
+        return pointing;
+    }
+    let rise = captured.y.clamp(-length, length);
+    let ahead = captured.with_y(0.0).normalize();
+    let level = (ahead * (length * length - rise * rise).sqrt() + DVec3::Y * rise) / length;
+    level.lerp(pointing, w).normalize()
 }
 
 /// Two-bone IK: turns `pose`'s hip and knee so that the ankle lands on `target` (as near as
@@ -318,6 +371,32 @@ fn pinned(feet: &FootPaths, s: usize, swing: &[f64]) -> (Vec<DVec3>, Vec<DVec3>)
     (moved(&feet.toe[s]), moved(&feet.ankle[s]))
 }
 
+/// Toe heights above the planted height under which a toe counts as down, and over which at
+/// the loop's start it counts as in the air (metres).
+const DOWN: f64 = 0.005;
+const IN_THE_AIR: f64 = 0.02;
+
+/// Where a toe `path` (FRAMES + 1 frames) starts in the air, coming down (a heel strike; not a
+/// run's other foot, which starts its swing in the air): per frame, how much of its height
+/// above the planted height `planted` is left of the start's (1 at frame 0, falling, never
+/// rising, 0 from the frame it is down on). None where it starts down or going up.
+fn coming_down(path: &[DVec3], planted: f64) -> Option<Vec<f64>> {
+    let start = path[0].y - planted;
+    if start < IN_THE_AIR || path[1].y >= path[0].y {
+        return None;
+    }
+    let mut left = 1.0f64;
+    Some(
+        path.iter()
+            .map(|p| {
+                let h = p.y - planted;
+                left = if h < DOWN { 0.0 } else { left.min((h - DOWN) / (start - DOWN)) };
+                left
+            })
+            .collect(),
+    )
+}
+
 /// What a foot's path is moved by at share `w` of its seam mismatch `miss` (the captured end
 /// less where the next cycle starts): across the floor, the end is brought onto the start;
 /// in height, the higher of the two footprints is brought down onto the lower, so that no
@@ -334,8 +413,8 @@ fn shares(toe: &[DVec3], ankle: &[DVec3], floor: f64) -> Vec<f64> {
     let toe_h: Vec<f64> = toe[..FRAMES].iter().map(|p| p.y - floor).collect();
     let low = ankle[..FRAMES].iter().map(|p| p.y).fold(f64::INFINITY, f64::min);
     let ankle_h: Vec<f64> = ankle[..FRAMES].iter().map(|p| p.y - low).collect();
-    let band = |h: &[f64]| BAND.min(HIGH_SHARE * h.iter().copied().fold(0.0, f64::max));
-    let (bt, ba) = (band(&toe_h), band(&ankle_h));
+    let band = |h: &[f64], b: f64| b.min(HIGH_SHARE * h.iter().copied().fold(0.0, f64::max));
+    let (bt, ba) = (band(&toe_h, TOE_BAND), band(&ankle_h, GROUND_BAND));
     let weight: Vec<f64> =
         (0..FRAMES).map(|f| (toe_h[f] - bt).min(ankle_h[f] - ba).max(0.0)).collect();
     let total: f64 = weight.iter().sum();
