@@ -8,7 +8,7 @@ import { tablesFromSummary, type ModelTables } from './tables';
 import { exportMember } from './export';
 import { createExportDialog } from './exportdialog';
 import { errorText, notify, showFatal } from './errors';
-import { createPanel } from './panel';
+import { createPanel, NARROW_SCENE_PX } from './panel';
 import {
   crossCheck,
   generatorParams,
@@ -38,6 +38,8 @@ import { crowdNote, firstCrowdFailed } from './views/notes';
 
 /** Individuals whose quality figures are computed after each run. */
 const QUALITY_SAMPLE = 32;
+/** Longest wait for the worker's script to have run before the page builds its views, ms. */
+const WORKER_START_WAIT_MS = 300;
 /** Wait after the last edit before regenerating, milliseconds. */
 const DEBOUNCE_MS = 350;
 
@@ -66,8 +68,9 @@ function showSampleCounts(tables: ModelTables): void {
   );
 }
 
-/** The teaching views (scree, scatter, memberships, inference) and the tabs that hold them,
- *  redrawn on a tab change and a resize; `params` gives the current alpha and dims. */
+/** The teaching views (scree, scatter, memberships, inference, and those added by drawWith)
+ *  and the tabs that hold them, redrawn on a tab change (a click or showTab) and a resize;
+ *  `params` gives the current alpha and dims. */
 function createTeachingViews(model: GaitModel, tables: ModelTables, params: () => Params) {
   const method = document.getElementById('tab-method') as HTMLElement;
   const infer: Infer = (x, alpha, dims) =>
@@ -94,17 +97,25 @@ function createTeachingViews(model: GaitModel, tables: ModelTables, params: () =
       harmonics.mark(scores, sample);
     },
   };
+  // Views made later (the breakdown, after the demonstration's buttons) join through drawWith.
+  const later: { draw(): void }[] = [];
   const drawViews = () => {
     harmonics.draw();
     scree.draw();
     scatter.draw();
     membership.draw();
     inference.draw();
+    for (const v of later) v.draw();
   };
   const showTab = setupTabs(drawViews);
   requestAnimationFrame(drawViews);
   window.addEventListener('resize', () => requestAnimationFrame(drawViews));
-  return { method, scree, scatter, membership: marked, inference, showTab };
+  /** Draws `v` with the teaching views from now on (a tab shown, a resize), first on the next frame. */
+  const drawWith = (v: { draw(): void }) => {
+    later.push(v);
+    requestAnimationFrame(() => v.draw());
+  };
+  return { method, scree, scatter, membership: marked, inference, showTab, drawWith };
 }
 
 /** Puts a finished run on the crowd; false (with a message) when it cannot, so the last good
@@ -136,43 +147,20 @@ async function start() {
   // The model comes first (its size checks the other parameters); the URL names which.
   const modelUrl = MODEL_FILES[parseQuery(location.search).params.model];
   // Time to first crowd (bench/first-crowd.mjs) is read from the eigengait: marks.
-  const bytes = await fetchModel(modelUrl);
-  performance.mark('eigengait:model-fetched');
-  const model = await loadModel(bytes, modelUrl);
-  performance.mark('eigengait:wasm-ready');
-  const k = model.componentCount;
-  const tables = tablesFromSummary(model.summaryJson());
-  let params: Params = paramsFromUrl(k);
-  document.getElementById('loading')?.remove();
-  showSampleCounts(tables);
-  const views = createTeachingViews(model, tables, () => params);
-  const { scree, scatter, membership } = views;
-
   let result: Result | null = null;
-  let resultParams: Params = params;
-  const stage = document.getElementById('stage') as HTMLElement;
-  const view = createView(stage, model, (i) => screens.pickCharacter(i));
-  const exportDialog = createExportDialog();
-  const exportOf = exportMember.bind(null, model);
-  const sets = createSetsView(document.getElementById('tab-set') as HTMLElement, {
-    dialog: exportDialog,
-    exportOf,
+  let resultParams: Params;
+  let params: Params;
+  // The worker starts before anything else, so that it fetches and compiles its WebAssembly
+  // while the page fetches the model and builds its views; it is handed the model once the page
+  // has checked it (a broken file is reported once, by the page).
+  let giveModel: (bytes: Uint8Array) => void = () => {};
+  const workerModel = new Promise<Uint8Array>((resolve) => {
+    giveModel = resolve;
   });
-  const picking = createPicking({
-    ...views,
-    model,
-    tables,
-    view,
-    sets,
-    exportDialog,
-    exportOf,
-    current: () => (result ? { result, params: resultParams } : null),
-  });
-
   const generation = { started: 0, done: 0 };
   const runner = new Runner(
     () => new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' }),
-    bytes,
+    workerModel,
     {
       onProgress: (p) => scatter.add(p),
       onResult: (r) => {
@@ -182,11 +170,16 @@ async function start() {
         }
         if (!result) {
           view.frameCrowd(params.crowd);
-          // The first result is in; two frames on, the first frame that drew it is done.
+          // The first result is in; once the view has drawn two more frames (it draws none
+          // while its shaders compile), the first frame that drew the crowd is on screen.
           performance.mark('eigengait:first-result');
-          requestAnimationFrame(() =>
-            requestAnimationFrame(() => performance.mark('eigengait:first-frame')),
-          );
+          const drawn = view.frames() + 2;
+          const waitFrame = () => {
+            if (view.frames() < drawn) return requestAnimationFrame(waitFrame);
+            performance.mark('eigengait:first-frame');
+            firstFrame();
+          };
+          requestAnimationFrame(waitFrame);
         }
         result = r;
         resultParams = { ...params, comps: [...params.comps] };
@@ -210,6 +203,55 @@ async function start() {
     },
     createProgressBar,
   );
+  const workerReady = runner.whenReady();
+  workerReady.then(
+    () => performance.mark('eigengait:worker-ready'),
+    () => {},
+  );
+  // What waits for the first crowd on screen (the breakdown's measuring, on this thread).
+  let firstFrame: () => void = () => {};
+  const firstCrowdShown = new Promise<void>((resolve) => {
+    firstFrame = resolve;
+  });
+
+  const bytes = await fetchModel(modelUrl);
+  performance.mark('eigengait:model-fetched');
+  const model = await loadModel(bytes, modelUrl);
+  performance.mark('eigengait:wasm-ready');
+  giveModel(bytes);
+  // The page's build below keeps its thread busy for a few hundred ms: what it posts to a worker
+  // whose script has not run yet would wait all that time (docs/figures-ga.md).
+  await runner.whenStarted(WORKER_START_WAIT_MS);
+  const k = model.componentCount;
+  const tables = tablesFromSummary(model.summaryJson());
+  params = paramsFromUrl(k);
+  // The first run goes to the worker before the page builds its views, so both work at once.
+  runner.run(generatorParams(params), QUALITY_SAMPLE);
+  generation.started++;
+  document.getElementById('loading')?.remove();
+  showSampleCounts(tables);
+  const views = createTeachingViews(model, tables, () => params);
+  const { scree, scatter, membership } = views;
+
+  const stage = document.getElementById('stage') as HTMLElement;
+  const view = createView(stage, model, (i) => screens.pickCharacter(i));
+  const exportDialog = createExportDialog();
+  const exportOf = exportMember.bind(null, model);
+  const sets = createSetsView(document.getElementById('tab-set') as HTMLElement, {
+    dialog: exportDialog,
+    exportOf,
+  });
+  const picking = createPicking({
+    ...views,
+    model,
+    tables,
+    view,
+    sets,
+    exportDialog,
+    exportOf,
+    current: () => (result ? { result, params: resultParams } : null),
+  });
+
   const regenerate = () => {
     scatter.clear();
     runner.run(generatorParams(params), QUALITY_SAMPLE);
@@ -247,6 +289,14 @@ async function start() {
     timer = setTimeout(regenerate, DEBOUNCE_MS);
   };
   const panel = createPanel(document.getElementById('gui') as HTMLElement, params, k, update);
+  // On a narrow scene the quality box starts folded to its one-line summary, clear of the crowd.
+  if (stage.clientWidth < NARROW_SCENE_PX)
+    (document.getElementById('quality') as HTMLDetailsElement).open = false;
+  // The crowd is framed in the part of the scene the open control panel leaves free.
+  const insetPanel = () =>
+    view.setInset(panel.gui._closed ? 0 : panel.gui.domElement.offsetWidth + 8);
+  panel.gui.onOpenClose(() => insetPanel());
+  insetPanel();
   createBreaking(views.method, (change) => {
     const { params: next, messages } = withChange(params, change, k);
     for (const m of messages) notify(m, 'warn');
@@ -276,6 +326,7 @@ async function start() {
     },
     () => screens.bands(),
     () => params,
+    firstCrowdShown,
   );
   const screens = createViews({
     model,
@@ -288,10 +339,7 @@ async function start() {
     change,
     current: () => (result ? { result, params: resultParams } : null),
   });
-  requestAnimationFrame(() => breakdown.draw());
-  window.addEventListener('resize', () => requestAnimationFrame(() => breakdown.draw()));
-  for (const tab of document.querySelectorAll('#tabs button'))
-    tab.addEventListener('click', () => requestAnimationFrame(() => breakdown.draw()));
+  views.drawWith(breakdown);
   view.frameCrowd(params.crowd);
   // Handles for the browser tests and for people poking at the page from the console.
   const handle: AppHandle = {
@@ -308,9 +356,7 @@ async function start() {
   };
   window.eigengait = handle;
   performance.mark('eigengait:views-built');
-  await runner.whenReady();
-  performance.mark('eigengait:worker-ready');
-  regenerate();
+  await workerReady;
 }
 
 start().catch((e) => {

@@ -19,6 +19,9 @@ export interface View3D {
   screenOf(i: number): [number, number] | null;
   /** Makes the default camera frame a crowd of this many characters. */
   frameCrowd(count: number): void;
+  /** Pixels at the scene's left covered by an overlay (the control panel): the default camera
+   *  centres its picture on the rest, so the crowd stands in the part that can be seen. */
+  setInset(px: number): void;
   /** Hands the clock and, when `draw` returns true, the picture to another view (views/). */
   setDriver(d: Driver | null): void;
 }
@@ -29,6 +32,9 @@ export interface Driver {
   /** Draws the frame instead of the crowd (solo and compare); false lets the crowd draw. */
   draw(): boolean;
 }
+
+/** Longest the view waits for its shaders before drawing anyway, ms. */
+const COMPILE_WAIT_MS = 3000;
 
 export function createView(
   stage: HTMLElement,
@@ -49,11 +55,17 @@ export function createView(
   controls.target.set(0, 0.9, 0);
   const crowd = createCrowd({ renderer, scene, model });
 
+  let inset = 0;
   const resize = () => {
     const w = stage.clientWidth || 640,
       h = stage.clientHeight || 480;
     renderer.setSize(w, h, false);
-    camera.aspect = w / h;
+    // The picture is the left w pixels of one (w + inset) wide, so its centre sits inset / 2 to
+    // the right (aspect is the full picture's; see PerspectiveCamera.setViewOffset).
+    const left = Math.min(inset, w / 2);
+    camera.aspect = (w + left) / h;
+    if (left > 0) camera.setViewOffset(w + left, h, 0, 0, w, h);
+    else camera.clearViewOffset();
     camera.updateProjectionMatrix();
   };
   new ResizeObserver(resize).observe(stage);
@@ -63,7 +75,21 @@ export function createView(
   let driver: Driver | null = null;
   let frames = 0;
   let last = performance.now();
+  // The scene's shaders compile and link in the browser's GPU process (KHR_parallel_shader_compile)
+  // before the first draw, instead of the first draw stopping this thread until they are linked:
+  // meanwhile the page takes in the worker's first result (time to first crowd, docs/figures-ga.md).
+  let compiled = false;
+  const draw = () => {
+    compiled = true;
+  };
+  renderer.compileAsync(scene, camera).then(draw, draw);
+  // A program that never reports itself linked (a lost context) must not stop the view for good.
+  setTimeout(draw, COMPILE_WAIT_MS);
   const tick = () => {
+    if (!compiled) {
+      requestAnimationFrame(tick);
+      return;
+    }
     const now = performance.now();
     // Long pauses (a hidden tab) should not make everyone jump ahead.
     const dt = Math.min(0.1, (now - last) / 1000);
@@ -104,6 +130,11 @@ export function createView(
     frames: () => frames,
     setDriver(d) {
       driver = d;
+    },
+    setInset(px) {
+      if (px === inset) return;
+      inset = Math.max(0, px);
+      resize();
     },
     follow(i) {
       follower.follow(i ?? -1);

@@ -13,6 +13,7 @@ import {
   type FigureName,
   type MetricsModel,
 } from '../views/naturalness';
+import { individualOf } from '../views/compare';
 import { COLORS, frame, titledSection } from './chart';
 
 export interface SigmaModel extends MetricsModel {
@@ -62,10 +63,7 @@ export async function measureCurve(
     const figs = await measureMany(
       model,
       pick.length,
-      (c) => ({
-        scores: run.scores.slice(pick[c] * p.dims, (pick[c] + 1) * p.dims),
-        sample: run.sample[pick[c]],
-      }),
+      (c) => individualOf({ ...run, dims: p.dims }, pick[c]),
       stale,
     );
     if (!figs) return null;
@@ -125,6 +123,9 @@ export function createBreakdown(
   model: SigmaModel,
   bands: () => Promise<Record<FigureName, Band>>,
   params: () => Params,
+  /** Measuring waits for this (the page's first crowd on screen): its sigma runs and gaits run
+   *  on the page's thread and would otherwise delay the worker's start and the first frame. */
+  after: Promise<unknown> = Promise.resolve(),
 ) {
   const { root, text } = titledSection(
     parent,
@@ -209,6 +210,8 @@ export function createBreakdown(
     const mine = ++serial;
     text.textContent = 'Measuring the pushed gaits…';
     void (async () => {
+      await after;
+      if (mine !== serial) return;
       bandValues = await bands();
       const c = await measureCurve(model, p, () => mine !== serial);
       if (!c || mine !== serial) return;
