@@ -173,4 +173,7 @@ test('a first run that fails says so on the scene instead of an empty plaza', as
   await expect(page.locator('#no-crowd')).toContainText('gave up');
   await expect(page.locator('.message.error')).toContainText('There is no crowd yet');
   await expect(page.locator('.message.error')).not.toContainText('last good crowd');
+  // The breakdown measures on the page's own model: a first run that failed must not leave it
+  // waiting for a crowd that never comes.
+  await expect(page.locator('#breakdown-text')).toContainText('Measured on', { timeout: 60000 });
 });

@@ -158,6 +158,9 @@ async function start() {
     giveModel = resolve;
   });
   const generation = { started: 0, done: 0 };
+  // The hooks below use `scatter`, `view` and `screens`, declared further down. That is safe
+  // only because no progress or result can arrive before the first run, and nothing between
+  // that run and the views' build awaits: an `await` added there must move the build up.
   const runner = new Runner(
     () => new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' }),
     workerModel,
@@ -165,7 +168,10 @@ async function start() {
       onProgress: (p) => scatter.add(p),
       onResult: (r) => {
         if (!showOnCrowd(view, r, params)) {
-          if (!result) firstCrowdFailed('the first run could not be shown (the message says why)');
+          if (!result) {
+            firstCrowdFailed('the first run could not be shown (the message says why)');
+            firstCrowdSettled();
+          }
           return;
         }
         if (!result) {
@@ -177,7 +183,7 @@ async function start() {
           const waitFrame = () => {
             if (view.frames() < drawn) return requestAnimationFrame(waitFrame);
             performance.mark('eigengait:first-frame');
-            firstFrame();
+            firstCrowdSettled();
           };
           requestAnimationFrame(waitFrame);
         }
@@ -191,7 +197,10 @@ async function start() {
         generation.done++;
       },
       onError: (msg) => {
-        if (!result) firstCrowdFailed(`generation failed: ${msg}`);
+        if (!result) {
+          firstCrowdFailed(`generation failed: ${msg}`);
+          firstCrowdSettled();
+        }
         notify(
           result
             ? `generation failed: ${msg}. The last good crowd stays.`
@@ -208,10 +217,12 @@ async function start() {
     () => performance.mark('eigengait:worker-ready'),
     () => {},
   );
-  // What waits for the first crowd on screen (the breakdown's measuring, on this thread).
-  let firstFrame: () => void = () => {};
+  // What waits for the first crowd on screen (the breakdown's measuring, on this thread). A first
+  // run that fails settles it too: the breakdown runs on the page's own model and must not wait
+  // for a worker that never delivers.
+  let firstCrowdSettled: () => void = () => {};
   const firstCrowdShown = new Promise<void>((resolve) => {
-    firstFrame = resolve;
+    firstCrowdSettled = resolve;
   });
 
   const bytes = await fetchModel(modelUrl);
