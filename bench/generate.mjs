@@ -107,7 +107,14 @@ function scaling(counts) {
 // --threads 1,2: the thread scaling alone (for a quiet machine), at those counts.
 const only = process.argv.indexOf('--threads');
 if (only > 0) {
-  scaling(process.argv[only + 1].split(',').map(Number));
+  const counts = (process.argv[only + 1] ?? '').split(',').map(Number);
+  if (counts.some((n) => !Number.isInteger(n) || n < 1)) {
+    console.error(
+      `bench/generate.mjs: --threads wants a list of whole thread counts from 1, e.g. --threads 1,2 (got '${process.argv[only + 1] ?? ''}')`,
+    );
+    process.exit(2);
+  }
+  scaling(counts);
   process.exit(0);
 }
 
