@@ -20,8 +20,19 @@ use glam::DVec3;
 /// snapped back, 144 m/s^2 against the unlocked samples' largest 134.
 pub const EASE: f64 = 0.034;
 /// Seconds over which a landing foot slows evenly to rest before a contact (the terminal
-/// swing's own deceleration, made to end at the pin instead of sliding on).
+/// swing's own deceleration, made to end at the pin instead of sliding on); fewer frames
+/// where that would leave the foot more than LANDING_LAG short of the gait's landing.
 pub const LANDING: f64 = 0.2;
+/// Metres, horizontally, at most between where a slowed landing foot comes to rest along
+/// its own path and where the gait's lands (the slowed clock ends LANDING / 2 behind it; the
+/// rest of the way is carried in the air and, split by the pin's placement, through the
+/// contact). A run's foot comes down fast: 2.5 frames before 09_10's left foot lands at 30
+/// fps it is about 25 cm back, and carried in the air that put its swinging ankle 28 cm ahead
+/// of the gait's, folding the leg (knee 23 cm higher, 104 m/s^2 at the knee against 49
+/// unlocked; with this bound 20 cm and 87 m/s^2). Such a landing slows over fewer frames
+/// instead; the sliding figures of
+/// `eigengait sliding footlock` did not change (what is given up happens in the air).
+pub const LANDING_LAG: f64 = 0.2;
 /// Seconds over which a pitch the heel needed eases out once the toe is held.
 const ROLL_PITCH: f64 = 0.1;
 /// Seconds over which, at the least, the correction is carried from one contact to the next:
@@ -47,14 +58,26 @@ pub struct FootPlan {
 pub fn foot(span: &Span, foot: usize, contacts: &[Contact], air: &[bool]) -> FootPlan {
     let (leg, toe) = FEET[foot];
     let n = span.n;
-    // Frames of easing into each contact: a share of the gap before it.
+    // Frames of easing out of each contact: a share of the gap after it.
     let m = contacts.len();
     let ease = |gap: i64| ((EASE / span.dt).round() as i64).min(gap / 3);
-    let landing = |gap: i64| ((LANDING / span.dt).round() as i64).min(gap / 3);
+    // Frames of slowing into each contact: LANDING (at most a third of the gap before it),
+    // fewer where the landing joint would come to rest more than LANDING_LAG short.
+    let landing = |c: &Contact, gap: i64| {
+        let s = c.start as i64;
+        let joint = if c.toe_from > c.start { leg.ankle } else { toe };
+        let lag = |e: i64| {
+            let d = span.at(s, joint) - span.at_time(s as f64 - e as f64 / 2.0, joint);
+            d.x.hypot(d.z)
+        };
+        let most = ((LANDING / span.dt).round() as i64).min(gap / 3);
+        (0..=most).rev().find(|&e| lag(e) <= LANDING_LAG).unwrap_or(0)
+    };
     let mut planted: Vec<Planted> = (0..m)
         .map(|i| {
             let before = contacts[(i + m - 1) % m].end as i64 - if i == 0 { n } else { 0 };
-            place(span, foot, &contacts[i], landing(contacts[i].start as i64 - before), air)
+            let ease_in = landing(&contacts[i], contacts[i].start as i64 - before);
+            place(span, foot, &contacts[i], ease_in, air)
         })
         .collect();
     // The first contact again one cycle on: the last gap's neighbour.
