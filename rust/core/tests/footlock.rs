@@ -159,14 +159,14 @@ fn blends_add_no_hitch_and_the_loop_stays_a_loop() {
             at.iter().map(|c| c.2.acceleration[1] / c.2.acceleration[0]).fold(0.0, f64::max);
         eprintln!("{fps} fps: largest joint acceleration {unlocked:.0} m/s^2 unlocked, {locked:.0} locked; at most {ratio:.2}x a sample's own");
         // At 120 fps the jerkiest frame of the locked set is within 5 % of the unlocked set's
-        // (measured: 383 against 440 m/s^2). At 30 fps it is not: the lock adds a hitch on
+        // (measured: 391 against 440 m/s^2). At 30 fps it is not: the lock adds a hitch on
         // runs, which the unlocked set's own largest hid until the retargeting stopped adding
         // jerk (07_11's 134, then 104; now 85). Bounding how far a run's landing slows
-        // (`footlock::LANDING_LAG`) took the locked set's largest from 104 (09_10 in mid-swing)
-        // to 96 (09_07 at lift-off, its pin held 7 cm behind the gait's toe; 02_02 94): 1.13x
-        // the unlocked set's. There the bar is 1.15x, and the raw captures' own jerkiest at
-        // 30 fps (113 m/s^2). No sample's largest acceleration grows past 2.5 times its own
-        // (measured: 1.56x at 30 fps, 1.75x at 120).
+        // (`footlock::LANDING_LAG`) and placing pins from the gait's landing took the locked
+        // set's largest from 104 (09_10 in mid-swing, 09_07 at lift-off) to 94 (02_02 at
+        // lift-off): 1.11x the unlocked set's. There the bar is 1.15x, and the raw captures'
+        // own jerkiest at 30 fps (113 m/s^2). No sample's largest acceleration grows past 2.5
+        // times its own (measured: 1.56x at 30 fps, 1.51x at 120).
         let bar = match (fps, raw_largest) {
             (120, _) => 1.05 * unlocked,
             (_, Some(raw)) => raw[1].min(1.15 * unlocked),

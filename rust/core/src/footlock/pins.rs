@@ -57,19 +57,22 @@ pub fn place(span: &Span, foot: usize, c: &Contact, ease_in: i64, air: &[bool]) 
     // Where the slowed approach brings the foot (see `foot`'s landing clock).
     let landed = s as f64 - ease_in as f64 / 2.0;
     let at = |lambda: f64| {
-        // lambda 0: the foot lands where its slowed approach brings it; 1: the toe leaves
-        // where the gait's leaves.
+        // lambda 0: the foot lands where the gait's lands; 1: the toe leaves where the gait's
+        // leaves. (From where the slowed approach brings the foot instead, a run's pin was
+        // placed halfway along a drift that began up to 20 cm back, holding 09_07's foot 7 cm
+        // behind the gait's at lift-off, its leg straight: a hitch at the knee as it bent.
+        // From the gait's landing, what the slowing leaves short is carried in the air.)
         let (heel, ball) = match (t > s, t < e) {
             (true, true) => {
                 let end = span.at(e - 1, toe) - offset(t);
-                let a = span.at_time(landed, leg.ankle).lerp(end, lambda);
+                let a = span.at(s, leg.ankle).lerp(end, lambda);
                 (Some(a), Some(a + offset(t)))
             }
             (true, false) => {
-                let a = span.at_time(landed, leg.ankle).lerp(span.at(e - 1, leg.ankle), lambda);
+                let a = span.at(s, leg.ankle).lerp(span.at(e - 1, leg.ankle), lambda);
                 (Some(a), None)
             }
-            _ => (None, Some(span.at_time(landed, toe).lerp(span.at(e - 1, toe), lambda))),
+            _ => (None, Some(span.at(s, toe).lerp(span.at(e - 1, toe), lambda))),
         };
         let planted = |p: DVec3, joint: usize, r: std::ops::Range<i64>| {
             let low = r.map(|k| span.at(k, joint).y).fold(f64::INFINITY, f64::min);

@@ -25,8 +25,7 @@ pub const EASE: f64 = 0.034;
 pub const LANDING: f64 = 0.2;
 /// Metres, horizontally, at most between where a slowed landing foot comes to rest along
 /// its own path and where the gait's lands (the slowed clock ends LANDING / 2 behind it; the
-/// rest of the way is carried in the air and, split by the pin's placement, through the
-/// contact). A run's foot comes down fast: 2.5 frames before 09_10's left foot lands at 30
+/// rest of the way is carried in the air, `pins::place`). A run's foot comes down fast: 2.5 frames before 09_10's left foot lands at 30
 /// fps it is about 25 cm back, and carried in the air that put its swinging ankle 28 cm ahead
 /// of the gait's, folding the leg (knee 23 cm higher, 104 m/s^2 at the knee against 49
 /// unlocked; with this bound 20 cm and 87 m/s^2). Such a landing slows over fewer frames
