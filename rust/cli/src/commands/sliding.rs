@@ -103,7 +103,13 @@ pub fn samples(model: &Path, data: &Path, json: bool, baseline: Option<&Path>) -
             "- {name}planted slip no more than raw: {}",
             passing(set, |r| no_more_than_raw(r.rebuilt_stance, r.raw_stance))
         );
-        for (i, rate) in [(0, format!("{} fps", fps[0])), (1, format!("{SLOW_FPS} fps"))] {
+        // The first rate is each capture's own: one figure where they all share it.
+        let capture = if fps.iter().all(|&f| f == fps[0]) {
+            format!("{} fps", fps[0])
+        } else {
+            "the capture's rate".to_string()
+        };
+        for (i, rate) in [(0, capture), (1, format!("{SLOW_FPS} fps"))] {
             println!(
                 "- {name}largest joint acceleration no more than raw's, {rate}: {}; {}",
                 passing(set, |r| no_more_than_raw(r.rebuilt_peak[i].value, r.raw_peak[i].value)),
@@ -111,11 +117,7 @@ pub fn samples(model: &Path, data: &Path, json: bool, baseline: Option<&Path>) -
             );
         }
     }
-    let median = |f: &dyn Fn(&SampleSliding) -> f64| {
-        let mut v: Vec<f64> = rows.iter().map(f).collect();
-        v.sort_by(f64::total_cmp);
-        100.0 * v[v.len() / 2]
-    };
+    let median = |f: &dyn Fn(&SampleSliding) -> f64| 100.0 * sorted(rows.iter().map(f)).median;
     println!(
         "- median per cycle: toe travel raw {:.1} cm (levelled {:.1}), rebuilt {:.1} cm; skate raw {:.1} cm (levelled {:.1}), rebuilt {:.1} cm; planted slip raw {:.1} cm, rebuilt {:.1} cm",
         median(&|r| r.raw.toe_travel),
@@ -134,14 +136,13 @@ pub fn samples(model: &Path, data: &Path, json: bool, baseline: Option<&Path>) -
 /// rate `i` (`SampleSliding::raw_peak`), the largest named by sample, joint and frame.
 fn peaks(set: &[SampleSliding], i: usize) -> String {
     let side = |f: &dyn Fn(&SampleSliding) -> Peak| {
-        let mut v: Vec<f64> = set.iter().map(|r| f(r).value).collect();
-        v.sort_by(f64::total_cmp);
+        let v = sorted(set.iter().map(|r| f(r).value));
         let top = set.iter().max_by(|a, b| f(a).value.total_cmp(&f(b).value));
         let at = top.map_or(String::new(), |r| {
             let p = f(r);
             format!(" at {} {} frame {}", r.source, JOINTS[p.joint].0, p.frame)
         });
-        format!("largest {:.0} m/s^2{at}, median {:.0}", v[v.len() - 1], v[v.len() / 2])
+        format!("largest {:.0} m/s^2{at}, median {:.0}", v.largest, v.median)
     };
     format!("raw {}; rebuilt {}", side(&|r| r.raw_peak[i]), side(&|r| r.rebuilt_peak[i]))
 }
@@ -209,4 +210,19 @@ pub fn generated(model: &Path, count: usize, seed: u64, fps: u32) -> CmdResult {
         println!("  {w}");
     }
     Ok(())
+}
+
+/// The largest and the median of some figures (NaN for none, so an empty set prints as such).
+struct Spread {
+    largest: f64,
+    median: f64,
+}
+
+fn sorted(figures: impl Iterator<Item = f64>) -> Spread {
+    let mut v: Vec<f64> = figures.collect();
+    v.sort_by(f64::total_cmp);
+    Spread {
+        largest: v.last().copied().unwrap_or(f64::NAN),
+        median: v.get(v.len() / 2).copied().unwrap_or(f64::NAN),
+    }
 }
