@@ -66,7 +66,8 @@ const SIDES: [(usize, usize); 2] = [(FEET[0].0.ankle, FEET[0].1), (FEET[1].0.ank
 const LEGS: [Leg; 2] = [FEET[0].0, FEET[1].0];
 
 impl FootPaths {
-    /// The feet of `poses` (FRAMES + 1 poses on `skeleton`).
+    /// The feet of `poses` on `skeleton`, one entry a pose (a cycle's FRAMES + 1, or the two
+    /// poses either side of a wrapped period's end that `carry` reads).
     pub fn of(skeleton: &Skeleton, poses: &[Pose]) -> FootPaths {
         let mut paths = FootPaths {
             toe: [Vec::new(), Vec::new()],

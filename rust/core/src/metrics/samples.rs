@@ -1,7 +1,8 @@
-//! Foot sliding of every sample of a model against the raw capture segment it was cut from:
-//! the capture on the subject's own skeleton at its own rate, and the sample rebuilt with all
-//! its components on the model's skeleton, as a file written from it plays, resampled to the
-//! capture's rate (`export::resample`, one cycle and the step into the next loop).
+//! Foot sliding and the largest joint acceleration of every sample of a model against the raw
+//! capture segment it was cut from: the capture on the subject's own skeleton at its own rate,
+//! and the sample rebuilt with all its components on the model's skeleton, as a file written
+//! from it plays, resampled to the capture's rate (`export::resample`, one cycle and the step
+//! into the next loop).
 //!
 //! Both measures (`sliding`) count steps whose ends are near the floor, so they depend on the
 //! frame rate: a step is counted only when both its ends are in the band, and a coarser clip
