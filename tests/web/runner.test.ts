@@ -82,6 +82,36 @@ describe('Runner', () => {
     expect(runner.running).toBe(false);
   });
 
+  it('is ready when a worker restarted after a crash before its ready loads, and rejects only on giving up', async () => {
+    let made = 0;
+    const runner = new Runner(
+      () => {
+        made++;
+        return (made === 1
+          ? new CrashingWorker()
+          : new ReadyThenCrashWorker()) as unknown as Worker;
+      },
+      new Uint8Array(4),
+      { onProgress() {}, onResult() {}, onCancelled() {}, onError() {} },
+      recorder().make,
+    );
+    await expect(runner.whenReady()).resolves.toEqual({
+      type: 'ready',
+      componentCount: 4,
+      sampleCount: 3,
+    });
+    expect(made).toBe(2);
+    const giving = new Runner(
+      () => new CrashingWorker() as unknown as Worker,
+      new Uint8Array(4),
+      { onProgress() {}, onResult() {}, onCancelled() {}, onError() {} },
+      recorder().make,
+    );
+    await expect(giving.whenReady()).rejects.toThrow(
+      /generation is off until the page is reloaded/,
+    );
+  });
+
   it('keeps restarting a worker that was ready between crashes, ending each run it showed', async () => {
     let made = 0;
     const status = recorder();

@@ -31,6 +31,10 @@ export class Runner {
   private held: ToWorker[] = [];
   private readonly started: Promise<void>;
   private onStarted: () => void = () => {};
+  // Settled by whichever worker gets there first: a restarted worker that loads still makes the
+  // page ready, so one crash before 'ready' is not fatal; giving up on restarts is.
+  private resolveReady: (v: { componentCount: number; sampleCount: number }) => void = () => {};
+  private rejectReady: (e: Error) => void = () => {};
 
   constructor(
     private readonly makeWorker: () => Worker,
@@ -45,13 +49,11 @@ export class Runner {
     this.started = new Promise((resolve) => {
       this.onStarted = resolve;
     });
-    let resolveReady: (v: { componentCount: number; sampleCount: number }) => void = () => {};
-    let rejectReady: (e: Error) => void = () => {};
     this.ready = new Promise((res, rej) => {
-      resolveReady = res;
-      rejectReady = rej;
+      this.resolveReady = res;
+      this.rejectReady = rej;
     });
-    this.start(resolveReady, rejectReady);
+    this.start();
     // A model that never comes (the page failed to load it) leaves the worker idle: the page
     // reports that failure itself.
     void Promise.resolve(modelBytes).then(
@@ -65,10 +67,7 @@ export class Runner {
   }
 
   /** A fresh worker with its own copy of the model; messages sent meanwhile wait in its queue. */
-  private start(
-    onReady: (v: { componentCount: number; sampleCount: number }) => void,
-    onFail: (e: Error) => void,
-  ) {
+  private start() {
     const worker = this.makeWorker();
     this.worker = worker;
     worker.onmessage = (ev: MessageEvent<FromWorker>) => {
@@ -76,9 +75,9 @@ export class Runner {
       if (m.type === 'started') this.onStarted();
       else if (m.type === 'ready') {
         this.crashes = 0;
-        onReady(m);
+        this.resolveReady(m);
       } else if (m.type === 'error' && m.id === null) {
-        onFail(new Error(m.message));
+        this.rejectReady(new Error(m.message));
         this.fail(m.message, null);
       } else this.handle(m);
     };
@@ -86,7 +85,6 @@ export class Runner {
       ev.preventDefault();
       const msg = `the generation worker crashed: ${ev.message || 'unknown error'}`;
       this.onStarted(); // nobody waits for a worker that crashed
-      onFail(new Error(msg));
       this.fail(msg, this.active || null);
       this.restart();
     };
@@ -113,16 +111,12 @@ export class Runner {
     this.worker.terminate();
     if (++this.crashes > MAX_RESTARTS) {
       this.stopped = true;
-      this.hooks.onError(
-        `the generation worker failed ${this.crashes} times in a row; generation is off until the page is reloaded`,
-        null,
-      );
+      const msg = `the generation worker failed ${this.crashes} times in a row; generation is off until the page is reloaded`;
+      this.rejectReady(new Error(msg));
+      this.hooks.onError(msg, null);
       return;
     }
-    this.start(
-      () => {},
-      () => {},
-    );
+    this.start();
   }
 
   /**
