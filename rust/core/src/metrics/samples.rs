@@ -165,24 +165,27 @@ fn rebuilt(
     contact: &[[bool; 2]],
 ) -> Result<(Sliding, f64, [Peak; 2])> {
     let x = reconstruct::features(model, &[], Base::Sample(j))?;
-    let cycle = features::decode(&x)?;
-    let looped = resample(&Looped::from_cycle(&cycle), fps);
-    let n = looped.len() as i64;
-    let world: Vec<Vec<DVec3>> = (0..=n).map(|k| model.skeleton().world(&looped.at(k)).0).collect();
-    let period = (contact.len() - 1) as f64;
-    let phased: Vec<[bool; 2]> = (0..=n as usize)
-        .map(|i| contact[((i as f64 * period / n as f64).round() as usize).min(contact.len() - 1)])
-        .collect();
-    let peak = |fps: u32| {
-        let l = resample(&Looped::from_cycle(&cycle), fps);
+    let source = Looped::from_cycle(&features::decode(&x)?);
+    // The loop at a rate, with one frame either side of it (the acceleration needs both
+    // neighbours of every frame; the sliding measures read frames 0..=n), and its frame time.
+    let at = |fps: u32| {
+        let l = resample(&source, fps);
         let n = l.len() as i64;
         let world: Vec<Vec<DVec3>> =
             (-1..=n + 1).map(|k| model.skeleton().world(&l.at(k)).0).collect();
-        acceleration::peak(&world, l.duration / n as f64)
+        (world, l.duration / n as f64)
     };
+    let (world, dt) = at(fps);
+    let n = world.len() - 3;
+    let looped = &world[1..=n + 1];
+    let period = (contact.len() - 1) as f64;
+    let phased: Vec<[bool; 2]> = (0..=n)
+        .map(|i| contact[((i as f64 * period / n as f64).round() as usize).min(contact.len() - 1)])
+        .collect();
+    let (slow, slow_dt) = at(SLOW_FPS);
     Ok((
-        sliding::measure(&world, looped.duration / n as f64, 1.0),
-        sliding::stance_slip(&world, &phased, 1.0),
-        [peak(fps), peak(SLOW_FPS)],
+        sliding::measure(looped, dt, 1.0),
+        sliding::stance_slip(looped, &phased, 1.0),
+        [acceleration::peak(&world, dt), acceleration::peak(&slow, slow_dt)],
     ))
 }
