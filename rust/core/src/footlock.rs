@@ -24,8 +24,7 @@ mod pins;
 mod plan;
 mod span;
 
-pub use crate::skeleton::{soft, SOFT_FROM};
-pub use crate::skeleton::{Leg, FEET};
+use crate::skeleton::FEET;
 pub use contacts::Contact;
 pub use ik::reach;
 pub use plan::{EASE, LANDING};

@@ -21,7 +21,7 @@ use glam::DVec3;
 use serde::Serialize;
 
 /// A foot joint this close (metres) to its planted height is on the ground.
-pub use crate::cycles::GROUND_BAND;
+use crate::cycles::GROUND_BAND;
 /// A foot joint on the ground moving faster than this (m/s, horizontally) skates.
 pub const SKATE_SPEED: f64 = 0.5;
 /// Below this (radians) a rotation component is inside the data's range (f32 rounding).

@@ -7,10 +7,11 @@ use eigengait_core::cycles::Looped;
 use eigengait_core::export::resample::resample;
 use eigengait_core::features;
 use eigengait_core::footlock::check::{check, Check};
-use eigengait_core::footlock::{self, FEET, FLOOR, SOFT_FROM};
+use eigengait_core::footlock::{self, FLOOR};
 use eigengait_core::model::Model;
 use eigengait_core::reconstruct::{self, Base};
 use eigengait_core::sampler::{Generator, Params};
+use eigengait_core::skeleton::{self, FEET, SOFT_FROM};
 use glam::DVec3;
 
 mod model_support;
@@ -243,7 +244,7 @@ fn two_bone_ik_reaches_a_target_inside_the_leg_and_approaches_one_outside_softly
         footlock::reach(sk, &mut out, leg, pos[leg.hip] + dir * far * length, &pos, &rot);
         let p = sk.world(&out).0;
         let reached = (p[leg.ankle] - p[leg.hip]).length();
-        assert!((reached - footlock::soft(far * length, length)).abs() < 1e-3, "{far}: {reached}");
+        assert!((reached - skeleton::soft(far * length, length)).abs() < 1e-3, "{far}: {reached}");
         assert!(reached < length);
     }
 }

@@ -2,11 +2,12 @@
 //! before and after, the largest joint acceleration (a new hitch would show there), how far the
 //! pinned joints stray from their pins and how far the root came down.
 
-use super::{lock, Locked, FEET};
+use super::{lock, Locked};
 use crate::cycles::Looped;
 use crate::metrics::acceleration;
 use crate::metrics::sliding::{self, Sliding};
 use crate::skeleton::Skeleton;
+use crate::skeleton::FEET;
 use crate::Result;
 use glam::DVec3;
 

@@ -4,7 +4,9 @@
 
 use super::contacts::Contact;
 use super::span::Span;
-use super::{pelvis, Pin, FEET, FLOOR};
+use super::{pelvis, Pin, FLOOR};
+use crate::cycles::smoothstep;
+use crate::skeleton::FEET;
 use glam::DVec3;
 
 /// Where along a contact's drift the pin is first tried: the middle halves the largest
@@ -158,7 +160,7 @@ pub fn settle(span: &Span, foot: usize, p: &Planted, k: i64) -> f64 {
         (None, Some(b)) => down(toe, b),
         (Some(a), Some(b)) => {
             let roll = ((ROLL / span.dt).round() as i64).max(1);
-            let w = super::plan::smoothstep((k - (p.toe_from - roll)) as f64 / (2 * roll) as f64);
+            let w = smoothstep((k - (p.toe_from - roll)) as f64 / (2 * roll) as f64);
             down(leg.ankle, a) * (1.0 - w) + down(toe, b) * w
         }
         (None, None) => 0.0,

@@ -10,7 +10,9 @@
 use super::contacts::Contact;
 use super::pins::{approach, held, offset, pins_of, place, settle, Planted};
 use super::span::Span;
-use super::{Pin, FEET, FLOOR};
+use super::{Pin, FLOOR};
+use crate::cycles::smoothstep;
+use crate::skeleton::FEET;
 use glam::DVec3;
 
 /// Seconds over which a foot leaving its pin speeds up from rest to the gait's pace, so it
@@ -310,5 +312,3 @@ fn soft_lift(under: f64) -> f64 {
         (under + FLOOR_SOFT).powi(2) / (4.0 * FLOOR_SOFT)
     }
 }
-
-pub use crate::cycles::smoothstep;

@@ -16,7 +16,7 @@ use crate::skeleton::{LEFT_ANKLE, LEFT_TOE, RIGHT_ANKLE, RIGHT_TOE};
 use glam::DVec3;
 use serde::Serialize;
 
-pub use crate::cycles::{GROUND_BAND, TOE_BAND};
+use crate::cycles::{GROUND_BAND, TOE_BAND};
 /// Metres per second above which a foot joint on the floor skates.
 pub const SKATE_SPEED: f64 = 0.5;
 
