@@ -299,13 +299,15 @@ async function start() {
     clearTimeout(timer);
     timer = setTimeout(regenerate, DEBOUNCE_MS);
   };
-  const panel = createPanel(document.getElementById('gui') as HTMLElement, params, k, update);
+  const guiBox = document.getElementById('gui') as HTMLElement;
+  const panel = createPanel(guiBox, params, k, update);
   // On a narrow scene the quality box starts folded to its one-line summary, clear of the crowd.
   if (stage.clientWidth < NARROW_SCENE_PX)
     (document.getElementById('quality') as HTMLDetailsElement).open = false;
-  // The crowd is framed in the part of the scene the open control panel leaves free.
+  // The crowd is framed in the part of the scene the open control panel leaves free: up to the
+  // panel's right edge within the stage (its margin is the stylesheet's).
   const insetPanel = () =>
-    view.setInset(panel.gui._closed ? 0 : panel.gui.domElement.offsetWidth + 8);
+    view.setInset(panel.gui._closed ? 0 : guiBox.offsetLeft + guiBox.offsetWidth);
   panel.gui.onOpenClose(() => insetPanel());
   insetPanel();
   createBreaking(views.method, (change) => {
