@@ -79,12 +79,12 @@ export function createView(
   // before the first draw, instead of the first draw stopping this thread until they are linked:
   // meanwhile the page takes in the worker's first result (time to first crowd, docs/figures-ga.md).
   let compiled = false;
-  const draw = () => {
+  const startDrawing = () => {
     compiled = true;
   };
-  renderer.compileAsync(scene, camera).then(draw, draw);
+  renderer.compileAsync(scene, camera).then(startDrawing, startDrawing);
   // A program that never reports itself linked (a lost context) must not stop the view for good.
-  setTimeout(draw, COMPILE_WAIT_MS);
+  setTimeout(startDrawing, COMPILE_WAIT_MS);
   const tick = () => {
     if (!compiled) {
       requestAnimationFrame(tick);
