@@ -41,6 +41,7 @@ export function writeColours(
   colorMode: ColorMode,
 ): void {
   const n = characters.count;
+  let grown = false;
   const ensure = (name: string, size: number) => {
     const a = geometry.getAttribute(name) as THREE.InstancedBufferAttribute | undefined;
     if (a && a.count >= n) return a;
@@ -49,6 +50,7 @@ export function writeColours(
       size,
     );
     geometry.setAttribute(name, created);
+    grown = true;
     return created;
   };
   const skin = ensure('aSkin', 3),
@@ -67,6 +69,10 @@ export function writeColours(
     build.setX(c, characters.params.build[c]);
   }
   for (const a of [skin, shirt, trousers, build]) a.needsUpdate = true;
+  // three.js caps an instanced draw at the instanced attributes' size as it first drew them;
+  // dropping the geometry's GPU side makes it read the new size (else a crowd grown past its
+  // first size drew only as many characters as it first had).
+  if (grown) geometry.dispose();
 }
 
 function mannequinGeometry(body: MannequinMesh, count: number): THREE.InstancedBufferGeometry {
