@@ -1,7 +1,40 @@
-// The crowd on screen: a crowd grown past the size it was first drawn at draws every character.
+// The first crowd on page load: the frame that first shows it compiles no program (they are
+// all compiled and linked by the frames before the result, with the crowd's stand-in), and a
+// crowd grown past the size it was first drawn at draws every character.
 import { expect, test } from '@playwright/test';
 import type { AppHandle } from '../../web/src/handle';
-import { canvasPixels, meanAbsDiff, openApp, waitFrames } from './helpers';
+import { canvasPixels, collectErrors, meanAbsDiff, openApp, waitFrames } from './helpers';
+
+test('the frame that first shows the crowd compiles no program', async ({ page }) => {
+  const errors = collectErrors(page);
+  await page.addInitScript(() => {
+    const made: number[] = [];
+    (window as unknown as { programsMadeAt: number[] }).programsMadeAt = made;
+    const create = WebGL2RenderingContext.prototype.createProgram;
+    WebGL2RenderingContext.prototype.createProgram = function (this: WebGL2RenderingContext) {
+      made.push(performance.now());
+      return create.call(this);
+    };
+  });
+  await openApp(page);
+  await page.waitForFunction(
+    () => performance.getEntriesByName('eigengait:first-frame').length > 0,
+    null,
+    { timeout: 60000 },
+  );
+  const { before, after } = await page.evaluate(() => {
+    const result = performance.getEntriesByName('eigengait:first-result')[0].startTime;
+    const made = (window as unknown as { programsMadeAt: number[] }).programsMadeAt;
+    return {
+      before: made.filter((t) => t < result).length,
+      after: made.filter((t) => t >= result).length,
+    };
+  });
+  // The scene's three, the crowd's shadow and its two pose passes.
+  expect(before).toBeGreaterThanOrEqual(6);
+  expect(after).toBe(0);
+  expect(errors).toEqual([]);
+});
 
 test('a crowd grown past the size it was first drawn at draws every character', async ({
   page,

@@ -5,6 +5,7 @@ import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { createCrowd, type Crowd, type CrowdModel } from './crowd/index';
 import { createFollower } from './crowd/follow';
+import { openWhenLinked } from './shadergate';
 
 export type { Crowd };
 
@@ -75,21 +76,11 @@ export function createView(
   let driver: Driver | null = null;
   let frames = 0;
   let last = performance.now();
-  // The scene's shaders compile and link in the browser's GPU process (KHR_parallel_shader_compile)
-  // before the first draw, instead of the first draw stopping this thread until they are linked:
-  // meanwhile the page takes in the worker's first result (time to first crowd, docs/figures-ga.md).
+  // The scene's and the pose passes' programs compile and link before the first draw (in the
+  // GPU process, where the browser can: shadergate.ts), and that first draw is the crowd's
+  // stand-in (crowd/index.ts), so the frame that first shows a crowd links nothing.
   let compiled = false;
-  const startDrawing = () => {
-    compiled = true;
-  };
-  renderer.compileAsync(scene, camera).then(startDrawing, startDrawing);
-  // A program that never reports itself linked (a lost context) must not stop the view for good.
-  setTimeout(startDrawing, COMPILE_WAIT_MS);
-  const tick = () => {
-    if (!compiled) {
-      requestAnimationFrame(tick);
-      return;
-    }
+  const draw = () => {
     const now = performance.now();
     // Long pauses (a hidden tab) should not make everyone jump ahead.
     const dt = Math.min(0.1, (now - last) / 1000);
@@ -103,6 +94,27 @@ export function createView(
       renderer.render(scene, camera);
     }
     frames++;
+  };
+  openWhenLinked(
+    renderer,
+    () => {
+      renderer.compile(scene, camera);
+      crowd.compilePasses();
+    },
+    () => {
+      compiled = true;
+      // The first frame goes out as soon as the page's thread is free rather than at the next
+      // animation frame, which the page's own first paint holds back (some 200 ms under
+      // software rendering): it links what the gate could not (the shadow's program) and sets
+      // up targets while the worker is still generating.
+      setTimeout(() => {
+        if (frames === 0) draw();
+      }, 0);
+    },
+    COMPILE_WAIT_MS,
+  );
+  const tick = () => {
+    if (compiled) draw();
     requestAnimationFrame(tick);
   };
   requestAnimationFrame(tick);

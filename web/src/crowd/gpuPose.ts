@@ -144,6 +144,23 @@ export class PosePasses {
     renderer.shadowMap.autoUpdate = shadowAuto;
   }
 
+  /** Starts compiling both passes' programs (renderer.compile: no draw, no wait for the link).
+   *  Each is compiled with its own target bound, as it is drawn, so that the program is the one
+   *  its draw looks up (a target changes the output colour space in three's program key). */
+  compile(renderer: THREE.WebGLRenderer): void {
+    if (!this.poseTarget || !this.boneTarget) return;
+    const previous = renderer.getRenderTarget();
+    for (const [material, target] of [
+      [this.poseMaterial, this.poseTarget],
+      [this.bonesMaterial, this.boneTarget],
+    ] as const) {
+      this.quad.material = material;
+      renderer.setRenderTarget(target);
+      renderer.compile(this.scene, this.camera);
+    }
+    renderer.setRenderTarget(previous);
+  }
+
   private draw(
     renderer: THREE.WebGLRenderer,
     material: THREE.ShaderMaterial,

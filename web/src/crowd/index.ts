@@ -25,6 +25,8 @@
 //!   crowd.stats() -> { drawCalls, characters, triangles, crowded }: draw calls the crowd adds
 //!     per frame (passes + mesh + shadow), characters drawn,
 //!     triangles per character, characters that found no free place on the plaza.
+//!   crowd.compilePasses()        starts compiling the pose passes' programs (renderer.compile of
+//!     the scene does not reach them: they draw their own scene); see shadergate.ts.
 //!   crowd.readBones(i) -> Float32Array: character i's bone texels read back from the GPU (for checks
 //!     only, it stalls): per joint j, texel 2j = world rotation quaternion (x, y, z, w), texel 2j+1 =
 //!     (world position of joint j in metres, height scale).
@@ -80,6 +82,8 @@ export interface Crowd {
   individualOf(i: number): number;
   highlight(i: number): void;
   readBones(i: number): Float32Array;
+  /** Starts compiling the pose passes' programs, which a scene's compile does not reach. */
+  compilePasses(): void;
   extent(): number;
   stats(): CrowdStats;
   readonly mesh: THREE.Mesh;
@@ -122,22 +126,36 @@ export function createCrowd(opts: CrowdOptions): Crowd {
   let colourValues: Float64Array | null = null;
   let time = 0;
 
-  function rebuild(): void {
-    if (!individuals || !gait) return;
-    const n = individuals.y.length === 0 ? 0 : wanted;
-    characters = buildCharacters(n, individuals, gait, sampleCount, seed);
-    if (opts.inPlace) holdInPlace(characters);
-    const packed = packInstances(characters.params, n);
+  /** Puts a character set on the GPU: instances, pose targets, colours (by `y`), the shadow's fit. */
+  function upload(set: CharacterSet, y: Float64Array): void {
+    const n = set.count;
+    const packed = packInstances(set.params, n);
     instanceTexture?.dispose();
     instanceTexture = floatTexture(packed.data, packed.grid.width, packed.grid.height);
     uniforms.uBones.value = passes.resize(n);
     uniforms.uBonePerRow.value = passes.boneGrid.perRow;
     passes.setInstances(instanceTexture, packed.grid);
-    passes.omega = characters.layout.omega;
-    writeColours(geometry, characters, colourValues ?? individuals.y, colorMode);
+    passes.omega = set.layout.omega;
+    writeColours(geometry, set, y, colorMode);
     geometry.instanceCount = n;
-    stage?.fit(characters.layout.extent);
+    stage?.fit(set.layout.extent);
   }
+
+  function rebuild(): void {
+    if (!individuals || !gait) return;
+    const n = individuals.y.length === 0 ? 0 : wanted;
+    characters = buildCharacters(n, individuals, gait, sampleCount, seed);
+    if (opts.inPlace) holdInPlace(characters);
+    upload(characters, colourValues ?? individuals.y);
+  }
+
+  // Until the first individuals are set, the crowd draws one stand-in of size zero (every vertex
+  // at the origin, so nothing shows) through the same passes and materials: the frames before
+  // a result compile and link every program the crowd draws with (its pose passes and shadow
+  // too) and set up their targets, which the first frame that shows the crowd would otherwise
+  // do (time to first crowd, docs/figures-ga.md). It is no character: stats, picking and
+  // positions know only `characters`.
+  upload(standIn(sampleCount, seed), Float64Array.of(1));
 
   const ray = new THREE.Raycaster();
   const pointer = new THREE.Vector2();
@@ -212,6 +230,9 @@ export function createCrowd(opts: CrowdOptions): Crowd {
     readBones(i) {
       return passes.readBones(renderer, i);
     },
+    compilePasses() {
+      passes.compile(renderer);
+    },
     highlight(i) {
       uniforms.uHighlight.value = Number.isInteger(i) ? i : -1;
     },
@@ -236,6 +257,26 @@ export function createCrowd(opts: CrowdOptions): Crowd {
       stage?.dispose();
     },
   };
+}
+
+/** One character of height scale 0 standing at the plaza's centre, on the mean gait. */
+function standIn(sampleCount: number, seed: number): CharacterSet {
+  const one = {
+    scores: new Float64Array(1),
+    sample: Int32Array.of(-1),
+    y: Float64Array.of(1),
+    dims: 1,
+  };
+  const set = buildCharacters(
+    1,
+    one,
+    { forward: Float64Array.of(0), duration: Float64Array.of(1) },
+    sampleCount,
+    seed,
+  );
+  set.params.scale[0] = 0;
+  set.params.radius[0] = 0;
+  return set;
 }
 
 /** The character a ray hits at `time` (the plaza's circles, on the CPU), or -1. */
