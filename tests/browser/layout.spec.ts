@@ -1,8 +1,9 @@
 // The default layout on a projector (1024 x 768) against a large screen (1920 x 1080): on the
 // narrow scene the quality box starts folded to its summary and the control panel keeps only
 // the generation and crowd folders open, and the camera centres the crowd in the part of the
-// scene the panel leaves free (folding the panel gives it the whole scene back); on a large
-// screen everything starts open.
+// scene the panel leaves free (folding the panel gives it the whole scene back), and the page's
+// header takes two lines; on a large screen everything starts open and the scene shows below
+// the open panel.
 import { expect, test, type Page } from '@playwright/test';
 import type { AppHandle } from '../../web/src/handle';
 import { collectErrors, openApp, waitFrames } from './helpers';
@@ -66,7 +67,54 @@ test('at 1024 x 768 the quality box and the secondary folders start folded, the 
   expect(errors).toEqual([]);
 });
 
-test('at 1920 x 1080 everything starts open', async ({ page }) => {
+test('at 1024 x 768 the page header takes two lines and still gives the sample counts', async ({
+  page,
+}) => {
+  await page.setViewportSize({ width: 1024, height: 768 });
+  await openApp(page, 'crowd=40&target=200');
+  const what = page.locator('#what');
+  await expect(what).toHaveText(/\d+ real CMU walks and \d+ runs/);
+  await expect(what).toHaveText(/none of them captured.*genetic algorithm.*fuzzy.*Click one/);
+  // The description is inline beside the title: one client rectangle per line.
+  expect(await what.evaluate((p) => p.getClientRects().length)).toBeLessThanOrEqual(2);
+});
+
+/** Pixels of the page's screenshot in the box (CSS px) that are exactly `rgb`. The whole page
+ *  is taken: a clipped screenshot is composited apart and did not show the fault. */
+async function screenPixelsOf(
+  page: Page,
+  box: { x: number; y: number; width: number; height: number },
+  rgb: [number, number, number],
+): Promise<number> {
+  const png = (await page.screenshot()).toString('base64');
+  return page.evaluate(
+    async ({ png, box, rgb }) => {
+      const img = new Image();
+      img.src = `data:image/png;base64,${png}`;
+      await img.decode();
+      const c = document.createElement('canvas');
+      c.width = img.width;
+      c.height = img.height;
+      const ctx = c.getContext('2d') as CanvasRenderingContext2D;
+      ctx.drawImage(img, 0, 0);
+      const d = ctx.getImageData(
+        Math.round(box.x),
+        Math.round(box.y),
+        Math.round(box.width),
+        Math.round(box.height),
+      ).data;
+      let n = 0;
+      for (let i = 0; i < d.length; i += 4)
+        if (d[i] === rgb[0] && d[i + 1] === rgb[1] && d[i + 2] === rgb[2]) n++;
+      return n;
+    },
+    { png, box, rgb },
+  );
+}
+
+test('at 1920 x 1080 everything starts open, and the scene shows below the panel', async ({
+  page,
+}) => {
   await page.setViewportSize({ width: 1920, height: 1080 });
   await openApp(page, 'crowd=40&target=200');
   await waitFrames(page, 3);
@@ -74,4 +122,15 @@ test('at 1920 x 1080 everything starts open', async ({ page }) => {
   expect(l.qualityOpen).toBe(true);
   expect(l.folders.map((f) => f.title)).toEqual(['Model', 'Generation', 'GA', 'Crowd']);
   expect(l.folders.every((f) => f.open)).toBe(true);
+  // The stage's own background in a colour the scene never has: wherever the screen shows it,
+  // the canvas was left out (the old code showed it in the panel's column below the panel).
+  await page.addStyleTag({ content: '#stage { background: #ff00ff !important; }' });
+  await waitFrames(page, 2);
+  const below = await page.evaluate(() => {
+    const gui = (document.getElementById('gui') as HTMLElement).getBoundingClientRect();
+    const bar = (document.getElementById('playback') as HTMLElement).getBoundingClientRect();
+    return { x: gui.left, y: gui.bottom + 2, width: gui.width, height: bar.top - gui.bottom - 4 };
+  });
+  expect(below.height).toBeGreaterThan(50);
+  expect(await screenPixelsOf(page, below, [255, 0, 255])).toBe(0);
 });
