@@ -307,8 +307,8 @@ async function start() {
   // The crowd is framed in the part of the scene the open control panel leaves free: up to the
   // panel's right edge within the stage (its margin is the stylesheet's).
   const insetPanel = () =>
-    view.setInset(panel.gui._closed ? 0 : guiBox.offsetLeft + guiBox.offsetWidth);
-  panel.gui.onOpenClose(() => insetPanel());
+    view.setInset(panel.isOpen() ? guiBox.offsetLeft + guiBox.offsetWidth : 0);
+  panel.onOpenClose(insetPanel);
   insetPanel();
   createBreaking(views.method, (change) => {
     const { params: next, messages } = withChange(params, change, k);

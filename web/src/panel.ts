@@ -7,6 +7,10 @@ import { notify } from './errors';
 
 export interface Panel {
   gui: GUI;
+  /** Whether the panel itself is open (its folders aside). */
+  isOpen(): boolean;
+  /** Calls `hook` after the panel or one of its folders opens or closes. */
+  onOpenClose(hook: () => void): void;
   /** Shows new values (after a URL change or a model limit) without firing onChange. */
   set(p: Params): void;
 }
@@ -45,6 +49,14 @@ export function createPanel(
   let current: Params = { ...initial, comps: [...initial.comps] };
   const ui: Editable = { ...current, comps: current.comps.join(',') };
   const gui = new GUI({ container, title: 'Eigengait controls' });
+  // lil-gui reports each change of the panel's or a folder's state, naming which one changed,
+  // but keeps the state in a private field: the panel's own is followed here (it starts open).
+  let open = true;
+  const openCloseHooks: (() => void)[] = [];
+  gui.onOpenClose((changed) => {
+    if (changed === gui) open = !open;
+    for (const hook of openCloseHooks) hook();
+  });
   const modelFolder = gui.addFolder('Model');
   const gen = gui.addFolder('Generation');
   const ga = gui.addFolder('GA');
@@ -157,6 +169,10 @@ export function createPanel(
 
   const panel: Panel = {
     gui,
+    isOpen: () => open,
+    onOpenClose(hook) {
+      openCloseHooks.push(hook);
+    },
     set(p: Params) {
       current = { ...p, comps: [...p.comps] };
       Object.assign(ui, current, { comps: current.comps.join(',') });
