@@ -67,7 +67,7 @@ test('at 1024 x 768 the quality box and the secondary folders start folded, the 
   expect(errors).toEqual([]);
 });
 
-test('at 1024 x 768 the page header takes two lines and still gives the sample counts', async ({
+test('at 1024 x 768 the page header takes two lines and still gives the sample counts, and the scene shows below the panel', async ({
   page,
 }) => {
   await page.setViewportSize({ width: 1024, height: 768 });
@@ -77,6 +77,8 @@ test('at 1024 x 768 the page header takes two lines and still gives the sample c
   await expect(what).toHaveText(/none of them captured.*genetic algorithm.*fuzzy.*Click one/);
   // The description is inline beside the title: one client rectangle per line.
   expect(await what.evaluate((p) => p.getClientRects().length)).toBeLessThanOrEqual(2);
+  await waitFrames(page, 3);
+  expect(await stageShowsBelowPanel(page)).toBe(0);
 });
 
 /** Pixels of the page's screenshot in the box (CSS px) that are exactly `rgb`. The whole page
@@ -112,6 +114,20 @@ async function screenPixelsOf(
   );
 }
 
+/** Pixels below the open panel, down to the playback bar, where the screen shows the stage's
+ *  own background (made a colour the scene never has) instead of the canvas. */
+async function stageShowsBelowPanel(page: Page): Promise<number> {
+  await page.addStyleTag({ content: '#stage { background: #ff00ff !important; }' });
+  await waitFrames(page, 2);
+  const below = await page.evaluate(() => {
+    const gui = (document.getElementById('gui') as HTMLElement).getBoundingClientRect();
+    const bar = (document.getElementById('playback') as HTMLElement).getBoundingClientRect();
+    return { x: gui.left, y: gui.bottom + 2, width: gui.width, height: bar.top - gui.bottom - 4 };
+  });
+  expect(below.height).toBeGreaterThan(50);
+  return screenPixelsOf(page, below, [255, 0, 255]);
+}
+
 test('at 1920 x 1080 everything starts open, and the scene shows below the panel', async ({
   page,
 }) => {
@@ -122,15 +138,5 @@ test('at 1920 x 1080 everything starts open, and the scene shows below the panel
   expect(l.qualityOpen).toBe(true);
   expect(l.folders.map((f) => f.title)).toEqual(['Model', 'Generation', 'GA', 'Crowd']);
   expect(l.folders.every((f) => f.open)).toBe(true);
-  // The stage's own background in a colour the scene never has: wherever the screen shows it,
-  // the canvas was left out (the old code showed it in the panel's column below the panel).
-  await page.addStyleTag({ content: '#stage { background: #ff00ff !important; }' });
-  await waitFrames(page, 2);
-  const below = await page.evaluate(() => {
-    const gui = (document.getElementById('gui') as HTMLElement).getBoundingClientRect();
-    const bar = (document.getElementById('playback') as HTMLElement).getBoundingClientRect();
-    return { x: gui.left, y: gui.bottom + 2, width: gui.width, height: bar.top - gui.bottom - 4 };
-  });
-  expect(below.height).toBeGreaterThan(50);
-  expect(await screenPixelsOf(page, below, [255, 0, 255])).toBe(0);
+  expect(await stageShowsBelowPanel(page)).toBe(0);
 });
