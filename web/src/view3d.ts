@@ -100,6 +100,8 @@ export function createView(
     () => {
       renderer.compile(scene, camera);
       crowd.compilePasses();
+      // Sent to the GPU process now, so the links run there while this thread builds the views.
+      renderer.getContext().flush();
     },
     () => {
       compiled = true;
