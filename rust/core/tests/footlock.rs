@@ -96,7 +96,7 @@ fn every_pinned_joint_frame_is_within_5_mm_of_its_pin_and_no_foot_goes_below_the
         checks.len(),
         1000.0 * worst,
         1000.0 * worst_planted,
-        1000.0 * lowest
+        (1000.0 * lowest * 1000.0).round() / 1000.0 + 0.0
     );
 }
 
@@ -159,20 +159,21 @@ fn blends_add_no_hitch_and_the_loop_stays_a_loop() {
         let ratio =
             at.iter().map(|c| c.2.acceleration[1] / c.2.acceleration[0]).fold(0.0, f64::max);
         eprintln!("{fps} fps: largest joint acceleration {unlocked:.0} m/s^2 unlocked, {locked:.0} locked; at most {ratio:.2}x a sample's own");
-        // At 120 fps the jerkiest frame of the locked set is within 5 % of the unlocked set's
-        // (measured: 391 against 440 m/s^2). At 30 fps it is not: the lock adds a hitch on
-        // runs, which the unlocked set's own largest hid until the retargeting stopped adding
-        // jerk (07_11's 134, then 104; now 85). Bounding how far a run's landing slows
-        // (`footlock::LANDING_LAG`) and placing pins from the gait's landing took the locked
-        // set's largest from 104 (09_10 in mid-swing, 09_07 at lift-off) to 94 (02_02 at
-        // lift-off): 1.11x the unlocked set's. There the bar is 1.15x, and the raw captures'
-        // own jerkiest at 30 fps (113 m/s^2). No sample's largest acceleration grows past 2.5
-        // times its own (measured: 1.56x at 30 fps, 1.51x at 120).
-        let bar = match (fps, raw_largest) {
-            (120, _) => 1.05 * unlocked,
-            (_, Some(raw)) => raw[1].min(1.15 * unlocked),
-            _ => 1.15 * unlocked,
-        };
+        // At both rates the jerkiest frame of the locked set is within 5 % of the unlocked
+        // set's (measured: 85 against 85 m/s^2 at 30 fps, 406 against 440 at 120). At 30 fps
+        // the lock had added a hitch, hidden until the retargeting stopped adding jerk (the
+        // unlocked set's largest 134, then 104, now 85): a run's landing slowed over the full
+        // 0.2 s (09_10 in mid-swing, 104), pins placed from the slowed landing (09_07 at
+        // lift-off), a lifting foot left half its ease behind the gait (02_02's knee, 94) and
+        // a landing clock slowing a run's foot on top of its own braking (09_10's toe, 91);
+        // `footlock::LANDING_LAG`, `pins::place` and `footlock::clock` took them out. The bar
+        // was 1.15x while they were traced. No sample's largest acceleration grows past 2.5
+        // times its own (measured: 1.22x at 30 fps, 2.01x at 120), nor past the raw captures'
+        // own jerkiest (113 m/s^2 at 30 fps, 795 at 120).
+        let mut bar = 1.05 * unlocked;
+        if let Some(raw) = raw_largest {
+            bar = bar.min(raw[usize::from(fps == 30)]);
+        }
         assert!(locked <= bar, "{fps} fps: {locked} against {bar} m/s^2 (unlocked {unlocked})");
         assert!(ratio < 2.5, "{fps} fps: a sample's largest acceleration grew {ratio}x");
     }

@@ -57,7 +57,7 @@ pub fn place(span: &Span, foot: usize, c: &Contact, ease_in: i64, air: &[bool]) 
     let (s, e, t) = (c.start as i64, c.end as i64, c.toe_from as i64);
     let offset = |k: i64| span.at(k, toe) - span.at(k, leg.ankle);
     // Where the slowed approach brings the foot (see `foot`'s landing clock).
-    let landed = s as f64 - ease_in as f64 / 2.0;
+    let landed = super::clock::rest(s, ease_in);
     let at = |lambda: f64| {
         // lambda 0: the foot lands where the gait's lands; 1: the toe leaves where the gait's
         // leaves. (From where the slowed approach brings the foot instead, a run's pin was

@@ -7,6 +7,7 @@
 //! the planted height (`pins::settle`) and kept off the floor: by pitching the foot up about a
 //! held heel, by raising it elsewhere.
 
+use super::clock;
 use super::contacts::Contact;
 use super::pins::{approach, held, offset, pins_of, place, settle, Planted};
 use super::span::Span;
@@ -15,15 +16,15 @@ use crate::cycles::smoothstep;
 use crate::skeleton::FEET;
 use glam::DVec3;
 
-/// Seconds over which a foot leaving its pin speeds up from rest to the gait's pace, so it
-/// does not start moving in one frame (one frame at 30 fps, four at 120). The foot ends the
-/// ease half of it behind the gait, which has its toe already pushing off: at 0.05 s (two
-/// frames at 30 fps) a run's (09_06) held-back foot went out of the leg's reach and its knee
-/// snapped back, 144 m/s^2 against the unlocked samples' largest 134.
+/// Seconds over which a foot leaving its pin speeds up from rest and catches up with the
+/// gait (`clock::lift_off`), so it does not start moving in one frame (one frame at 30 fps,
+/// four at 120). When the ease still ended half of it behind the gait, 0.05 s (two frames at
+/// 30 fps) put a run's (09_06) held-back foot out of the leg's reach while its toe pushed off,
+/// and its knee snapped back, 144 m/s^2 against the unlocked samples' largest 134.
 pub const EASE: f64 = 0.034;
-/// Seconds over which a landing foot slows evenly to rest before a contact (the terminal
-/// swing's own deceleration, made to end at the pin instead of sliding on); fewer frames
-/// where that would leave the foot more than LANDING_LAG short of the gait's landing.
+/// Seconds over which a landing foot slows to rest before a contact (`clock::Landing`: the
+/// terminal swing's own deceleration, made to end at the pin instead of sliding on); fewer
+/// frames where that would leave the foot more than LANDING_LAG short of the gait's landing.
 pub const LANDING: f64 = 0.2;
 /// Metres, horizontally, at most between where a slowed landing foot comes to rest along
 /// its own path and where the gait's lands (the slowed clock ends LANDING / 2 behind it; the
@@ -68,7 +69,7 @@ pub fn foot(span: &Span, foot: usize, contacts: &[Contact], air: &[bool]) -> Foo
         let s = c.start as i64;
         let joint = if c.toe_from > c.start { leg.ankle } else { toe };
         let lag = |e: i64| {
-            let d = span.at(s, joint) - span.at_time(s as f64 - e as f64 / 2.0, joint);
+            let d = span.at(s, joint) - span.at_time(clock::rest(s, e), joint);
             d.x.hypot(d.z)
         };
         let most = ((LANDING / span.dt).round() as i64).min(gap / 3);
@@ -169,28 +170,13 @@ pub fn foot(span: &Span, foot: usize, contacts: &[Contact], air: &[bool]) -> Foo
         let held_at = |c: &Planted, j: usize, k: i64| {
             held(span, foot, c, k) + if j == toe { offset(span, foot, k) } else { DVec3::ZERO }
         };
-        // Each side follows the gait along its own path on a warped clock: at lift-off the
-        // held joint starts from rest and speeds up evenly to the gait's pace (ending
-        // ease_out / 2 frames behind it, made up in the air), at landing it slows evenly to
-        // rest (ease_in / 2 frames short of where the gait would be), so the foot is never
-        // faster than the gait's while it is near the floor. `c_out`/`c_in` put each on its pin.
-        let (eo, ei) = (ease_out as f64, ease_in as f64);
-        let clock_out = |k: i64| {
-            let u = (k - p.end + 1) as f64 / eo.max(1.0);
-            if ease_out == 0 || u >= 1.0 {
-                k as f64 - eo / 2.0
-            } else {
-                (p.end - 1) as f64 + eo * u * u / 2.0
-            }
-        };
-        let clock_in = |k: i64| {
-            let u = (k - (next.start - ease_in)) as f64 / ei.max(1.0);
-            if ease_in == 0 || u <= 0.0 {
-                k as f64
-            } else {
-                (next.start - ease_in) as f64 + ei * (u - u * u / 2.0)
-            }
-        };
+        // Each side follows the gait along its own path on a warped clock (`clock`): at
+        // lift-off the held joint starts from rest and catches up with the gait's clock, at
+        // landing it slows to rest (ease_in / 2 frames short of where the gait would be, made
+        // up in the air). `c_out`/`c_in` put each on its pin.
+        let clock_out = |k: i64| clock::lift_off(p.end - 1, ease_out, k);
+        let landing_clock = clock::Landing::new(span, land, next.start, ease_in);
+        let clock_in = |k: i64| landing_clock.at(k);
         let reference = |j: usize, t: f64, k: i64| {
             span.at_time(t, j) - if j == toe { offset(span, foot, k) } else { DVec3::ZERO }
         };
