@@ -74,10 +74,11 @@ fn each_sample_slides_per_cycle_no_more_than_its_raw_capture() {
     }
     // Issue 7 asks for every sample within "no more than raw" by both measures (counts[0]).
     // Measured at this commit, both at the capture's rate (toe travel, skate, of 87): strictly,
-    // 62 and 56 against the raw as captured, 83 and 80 against it levelled; with the older
-    // allowance 64 and 63, and 87 and 87. Not reached for every sample; these bounds keep it
-    // from getting worse (docs/figures-model.md says which samples fail and why).
-    let achieved = [(62, 56), (83, 80), (64, 63), (87, 87)];
+    // 62 and 56 against the raw as captured, 83 and 81 against it levelled (80 until the raw
+    // was levelled without 07_12's blank first frame, as the pipeline levels it); with the
+    // older allowance 64 and 63, and 87 and 87. Not reached for every sample; these bounds
+    // keep it from getting worse (docs/figures-model.md says which samples fail and why).
+    let achieved = [(62, 56), (83, 81), (64, 63), (87, 87)];
     for (got, want) in counts.iter().zip(achieved) {
         assert!(got.0 >= want.0 && got.1 >= want.1, "{counts:?} against {achieved:?}");
     }

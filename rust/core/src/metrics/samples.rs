@@ -98,11 +98,17 @@ pub fn per_sample(trials: &[Trial], model: &Model) -> Result<Vec<SampleSliding>>
         .collect()
 }
 
-/// Per frame of the clip, whether each foot (left, right) is in contact (`cycles::contacts`,
-/// on the clip without the blank frames some captures start with, which count as none).
-fn contacts(motion: &Motion) -> Result<Vec<[bool; 2]>> {
+/// The clip without the blank frames some captures start with (every channel 0: 07_12 one,
+/// 09_10 four), as `cycles::extract` reads it, and how many there were.
+fn captured(motion: &Motion) -> (usize, Motion) {
     let first = motion.frames.iter().position(|p| !cycles::is_blank(p)).unwrap_or(0);
-    let trimmed = Motion { frames: motion.frames[first..].to_vec(), ..motion.clone() };
+    (first, Motion { frames: motion.frames[first..].to_vec(), ..motion.clone() })
+}
+
+/// Per frame of the clip, whether each foot (left, right) is in contact (`cycles::contacts`,
+/// on the clip without its blank frames, which count as none).
+fn contacts(motion: &Motion) -> Result<Vec<[bool; 2]>> {
+    let (first, trimmed) = captured(motion);
     let c = cycles::contacts(&trimmed)?;
     let mut flags = vec![[false; 2]; first];
     flags.extend(c.left.iter().zip(&c.right).map(|(&l, &r)| [l, r]));
@@ -134,7 +140,11 @@ fn raw(
         .map(|p| motion.skeleton.world(p).0)
         .collect();
     let cycles = (world.len() - 1) as f64 / period as f64;
-    let turn = floor::levelling(floor::slope(&floor::foot_tracks(motion), motion.frame_time));
+    // The floor fitted as the pipeline fits it, without the blank frames: with them, the
+    // frames within a floor window of a blank one (whose feet stand a metre low) had no
+    // planted samples, and 07_12's slope came out 0.015 where the pipeline levels 0.019.
+    let (_, trimmed) = captured(motion);
+    let turn = floor::levelling(floor::slope(&floor::foot_tracks(&trimmed), motion.frame_time));
     let level: Vec<Vec<DVec3>> =
         world.iter().map(|w| w.iter().map(|p| turn * *p).collect()).collect();
     let contact = &flags[start..start + world.len()];
