@@ -10,7 +10,8 @@
 //! the subject's toe as captured (`FootPaths`, before the loop was closed), the ankle stands at
 //! its captured height with the new foot's length between them (a steep foot, as a run's hangs
 //! in the swing, pointing the captured way instead: `foot_along`), and two-bone IK of hip and
-//! knee (`bend`, its knee kept on the side the captured knee bends to) puts the ankle there.
+//! knee (`bend`, its knee kept on the side the captured knee bends to) puts the ankle there
+//! (`leg`).
 //! How straight the new leg may be eases towards straight rather than being clamped (`soft`):
 //! near straight the knee moves fastest for a change of reach.
 //!
@@ -23,15 +24,19 @@
 //! (plus the slip taken out). That mismatch is taken off while that foot is in the air and
 //! high (both its ankle and its toe above the 5 cm bands within which the sliding measures
 //! count a foot as on the floor, or as high as the swing goes where it goes no higher),
-//! weighted by how high, so planted feet do not move and the correction is not on the floor.
+//! weighted by how high, so planted feet do not move and the correction is not on the floor
+//! (`closing`).
+
+mod closing;
+mod leg;
 
 use crate::skeleton::{rotation_vector, soft, Leg, Pose, Skeleton, FEET};
+use closing::{coming_down, correction, shares};
 use glam::{DQuat, DVec3};
+use leg::{bend, foot_along};
 
-use super::{smoothstep, Cycle, FRAMES, GROUND_BAND, TOE_BAND};
+use super::{Cycle, FRAMES};
 
-/// Where a swing never rises that far, the share of its highest point that counts instead.
-const HIGH_SHARE: f64 = 0.6;
 /// The straightest a retargeted leg is asked to be (hip-to-ankle over thigh + shin): a fully
 /// straight leg has no knee direction left for the IK.
 const STRAIGHTEST: f64 = 0.999;
@@ -39,13 +44,6 @@ const STRAIGHTEST: f64 = 0.999;
 /// the two skeletons' hips stand apart by their pelvises, so matching a bent leg's extension
 /// exactly sinks the hips where the pelvis puts the new hip further from the foot.
 const LEAST_STRAIGHT: f64 = 0.95;
-
-/// Cosines of a subject's foot's elevation (horizontal reach over length) from which a new
-/// foot turns from keeping the joints' captured heights towards pointing the captured way, and
-/// by which it points the captured way (`foot_along`): about 45 and 70 degrees from flat. A
-/// walking foot on the floor stays below 45 degrees until the toe pushes off.
-const STEEP: f64 = 0.7;
-const HANGING: f64 = 0.35;
 
 /// The subject's feet over one cycle as captured, in the cycle's frame (metres, y above the
 /// floor): for frames 0..=FRAMES (the last is where the next cycle begins, as captured), per
@@ -241,75 +239,6 @@ pub fn onto(
     (Cycle { frames, ..cycle.clone() }, worst)
 }
 
-/// The new foot's direction (unit, ankle to toe) for the subject's `captured` foot (toe less
-/// ankle, each at its height over the new skeleton's planted heights) on a foot `length` long;
-/// `fallback`: the direction its foot bone points, for a foot with no length.
-///
-/// A foot that is nearer flat than `STEEP` keeps both joints at their captured heights: the
-/// toe is where the subject's was, the ankle back from it along the subject's foot seen from
-/// above. That cannot follow a foot that hangs down past vertical (a run's in early swing: the
-/// toe passes under the ankle): at the captured height the new ankle stands
-/// sqrt(length^2 - rise^2) off the toe's vertical, never less, and where the subject's toe
-/// passed under its ankle the new ankle jumped across, 6 cm in one frame (09_11's left foot).
-/// So from `STEEP` towards `HANGING` the foot turns to point the way the subject's points,
-/// which passes through vertical smoothly; the blend goes by how steep the subject's foot is,
-/// so it is complete before the direction seen from above turns over.
-fn foot_along(captured: DVec3, length: f64, fallback: DVec3) -> DVec3 {
-    let Some(pointing) = captured.try_normalize() else {
-        return fallback.try_normalize().unwrap_or(DVec3::Z);
-    };
-    // The cosine of the foot's elevation: 1 flat, 0 vertical.
-    let flat = captured.with_y(0.0).length() / captured.length();
-    let w = smoothstep((STEEP - flat) / (STEEP - HANGING));
-    if w >= 1.0 {
-        return pointing;
-    }
-    let rise = captured.y.clamp(-length, length);
-    let ahead = captured.with_y(0.0).normalize();
-    let level = (ahead * (length * length - rise * rise).sqrt() + DVec3::Y * rise) / length;
-    level.lerp(pointing, w).normalize()
-}
-
-/// Two-bone IK: turns `pose`'s hip and knee so that the ankle lands on `target` (as near as
-/// the leg's length allows) and sets the ankle so that the foot's world rotation is `foot`.
-/// The knee bends towards the thigh's own front (its +Z, as the rest pose faces), not in the
-/// plane the pose's knee happens to bend in: a nearly straight leg's bending plane is noise,
-/// and following it folded 07_12's right knee backwards for a few frames.
-/// `(pos, rot)`: the pose's world positions and rotations before the change.
-fn bend(
-    skeleton: &Skeleton,
-    pose: &mut Pose,
-    leg: Leg,
-    target: DVec3,
-    foot: DQuat,
-    (pos, rot): (&[DVec3], &[DQuat]),
-) {
-    let (h, k) = (pos[leg.hip], pos[leg.knee]);
-    let (l1, l2) = (skeleton.offset(leg.knee).length(), skeleton.offset(leg.ankle).length());
-    let slack = 1e-6;
-    let to = target - h;
-    let d = to.length().clamp((l1 - l2).abs() + slack, l1 + l2 - slack);
-    let axis = to.try_normalize().unwrap_or(DVec3::NEG_Y);
-    let off_line = |v: DVec3| (v - axis * v.dot(axis)).try_normalize();
-    let side = off_line(rot[leg.hip] * DVec3::Z).or_else(|| off_line(rot[0] * DVec3::Z));
-    let side = side.unwrap_or(DVec3::Z);
-    // The hip's angle between the thigh and the hip-to-ankle line (law of cosines).
-    let cos = ((l1 * l1 + d * d - l2 * l2) / (2.0 * l1 * d)).clamp(-1.0, 1.0);
-    let knee = h + l1 * (cos * axis + (1.0 - cos * cos).sqrt() * side);
-    let ankle = h + axis * d;
-    let parent = rot[skeleton.parent(leg.hip).unwrap_or(0)];
-    let thigh = (DQuat::from_rotation_arc((k - h).normalize(), (knee - h).normalize())
-        * rot[leg.hip])
-        .normalize();
-    let carried = thigh * rot[leg.hip].inverse() * rot[leg.knee];
-    let shin_now = (carried * skeleton.offset(leg.ankle)).normalize();
-    let shin =
-        (DQuat::from_rotation_arc(shin_now, (ankle - knee).normalize()) * carried).normalize();
-    pose.rotations[leg.hip] = (parent.inverse() * thigh).normalize();
-    pose.rotations[leg.knee] = (thigh.inverse() * shin).normalize();
-    pose.rotations[leg.ankle] = (shin.inverse() * foot).normalize();
-}
-
 /// Side `s`'s toe and ankle paths with their planted slip taken out. While the foot is in
 /// contact at both ends of a step, the whole foot is moved back by that step's horizontal
 /// travel of whichever of ankle and toe moved less (the point it stands on), so that point
@@ -370,62 +299,4 @@ fn pinned(feet: &FootPaths, s: usize, swing: &[f64]) -> (Vec<DVec3>, Vec<DVec3>)
         (0..=FRAMES).map(|f| path[f] + off[f] + shift(f)).collect()
     };
     (moved(&feet.toe[s]), moved(&feet.ankle[s]))
-}
-
-/// Toe heights above the planted height under which a toe counts as down, and over which at
-/// the loop's start it counts as in the air (metres).
-const DOWN: f64 = 0.005;
-const IN_THE_AIR: f64 = 0.02;
-
-/// Where a toe `path` (FRAMES + 1 frames) starts in the air, coming down (a heel strike; not a
-/// run's other foot, which starts its swing in the air): per frame, how much of its height
-/// above the planted height `planted` is left of the start's (1 at frame 0, falling, never
-/// rising, 0 from the frame it is down on). None where it starts down or going up.
-fn coming_down(path: &[DVec3], planted: f64) -> Option<Vec<f64>> {
-    let start = path[0].y - planted;
-    if start < IN_THE_AIR || path[1].y >= path[0].y {
-        return None;
-    }
-    let mut left = 1.0f64;
-    Some(
-        path.iter()
-            .map(|p| {
-                let h = p.y - planted;
-                left = if h < DOWN { 0.0 } else { left.min((h - DOWN) / (start - DOWN)) };
-                left
-            })
-            .collect(),
-    )
-}
-
-/// What a foot's path is moved by at share `w` of its seam mismatch `miss` (the captured end
-/// less where the next cycle starts): across the floor, the end is brought onto the start;
-/// in height, the higher of the two footprints is brought down onto the lower, so that no
-/// planted foot stands higher than captured and the floor stays where the capture had it.
-fn correction(miss: DVec3, w: f64) -> DVec3 {
-    let y = if miss.y > 0.0 { -w * miss.y } else { (1.0 - w) * miss.y };
-    DVec3::new(-w * miss.x, y, -w * miss.z)
-}
-
-/// For frames 0..FRAMES, the share (0 to 1, rising) of a foot's seam mismatch taken off by
-/// then: cumulative over the frames where both its toe (above the floor) and its ankle (above
-/// its own lowest) are above the band, weighted by how far above.
-fn shares(toe: &[DVec3], ankle: &[DVec3], floor: f64) -> Vec<f64> {
-    let toe_h: Vec<f64> = toe[..FRAMES].iter().map(|p| p.y - floor).collect();
-    let low = ankle[..FRAMES].iter().map(|p| p.y).fold(f64::INFINITY, f64::min);
-    let ankle_h: Vec<f64> = ankle[..FRAMES].iter().map(|p| p.y - low).collect();
-    let band = |h: &[f64], b: f64| b.min(HIGH_SHARE * h.iter().copied().fold(0.0, f64::max));
-    let (bt, ba) = (band(&toe_h, TOE_BAND), band(&ankle_h, GROUND_BAND));
-    let weight: Vec<f64> =
-        (0..FRAMES).map(|f| (toe_h[f] - bt).min(ankle_h[f] - ba).max(0.0)).collect();
-    let total: f64 = weight.iter().sum();
-    let mut shares = Vec::with_capacity(FRAMES);
-    let mut sum = 0.0;
-    for (f, w) in weight.iter().enumerate() {
-        // A share reached at the frame's middle: half of its own weight counts.
-        let share = if total > 0.0 { (sum + 0.5 * w) / total } else { f as f64 / FRAMES as f64 };
-        shares.push(share);
-        sum += w;
-    }
-    shares
 }
