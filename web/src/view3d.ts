@@ -107,8 +107,9 @@ export function createView(
       compiled = true;
       // The first frame goes out as soon as the page's thread is free rather than at the next
       // animation frame, which the page's own first paint holds back (some 200 ms under
-      // software rendering): it links what the gate could not (the shadow's program) and sets
-      // up targets while the worker is still generating.
+      // software rendering): while the worker is still generating, it waits out the links still
+      // running (all of them where the browser cannot link in parallel), links the shadow's
+      // program (compiled only when first drawn) and sets up the targets.
       setTimeout(() => {
         if (frames === 0) draw();
       }, 0);
