@@ -8,8 +8,9 @@
 //! it, and no ankle or toe goes below the floor (y = 0, the cycle frame's floor): a held heel
 //! pitches the foot up where its toe would dip under, anything else is raised. The landing foot
 //! slows to rest along its own path over `LANDING`, the lifting one speeds up from rest and
-//! catches up with the gait over `EASE` (`clock`), and the rest of the correction (the drift a pin took out) is carried from one
-//! contact to the next while the foot is in the air, where neither sliding measure counts it.
+//! catches up with the gait over `EASE` (`clock`), and the rest of the correction (the drift a
+//! pin took out) is carried from one contact to the next while the foot is in the air, where
+//! neither sliding measure counts it.
 //! Each pin is placed along the contact's drift where the leg can reach it, and where a
 //! straight leg still falls short the root comes down, smoothly (`pelvis`); the knee bends
 //! about its hinge, softly near full extension (`ik`). The loop stays a loop: everything is

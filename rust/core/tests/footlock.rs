@@ -159,17 +159,13 @@ fn blends_add_no_hitch_and_the_loop_stays_a_loop() {
         let ratio =
             at.iter().map(|c| c.2.acceleration[1] / c.2.acceleration[0]).fold(0.0, f64::max);
         eprintln!("{fps} fps: largest joint acceleration {unlocked:.0} m/s^2 unlocked, {locked:.0} locked; at most {ratio:.2}x a sample's own");
-        // At both rates the jerkiest frame of the locked set is within 5 % of the unlocked
-        // set's (measured: 85 against 85 m/s^2 at 30 fps, 406 against 440 at 120). At 30 fps
-        // the lock had added a hitch, hidden until the retargeting stopped adding jerk (the
-        // unlocked set's largest 134, then 104, now 85): a run's landing slowed over the full
-        // 0.2 s (09_10 in mid-swing, 104), pins placed from the slowed landing (09_07 at
-        // lift-off), a lifting foot left half its ease behind the gait (02_02's knee, 94) and
-        // a landing clock slowing a run's foot on top of its own braking (09_10's toe, 91);
-        // `footlock::LANDING_LAG`, `pins::place` and `footlock::clock` took them out. The bar
-        // was 1.15x while they were traced. No sample's largest acceleration grows past 2.5
-        // times its own (measured: 1.22x at 30 fps, 2.01x at 120), nor past the raw captures'
-        // own jerkiest (113 m/s^2 at 30 fps, 795 at 120).
+        // The lock must add no hitch: at both rates the jerkiest frame of the locked set is
+        // within 5 % of the unlocked set's (measured: 85 against 85 m/s^2 at 30 fps, 406
+        // against 440 at 120) and no more than the raw captures' own jerkiest (113 m/s^2 at
+        // 30 fps, 795 at 120), since a hitch shows as the set's largest acceleration; the
+        // hitches this bar caught and how each was taken out are in `docs/figures-model.md`
+        // (foot lock). No sample's largest acceleration grows past 2.5 times its own
+        // (measured: 1.22x at 30 fps, 2.01x at 120).
         let mut bar = 1.05 * unlocked;
         if let Some(raw) = raw_largest {
             bar = bar.min(raw[usize::from(fps == 30)]);

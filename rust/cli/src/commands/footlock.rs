@@ -74,7 +74,7 @@ fn report(name: &str, checks: &[eigengait_core::Result<Check>], fps: u32) {
         "{pinned} pinned joint-frames, the farthest {:.2} mm from its pin horizontally, {:.1} mm in 3D on the frames where the gait's own joint is within 5 mm of its planted height; lowest ankle or toe {:.3} mm above the floor; root lowered at most {:.1} cm",
         1000.0 * most(|c| c.pin_miss),
         1000.0 * most(|c| c.planted_miss),
-        // Rounded first, so a value within a micrometre below the floor prints as 0.000.
+        // Rounded first, so a value within half a micrometre below the floor prints as 0.000.
         (1000.0 * lowest * 1000.0).round() / 1000.0 + 0.0,
         100.0 * most(|c| c.locked.root_drop.iter().copied().fold(0.0, f64::max))
     );

@@ -41,8 +41,11 @@ pub fn rest(start: i64, ease: i64) -> f64 {
 /// gait's speed there and rest at the contact (an even slowing where the gait's own speed
 /// holds). A clock whose rate merely fell evenly slowed a run's foot twice over, since the
 /// gait's own foot is already braking there: 09_10's left toe lost 2.9 m/s in its first frame
-/// of landing (91 m/s^2, against the gait's 62 there). Where the gait's path is too short or
-/// too long for such a cubic to keep moving forward, the even rate is kept.
+/// of landing (91 m/s^2, against the gait's 62 there). The cubic is used only where
+/// 1 <= 3d / (v e) (d the distance to rest, v the gait's speed at the ease's start, e the
+/// ease): below it the cubic would run backwards along the path before the contact; and where
+/// 3d / (v e) <= 2: above it the cubic would speed the foot past the gait's pace it left at.
+/// Elsewhere the even rate is kept.
 pub struct Landing {
     from: f64,
     ease: f64,

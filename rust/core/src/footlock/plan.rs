@@ -17,10 +17,12 @@ use crate::skeleton::FEET;
 use glam::DVec3;
 
 /// Seconds over which a foot leaving its pin speeds up from rest and catches up with the
-/// gait (`clock::lift_off`), so it does not start moving in one frame (one frame at 30 fps,
-/// four at 120). When the ease still ended half of it behind the gait, 0.05 s (two frames at
-/// 30 fps) put a run's (09_06) held-back foot out of the leg's reach while its toe pushed off,
-/// and its knee snapped back, 144 m/s^2 against the unlocked samples' largest 134.
+/// gait (`clock::lift_off`), so it does not start moving in one frame: four frames at 120 fps;
+/// at 30 fps one, which leaves the foot on the gait's own clock from its first free frame.
+/// Longer eases jerk more at 30 fps: with the clock then ending half the ease behind, 0.05 s
+/// (two frames) put a run's (09_06) held-back foot out of the leg's reach while its toe pushed
+/// off, and its knee snapped back (144 m/s^2 against the unlocked samples' 134); with the
+/// catch-up, 0.05 s gives the samples' largest 102 against 85 (`docs/figures-model.md`).
 pub const EASE: f64 = 0.034;
 /// Seconds over which a landing foot slows to rest before a contact (`clock::Landing`: the
 /// terminal swing's own deceleration, made to end at the pin instead of sliding on); fewer
@@ -28,12 +30,12 @@ pub const EASE: f64 = 0.034;
 pub const LANDING: f64 = 0.2;
 /// Metres, horizontally, at most between where a slowed landing foot comes to rest along
 /// its own path and where the gait's lands (the slowed clock ends LANDING / 2 behind it; the
-/// rest of the way is carried in the air, `pins::place`). A run's foot comes down fast: 2.5 frames before 09_10's left foot lands at 30
-/// fps it is about 25 cm back, and carried in the air that put its swinging ankle 28 cm ahead
-/// of the gait's, folding the leg (knee 23 cm higher, 104 m/s^2 at the knee against 49
-/// unlocked; with this bound 20 cm and 87 m/s^2). Such a landing slows over fewer frames
-/// instead; the sliding figures of
-/// `eigengait sliding footlock` did not change (what is given up happens in the air).
+/// rest of the way is carried in the air, `pins::place`). A run's foot comes down fast: 2.5
+/// frames before 09_10's left foot lands at 30 fps it is about 25 cm back, and carried in the
+/// air that put its swinging ankle 28 cm ahead of the gait's, folding the leg (knee 23 cm
+/// higher, 104 m/s^2 at the knee against 49 unlocked; with this bound 20 cm and 87 m/s^2).
+/// Such a landing slows over fewer frames instead; the sliding figures of `eigengait sliding
+/// footlock` did not change (what is given up happens in the air).
 pub const LANDING_LAG: f64 = 0.2;
 /// Seconds over which a pitch the heel needed eases out once the toe is held.
 const ROLL_PITCH: f64 = 0.1;
@@ -184,12 +186,13 @@ pub fn foot(span: &Span, foot: usize, contacts: &[Contact], air: &[bool]) -> Foo
         let c_in = held_at(&next, land, next.start) - span.at_time(clock_in(next.start), land);
         let carried = ((CARRY / span.dt).round() as i64).max(1);
         let (from, to) = carry(air, n, p.end + ease_out, next.start - ease_in, carried);
-        // Each side's target less the gait's ankle: the leaving side lags the gait and the
-        // landing side leads it, both by the gait's pace at the time, which changes fast in
-        // the swing; blended frame by frame (one path, then the other) that moved a walk's
-        // swinging foot 8 cm behind and 15 cm ahead of the gait within five frames, a hitch.
-        // So in the air the difference goes from the leaving side's to the landing side's
-        // along one cubic (Hermite, matching both sides' values and rates at its ends).
+        // Each side's target less the gait's ankle: the leaving side's is its pin's
+        // correction once it has caught up with the gait's clock, the landing side's leads the
+        // gait by the ease_in / 2 frames of the gait's pace it slowed away, which changes fast
+        // in the swing. Blended frame by frame (one path, then the other) such differences
+        // moved a walk's swinging foot 15 cm within five frames, a hitch; so in the air the
+        // difference goes from the leaving side's to the landing side's along one cubic
+        // (Hermite, matching both sides' values and rates at its ends).
         let gait = |k: i64| span.at(k, leg.ankle);
         let off_out = |k: i64| reference(lift, clock_out(k), k) + c_out - gait(k);
         let off_in = |k: i64| reference(land, clock_in(k), k) + c_in - gait(k);
