@@ -86,8 +86,23 @@ pub struct Found {
 /// `Error::Data` when the motion is too short or blank, or holds no clean cycle (the
 /// message gives the heel strikes found and why each candidate failed).
 pub fn extract(motion: &Motion, all: bool) -> Result<Vec<Found>> {
-    // Some captures start with blank frames (every channel 0: 07_12 has one, 09_10 four),
-    // which would put the floor a metre low; they are not part of the motion.
+    let (first, trimmed) = captured(motion)?;
+    let trimmed = floor::level(&trimmed);
+    let mut found = extract_from(&trimmed, all)?;
+    for f in &mut found {
+        f.start_frame += first;
+        f.end_frame += first;
+    }
+    Ok(found)
+}
+
+/// `motion` without the blank frames some captures start or end with (every channel 0: 07_12
+/// starts with one, 09_10 with four), which would put the floor a metre low and are not part of
+/// the motion, and the index of its first frame in `motion`.
+///
+/// # Errors
+/// `Error::Data` when every frame is blank, or a blank frame lies between captured ones.
+pub(crate) fn captured(motion: &Motion) -> Result<(usize, Motion)> {
     let blank: Vec<bool> = motion.frames.iter().map(is_blank).collect();
     let first = blank
         .iter()
@@ -100,17 +115,8 @@ pub fn extract(motion: &Motion, all: bool) -> Result<Vec<Found>> {
             f + 1
         )));
     }
-    let trimmed = floor::level(&Motion {
-        skeleton: motion.skeleton.clone(),
-        frame_time: motion.frame_time,
-        frames: motion.frames[first..=last].to_vec(),
-    });
-    let mut found = extract_from(&trimmed, all)?;
-    for f in &mut found {
-        f.start_frame += first;
-        f.end_frame += first;
-    }
-    Ok(found)
+    let frames = motion.frames[first..=last].to_vec();
+    Ok((first, Motion { skeleton: motion.skeleton.clone(), frame_time: motion.frame_time, frames }))
 }
 
 /// A frame with the root at the origin and every rotation the identity: no data.

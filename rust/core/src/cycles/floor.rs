@@ -99,9 +99,14 @@ pub fn levelling((a, b): (f64, f64)) -> DQuat {
     DQuat::from_rotation_arc(DVec3::new(-a, 1.0, -b).normalize(), DVec3::Y)
 }
 
+/// The turn about the origin that makes `motion`'s feet's floor plane level.
+pub fn level_turn(motion: &Motion) -> DQuat {
+    levelling(slope(&foot_tracks(motion), motion.frame_time))
+}
+
 /// `motion` turned about the origin so that its feet's floor plane is level.
 pub fn level(motion: &Motion) -> Motion {
-    let turn = levelling(slope(&foot_tracks(motion), motion.frame_time));
+    let turn = level_turn(motion);
     let mut out = motion.clone();
     for p in &mut out.frames {
         p.root_position = turn * p.root_position;

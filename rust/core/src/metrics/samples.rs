@@ -27,7 +27,7 @@ use crate::motion::CMU_UNITS_TO_METRES;
 use crate::reconstruct::{self, Base};
 use crate::skeleton::Motion;
 use crate::{cycles, features, skeleton, Error, Result};
-use glam::DVec3;
+use glam::{DQuat, DVec3};
 use serde::Serialize;
 
 /// Issue 7's allowance over the raw capture used until now: x 1.25 + 1 cm.
@@ -78,9 +78,15 @@ pub fn per_sample(trials: &[Trial], model: &Model) -> Result<Vec<SampleSliding>>
             })?;
             let motion = skeleton::retarget(&trial.load()?, CMU_UNITS_TO_METRES)?;
             let fps = (1.0 / motion.frame_time).round().max(1.0) as u32;
-            let flags = contacts(&motion)?;
+            // The floor fitted as the pipeline fits it, without the blank frames: with them,
+            // the frames within a floor window of a blank one (whose feet stand a metre low)
+            // had no planted samples, and 07_12's slope came out 0.015 where the pipeline
+            // levels 0.019.
+            let (first, captured) = cycles::captured(&motion)?;
+            let flags = contacts(&captured, first, motion.frames.len())?;
+            let turn = floor::level_turn(&captured);
             let (raw, raw_levelled, raw_stance, raw_peak) =
-                raw(&motion, &flags, s.start_frame, s.end_frame);
+                raw(&motion, &flags, turn, s.start_frame, s.end_frame);
             let contact = by_phase(&flags, s.start_frame, s.end_frame);
             let (rebuilt, rebuilt_stance, rebuilt_peak) = rebuilt(model, j, fps, &contact)?;
             Ok(SampleSliding {
@@ -98,20 +104,14 @@ pub fn per_sample(trials: &[Trial], model: &Model) -> Result<Vec<SampleSliding>>
         .collect()
 }
 
-/// The clip without the blank frames some captures start with (every channel 0: 07_12 one,
-/// 09_10 four), as `cycles::extract` reads it, and how many there were.
-fn captured(motion: &Motion) -> (usize, Motion) {
-    let first = motion.frames.iter().position(|p| !cycles::is_blank(p)).unwrap_or(0);
-    (first, Motion { frames: motion.frames[first..].to_vec(), ..motion.clone() })
-}
-
-/// Per frame of the clip, whether each foot (left, right) is in contact (`cycles::contacts`,
-/// on the clip without its blank frames, which count as none).
-fn contacts(motion: &Motion) -> Result<Vec<[bool; 2]>> {
-    let (first, trimmed) = captured(motion);
-    let c = cycles::contacts(&trimmed)?;
+/// Per frame of a clip of `frames` frames, whether each foot (left, right) is in contact
+/// (`cycles::contacts` on `captured`, the clip without its blank frames, which count as none;
+/// `first`: the index of its first frame in the clip).
+fn contacts(captured: &Motion, first: usize, frames: usize) -> Result<Vec<[bool; 2]>> {
+    let c = cycles::contacts(captured)?;
     let mut flags = vec![[false; 2]; first];
     flags.extend(c.left.iter().zip(&c.right).map(|(&l, &r)| [l, r]));
+    flags.resize(frames, [false; 2]);
     Ok(flags)
 }
 
@@ -123,12 +123,13 @@ fn by_phase(flags: &[[bool; 2]], start: usize, end: usize) -> Vec<[bool; 2]> {
 }
 
 /// The capture's frames start..=end (end is the next cycle's first frame), as captured and
-/// levelled, its planted slip and its peak accelerations. A wrapped cycle's end lies past the clip: the clip's last
-/// period stands in for it.
-/// `flags` are the clip's contacts (`contacts`).
+/// levelled, its planted slip and its peak accelerations. A wrapped cycle's end lies past the
+/// clip: the clip's last period stands in for it.
+/// `flags` are the clip's contacts (`contacts`); `turn` levels the clip's floor.
 fn raw(
     motion: &Motion,
     flags: &[[bool; 2]],
+    turn: DQuat,
     start: usize,
     end: usize,
 ) -> (Sliding, Sliding, f64, [Peak; 2]) {
@@ -140,11 +141,6 @@ fn raw(
         .map(|p| motion.skeleton.world(p).0)
         .collect();
     let cycles = (world.len() - 1) as f64 / period as f64;
-    // The floor fitted as the pipeline fits it, without the blank frames: with them, the
-    // frames within a floor window of a blank one (whose feet stand a metre low) had no
-    // planted samples, and 07_12's slope came out 0.015 where the pipeline levels 0.019.
-    let (_, trimmed) = captured(motion);
-    let turn = floor::levelling(floor::slope(&floor::foot_tracks(&trimmed), motion.frame_time));
     let level: Vec<Vec<DVec3>> =
         world.iter().map(|w| w.iter().map(|p| turn * *p).collect()).collect();
     let contact = &flags[start..start + world.len()];
