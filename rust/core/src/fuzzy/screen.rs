@@ -197,30 +197,34 @@ impl Screen<'_> {
         // less than two more masks a block in simd128.
         let count = self.goal == Goal::Count;
         let (sure, reach) = (nw.sure(self.limit) as i16, reach as i16);
+        // Every block's passing lanes in one mask (bit b WIDE + l for row b WIDE + l), taken
+        // without a branch per block: which block holds the nearest varies from point to
+        // point, so a test per block was mispredicted; one loop over the usual one or two
+        // set bits is not. Padding lanes never pass: their grid distance is at least
+        // 2^15 - GRID, and every limit is at most 1 (S limit <= GRID / 2).
+        let bound = if count { reach } else { near };
+        let mut mask = 0u128;
+        let mut q = [[0i16; WIDE]; B];
         for (b, db) in d.iter().enumerate() {
-            // Padding lanes never pass: their grid distance is at least 2^15 - GRID, and every
-            // limit is at most 1 (S limit <= GRID / 2).
-            let mut mask = db.le_mask(if count { reach } else { near });
-            if mask == 0 {
+            mask |= (db.le_mask(bound) as u128) << (b * WIDE);
+            if count {
+                q[b] = db.to_array();
+            }
+        }
+        while mask != 0 {
+            let r = mask.trailing_zeros() as usize;
+            mask &= mask - 1;
+            if r >= rules.m {
+                break;
+            }
+            if count && q[r / WIDE][r % WIDE] <= sure && q[r / WIDE][r % WIDE] > near {
+                f.count += 1;
                 continue;
             }
-            let q = if count { db.to_array() } else { [0; WIDE] };
-            while mask != 0 {
-                let l = mask.trailing_zeros() as usize;
-                let r = b * WIDE + l;
-                mask &= mask - 1;
-                if r >= rules.m {
-                    break;
-                }
-                if count && q[l] <= sure && q[l] > near {
-                    f.count += 1;
-                    continue;
-                }
-                let dj = nw.exact(self.u64s, r);
-                if dj <= self.limit {
-                    f.count += 1;
-                    f.offer(dj, rules.order[r]);
-                }
+            let dj = nw.exact(self.u64s, r);
+            if dj <= self.limit {
+                f.count += 1;
+                f.offer(dj, rules.order[r]);
             }
         }
     }
