@@ -1,5 +1,6 @@
 //! The evaluation's search kernels (scalar, tiled, and natively AVX2 / AVX-512 screens on an i16
-//! grid with an exact recheck) give the same bits: on many points of every kind (uniform in
+//! grid with an exact recheck; the WebAssembly build's 8-bit screen is checked against these in
+//! tests/web) give the same bits: on many points of every kind (uniform in
 //! eq. 12's range, near samples, on samples, halfway between two samples where ties fall, a
 //! hair from halfway, far out, huge),
 //! for rule bases of 39 and 87 samples (one, several and a partial f32 block) and several dims;

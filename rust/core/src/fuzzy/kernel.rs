@@ -1,7 +1,7 @@
 //! The nearest-sample search behind the evaluation, in interchangeable kernels that give the
 //! same bits: a scalar one (sample by sample), the tiled one (8 samples a vector, in f64, for
 //! the build's baseline: SSE2 natively, simd128 in WebAssembly when the build enables it), and
-//! the screens on an i16 grid with an exact f64 recheck (`fuzzy/screen.rs`): AVX2 and AVX-512
+//! the screens on an integer grid with an exact f64 recheck (`fuzzy/screen.rs`): AVX2 and AVX-512
 //! natively, picked at run time from what the CPU has, and simd128 in the WebAssembly SIMD
 //! build.
 //!
@@ -30,7 +30,7 @@ pub enum Kernel {
     Avx2,
     /// The same with 32 lanes a vector (x86-64 with AVX-512BW only).
     Avx512,
-    /// The same screen in i16x8 vectors (the WebAssembly SIMD build only).
+    /// The same screen on an 8-bit grid in i8x16 vectors (the WebAssembly SIMD build only).
     Simd128,
 }
 

@@ -1,50 +1,53 @@
 //! The screening kernels (AVX-512BW and AVX2 natively, simd128 in WebAssembly): every sample's
-//! distance on a quantised grid in i16, 32 samples a block, no branch; then the exact f64
-//! distance of only the samples the grid cannot tell apart from the nearest (about 1.3 an
-//! evaluation in a GA run).
+//! distance on a quantised grid (i16 natively, 32 samples a block; 8-bit in WebAssembly, 64 a
+//! block: `fuzzy/wide.rs` says why), no branch; then the exact f64 distance of only the samples
+//! the grid cannot tell from the nearest (about 1.0 a GA evaluation natively, 1.4 in
+//! WebAssembly).
 //!
 //! Why a grid: a distance is a maximum of absolute differences, which integers compute
-//! exactly, and i16 holds twice the lanes of f32 (one AVX-512 register holds 32 samples, so
-//! the 87 samples are 3 blocks of one subtract, one abs and one max per dimension). Early
-//! exit was tried and measured: with the parents' winners as the bound, a quarter of the lanes
-//! still survive 4 dimensions and the branches cost more than the dimensions they skip; and
-//! with the whole screen done, measuring the hints first is wasted work.
+//! exactly, and narrow integers hold more lanes than f32 (one AVX-512 register holds 32 i16
+//! samples, so the 87 samples are 3 blocks of one subtract, one abs and one max per dimension;
+//! in simd128, 6 vectors of 16 8-bit lanes). Early exit was tried and measured: with the
+//! parents' winners as the bound, a quarter of the lanes still survive 4 dimensions and the
+//! branches cost more than the dimensions they skip.
 //!
 //! Exactness: normalised values x within the grid's reach R are stored as q(x) = round(x S),
-//! S = 16383 / R, so |q(x) - x S| <= 1/2 (plus S R 2^-53 for the product's rounding) and the
-//! grid distance Q_j = max_i |q(u_i) - q(c_ij)| has |Q_j - S d_j| <= E = 1.01. Hence a sample
-//! with Q_j > S limit + E lies beyond the limit, and a sample with Q_j > min_k Q_k + 2E lies
-//! farther than the sample reaching min_k Q_k. Every sample passing both is re-measured
-//! exactly and offered, so the answer is the exact one (ties to the lowest j). For the box
-//! count, every d_j <= limit has Q_j <= S limit + E, so none is missed, and a sample with
-//! Q_j <= S limit - E - 1 has d_j < limit, so it is counted without being re-measured: only the
-//! samples between the two (about none a point) and the nearest's neighbourhood are. A point with a value
-//! beyond R (far outside every support) takes the tiled kernel, as do rule bases over 128
-//! samples or 64 dimensions.
+//! S = GRID / R, so |q(x) - x S| <= 1/2 (plus S R 2^-53 for the product's rounding) and the
+//! grid distance Q_j = max_i |q(u_i) - q(c_ij)| has |Q_j - S d_j| <= E = 1.01 (an 8-bit
+//! difference past 127 saturates, which only under-reads distances far beyond every limit).
+//! Hence a sample with Q_j > S limit + E lies beyond the limit, and a sample with
+//! Q_j > min_k Q_k + 2E lies farther than the sample reaching min_k Q_k. The 8-bit grid's
+//! coarse steps (1/34 of a membership width here) leave several samples within 2E of the
+//! smallest, so there the first sample k reaching min Q is measured exactly first, and a sample
+//! with Q_j > S min(d_k, limit) + E lies farther than k or beyond the limit. Every sample
+//! passing is re-measured exactly and offered, so the answer is the exact one (ties to the
+//! lowest j). For the box count, every d_j <= limit has Q_j <= S limit + E, so none is missed,
+//! and a sample with Q_j <= S limit - E - 1 has d_j < limit, so it is counted without being
+//! re-measured unless it could be the nearest. A point with a value beyond R (outside every
+//! support) takes the tiled kernel, as do rule bases over 128 samples or 64 dimensions.
 
 use super::kernel::{Found, Goal};
-use super::wide::{Wide, WIDE};
+use super::wide::{Cell, Dist, Wide, EXACT_FIRST, GRID, WIDE};
 use super::{Rules, LANES};
 
 /// Blocks held in registers (128 samples) and dimensions; larger rule bases take the tiled kernel.
-const MAX_BLOCKS: usize = 4;
+const MAX_BLOCKS: usize = 128 / WIDE;
 const MAX_DIMS: usize = 64;
-/// The grid's largest value: differences of two values in +-GRID fit in i16.
-const GRID: f64 = 16383.0;
 /// The bound E on |Q_j - S d_j| (grid units): 1 and a margin for the products' rounding.
 const E: f64 = 1.01;
-/// Centre of the padding lanes: farther than any bound from every point on the grid.
-const PAD: i16 = i16::MIN;
+/// The start of a padding lane's distance: above every real grid distance.
+const PAD: Dist = Dist::MAX;
 
 /// The centres again for the screen, in the tiles' sorted order (row r is sample `order[r]`):
-/// `grid` in blocks of WIDE rows (index (b dims + i) WIDE + l for row b WIDE + l), and `rows`
-/// in f64 row by row, `stride` values each (dims rounded up to 8, padded with 0, which adds
-/// nothing to a maximum of absolute values), for the exact recheck.
+/// `grid` in blocks of WIDE rows (index (b dims + i) WIDE + l for row b WIDE + l), `start` the
+/// running distances' first value per block (0 for a sample's lane, PAD for padding), and
+/// `rows` in f64 row by row, `dims` values each, for the exact recheck.
 #[derive(Debug, Clone)]
 pub(super) struct Narrow {
-    grid: Vec<i16>,
+    grid: Vec<Cell>,
+    start: Vec<Dist>,
     rows: Vec<f64>,
-    stride: usize,
+    dims: usize,
     /// The grid's reach R (normalised units) and scale S = GRID / R.
     reach: f64,
     scale: f64,
@@ -54,35 +57,42 @@ impl Narrow {
     /// From `centre(r, i)`, the normalised centre of sorted row r in dimension i.
     pub fn new(centre: impl Fn(usize, usize) -> f64, m: usize, dims: usize) -> Narrow {
         let blocks = m.div_ceil(WIDE);
-        let stride = dims.div_ceil(LANES) * LANES;
-        let mut rows = vec![0.0; m * stride];
+        let mut rows = vec![0.0; m * dims];
         let mut max_abs = 0.0f64;
         for r in 0..m {
             for i in 0..dims {
-                rows[r * stride + i] = centre(r, i);
+                rows[r * dims + i] = centre(r, i);
                 max_abs = max_abs.max(centre(r, i).abs());
             }
         }
-        // Every support (centre +- 1) lies inside the reach, with room to spare.
-        let reach = max_abs + 2.0;
+        // Every support (centre +- 1) lies inside the reach: a point beyond it is outside them
+        // all. Any wider and the steps are coarser.
+        let reach = max_abs + 1.0;
         let scale = GRID / reach;
-        let mut grid = vec![PAD; blocks * dims * WIDE];
+        let mut grid = vec![0; blocks * dims * WIDE];
+        let start = (0..blocks * WIDE).map(|r| if r < m { 0 } else { PAD }).collect();
         for r in 0..m {
             for i in 0..dims {
                 grid[((r / WIDE) * dims + i) * WIDE + r % WIDE] =
-                    quantise(rows[r * stride + i], scale);
+                    quantise(rows[r * dims + i], scale);
             }
         }
-        Narrow { grid, rows, stride, reach, scale }
+        Narrow { grid, start, rows, dims, reach, scale }
     }
 
-    /// The exact Chebyshev distance from `u` (padded with 0 to `stride`) to sorted row `r`:
-    /// LANES running maxima (which the compiler keeps in vectors), then their maximum.
+    /// The exact Chebyshev distance from `u` (`dims` values) to sorted row `r`: LANES running
+    /// maxima (which the compiler keeps in vectors), the last dims % LANES values into the
+    /// first lanes, then their maximum. Read from `u` itself: a padded copy of it cost a
+    /// memory fill and copy a search, which WebAssembly engines run as calls.
     #[inline(always)]
-    fn exact(&self, u: &[f64; MAX_DIMS], r: usize) -> f64 {
-        let row = &self.rows[r * self.stride..(r + 1) * self.stride];
+    fn exact(&self, u: &[f64], r: usize) -> f64 {
+        let row = &self.rows[r * self.dims..(r + 1) * self.dims];
         let mut m = [0.0f64; LANES];
-        for (c, v) in row.chunks_exact(LANES).zip(u.chunks_exact(LANES)) {
+        let (rows, us) = (row.chunks_exact(LANES), u.chunks_exact(LANES));
+        for (l, (c, v)) in rows.remainder().iter().zip(us.remainder()).enumerate() {
+            m[l] = (v - c).abs();
+        }
+        for (c, v) in rows.zip(us) {
             for l in 0..LANES {
                 let a = (v[l] - c[l]).abs();
                 m[l] = if a > m[l] { a } else { m[l] };
@@ -94,17 +104,18 @@ impl Narrow {
         max(max(h[0], h[2]), max(h[1], h[3]))
     }
 
-    /// The grid bound of an exact distance `d`: floor(S d + E), capped to i16.
+    /// The grid bound of an exact distance `d` <= 1: floor(S d + E).
     #[inline(always)]
-    fn bound(&self, d: f64) -> i32 {
-        (self.scale * d + E).floor().min(i16::MAX as f64) as i32
+    fn bound(&self, d: f64) -> Dist {
+        (self.scale * d + E).floor() as Dist
     }
 
     /// The largest grid distance that proves d_j <= `d`: floor(S d - E) less one step for the
     /// rounding of S d itself (negative when none does).
     #[inline(always)]
-    fn sure(&self, d: f64) -> i32 {
-        ((self.scale * d - E).floor() - 1.0).clamp(-1.0, i16::MAX as f64 - 1.0) as i32
+    fn sure(&self, d: f64) -> Option<Dist> {
+        let s = (self.scale * d - E).floor() - 1.0;
+        (s >= 0.0).then_some(s as Dist)
     }
 }
 
@@ -112,9 +123,9 @@ impl Narrow {
 /// even, by adding 1.5 2^52 (which leaves the integer in the low mantissa bits); plain
 /// arithmetic, unlike a saturating cast, so the compiler keeps it in vectors.
 #[inline(always)]
-fn quantise(x: f64, s: f64) -> i16 {
+fn quantise(x: f64, s: f64) -> Cell {
     const SHIFT: f64 = 6_755_399_441_055_744.0;
-    (x * s + SHIFT).to_bits() as i16
+    (x * s + SHIFT).to_bits() as Cell
 }
 
 impl Rules {
@@ -134,11 +145,10 @@ impl Rules {
         if blocks > MAX_BLOCKS || dims > MAX_DIMS {
             return self.search_tiled::<super::lanes::Portable>(u, hints, limit, goal);
         }
-        let (mut u64s, mut uq) = ([0.0f64; MAX_DIMS], [0i16; MAX_DIMS]);
+        let mut uq = [0 as Cell; MAX_DIMS];
         // No branch per value, so that this stays in vectors.
         let mut outside = false;
-        for ((&x, q), w) in u.iter().zip(uq.iter_mut()).zip(u64s.iter_mut()) {
-            *w = x;
+        for (&x, q) in u.iter().zip(uq.iter_mut()) {
             *q = quantise(x, nw.scale);
             outside |= (x.abs() > nw.reach) | x.is_nan();
         }
@@ -148,7 +158,7 @@ impl Rules {
         // The hints are not needed: the whole screen finds the nearest's neighbourhood itself.
         let mut f = Found { d: limit, j: usize::MAX, count: 0 };
         // The block count as a constant, so that the per-block accumulators live in registers.
-        let s = Screen { rules: self, u64s: &u64s, uq: &uq, limit, goal };
+        let s = Screen { rules: self, u, uq: &uq, limit, goal };
         match blocks {
             1 => s.run::<W, 1>(&mut f),
             2 => s.run::<W, 2>(&mut f),
@@ -165,8 +175,8 @@ impl Rules {
 /// One screened search: the point in f64 and on the grid, and what is sought.
 struct Screen<'a> {
     rules: &'a Rules,
-    u64s: &'a [f64; MAX_DIMS],
-    uq: &'a [i16; MAX_DIMS],
+    u: &'a [f64],
+    uq: &'a [Cell; MAX_DIMS],
     limit: f64,
     goal: Goal,
 }
@@ -178,50 +188,66 @@ impl Screen<'_> {
         let nw = &rules.narrow;
         let dims = rules.dims;
         let grid = nw.grid.as_ptr();
-        let mut d = [W::zero(); B];
+        let mut d: [W; B] = std::array::from_fn(|b| W::load(nw.start.as_ptr().add(b * WIDE)));
         for (i, &q) in self.uq[..dims].iter().enumerate() {
             for (b, db) in d.iter_mut().enumerate() {
                 *db = db.sub_abs_max(grid.add((b * dims + i) * WIDE), q);
             }
         }
-        // Samples the grid cannot place beyond the limit, and those it cannot tell from the
-        // nearest: only these are re-measured (and counted, for the box count).
+        let least = d[1..].iter().fold(d[0], |a, &b| a.min(b)).min_lane();
         let reach = nw.bound(self.limit);
-        let least = d[1..].iter().fold(d[0], |a, &b| a.min(b)).min_lane() as i32;
-        // Q_j > min Q + 2E means Q_j >= min Q + 3 on the integer grid.
-        let near = reach.min(least + 2) as i16;
-        // For the box count, the samples the grid places within the limit for certain
-        // (Q_j <= S limit - E, one step of margin) are counted without re-measuring unless
-        // they could be the nearest: in a direct proposal about 0.85 boxes beside the
-        // nearest's hold the point. Their grid distances are read lane by lane, which costs
-        // less than two more masks a block in simd128.
+        // `near`: samples with a larger grid distance are farther than the nearest (or beyond
+        // the limit); `taken`: the row already measured, if any. Masks hold bit b WIDE + l for
+        // row b WIDE + l, taken without a branch per block (which block holds the nearest
+        // varies from point to point).
+        let (near, taken) = if EXACT_FIRST {
+            // The first row reaching the smallest grid distance (never a padding lane: those
+            // start at PAD, above every real distance), measured exactly: its distance d_k
+            // bounds the nearest's, and f.d is then min(d_k, limit).
+            let mut at = 0u128;
+            for (b, db) in d.iter().enumerate() {
+                at |= (db.eq_mask(least) as u128) << (b * WIDE);
+            }
+            let k = at.trailing_zeros() as usize;
+            let dk = nw.exact(self.u, k);
+            if dk <= self.limit {
+                f.count += 1;
+                f.offer(dk, rules.order[k]);
+            }
+            // k's bit is the lowest of `at` (no shift by a variable, which WebAssembly would
+            // call a helper for).
+            (nw.bound(f.d), at & at.wrapping_neg())
+        } else {
+            // Q_j > min Q + 2E means Q_j >= min Q + 3 on the integer grid.
+            (reach.min(least.saturating_add(2)), 0)
+        };
+        // Only the samples passing are re-measured. For the box count, every sample the grid
+        // cannot place beyond the limit passes, and of those, the ones it places within the
+        // limit for certain (Q_j <= S limit - E, one step of margin) are counted without
+        // re-measuring unless they could be the nearest: in a direct proposal about 0.85 boxes
+        // beside the nearest's hold the point. Their grid distances are read lane by lane,
+        // which costs less than two more masks a block in simd128.
         let count = self.goal == Goal::Count;
-        let (sure, reach) = (nw.sure(self.limit) as i16, reach as i16);
-        // Every block's passing lanes in one mask (bit b WIDE + l for row b WIDE + l), taken
-        // without a branch per block: which block holds the nearest varies from point to
-        // point, so a test per block was mispredicted; one loop over the usual one or two
-        // set bits is not. Padding lanes never pass: their grid distance is at least
-        // 2^15 - GRID, and every limit is at most 1 (S limit <= GRID / 2).
         let bound = if count { reach } else { near };
         let mut mask = 0u128;
-        let mut q = [[0i16; WIDE]; B];
+        let mut q = [[0 as Dist; WIDE]; B];
         for (b, db) in d.iter().enumerate() {
             mask |= (db.le_mask(bound) as u128) << (b * WIDE);
             if count {
                 q[b] = db.to_array();
             }
         }
+        mask &= !taken;
+        let sure = nw.sure(self.limit);
         while mask != 0 {
             let r = mask.trailing_zeros() as usize;
             mask &= mask - 1;
-            if r >= rules.m {
-                break;
-            }
-            if count && q[r / WIDE][r % WIDE] <= sure && q[r / WIDE][r % WIDE] > near {
+            let qr = q[r / WIDE][r % WIDE];
+            if count && sure.is_some_and(|s| qr <= s) && qr > near {
                 f.count += 1;
                 continue;
             }
-            let dj = nw.exact(self.u64s, r);
+            let dj = nw.exact(self.u, r);
             if dj <= self.limit {
                 f.count += 1;
                 f.offer(dj, rules.order[r]);

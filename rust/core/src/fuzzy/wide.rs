@@ -1,28 +1,64 @@
-//! Thirty-two i16 lanes (one block row of the quantised screen: a dimension's quantised centres
-//! for 32 samples) in each instruction set the screen runs on: AVX-512BW (one register), AVX2
-//! (two) and WebAssembly simd128 (four). Implementations only run where the CPU has their
-//! instructions (the kernel dispatch checks), hence the unsafe methods.
+//! One block row of the quantised screen (a dimension's quantised centres for WIDE samples) in
+//! each instruction set the screen runs on: natively 32 i16 lanes in AVX-512BW (one register)
+//! and AVX2 (two); in WebAssembly 64 8-bit lanes in simd128 (four vectors). Implementations only
+//! run where the CPU has their instructions (the kernel dispatch checks), hence the unsafe
+//! methods.
 //!
-//! Integer arithmetic is exact, so every implementation gives the same bits: the saturating
-//! subtraction only saturates for padding lanes (whose centre is i16::MIN), and the absolute
-//! values are then never negative, so signed and unsigned comparisons agree.
+//! Why two widths: in simd128 a vector holds 8 i16 lanes, so 87 samples took 12 vectors of 3
+//! instructions a dimension, and 8-bit lanes halve that; natively the i16 grid's 3 AVX-512
+//! blocks measured no slower than 2 blocks of 8-bit lanes, whose coarser steps leave more
+//! samples to re-measure (docs/figures-ga.md, issue 12's fourth round).
+//!
+//! Integer arithmetic is exact, so every implementation gives the same bits. The centres and
+//! the point are signed (`Cell`, within +-GRID) and the running distances `Dist`: |u - c| is
+//! the saturating signed difference's absolute value (for i8 read as unsigned, since abs of
+//! -128 is 0x80, 128), exact up to the type's largest value and at least that beyond, so a
+//! distance is only ever under-read past every bound the screen compares with.
 
-/// Lanes per block.
-pub(super) const WIDE: usize = 32;
+#[cfg(target_arch = "x86_64")]
+mod width {
+    /// A value on the grid, a running distance, lanes per block, the grid's largest value.
+    pub type Cell = i16;
+    pub type Dist = i16;
+    pub const WIDE: usize = 32;
+    pub const GRID: f64 = 16383.0;
+    /// Whether the screen measures its grid-nearest sample exactly before choosing which
+    /// others to re-measure (`fuzzy/screen.rs`): the fine i16 grid leaves about one sample
+    /// within min Q + 2 anyway, and the exact distance first only lengthens the chain of
+    /// dependent steps (about 1 ms more per 100,000 measured natively).
+    pub const EXACT_FIRST: bool = false;
+}
 
-/// Thirty-two i16 lanes.
+#[cfg(target_arch = "wasm32")]
+mod width {
+    /// A value on the grid, a running distance, lanes per block, the grid's largest value.
+    pub type Cell = i8;
+    pub type Dist = u8;
+    pub const WIDE: usize = 64;
+    pub const GRID: f64 = 127.0;
+    /// The coarse 8-bit steps leave about 2.6 samples a GA evaluation within min Q + 2, but
+    /// only 1.4 within S d_k + E of the grid-nearest sample k's exact distance d_k.
+    pub const EXACT_FIRST: bool = true;
+}
+
+pub(super) use width::{Cell, Dist, EXACT_FIRST, GRID, WIDE};
+
+/// WIDE lanes of running distances.
 pub(super) trait Wide: Copy {
-    unsafe fn zero() -> Self;
-    /// max(self, |u - c|) lane by lane (saturating subtraction), `c` pointing at 32 i16.
-    unsafe fn sub_abs_max(self, c: *const i16, u: i16) -> Self;
+    /// The lanes at `p` (WIDE distances): the start (0, or the largest `Dist` for padding).
+    unsafe fn load(p: *const Dist) -> Self;
+    /// max(self, |u - c|) lane by lane, `c` pointing at WIDE cells.
+    unsafe fn sub_abs_max(self, c: *const Cell, u: Cell) -> Self;
     /// min(self, other) lane by lane.
     unsafe fn min(self, other: Self) -> Self;
     /// Bit l set when lane l <= `bound`.
-    unsafe fn le_mask(self, bound: i16) -> u32;
-    /// The smallest lane (all lanes are >= 0).
-    unsafe fn min_lane(self) -> i16;
+    unsafe fn le_mask(self, bound: Dist) -> u64;
+    /// Bit l set when lane l == `v`.
+    unsafe fn eq_mask(self, v: Dist) -> u64;
+    /// The smallest lane.
+    unsafe fn min_lane(self) -> Dist;
     /// The lanes, lane l at index l.
-    unsafe fn to_array(self) -> [i16; WIDE];
+    unsafe fn to_array(self) -> [Dist; WIDE];
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -30,7 +66,7 @@ pub(super) use x86::{Wide256, Wide512};
 
 #[cfg(target_arch = "x86_64")]
 mod x86 {
-    use super::Wide;
+    use super::{Wide, WIDE};
     use std::arch::x86_64::*;
 
     /// The smallest of 8 non-negative i16 (phminposuw compares them as unsigned).
@@ -44,8 +80,8 @@ mod x86 {
 
     impl Wide for Wide512 {
         #[inline(always)]
-        unsafe fn zero() -> Self {
-            Wide512(_mm512_setzero_si512())
+        unsafe fn load(p: *const i16) -> Self {
+            Wide512(_mm512_loadu_si512(p as *const _))
         }
         #[inline(always)]
         unsafe fn sub_abs_max(self, c: *const i16, u: i16) -> Self {
@@ -57,8 +93,12 @@ mod x86 {
             Wide512(_mm512_min_epi16(self.0, other.0))
         }
         #[inline(always)]
-        unsafe fn le_mask(self, bound: i16) -> u32 {
-            _mm512_cmple_epi16_mask(self.0, _mm512_set1_epi16(bound))
+        unsafe fn le_mask(self, bound: i16) -> u64 {
+            _mm512_cmple_epi16_mask(self.0, _mm512_set1_epi16(bound)) as u64
+        }
+        #[inline(always)]
+        unsafe fn eq_mask(self, v: i16) -> u64 {
+            _mm512_cmpeq_epi16_mask(self.0, _mm512_set1_epi16(v)) as u64
         }
         #[inline(always)]
         unsafe fn min_lane(self) -> i16 {
@@ -69,8 +109,8 @@ mod x86 {
             min8(_mm_min_epi16(_mm256_castsi256_si128(m), _mm256_extracti128_si256::<1>(m)))
         }
         #[inline(always)]
-        unsafe fn to_array(self) -> [i16; super::WIDE] {
-            let mut a = [0; super::WIDE];
+        unsafe fn to_array(self) -> [i16; WIDE] {
+            let mut a = [0; WIDE];
             _mm512_storeu_si512(a.as_mut_ptr() as *mut _, self.0);
             a
         }
@@ -79,10 +119,19 @@ mod x86 {
     #[derive(Clone, Copy)]
     pub struct Wide256(__m256i, __m256i);
 
+    /// Bit l set where i16 lane l of `lo` then `hi` (16 lanes each) is all ones: the lanes as
+    /// bytes, packed in lane order (packs interleaves the halves).
+    #[inline(always)]
+    unsafe fn bits(lo: __m256i, hi: __m256i) -> u32 {
+        let b = _mm256_permute4x64_epi64::<0b11_01_10_00>(_mm256_packs_epi16(lo, hi));
+        _mm256_movemask_epi8(b) as u32
+    }
+
     impl Wide for Wide256 {
         #[inline(always)]
-        unsafe fn zero() -> Self {
-            Wide256(_mm256_setzero_si256(), _mm256_setzero_si256())
+        unsafe fn load(p: *const i16) -> Self {
+            let p = p as *const __m256i;
+            Wide256(_mm256_loadu_si256(p), _mm256_loadu_si256(p.add(1)))
         }
         #[inline(always)]
         unsafe fn sub_abs_max(self, c: *const i16, u: i16) -> Self {
@@ -99,12 +148,14 @@ mod x86 {
             Wide256(_mm256_min_epi16(self.0, other.0), _mm256_min_epi16(self.1, other.1))
         }
         #[inline(always)]
-        unsafe fn le_mask(self, bound: i16) -> u32 {
+        unsafe fn le_mask(self, bound: i16) -> u64 {
             let b = _mm256_set1_epi16(bound);
-            // Lanes over the bound as bytes, packed in lane order (packs interleaves halves).
-            let gt =
-                _mm256_packs_epi16(_mm256_cmpgt_epi16(self.0, b), _mm256_cmpgt_epi16(self.1, b));
-            !(_mm256_movemask_epi8(_mm256_permute4x64_epi64::<0b11_01_10_00>(gt)) as u32)
+            !bits(_mm256_cmpgt_epi16(self.0, b), _mm256_cmpgt_epi16(self.1, b)) as u64
+        }
+        #[inline(always)]
+        unsafe fn eq_mask(self, v: i16) -> u64 {
+            let v = _mm256_set1_epi16(v);
+            bits(_mm256_cmpeq_epi16(self.0, v), _mm256_cmpeq_epi16(self.1, v)) as u64
         }
         #[inline(always)]
         unsafe fn min_lane(self) -> i16 {
@@ -112,8 +163,8 @@ mod x86 {
             min8(_mm_min_epi16(_mm256_castsi256_si128(m), _mm256_extracti128_si256::<1>(m)))
         }
         #[inline(always)]
-        unsafe fn to_array(self) -> [i16; super::WIDE] {
-            let mut a = [0; super::WIDE];
+        unsafe fn to_array(self) -> [i16; WIDE] {
+            let mut a = [0; WIDE];
             _mm256_storeu_si256(a.as_mut_ptr() as *mut __m256i, self.0);
             _mm256_storeu_si256(a.as_mut_ptr().add(16) as *mut __m256i, self.1);
             a
@@ -126,7 +177,7 @@ pub(super) use wasm::Wide128;
 
 #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
 mod wasm {
-    use super::Wide;
+    use super::{Wide, WIDE};
     use core::arch::wasm32::*;
 
     #[derive(Clone, Copy)]
@@ -134,15 +185,16 @@ mod wasm {
 
     impl Wide for Wide128 {
         #[inline(always)]
-        unsafe fn zero() -> Self {
-            Wide128([i16x8_splat(0); 4])
+        unsafe fn load(p: *const u8) -> Self {
+            let p = p as *const v128;
+            Wide128([v128_load(p), v128_load(p.add(1)), v128_load(p.add(2)), v128_load(p.add(3))])
         }
         #[inline(always)]
-        unsafe fn sub_abs_max(self, c: *const i16, u: i16) -> Self {
-            let (u, p) = (i16x8_splat(u), c as *const v128);
+        unsafe fn sub_abs_max(self, c: *const i8, u: i8) -> Self {
+            let (u, p) = (i8x16_splat(u), c as *const v128);
             let mut d = self.0;
             for (k, dk) in d.iter_mut().enumerate() {
-                *dk = i16x8_max(*dk, i16x8_abs(i16x8_sub_sat(u, v128_load(p.add(k)))));
+                *dk = u8x16_max(*dk, i8x16_abs(i8x16_sub_sat(u, v128_load(p.add(k)))));
             }
             Wide128(d)
         }
@@ -150,33 +202,46 @@ mod wasm {
         unsafe fn min(self, other: Self) -> Self {
             let mut d = self.0;
             for (dk, ok) in d.iter_mut().zip(other.0) {
-                *dk = i16x8_min(*dk, ok);
+                *dk = u8x16_min(*dk, ok);
             }
             Wide128(d)
         }
         #[inline(always)]
-        unsafe fn le_mask(self, bound: i16) -> u32 {
-            let b = i16x8_splat(bound);
+        unsafe fn le_mask(self, bound: u8) -> u64 {
+            let b = u8x16_splat(bound);
             let mut mask = 0;
             for (k, &dk) in self.0.iter().enumerate() {
-                mask |= (i16x8_bitmask(i16x8_le(dk, b)) as u32) << (8 * k);
+                mask |= (i8x16_bitmask(u8x16_le(dk, b)) as u64) << (16 * k);
             }
             mask
         }
         #[inline(always)]
-        unsafe fn min_lane(self) -> i16 {
-            let [a, b, c, d] = self.0;
-            let m = i16x8_min(i16x8_min(a, b), i16x8_min(c, d));
-            let m = i16x8_min(m, i64x2_shuffle::<1, 0>(m, m));
-            let m = i16x8_min(m, i32x4_shuffle::<1, 0, 3, 2>(m, m));
-            let m = i16x8_min(m, i16x8_shuffle::<1, 0, 3, 2, 5, 4, 7, 6>(m, m));
-            i16x8_extract_lane::<0>(m)
+        unsafe fn eq_mask(self, v: u8) -> u64 {
+            let v = u8x16_splat(v);
+            let mut mask = 0;
+            for (k, &dk) in self.0.iter().enumerate() {
+                mask |= (i8x16_bitmask(i8x16_eq(dk, v)) as u64) << (16 * k);
+            }
+            mask
         }
         #[inline(always)]
-        unsafe fn to_array(self) -> [i16; super::WIDE] {
-            let mut a = [0; super::WIDE];
+        unsafe fn min_lane(self) -> u8 {
+            let [a, b, c, d] = self.0;
+            let m = u8x16_min(u8x16_min(a, b), u8x16_min(c, d));
+            let m = u8x16_min(m, i64x2_shuffle::<1, 0>(m, m));
+            let m = u8x16_min(m, i32x4_shuffle::<1, 0, 3, 2>(m, m));
+            let m = u8x16_min(m, i16x8_shuffle::<1, 0, 3, 2, 5, 4, 7, 6>(m, m));
+            let m = u8x16_min(
+                m,
+                i8x16_shuffle::<1, 0, 3, 2, 5, 4, 7, 6, 9, 8, 11, 10, 13, 12, 15, 14>(m, m),
+            );
+            u8x16_extract_lane::<0>(m)
+        }
+        #[inline(always)]
+        unsafe fn to_array(self) -> [u8; WIDE] {
+            let mut a = [0; WIDE];
             for (k, &dk) in self.0.iter().enumerate() {
-                v128_store(a.as_mut_ptr().add(8 * k) as *mut v128, dk);
+                v128_store(a.as_mut_ptr().add(16 * k) as *mut v128, dk);
             }
             a
         }
