@@ -36,8 +36,8 @@ mod width {
     pub type Dist = u8;
     pub const WIDE: usize = 64;
     pub const GRID: f64 = 127.0;
-    /// The coarse 8-bit steps leave about 2.6 samples a GA evaluation within min Q + 2, but
-    /// only 1.4 within S d_k + E of the grid-nearest sample k's exact distance d_k.
+    /// The coarse 8-bit steps leave about 2.5 samples a GA evaluation within min Q + 2, but
+    /// only 1.5 within S d_k + E of the grid-nearest sample k's exact distance d_k.
     pub const EXACT_FIRST: bool = true;
 }
 
