@@ -1,6 +1,6 @@
 //! The screening kernels (AVX-512BW and AVX2 natively, simd128 in WebAssembly): every sample's
-//! distance on a quantised grid (i16 natively, 32 samples a block; 8-bit in WebAssembly, 64 a
-//! block: `fuzzy/wide.rs` says why), no branch; then the exact f64 distance of only the samples
+//! distance on a quantised grid, 32 samples a block (i16 natively, 8-bit in WebAssembly:
+//! `fuzzy/wide.rs` says why), no branch; then the exact f64 distance of only the samples
 //! the grid cannot tell from the nearest (about 1.0 a GA evaluation natively, 1.5 in
 //! WebAssembly).
 //!

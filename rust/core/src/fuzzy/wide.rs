@@ -1,8 +1,8 @@
-//! One block row of the quantised screen (a dimension's quantised centres for WIDE samples) in
-//! each instruction set the screen runs on: natively 32 i16 lanes in AVX-512BW (one register)
-//! and AVX2 (two); in WebAssembly 64 8-bit lanes in simd128 (four vectors). Implementations only
-//! run where the CPU has their instructions (the kernel dispatch checks), hence the unsafe
-//! methods.
+//! One block row of the quantised screen (a dimension's quantised centres for WIDE = 32
+//! samples) in each instruction set the screen runs on: natively i16 lanes in AVX-512BW (one
+//! register) and AVX2 (two); in WebAssembly 8-bit lanes in simd128 (two vectors).
+//! Implementations only run where the CPU has their instructions (the kernel dispatch checks),
+//! hence the unsafe methods.
 //!
 //! Why two widths: in simd128 a vector holds 8 i16 lanes, so 87 samples took 12 vectors of 3
 //! instructions a dimension, and 8-bit lanes halve that; natively the i16 grid's 3 AVX-512
@@ -34,7 +34,9 @@ mod width {
     /// A value on the grid, a running distance, lanes per block, the grid's largest value.
     pub type Cell = i8;
     pub type Dist = u8;
-    pub const WIDE: usize = 64;
+    /// Two vectors a block: 87 samples fill 3 blocks (6 vectors a dimension), where blocks of
+    /// 64 lanes needed 8.
+    pub const WIDE: usize = 32;
     pub const GRID: f64 = 127.0;
     /// The coarse 8-bit steps leave about 2.5 samples a GA evaluation within min Q + 2, but
     /// only 1.5 within S d_k + E of the grid-nearest sample k's exact distance d_k.
@@ -181,13 +183,13 @@ mod wasm {
     use core::arch::wasm32::*;
 
     #[derive(Clone, Copy)]
-    pub struct Wide128([v128; 4]);
+    pub struct Wide128([v128; 2]);
 
     impl Wide for Wide128 {
         #[inline(always)]
         unsafe fn load(p: *const u8) -> Self {
             let p = p as *const v128;
-            Wide128([v128_load(p), v128_load(p.add(1)), v128_load(p.add(2)), v128_load(p.add(3))])
+            Wide128([v128_load(p), v128_load(p.add(1))])
         }
         #[inline(always)]
         unsafe fn sub_abs_max(self, c: *const i8, u: i8) -> Self {
@@ -226,8 +228,8 @@ mod wasm {
         }
         #[inline(always)]
         unsafe fn min_lane(self) -> u8 {
-            let [a, b, c, d] = self.0;
-            let m = u8x16_min(u8x16_min(a, b), u8x16_min(c, d));
+            let [a, b] = self.0;
+            let m = u8x16_min(a, b);
             let m = u8x16_min(m, i64x2_shuffle::<1, 0>(m, m));
             let m = u8x16_min(m, i32x4_shuffle::<1, 0, 3, 2>(m, m));
             let m = u8x16_min(m, i16x8_shuffle::<1, 0, 3, 2, 5, 4, 7, 6>(m, m));
