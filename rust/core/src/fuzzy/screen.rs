@@ -35,7 +35,8 @@ const MAX_BLOCKS: usize = 128 / WIDE;
 const MAX_DIMS: usize = 64;
 /// The bound E on |Q_j - S d_j| (grid units): 1 and a margin for the products' rounding.
 const E: f64 = 1.01;
-/// The start of a padding lane's distance: above every real grid distance.
+/// The start of a padding lane's distance: above every real grid distance and every bound
+/// (at most GRID + 1), so padding lanes are never the least and never pass.
 const PAD: Dist = Dist::MAX;
 
 /// The centres again for the screen, in the tiles' sorted order (row r is sample `order[r]`):
@@ -104,14 +105,14 @@ impl Narrow {
         max(max(h[0], h[2]), max(h[1], h[3]))
     }
 
-    /// The grid bound of an exact distance `d` <= 1: floor(S d + E).
+    /// The grid bound of an exact distance `d` (at most the limit, about 1): floor(S d + E).
     #[inline(always)]
     fn bound(&self, d: f64) -> Dist {
         (self.scale * d + E).floor() as Dist
     }
 
     /// The largest grid distance that proves d_j <= `d`: floor(S d - E) less one step for the
-    /// rounding of S d itself (negative when none does).
+    /// rounding of S d itself (`None` when none does).
     #[inline(always)]
     fn sure(&self, d: f64) -> Option<Dist> {
         let s = (self.scale * d - E).floor() - 1.0;

@@ -5,9 +5,10 @@
 //! hence the unsafe methods.
 //!
 //! Why two widths: in simd128 a vector holds 8 i16 lanes, so 87 samples took 12 vectors of 3
-//! instructions a dimension, and 8-bit lanes halve that; natively the i16 grid's 3 AVX-512
-//! blocks measured no slower than 2 blocks of 8-bit lanes, whose coarser steps leave more
-//! samples to re-measure (docs/figures-ga.md, issue 12's fourth round).
+//! instructions a dimension, and 8-bit lanes halve that; natively 2 AVX-512 blocks of 8-bit
+//! lanes measured no faster than the i16 grid's 3: the coarser steps leave more samples to
+//! re-measure, and measuring one exactly first lengthens the chain of dependent steps
+//! (docs/figures-ga.md, issue 12's fourth round).
 //!
 //! Integer arithmetic is exact, so every implementation gives the same bits. The centres and
 //! the point are signed (`Cell`, within +-GRID) and the running distances `Dist`: |u - c| is
