@@ -2,6 +2,8 @@
 //! runs one sampler to its target `runs` times, printing each run's wall and CPU milliseconds, so that a
 //! sampling profiler sees generation alone (no model load, no report, no set file).
 //! Usage: `cargo run --release -p eigengait-core --example generate_loop -- MODEL METHOD TARGET RUNS`.
+//! `THREADS=N` runs the chunks on N worker threads (default 1); a third column then gives the
+//! CPU milliseconds of the whole process (every thread, spinning included).
 
 use eigengait_core::model::Model;
 use eigengait_core::sampler::{Generator, Method, Params};
@@ -12,6 +14,14 @@ use std::time::Instant;
 /// at scheduler ticks, 4 ms here, too coarse for runs of a few tens of ms); 0 elsewhere.
 #[cfg(target_os = "linux")]
 fn cpu_ns() -> u64 {
+    clock_ns(3) // CLOCK_THREAD_CPUTIME_ID
+}
+#[cfg(target_os = "linux")]
+fn process_cpu_ns() -> u64 {
+    clock_ns(2) // CLOCK_PROCESS_CPUTIME_ID
+}
+#[cfg(target_os = "linux")]
+fn clock_ns(clock: i32) -> u64 {
     #[repr(C)]
     struct Timespec {
         sec: i64,
@@ -20,10 +30,9 @@ fn cpu_ns() -> u64 {
     extern "C" {
         fn clock_gettime(clock: i32, ts: *mut Timespec) -> i32;
     }
-    const CLOCK_THREAD_CPUTIME_ID: i32 = 3;
     let mut ts = Timespec { sec: 0, nsec: 0 };
     // SAFETY: glibc's clock_gettime with a valid clock id writes one timespec.
-    if unsafe { clock_gettime(CLOCK_THREAD_CPUTIME_ID, &mut ts) } == 0 {
+    if unsafe { clock_gettime(clock, &mut ts) } == 0 {
         ts.sec as u64 * 1_000_000_000 + ts.nsec as u64
     } else {
         0
@@ -31,6 +40,10 @@ fn cpu_ns() -> u64 {
 }
 #[cfg(not(target_os = "linux"))]
 fn cpu_ns() -> u64 {
+    0
+}
+#[cfg(not(target_os = "linux"))]
+fn process_cpu_ns() -> u64 {
     0
 }
 
@@ -49,14 +62,23 @@ fn main() {
     };
     let target: usize = a[3].parse().expect("TARGET is a count");
     let runs: usize = a[4].parse().expect("RUNS is a count");
+    let threads: usize =
+        std::env::var("THREADS").map_or(1, |t| t.parse().expect("THREADS is a count"));
     for seed in 1..=runs as u64 {
         let params = Params { method, target, seed, ..Params::default() };
-        let (start, cpu) = (Instant::now(), cpu_ns());
+        let (start, cpu, all) = (Instant::now(), cpu_ns(), process_cpu_ns());
         let mut g = Generator::from_model(&model, params).expect("valid parameters");
+        // Timed, unlike the CLI's figure: starting the pool takes well under a millisecond.
+        g.set_threads(threads).expect("a thread count in 1..=1024");
         g.run().expect("the run reaches its target");
         let ms = start.elapsed().as_secs_f64() * 1e3;
         let cpu_ms = cpu_ns().saturating_sub(cpu) as f64 / 1e6;
         std::hint::black_box(g.set().len());
-        println!("{ms:.3} {cpu_ms:.3}");
+        if threads > 1 {
+            let all_ms = process_cpu_ns().saturating_sub(all) as f64 / 1e6;
+            println!("{ms:.3} {cpu_ms:.3} {all_ms:.3}");
+        } else {
+            println!("{ms:.3} {cpu_ms:.3}");
+        }
     }
 }
