@@ -7,8 +7,10 @@
 use crate::fuzzy::Evaluation;
 use crate::{Error, Result};
 use rand::Rng;
+pub(crate) use staged::Staged;
 use table::{Probe, Table};
 
+mod staged;
 mod table;
 
 /// Checks the culling threshold: Y >= t must leave a region of positive volume.
@@ -149,6 +151,36 @@ impl Accepted {
         }
     }
 
+    /// Makes room in the key table for `n` more rows, so that a batch of up to `n` can be
+    /// probed (`vacancy`) and committed without the table being rebuilt between.
+    pub(crate) fn reserve(&mut self, n: usize) {
+        if !self.seen.has_room(n) {
+            self.rebuild(n);
+        }
+    }
+
+    /// The vacant slot of the key table where `x` (key `k`) would go, or `None` when the set
+    /// (or the banned vectors) holds it. Read-only, so a batch's chunks can all probe at once;
+    /// the batch must have been `reserve`d.
+    pub(crate) fn vacancy(&self, x: &[f64], k: u64) -> Option<usize> {
+        match self.probe(x, k) {
+            Probe::Found(_) => None,
+            Probe::Vacant(slot) => Some(slot),
+        }
+    }
+
+    /// Appends a batch staged since the set last changed (every row new, probed by `vacancy`)
+    /// and records its keys.
+    pub(crate) fn commit(&mut self, batch: &Staged) {
+        let first = self.len();
+        self.scores.extend_from_slice(&batch.rows);
+        self.y.extend_from_slice(&batch.y);
+        self.sample.extend_from_slice(&batch.sample);
+        for (i, &(k, slot)) in batch.places.iter().enumerate() {
+            self.seen.fill_from(slot, k, (first + i) as u32);
+        }
+    }
+
     /// Brings the key table's slots for `keys` into the cache (see `Table::warm`).
     pub(crate) fn warm(&self, keys: &[u64]) {
         self.seen.warm(keys.iter().copied());
@@ -158,8 +190,16 @@ impl Accepted {
     /// the key.
     fn find(&mut self, x: &[f64], k: u64) -> std::result::Result<u32, (usize, u64)> {
         if self.seen.full() {
-            self.rebuild();
+            self.rebuild(1);
         }
+        match self.probe(x, k) {
+            Probe::Found(row) => Ok(row),
+            Probe::Vacant(slot) => Err((slot, k)),
+        }
+    }
+
+    /// Probes the key table for `x` (key `k`), confirming a tag match against the rows.
+    fn probe(&self, x: &[f64], k: u64) -> Probe {
         let (dims, scores, banned) = (self.dims, &self.scores, &self.banned);
         let same = |row: u32| {
             let (rows, r) = match (row as usize).checked_sub(MAX_TARGET) {
@@ -168,17 +208,15 @@ impl Accepted {
             };
             &rows[r * dims..(r + 1) * dims] == x
         };
-        match self.seen.probe(k, same) {
-            Probe::Found(row) => Ok(row),
-            Probe::Vacant(slot) => Err((slot, k)),
-        }
+        self.seen.probe(k, same)
     }
 
-    /// The key table again with twice the room, from the rows themselves.
-    fn rebuild(&mut self) {
+    /// The key table again with twice the room (at least `n` more), from the rows themselves.
+    fn rebuild(&mut self, n: usize) {
         let dims = self.dims.max(1);
         let (accepted, banned) = (self.scores.chunks_exact(dims), self.banned.chunks_exact(dims));
-        let mut seen = Table::with_capacity(2 * (accepted.len() + banned.len()) + 128);
+        let rows = accepted.len() + banned.len();
+        let mut seen = Table::with_capacity((2 * rows).max(rows + n) + 128);
         let ids = (0..accepted.len()).chain(MAX_TARGET..MAX_TARGET + banned.len());
         for (x, id) in accepted.chain(banned).zip(ids) {
             seen.add(key(x), id as u32);

@@ -47,7 +47,7 @@
 //! so the chunks can run on any number of threads and are merged in order: the same set for
 //! the same seed whatever the thread count, natively and in WebAssembly.
 
-use crate::accepted::{index, shuffle};
+use crate::accepted::{index, shuffle, Staged};
 use crate::blend::Blend;
 use crate::fuzzy::Rules;
 use crate::streams::{chunk_rng, Stream, Workers};
@@ -135,6 +135,9 @@ pub struct Ga {
     pop_sample: Vec<usize>,
     /// The previous population's buffers, for the next one.
     spare: (Vec<f64>, Vec<usize>),
+    /// The generation's new individuals, before they join the set; its rows become the next
+    /// population (see `accepted::Staged`).
+    staged: Staged,
     /// Walk-run blend of generation 0's rules, if any.
     blend: Option<Blend>,
     pub accepted: Accepted,
@@ -177,6 +180,7 @@ impl Ga {
             b.check(rules.sample_count())?;
         }
         let rng = chunk_rng(p.seed, 0);
+        let staged = Staged::new(rules.dims(), p.population);
         Ok(Ga {
             p,
             rules,
@@ -186,6 +190,7 @@ impl Ga {
             pop: vec![],
             pop_sample: vec![],
             spare: (vec![], vec![]),
+            staged,
             blend,
             accepted,
             workers: Workers::default(),
@@ -218,22 +223,28 @@ impl Ga {
     /// Runs whole generations until at least `max_evaluations` candidates were judged in this
     /// call or the target is reached; returns whether the run is finished.
     pub fn step(&mut self, max_evaluations: usize) -> bool {
+        let workers = std::mem::take(&mut self.workers);
         let start = self.evaluations;
-        while !self.done()
-            && (self.evaluations == start || self.evaluations - start < max_evaluations)
-        {
-            self.generation();
-        }
+        workers.install(|| {
+            while !self.done()
+                && (self.evaluations == start || self.evaluations - start < max_evaluations)
+            {
+                self.generation(&workers);
+            }
+        });
+        self.workers = workers;
         self.done()
     }
 
-    fn generation(&mut self) {
+    fn generation(&mut self, workers: &Workers) {
         let dims = self.rules.dims();
         let n = self.p.population;
         // Generation 0, or a later one when no draw of generation 0 survived (grouped draws
         // at a high threshold): there are no parents yet.
         let initial = self.pop_sample.is_empty();
         let pairs = if initial { vec![] } else { self.pairs(n) };
+        // The set stays as it is while the chunks probe it; the generation joins it at the end.
+        self.accepted.reserve(n);
         let brood = breed::Brood {
             rules: &self.rules,
             p: &self.p,
@@ -246,35 +257,38 @@ impl Ga {
             pairs: &pairs,
             generation: self.generations,
             n,
+            set: &self.accepted,
         };
-        // The last generation's buffers, reused: no fresh pages every generation.
-        let (mut next, mut next_sample) = std::mem::take(&mut self.spare);
-        next.clear();
+        // The last generation's buffers, reused: no fresh pages every generation. The staged
+        // rows are the next population's first rows.
+        let (spare, mut next_sample) = std::mem::take(&mut self.spare);
+        let staged = &mut self.staged;
+        staged.rows = spare;
+        staged.clear(n);
         next_sample.clear();
-        let target = self.p.target;
-        let (accepted, evaluations) = (&mut self.accepted, &mut self.evaluations);
-        let survivors = &mut self.initial_survivors;
+        let remaining = self.p.target - self.accepted.len();
+        let evaluations = &mut self.evaluations;
         // Each chunk is merged in order as soon as it is in, while later chunks still run.
         let each = |k| brood.chunk(k, initial);
-        self.workers.map_merge(n.div_ceil(breed::CHUNK), each, |_, chunk| {
-            accepted.warm(&chunk.keys);
-            let children = chunk.children.chunks_exact(dims).zip(&chunk.judged).zip(&chunk.keys);
-            for ((c, judged), &k) in children {
-                if accepted.len() >= target {
+        workers.map_merge(n.div_ceil(breed::CHUNK), each, |_, chunk| {
+            let children = chunk.children.chunks_exact(dims).zip(&chunk.judged);
+            for ((c, judged), (&k, &vacant)) in children.zip(chunk.keys.iter().zip(&chunk.vacant)) {
+                if staged.len() >= remaining {
                     return false;
                 }
                 *evaluations += 1;
-                let Some(e) = *judged else { continue };
-                if accepted.insert_keyed(c, k, e) {
-                    if initial {
-                        *survivors += 1;
-                    }
-                    next.extend_from_slice(c);
+                let (Some(e), Some(slot)) = (*judged, vacant) else { continue };
+                if staged.offer(c, k, slot, e) {
                     next_sample.push(e.sample.unwrap_or(0));
                 }
             }
             true
         });
+        self.accepted.commit(&self.staged);
+        if initial {
+            self.initial_survivors += self.staged.len();
+        }
+        let mut next = std::mem::take(&mut self.staged.rows);
         if initial && self.p.init == Init::Samples {
             for j in 0..self.rules.sample_count() {
                 next.extend_from_slice(self.rules.centre(j));

@@ -90,6 +90,18 @@ impl Workers {
         }
     }
 
+    /// Runs `f` on one of the worker threads (alone: here), so that a loop of `map_merge`
+    /// calls inside it hands no work back and forth to the calling thread: each call from a
+    /// worker starts on that worker, and the calling thread is woken once, at the end, instead
+    /// of twice a generation.
+    pub(crate) fn install<R: Send>(&self, f: impl FnOnce() -> R + Send) -> R {
+        #[cfg(not(target_arch = "wasm32"))]
+        if let Some(pool) = &self.pool {
+            return pool.install(f);
+        }
+        f()
+    }
+
     /// `merge(k, f(k))` for k = 0, 1, ... in that order, until `merge` returns false. With
     /// worker threads the `f(k)` run on them, and each result is merged as soon as it and
     /// those before it are in, so that merging (which must be in order, on one thread)

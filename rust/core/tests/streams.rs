@@ -1,6 +1,7 @@
 //! Same seed, same set, whatever the thread count: the GA (both generation-0 variants, and
 //! seeded by the blend), the direct sampler and its blend, with 1, 2, 3 and 8 threads, whole
-//! and in steps; and a thread count of 0 refused by name.
+//! and in steps; a GA run full of repeated children gives the set the one-by-one merge gave;
+//! and a thread count of 0 refused by name.
 
 #[path = "sampler_support/mod.rs"]
 mod support;
@@ -69,4 +70,46 @@ fn a_thread_count_of_zero_is_refused() {
         Generator::new(&s.scores, s.m, s.k, &s.sigma, &s.is_run, Params::default()).unwrap();
     let e = g.set_threads(0).unwrap_err().to_string();
     assert!(e.contains("threads") && e.contains("1..=1024"), "{e}");
+}
+
+/// A bit-for-bit hash of a set's rows, Y and winners (FNV-1a over their 64-bit words).
+fn fingerprint(g: &Generator) -> u64 {
+    let set = g.set();
+    let winners = set.samples().iter().map(|s| s.map_or(u64::MAX, |j| j as u64));
+    let words = set.scores().iter().chain(set.y()).map(|v| v.to_bits()).chain(winners);
+    words.fold(0xCBF2_9CE4_8422_2325, |h, w| (h ^ w).wrapping_mul(0x0100_0000_01B3))
+}
+
+#[test]
+fn repeated_children_are_refused_first_in_order_on_any_thread_count() {
+    // Two dimensions and 16 parents: children often repeat a parent, an earlier individual or
+    // another child of the same generation (about two in three are refused), so this run
+    // exercises every branch of the merge: a repeat of the set found on the chunk's thread, a
+    // repeat within the generation found in order, the target reached mid-generation.
+    let p = Params {
+        method: Method::Ga,
+        target: 2000,
+        seed: 9,
+        dims: 2,
+        population: 16,
+        ..Default::default()
+    };
+    for threads in [1, 2, 3] {
+        let g = run(&p, threads, None);
+        let set = g.set();
+        let mut seen = std::collections::HashSet::new();
+        for i in 0..set.len() {
+            let bits: Vec<u64> = set.row(i).iter().map(|v| v.to_bits()).collect();
+            assert!(seen.insert(bits), "{threads} threads: individual {i} repeats an earlier one");
+            for j in 0..g.rules().sample_count() {
+                assert_ne!(set.row(i), g.rules().centre(j), "{threads} threads: {i} is sample {j}");
+            }
+        }
+        // What the build before the duplicate check moved to the chunks' threads gave (each
+        // child inserted into the set one by one, in order; about 24 repeats within a
+        // generation in this run): a merge that kept the wrong one of two equal children, let
+        // a repeat through or stopped at the wrong child changes these.
+        let got = (set.len(), g.evaluations(), g.generations(), fingerprint(&g));
+        assert_eq!(got, (2000, 5489, 344, 14_388_722_456_704_086_369), "{threads} threads");
+    }
 }

@@ -38,7 +38,22 @@ impl Table {
 
     /// Whether one more entry would pass half full (then rebuild with twice the capacity).
     pub fn full(&self) -> bool {
-        2 * (self.entries + 1) > self.tags.len()
+        !self.has_room(1)
+    }
+
+    /// Whether `n` more entries keep the table at most half full.
+    pub fn has_room(&self, n: usize) -> bool {
+        2 * (self.entries + n) <= self.tags.len()
+    }
+
+    /// Empties the table, keeping room for at least `n` rows.
+    pub fn clear(&mut self, n: usize) {
+        if (2 * n).next_power_of_two().max(16) > self.tags.len() {
+            *self = Table::with_capacity(n);
+        } else {
+            self.tags.fill(0);
+            self.entries = 0;
+        }
     }
 
     /// Looks `key` up; `same(row)` tells whether the row of a matching tag holds the vector
@@ -79,6 +94,18 @@ impl Table {
         if let Probe::Vacant(slot) = self.probe(key, |_| false) {
             self.fill(slot, key, row);
         }
+    }
+
+    /// Puts `row` with `key` in the first empty slot from `slot` on: the slot a probe of `key`
+    /// returned before other rows were added (those can only have filled slots on its path,
+    /// and `row`'s vector is known to be none of theirs).
+    #[inline]
+    pub fn fill_from(&mut self, mut slot: usize, key: u64, row: u32) {
+        let mask = self.tags.len() - 1;
+        while self.tags[slot] != 0 {
+            slot = (slot + 1) & mask;
+        }
+        self.fill(slot, key, row);
     }
 
     /// Puts `row` with `key` in the vacant slot a probe of `key` returned.

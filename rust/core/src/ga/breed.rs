@@ -3,7 +3,7 @@
 //! chunk's own random stream so that chunks can run on any thread (see `streams`).
 
 use super::{GaParams, Init, Mutation};
-use crate::accepted::{index, key};
+use crate::accepted::{index, key, Accepted};
 use crate::blend::Blend;
 use crate::fuzzy::{Evaluation, Rules};
 use crate::streams::{chunk_rng, Stream};
@@ -29,14 +29,18 @@ pub(super) struct Brood<'a> {
     pub generation: usize,
     /// Children in the generation (N).
     pub n: usize,
+    /// The accepted set as it was when the generation began (it changes only after it).
+    pub set: &'a Accepted,
 }
 
 /// A chunk's children (rows of `dims`, score units) with each one's evaluation, `None` when
-/// it fails eq. 13, and each one's key in the accepted set (computed here, on the chunk's thread).
+/// it fails eq. 13, each one's key in the accepted set, and for each that passes and is not in
+/// the set, where its key would go (`Accepted::vacancy`): all found here, on the chunk's thread.
 pub(super) struct Chunk {
     pub children: Vec<f64>,
     pub judged: Vec<Option<Evaluation>>,
     pub keys: Vec<u64>,
+    pub vacant: Vec<Option<usize>>,
 }
 
 impl Brood<'_> {
@@ -67,8 +71,14 @@ impl Brood<'_> {
             }
         }
         let judged = self.rules.judge_rows(&children, &hints, self.p.threshold);
-        let keys = children.chunks_exact(dims).map(key).collect();
-        Chunk { children, judged, keys }
+        let keys: Vec<u64> = children.chunks_exact(dims).map(key).collect();
+        let vacant = children
+            .chunks_exact(dims)
+            .zip(&keys)
+            .zip(&judged)
+            .map(|((c, &k), e)| e.and_then(|_| self.set.vacancy(c, k)))
+            .collect();
+        Chunk { children, judged, keys, vacant }
     }
 
     /// One draw per eq. 12, literal or grouped by rule (see [`Init`]), or grouped by blended

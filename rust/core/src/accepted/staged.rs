@@ -1,0 +1,71 @@
+//! A batch of new individuals for the accepted set (a GA generation, or a few chunks of the
+//! direct sampler), so that the set's duplicate check can run on the chunks' threads: while a
+//! batch is merged the set does not change, each chunk probes the set's key table for its own
+//! candidates (`Accepted::vacancy`, read-only, in parallel), and the merge, in candidate order,
+//! only checks each candidate against the batch's earlier ones (a small table that stays in
+//! cache) before `Accepted::commit` appends the batch at once. The first of two equal
+//! candidates in order wins, as when they were inserted one by one: the same set, any threads.
+
+use super::table::{Probe, Table};
+use crate::fuzzy::Evaluation;
+
+/// Rows staged for the accepted set, in the order they were offered.
+#[derive(Debug)]
+pub(crate) struct Staged {
+    dims: usize,
+    /// Staged rows, `dims` each (score units): the GA's next population starts as them.
+    pub rows: Vec<f64>,
+    pub(super) y: Vec<f64>,
+    pub(super) sample: Vec<Option<usize>>,
+    /// Each row's key and the vacant slot of the set's table its probe ended at.
+    pub(super) places: Vec<(u64, usize)>,
+    /// This batch's rows by key (row numbers into `rows`), for repeats within the batch.
+    seen: Table,
+}
+
+impl Staged {
+    /// An empty batch of rows of `dims`, with room to check `n` of them for repeats.
+    pub fn new(dims: usize, n: usize) -> Staged {
+        Staged {
+            dims,
+            rows: Vec::with_capacity(n * dims),
+            y: Vec::with_capacity(n),
+            sample: Vec::with_capacity(n),
+            places: Vec::with_capacity(n),
+            seen: Table::with_capacity(n),
+        }
+    }
+
+    /// Empties the batch (keeping its buffers), for up to `n` rows.
+    pub fn clear(&mut self, n: usize) {
+        self.rows.clear();
+        self.y.clear();
+        self.sample.clear();
+        self.places.clear();
+        self.seen.clear(n);
+    }
+
+    pub fn len(&self) -> usize {
+        self.y.len()
+    }
+
+    /// Stages `x` (key `k`, not in the set: its probe ended at the set's vacant `slot`) unless
+    /// an earlier row of the batch equals it; returns whether it was staged.
+    pub fn offer(&mut self, x: &[f64], k: u64, slot: usize, e: Evaluation) -> bool {
+        let (dims, rows) = (self.dims, &self.rows);
+        let same = |r: u32| &rows[r as usize * dims..(r as usize + 1) * dims] == x;
+        match self.seen.probe(k, same) {
+            Probe::Found(_) => false,
+            Probe::Vacant(s) => {
+                // The batch was sized for every candidate (`clear`): it never passes half full.
+                debug_assert!(!self.seen.full());
+                self.seen.fill(s, k, self.len() as u32);
+                self.rows.extend_from_slice(x);
+                self.y.push(e.y);
+                self.sample.push(e.sample);
+                self.places.push((k, slot));
+                true
+            }
+        }
+    }
+}
