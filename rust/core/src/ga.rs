@@ -50,7 +50,7 @@
 use crate::accepted::{index, shuffle, Staged};
 use crate::blend::Blend;
 use crate::fuzzy::Rules;
-use crate::streams::{chunk_rng, Stream, Workers};
+use crate::streams::{chunk_rng, Sharing, Stream, Workers};
 use crate::{Error, Result};
 
 mod breed;
@@ -143,6 +143,8 @@ pub struct Ga {
     pub accepted: Accepted,
     /// Where the chunks of a generation are bred and judged (see `streams`).
     workers: Workers,
+    /// Whether a generation's chunks go to the workers (timed, see `streams::Sharing`).
+    sharing: Sharing,
     pub generations: usize,
     pub evaluations: usize,
     /// Survivors among generation 0's uniform draws (the literal reading's success count).
@@ -194,6 +196,7 @@ impl Ga {
             blend,
             accepted,
             workers: Workers::default(),
+            sharing: Sharing::default(),
             generations: 0,
             evaluations: 0,
             initial_survivors: 0,
@@ -210,6 +213,7 @@ impl Ga {
     /// Runs the chunks of each generation on `workers` (results do not change).
     pub fn set_workers(&mut self, workers: Workers) {
         self.workers = workers;
+        self.sharing = Sharing::default();
     }
     pub fn done(&self) -> bool {
         self.accepted.len() >= self.p.target
@@ -225,13 +229,15 @@ impl Ga {
     pub fn step(&mut self, max_evaluations: usize) -> bool {
         let workers = std::mem::take(&mut self.workers);
         let start = self.evaluations;
+        let mut sharing = std::mem::take(&mut self.sharing);
         workers.install(|| {
             while !self.done()
                 && (self.evaluations == start || self.evaluations - start < max_evaluations)
             {
-                self.generation(&workers);
+                sharing.run(&workers, |w| self.generation(w));
             }
         });
+        self.sharing = sharing;
         self.workers = workers;
         self.done()
     }
