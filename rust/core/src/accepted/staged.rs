@@ -24,11 +24,12 @@ pub(crate) struct Staged {
 }
 
 impl Staged {
-    /// An empty batch of rows of `dims`, with room to check `n` of them for repeats.
+    /// An empty batch of rows of `dims`, with room to check `n` of them for repeats (the rows'
+    /// buffer is not reserved: the GA hands it a spare population buffer).
     pub fn new(dims: usize, n: usize) -> Staged {
         Staged {
             dims,
-            rows: Vec::with_capacity(n * dims),
+            rows: Vec::new(),
             y: Vec::with_capacity(n),
             sample: Vec::with_capacity(n),
             places: Vec::with_capacity(n),
