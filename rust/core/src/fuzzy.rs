@@ -98,13 +98,36 @@ pub(crate) fn check_positive(name: &str, x: f64) -> Result<()> {
     }
 }
 
+/// Refuses an alpha whose membership widths (alpha sigma_i) or normalised centres
+/// (c_ji / width_i) are not ordinary finite floats: a subnormal width makes 1 / width infinite,
+/// the kernels then compare infinities (inf - inf is NaN) and no sample can win, so the samplers
+/// would search for ever; a width that overflows makes every point equally near every sample.
+fn check_widths(alpha: f64, width: &[f64], inv_width: &[f64], raw: &[f64]) -> Result<()> {
+    let dims = width.len();
+    for (i, (&w, &iw)) in width.iter().zip(inv_width).enumerate() {
+        let centres_finite = raw.iter().skip(i).step_by(dims).all(|c| (c * iw).is_finite());
+        if !w.is_normal() || !w.is_finite() || !iw.is_finite() || !centres_finite {
+            return Err(Error::param(
+                "alpha",
+                format!(
+                    "{alpha} gives component {i} a membership width alpha x sigma[{i}] = {w:e}, \
+                     outside what the evaluation can compute (the width and centre / width must \
+                     be finite normal numbers; alpha is usually 0.1-10)"
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
 impl Rules {
     /// Builds the rules from `scores` (m x k row-major, score units) and `sigma` (k values, the
     /// standard deviation of each component's scores), over the first `dims` components.
     ///
     /// # Errors
     /// `Error::Param` naming the argument: fewer than 2 samples, dims outside
-    /// 1..=min(m - 1, k), arrays of the wrong length, a score that is not finite, alpha not > 0, or a sigma not > 0.
+    /// 1..=min(m - 1, k), arrays of the wrong length, a score that is not finite, alpha not > 0, a sigma not > 0, or an alpha whose
+    /// widths alpha x sigma_i (or the centres over them) are not finite normal numbers.
     pub fn new(
         scores: &[f64],
         m: usize,
@@ -156,6 +179,7 @@ impl Rules {
         let inv_width: Vec<f64> = width.iter().map(|w| 1.0 / w).collect();
         let raw: Vec<f64> =
             (0..m).flat_map(|j| scores[j * k..j * k + dims].iter().copied()).collect();
+        check_widths(alpha, &width, &inv_width, &raw)?;
         let mut order: Vec<usize> = (0..m).collect();
         order.sort_by(|&a, &b| raw[a * dims].total_cmp(&raw[b * dims]).then(a.cmp(&b)));
         let n_tiles = m.div_ceil(LANES);

@@ -155,6 +155,12 @@ fn refuses_bad_parameters_naming_them() {
         let m = message(new(20, a));
         assert!(m.contains("alpha") && m.contains("> 0"), "{m}");
     }
+    // Positive and finite, but the widths alpha x sigma_i are subnormal or overflow: the
+    // kernels would compare infinities and no sample could win (a sampler would never finish).
+    for a in [1e-310, 5e-324, 1e308] {
+        let m = message(new(20, a));
+        assert!(m.contains("alpha") && m.contains("membership width"), "{m}");
+    }
     for d in [0, 39, 100] {
         let m = message(new(d, 2.0));
         assert!(m.contains("dims") && m.contains("1..=30"), "{m}");

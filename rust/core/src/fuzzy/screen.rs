@@ -90,8 +90,11 @@ impl Narrow {
         let row = &self.rows[r * self.dims..(r + 1) * self.dims];
         let mut m = [0.0f64; LANES];
         let (rows, us) = (row.chunks_exact(LANES), u.chunks_exact(LANES));
+        // Written as the running maxima are, so that a NaN is dropped as the scalar kernel
+        // drops it (a plain store would let it reach the final maximum).
         for (l, (c, v)) in rows.remainder().iter().zip(us.remainder()).enumerate() {
-            m[l] = (v - c).abs();
+            let a = (v - c).abs();
+            m[l] = if a > 0.0 { a } else { 0.0 };
         }
         for (c, v) in rows.zip(us) {
             for l in 0..LANES {
