@@ -112,7 +112,10 @@ export function createCrowd(opts: CrowdOptions): Crowd {
   const sampleCount = model.sampleCount;
   const passes = new PosePasses(skeleton);
   const stage: Stage | null = opts.stage === false ? null : createStage(scene, renderer);
-  const { body, uniforms, material, depth, geometry, mesh } = createCrowdMesh(skeleton);
+  let wanted = 500;
+  // Room for the crowd's first size: the first result then writes into the attributes the
+  // stand-in's frames uploaded instead of growing them.
+  const { body, uniforms, material, depth, geometry, mesh } = createCrowdMesh(skeleton, wanted);
   scene.add(mesh);
 
   let individuals: Individuals | null = null;
@@ -121,12 +124,11 @@ export function createCrowd(opts: CrowdOptions): Crowd {
   let instanceTexture: THREE.DataTexture | null = null;
   let characters: CharacterSet | null = null;
   let basisDims = -1;
-  let wanted = 500;
   let colorMode: ColorMode = 'variety';
   let colourValues: Float64Array | null = null;
   let time = 0;
 
-  /** Puts a character set on the GPU: instances, pose targets, colours (by `y`), the shadow's fit. */
+  /** Puts a character set on the GPU: instances, pose targets, colours (by `y`). */
   function upload(set: CharacterSet, y: Float64Array): void {
     const n = set.count;
     const packed = packInstances(set.params, n);
@@ -138,7 +140,6 @@ export function createCrowd(opts: CrowdOptions): Crowd {
     passes.omega = set.layout.omega;
     writeColours(geometry, set, y, colorMode);
     geometry.instanceCount = n;
-    stage?.fit(set.layout.extent);
   }
 
   function rebuild(): void {
@@ -147,6 +148,9 @@ export function createCrowd(opts: CrowdOptions): Crowd {
     characters = buildCharacters(n, individuals, gait, sampleCount, seed);
     if (opts.inPlace) holdInPlace(characters);
     upload(characters, colourValues ?? individuals.y);
+    // Only real characters size the ground and the shadow: the stand-in's plaza is a few metres
+    // wide, and fitting to it shrank the ground under the default camera until the first result.
+    stage?.fit(characters.layout.extent);
   }
 
   // Until the first individuals are set, the crowd draws one stand-in of size zero (every vertex

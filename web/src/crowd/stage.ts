@@ -16,6 +16,7 @@ export function createStage(scene: THREE.Scene, renderer: THREE.WebGLRenderer): 
   group.name = 'crowd-stage';
   const groundMaterial = new THREE.MeshStandardMaterial({ color: 0x8a8f86, roughness: 0.95 });
   const ground = new THREE.Mesh(new THREE.CircleGeometry(1, 96), groundMaterial);
+  ground.name = 'ground';
   ground.rotation.x = -Math.PI / 2;
   ground.receiveShadow = true;
   group.add(ground);
