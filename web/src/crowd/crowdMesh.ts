@@ -9,8 +9,17 @@ import { crowdMaterials, type SkinUniforms } from './material';
 import { JOINT_COUNT, type Skeleton } from './skeleton';
 import { colourOfY } from './variety';
 
-/** The mesh on `skeleton`'s rest pose, drawing no character until instances are set. */
-export function createCrowdMesh(skeleton: Skeleton) {
+/** The per-character attributes and their sizes (floats per character). */
+const INSTANCED = [
+  ['aSkin', 3],
+  ['aShirt', 3],
+  ['aTrousers', 3],
+  ['aBuild', 1],
+] as const;
+
+/** The mesh on `skeleton`'s rest pose, drawing no character until instances are set; its
+ *  per-character attributes start with room for `characters`. */
+export function createCrowdMesh(skeleton: Skeleton, characters: number) {
   const body = buildMannequin(skeleton);
   const uniforms: SkinUniforms = {
     uBones: { value: null },
@@ -24,6 +33,7 @@ export function createCrowdMesh(skeleton: Skeleton) {
   };
   const { material, depth } = crowdMaterials(uniforms);
   const geometry = mannequinGeometry(body, 0);
+  makeRoom(geometry, characters);
   const mesh = new THREE.Mesh(geometry, material);
   mesh.name = 'crowd';
   mesh.customDepthMaterial = depth;
@@ -41,22 +51,19 @@ export function writeColours(
   colorMode: ColorMode,
 ): void {
   const n = characters.count;
-  let grown = false;
-  const ensure = (name: string, size: number) => {
-    const a = geometry.getAttribute(name) as THREE.InstancedBufferAttribute | undefined;
-    if (a && a.count >= n) return a;
-    const created = new THREE.InstancedBufferAttribute(
-      new Float32Array(Math.max(1, n) * size),
-      size,
-    );
-    geometry.setAttribute(name, created);
-    grown = true;
-    return created;
-  };
-  const skin = ensure('aSkin', 3),
-    shirt = ensure('aShirt', 3),
-    trousers = ensure('aTrousers', 3),
-    build = ensure('aBuild', 1);
+  const attribute = (name: string) => geometry.getAttribute(name) as THREE.InstancedBufferAttribute;
+  if (n > attribute('aBuild').count) {
+    // three.js caps an instanced draw at the instanced attributes' size as it first drew them;
+    // dropping the geometry's GPU side makes it read the new size (else a crowd grown past its
+    // first size drew only as many characters as it first had). Dropped before the new
+    // attributes go in, so that three frees the old buffers rather than the new ones.
+    geometry.dispose();
+    makeRoom(geometry, n);
+  }
+  const skin = attribute('aSkin'),
+    shirt = attribute('aShirt'),
+    trousers = attribute('aTrousers'),
+    build = attribute('aBuild');
   for (let c = 0; c < n; c++) {
     const look = characters.looks[c];
     const yc = colourOfY(y[characters.individual[c]]);
@@ -69,10 +76,17 @@ export function writeColours(
     build.setX(c, characters.params.build[c]);
   }
   for (const a of [skin, shirt, trousers, build]) a.needsUpdate = true;
-  // three.js caps an instanced draw at the instanced attributes' size as it first drew them;
-  // dropping the geometry's GPU side makes it read the new size (else a crowd grown past its
-  // first size drew only as many characters as it first had).
-  if (grown) geometry.dispose();
+}
+
+/** New per-character attributes with room for `n` characters rounded up to a power of two, so
+ *  a crowd grown step by step re-creates them (and re-uploads the whole geometry) rarely. */
+function makeRoom(geometry: THREE.InstancedBufferGeometry, n: number): void {
+  const room = 2 ** Math.ceil(Math.log2(Math.max(1, n)));
+  for (const [name, size] of INSTANCED)
+    geometry.setAttribute(
+      name,
+      new THREE.InstancedBufferAttribute(new Float32Array(room * size), size),
+    );
 }
 
 function mannequinGeometry(body: MannequinMesh, count: number): THREE.InstancedBufferGeometry {
