@@ -178,7 +178,8 @@ async function start() {
           view.frameCrowd(params.crowd);
           // The first result is in; once the view has drawn two more frames (it draws none
           // while its shaders compile), the first frame that drew the crowd is on screen.
-          performance.mark('eigengait:first-result');
+          // The frames drawn so far say whether the stand-in's frame came first (firstframe.spec).
+          performance.mark('eigengait:first-result', { detail: { frames: view.frames() } });
           const drawn = view.frames() + 2;
           const waitFrame = () => {
             if (view.frames() < drawn) return requestAnimationFrame(waitFrame);
