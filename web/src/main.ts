@@ -348,7 +348,7 @@ async function start() {
     view,
     stage,
     picking,
-    foldPanel: (folded) => (folded ? panel.gui.close() : panel.gui.open()),
+    foldPanel: (folded) => panel.setOpen(!folded),
     params: () => params,
     change,
     current: () => (result ? { result, params: resultParams } : null),

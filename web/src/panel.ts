@@ -6,7 +6,9 @@ import { checkParam, crossCheck, SPECS, type Params } from './params';
 import { notify } from './errors';
 
 export interface Panel {
-  gui: GUI;
+  /** Opens or closes the panel itself. (The lil-gui root stays inside: lil-gui keeps a single
+   *  `onOpenClose` callback, and one set from outside would replace the one behind `isOpen`.) */
+  setOpen(open: boolean): void;
   /** Whether the panel itself is open (its folders aside). */
   isOpen(): boolean;
   /** Calls `hook` after the panel or one of its folders opens or closes. */
@@ -168,7 +170,10 @@ export function createPanel(
   showUsed();
 
   const panel: Panel = {
-    gui,
+    setOpen(wanted) {
+      if (wanted) gui.open();
+      else gui.close();
+    },
     isOpen: () => open,
     onOpenClose(hook) {
       openCloseHooks.push(hook);
