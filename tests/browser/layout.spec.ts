@@ -75,7 +75,26 @@ test('at 1024 x 768 the page header takes two lines and still gives the sample c
   const what = page.locator('#what');
   await expect(what).toHaveText(/\d+ real CMU walks and \d+ runs/);
   await expect(what).toHaveText(/none of them captured.*genetic algorithm.*fuzzy.*Click one/);
-  // The description is inline beside the title: one client rectangle per line.
+  // The description is inline beside the title: one client rectangle per line. Whether the
+  // words fit two lines hangs on the font's width, so the header is pinned to DejaVu Sans (what
+  // Debian's Chromium, the one the tests run, takes for system-ui): a wider system font elsewhere
+  // would wrap a third line with the same words. The old words took three lines in it.
+  const pinned = await page.evaluate(() => {
+    const ctx = document.createElement('canvas').getContext('2d') as CanvasRenderingContext2D;
+    const width = (font: string) => {
+      ctx.font = font;
+      return ctx.measureText('none of them captured').width;
+    };
+    // A font that is not installed falls back to the next in the list.
+    if (width('15px "DejaVu Sans", monospace') === width('15px monospace')) return false;
+    const style = document.createElement('style');
+    style.textContent = 'header h1, header p { font-family: "DejaVu Sans" !important; }';
+    document.head.append(style);
+    return true;
+  });
+  expect(pinned, 'DejaVu Sans (fonts-dejavu-core) is installed to measure the header in').toBe(
+    true,
+  );
   expect(await what.evaluate((p) => p.getClientRects().length)).toBeLessThanOrEqual(2);
   await waitFrames(page, 3);
   expect(await stageShowsBelowPanel(page)).toBe(0);
