@@ -1,7 +1,7 @@
 // The first crowd on page load: the frame that first shows it compiles no program (they are
 // all compiled and linked by the frames before the result, with the crowd's stand-in), the
 // stand-in leaves the ground as the stage first laid it, and a crowd grown past the size it was
-// first drawn at draws every character.
+// first drawn at draws every character and frees the buffers it outgrew.
 import { expect, type Page, test } from '@playwright/test';
 import type { AppHandle } from '../../web/src/handle';
 import { collectErrors, openApp, SMALL, waitFrames } from './helpers';
@@ -97,15 +97,37 @@ test('before the first result the ground is as the stage laid it, wider than the
   expect(errors).toEqual([]);
 });
 
-test('a crowd grown past the size it was first drawn at draws every character', async ({
+test('a crowd grown past the size it was first drawn at draws every character and leaks no GPU buffer', async ({
   page,
 }) => {
   const errors = collectErrors(page);
+  await page.addInitScript(() => {
+    // GPU buffers made less those deleted: a growth that freed the new attributes' buffers
+    // instead of the old ones left the old four alive.
+    const live = { buffers: 0 };
+    (window as unknown as { live: typeof live }).live = live;
+    const proto = WebGL2RenderingContext.prototype;
+    const create = proto.createBuffer,
+      remove = proto.deleteBuffer;
+    proto.createBuffer = function (this: WebGL2RenderingContext) {
+      live.buffers++;
+      return create.call(this);
+    };
+    proto.deleteBuffer = function (this: WebGL2RenderingContext, b: WebGLBuffer | null) {
+      if (b) live.buffers--;
+      return remove.call(this, b);
+    };
+  });
   await openApp(page, 'crowd=2&target=40');
+  await waitFrames(page, 2);
+  const liveBuffers = () =>
+    page.evaluate(() => (window as unknown as { live: { buffers: number } }).live.buffers);
+  const before = await liveBuffers();
   // The first draws had room for 512 characters at most (the crowd's first size, 500, rounded
   // up); 600 is more.
   await page.evaluate(() => (window.eigengait as AppHandle).view.crowd.setCount(600));
   await waitFrames(page, 2);
+  expect(await liveBuffers(), 'GPU buffers alive after the growth as before it').toBe(before);
   const drawn = await page.evaluate(() => {
     const view = (window.eigengait as AppHandle).view;
     const stats = view.crowd.stats();
