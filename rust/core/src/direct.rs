@@ -18,7 +18,7 @@
 //! seed (see `streams`), so chunks can be proposed on any number of threads and are merged in
 //! order: the same set for the same seed whatever the thread count.
 
-use crate::accepted::{check_target, check_threshold, index, key, Accepted, Staged};
+use crate::accepted::{check_target, check_threshold, index, key, Accepted};
 use crate::blend::Blend;
 use crate::fuzzy::{Evaluation, Job, Rules, Search};
 use crate::streams::{chunk_rng, Stream, Workers};
@@ -38,8 +38,6 @@ pub struct Direct {
     chunks: usize,
     workers: Workers,
     pub accepted: Accepted,
-    /// A batch's new individuals before they join the set (with threads; see `batch_staged`).
-    staged: Staged,
     pub evaluations: usize,
 }
 
@@ -61,9 +59,6 @@ struct Kept {
     judged: Vec<(usize, Evaluation)>,
     /// Each kept row's key in the accepted set (computed on the chunk's thread).
     keys: Vec<u64>,
-    /// With threads, where each kept row's key would go in the set, `None` when the set holds
-    /// it (`Accepted::vacancy`, on the chunk's thread); empty otherwise.
-    vacant: Vec<Option<usize>>,
 }
 
 impl Direct {
@@ -90,8 +85,7 @@ impl Direct {
             .map(|w| (1.0 - threshold) * w * (1.0 - 1e-12))
             .map(|h| Uniform::new_inclusive(-h, h))
             .collect();
-        let rules_dims = rules.dims();
-        let mut accepted = Accepted::with_capacity(rules_dims, target);
+        let mut accepted = Accepted::with_capacity(rules.dims(), target);
         for j in 0..rules.sample_count() {
             accepted.ban(rules.centre(j));
         }
@@ -100,7 +94,6 @@ impl Direct {
             target,
             chunks: 0,
             workers: Workers::default(),
-            staged: Staged::new(rules_dims, 0),
             accepted,
             evaluations: 0,
         })
@@ -127,104 +120,45 @@ impl Direct {
     /// as it is in (the proposals do not depend on the set, so the threads keep proposing
     /// while the set grows).
     pub fn step(&mut self, max_evaluations: usize) -> bool {
-        let workers = std::mem::take(&mut self.workers);
-        let done = workers.install(|| self.step_on(&workers, max_evaluations));
-        self.workers = workers;
-        done
-    }
-
-    /// `step`, on a worker thread of `workers` (see `Workers::install`).
-    fn step_on(&mut self, workers: &Workers, max_evaluations: usize) -> bool {
         let start = self.evaluations;
+        let dims = self.draw.rules.dims();
         while !self.done()
             && (self.evaluations == start || self.evaluations - start < max_evaluations)
         {
             let first = self.chunks;
-            let threads = workers.threads();
+            let threads = self.workers.threads();
             // Alone, one chunk at a time; with threads, up to AHEAD chunks a thread, but no
             // more than the target needs at an acceptance of one half, so that a small target
             // is not drawn many times over.
             let needed = (self.target - self.accepted.len()).div_ceil(CHUNK / 2);
             let batch = if threads > 1 { needed.clamp(threads, AHEAD * threads) } else { 1 };
-            let finished = if threads > 1 {
-                self.batch_staged(workers, first, batch)
-            } else {
-                self.batch_inserted(workers, first, batch)
-            };
+            let (draw, target) = (&self.draw, self.target);
+            let (accepted, evaluations) = (&mut self.accepted, &mut self.evaluations);
+            let mut finished = false;
+            self.workers.map_merge(
+                batch,
+                |c| draw.propose(first + c),
+                |_, k| {
+                    let before = *evaluations;
+                    accepted.warm(&k.keys);
+                    for ((x, &(p, e)), &key) in k.x.chunks_exact(dims).zip(&k.judged).zip(&k.keys) {
+                        accepted.insert_keyed(x, key, e);
+                        if accepted.len() >= target {
+                            *evaluations = before + p + 1;
+                            finished = true;
+                            return false;
+                        }
+                    }
+                    *evaluations = before + CHUNK;
+                    true
+                },
+            );
             self.chunks += batch;
             if finished {
                 return true;
             }
         }
         self.done()
-    }
-
-    /// Proposes chunks first.. first + batch on the threads, each one's proposals probed
-    /// against the set as it was before the batch on the chunk's own thread, and merged in
-    /// order into a staged batch that joins the set at the end (see `accepted::Staged`).
-    /// Returns whether the target was reached.
-    fn batch_staged(&mut self, workers: &Workers, first: usize, batch: usize) -> bool {
-        let dims = self.draw.rules.dims();
-        self.accepted.reserve(batch * CHUNK);
-        let staged = &mut self.staged;
-        staged.clear(batch * CHUNK);
-        let (draw, set) = (&self.draw, &self.accepted);
-        let (remaining, evaluations) = (self.target - set.len(), &mut self.evaluations);
-        let mut finished = false;
-        let each = |c| {
-            let mut k = draw.propose(first + c);
-            k.vacant =
-                k.x.chunks_exact(dims).zip(&k.keys).map(|(x, &key)| set.vacancy(x, key)).collect();
-            k
-        };
-        workers.map_merge(batch, each, |_, k| {
-            let before = *evaluations;
-            let places = k.keys.iter().zip(&k.vacant);
-            for ((x, &(p, e)), (&key, &vacant)) in k.x.chunks_exact(dims).zip(&k.judged).zip(places)
-            {
-                if let Some(slot) = vacant {
-                    staged.offer(x, key, slot, e);
-                }
-                if staged.len() >= remaining {
-                    *evaluations = before + p + 1;
-                    finished = true;
-                    return false;
-                }
-            }
-            *evaluations = before + CHUNK;
-            true
-        });
-        self.accepted.commit(&self.staged);
-        finished
-    }
-
-    /// Proposes chunks first.. first + batch and inserts their proposals into the set one by
-    /// one, in order (one thread: nothing to share the duplicate check with). Returns whether
-    /// the target was reached.
-    fn batch_inserted(&mut self, workers: &Workers, first: usize, batch: usize) -> bool {
-        let dims = self.draw.rules.dims();
-        let (draw, target) = (&self.draw, self.target);
-        let (accepted, evaluations) = (&mut self.accepted, &mut self.evaluations);
-        let mut finished = false;
-        workers.map_merge(
-            batch,
-            |c| draw.propose(first + c),
-            |_, k| {
-                let before = *evaluations;
-                accepted.warm(&k.keys);
-                for ((x, &(p, e)), &key) in k.x.chunks_exact(dims).zip(&k.judged).zip(&k.keys) {
-                    accepted.insert_keyed(x, key, e);
-                    if accepted.len() >= target {
-                        *evaluations = before + p + 1;
-                        finished = true;
-                        return false;
-                    }
-                }
-                *evaluations = before + CHUNK;
-                true
-            },
-        );
-        finished
     }
 }
 
@@ -277,7 +211,6 @@ impl Job for Proposals<'_> {
             x: Vec::with_capacity(CHUNK * dims),
             judged: Vec::with_capacity(CHUNK),
             keys: Vec::with_capacity(CHUNK),
-            vacant: vec![],
         };
         for p in 0..CHUNK {
             run.propose_point(&mut rng, &mut x);
