@@ -125,8 +125,13 @@ impl Accepted {
     }
     /// Marks the samples' own score vectors as not to be accepted.
     pub fn ban(&mut self, x: &[f64]) {
+        self.ban_keyed(x, key(x));
+    }
+
+    /// `ban` with `x`'s key given (tests choose keys that collide).
+    fn ban_keyed(&mut self, x: &[f64], k: u64) {
         let b = self.banned.len() / self.dims;
-        if let Err((slot, k)) = self.find(x, key(x)) {
+        if let Err((slot, k)) = self.find(x, k) {
             self.banned.extend_from_slice(x);
             self.seen.fill(slot, k, (MAX_TARGET + b) as u32);
         }

@@ -1,6 +1,7 @@
 //! Same seed, same set, whatever the thread count: the GA (both generation-0 variants, and
 //! seeded by the blend), the direct sampler and its blend, with 1, 2, 3 and 8 threads, whole
-//! and in steps; a GA run full of repeated children gives the set the one-by-one merge gave;
+//! and in steps; GA runs full of repeated children (within a chunk, and across the chunks of
+//! a generation run on several threads) give the set the one-by-one merge gave;
 //! and a thread count of 0 refused by name.
 
 #[path = "sampler_support/mod.rs"]
@@ -80,6 +81,28 @@ fn fingerprint(g: &Generator) -> u64 {
     words.fold(0xCBF2_9CE4_8422_2325, |h, w| (h ^ w).wrapping_mul(0x0100_0000_01B3))
 }
 
+/// Runs `p` on 1, 2 and 3 threads, checking that no individual repeats an earlier one or a
+/// sample, bit for bit, and that the set's size, evaluations, generations and fingerprint are
+/// `expected`: what each child inserted into the set one by one, in order, gave. A merge that
+/// kept the wrong one of two equal children, let a repeat through or stopped at the wrong
+/// child changes these.
+fn assert_as_one_by_one(p: &Params, expected: (usize, usize, usize, u64)) {
+    for threads in [1, 2, 3] {
+        let g = run(p, threads, None);
+        let set = g.set();
+        let mut seen = std::collections::HashSet::new();
+        for i in 0..set.len() {
+            let bits: Vec<u64> = set.row(i).iter().map(|v| v.to_bits()).collect();
+            assert!(seen.insert(bits), "{threads} threads: individual {i} repeats an earlier one");
+            for j in 0..g.rules().sample_count() {
+                assert_ne!(set.row(i), g.rules().centre(j), "{threads} threads: {i} is sample {j}");
+            }
+        }
+        let got = (set.len(), g.evaluations(), g.generations(), fingerprint(&g));
+        assert_eq!(got, expected, "{threads} threads");
+    }
+}
+
 #[test]
 fn repeated_children_are_refused_first_in_order_on_any_thread_count() {
     // Two dimensions and 16 parents: children often repeat a parent, an earlier individual or
@@ -94,22 +117,29 @@ fn repeated_children_are_refused_first_in_order_on_any_thread_count() {
         population: 16,
         ..Default::default()
     };
-    for threads in [1, 2, 3] {
-        let g = run(&p, threads, None);
-        let set = g.set();
-        let mut seen = std::collections::HashSet::new();
-        for i in 0..set.len() {
-            let bits: Vec<u64> = set.row(i).iter().map(|v| v.to_bits()).collect();
-            assert!(seen.insert(bits), "{threads} threads: individual {i} repeats an earlier one");
-            for j in 0..g.rules().sample_count() {
-                assert_ne!(set.row(i), g.rules().centre(j), "{threads} threads: {i} is sample {j}");
-            }
-        }
-        // What the build before the duplicate check moved to the chunks' threads gave (each
-        // child inserted into the set one by one, in order; about 24 repeats within a
-        // generation in this run): a merge that kept the wrong one of two equal children, let
-        // a repeat through or stopped at the wrong child changes these.
-        let got = (set.len(), g.evaluations(), g.generations(), fingerprint(&g));
-        assert_eq!(got, (2000, 5489, 344, 14_388_722_456_704_086_369), "{threads} threads");
-    }
+    // What the build before the duplicate check moved to the chunks' threads gave (about 24
+    // repeats within a generation in this run).
+    assert_as_one_by_one(&p, (2000, 5489, 344, 14_388_722_456_704_086_369));
+}
+
+#[test]
+fn repeats_across_the_chunks_of_a_generation_are_refused_first_in_order_on_any_thread_count() {
+    // 512 children of 2 dimensions a generation: four chunks of 128, run on several threads
+    // at once. At threshold 0.9 few draws of generation 0 survive, so generation 1's 512
+    // children are bred from a few parents, and without mutation (rho 0) no new gene values
+    // appear: children repeat ones of earlier chunks of their own generation (found only by
+    // the in-order merge) and of earlier generations (found on the chunks' threads); about 640
+    // of the 6143 children are repeats.
+    let p = Params {
+        method: Method::Ga,
+        target: 4000,
+        seed: 11,
+        dims: 2,
+        population: 512,
+        rho: 0.0,
+        threshold: 0.9,
+        ..Default::default()
+    };
+    // What the build before the duplicate check moved to the chunks' threads gave.
+    assert_as_one_by_one(&p, (4000, 6143, 12, 7_749_433_403_004_119_855));
 }

@@ -70,3 +70,60 @@ impl Staged {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::{key, table::Probe, Accepted};
+    use super::Staged;
+    use crate::fuzzy::Evaluation;
+
+    /// A key whose high bits are all set: every vector's probe starts at the table's last slot,
+    /// so each probe runs through one long cluster that wraps round to slot 0.
+    fn last_slot(x: &[f64]) -> u64 {
+        key(x) | 0xFFFF_0000_0000_0000
+    }
+
+    /// Candidate `i` of a batch: a point of a 3 x 3 grid, so repeats are frequent; Y tells
+    /// which of two equal candidates was kept.
+    fn candidate(i: usize, salt: usize) -> ([f64; 2], Evaluation) {
+        let c = (i * 7 + salt * 5) % 11;
+        let x = [(c % 3) as f64, (c / 3 % 3) as f64];
+        (x, Evaluation { y: (salt * 100 + i) as f64 / 1000.0, sample: Some(i % 4) })
+    }
+
+    #[test]
+    fn a_staged_batch_gives_the_set_one_by_one_inserts_give() {
+        let mut set = Accepted::with_capacity(2, 0);
+        set.ban_keyed(&[1.0, 1.0], last_slot(&[1.0, 1.0]));
+        set.ban_keyed(&[2.0, 0.0], last_slot(&[2.0, 0.0]));
+        let mut one_by_one = set.clone();
+        let mut staged = Staged::new(2, 4);
+        // Three batches: the first has repeats within itself and of the banned vectors, the
+        // later ones of earlier batches too.
+        for (salt, n) in [(0, 12), (1, 20), (2, 30)] {
+            set.reserve(n);
+            staged.clear(n);
+            for i in 0..n {
+                let (x, e) = candidate(i, salt);
+                let k = last_slot(&x);
+                if let Some(slot) = set.vacancy(&x, k) {
+                    staged.offer(&x, k, slot, e);
+                }
+                one_by_one.insert_keyed(&x, k, e);
+            }
+            set.commit(&staged);
+            assert_eq!(set.scores(), one_by_one.scores(), "batch {salt}");
+            assert_eq!(set.y(), one_by_one.y(), "batch {salt}");
+            assert_eq!(set.samples(), one_by_one.samples(), "batch {salt}");
+            for i in 0..set.len() {
+                let x = set.row(i);
+                match set.probe(x, last_slot(x)) {
+                    Probe::Found(row) => assert_eq!(row as usize, i, "batch {salt}"),
+                    Probe::Vacant(_) => panic!("batch {salt}: row {i} is not in the table"),
+                }
+            }
+        }
+        // 9 grid points less the 2 banned: the grid is used up, and the table wrapped.
+        assert_eq!(set.len(), 7);
+    }
+}
