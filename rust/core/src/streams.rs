@@ -11,6 +11,9 @@
 
 use rand::{RngCore, SeedableRng};
 use rand_xoshiro::{SplitMix64, Xoshiro256PlusPlus};
+pub(crate) use sharing::Sharing;
+
+mod sharing;
 
 /// The samplers' random generator.
 pub(crate) type Stream = Xoshiro256PlusPlus;
@@ -157,79 +160,6 @@ impl Workers {
             if !merge(k, f(k)) {
                 return;
             }
-        }
-    }
-}
-
-/// Whether a GA generation's chunks go to the worker threads or stay on the merging thread,
-/// decided by timing both, so that `--threads` at its default (every core) is not slower than
-/// one thread where sharing does not pay. A generation's parallel part is about a tenth of a
-/// millisecond at the default population, about what waking a sleeping worker took on the
-/// 2-core machine this was measured on, and a loaded machine gives the second thread no core
-/// at all; the set never depends on the choice. The first generations alternate between the
-/// two ways, then the faster (mean of each way's last `KEPT`) is used, with one generation
-/// the other way every `PROBE` so that a change in the machine's load is seen.
-#[derive(Debug, Default)]
-pub(crate) struct Sharing {
-    /// The last `KEPT` generations' nanoseconds run alone ([0]) and shared ([1]).
-    #[cfg(not(target_arch = "wasm32"))]
-    times: [Vec<u64>; 2],
-    #[cfg(not(target_arch = "wasm32"))]
-    generations: usize,
-}
-
-impl Sharing {
-    /// Runs one generation `f` on `workers` or on the calling thread alone, as decided above.
-    pub fn run<R>(&mut self, workers: &Workers, f: impl FnOnce(&Workers) -> R) -> R {
-        if workers.threads() == 1 {
-            return f(workers);
-        }
-        #[cfg(not(target_arch = "wasm32"))]
-        {
-            let share = self.choose();
-            let alone = Workers::default();
-            let start = std::time::Instant::now();
-            let r = f(if share { workers } else { &alone });
-            self.record(share, start.elapsed().as_nanos() as u64);
-            r
-        }
-        #[cfg(target_arch = "wasm32")]
-        f(workers)
-    }
-}
-
-#[cfg(not(target_arch = "wasm32"))]
-impl Sharing {
-    const TRIAL: usize = 3;
-    const KEPT: usize = 4;
-    const PROBE: usize = 16;
-
-    fn choose(&mut self) -> bool {
-        self.generations += 1;
-        let g = self.generations;
-        // Generation 0 (draws, not breeding: another cost) is shared and not compared.
-        if g <= 1 + 2 * Self::TRIAL {
-            return !g.is_multiple_of(2);
-        }
-        // The mean, not the median: a shared generation now and then waits milliseconds for a
-        // worker the machine's load has taken off its core (measured: 8-9 ms against 0.2),
-        // and those waits are what sharing costs.
-        let mean = |t: &[u64]| t.iter().sum::<u64>() / t.len().max(1) as u64;
-        let best = mean(&self.times[1]) <= mean(&self.times[0]);
-        if g.is_multiple_of(Self::PROBE) {
-            !best
-        } else {
-            best
-        }
-    }
-
-    fn record(&mut self, shared: bool, ns: u64) {
-        if self.generations > 1 {
-            let t = &mut self.times[shared as usize];
-            if t.len() == Self::KEPT {
-                t.remove(0);
-            }
-            t.push(ns);
         }
     }
 }

@@ -1,0 +1,162 @@
+//! Whether a GA generation's chunks go to the worker threads or stay on the merging thread,
+//! decided by timing both, so that `--threads` at its default (every core) is not slower than
+//! one thread where sharing does not pay.
+//!
+//! A generation's parallel part is about a tenth of a millisecond at the default population,
+//! about what waking a sleeping worker took on the 2-core machine this was measured on, and a
+//! loaded machine gives the second thread no core at all; the set never depends on the choice.
+//! The first generations alternate between the two ways, then the faster is used, with one
+//! generation the other way now and then so that a change in the machine's load is seen.
+
+use super::Workers;
+
+/// The two ways' recent timings, and which to use next (native only: WebAssembly has one way).
+#[derive(Debug, Default)]
+pub(crate) struct Sharing {
+    /// The last `KEPT` generations' nanoseconds run alone ([0]) and shared ([1]).
+    #[cfg(not(target_arch = "wasm32"))]
+    times: [Vec<u64>; 2],
+    #[cfg(not(target_arch = "wasm32"))]
+    generations: usize,
+    /// Generations since the way not chosen last ran.
+    #[cfg(not(target_arch = "wasm32"))]
+    since_other: usize,
+}
+
+impl Sharing {
+    /// Runs one generation `f` on `workers` or on the calling thread alone, as decided above.
+    pub fn run<R>(&mut self, workers: &Workers, f: impl FnOnce(&Workers) -> R) -> R {
+        if workers.threads() == 1 {
+            return f(workers);
+        }
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            let share = self.choose();
+            let alone = Workers::default();
+            let start = std::time::Instant::now();
+            let r = f(if share { workers } else { &alone });
+            self.record(share, start.elapsed().as_nanos() as u64);
+            r
+        }
+        #[cfg(target_arch = "wasm32")]
+        f(workers)
+    }
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+impl Sharing {
+    /// Generations each way runs at the start, alternating.
+    const TRIAL: usize = 3;
+    /// Timings kept per way.
+    const KEPT: usize = 5;
+    /// How often the other way runs: every `PROBE` generations, or every `WIDE` while it is
+    /// at least twice as slow (a probe then costs more and is less likely to change anything).
+    const PROBE: usize = 16;
+    const WIDE: usize = 64;
+
+    /// A way's cost: the mean of its kept timings less the largest. The mean, not the median:
+    /// a shared generation now and then waits milliseconds for a worker the machine's load has
+    /// taken off its core (measured: 8-9 ms against 0.2), and waits that recur are what
+    /// sharing costs; but one wait alone is dropped, so that it does not keep the losing way
+    /// (which runs once in `PROBE` generations) out for the next `KEPT` probes.
+    fn cost(t: &[u64]) -> u64 {
+        let (sum, max) = (t.iter().sum::<u64>(), t.iter().copied().max().unwrap_or(0));
+        match t.len() {
+            0 => 0,
+            1 | 2 => sum / t.len() as u64,
+            n => (sum - max) / (n - 1) as u64,
+        }
+    }
+
+    fn choose(&mut self) -> bool {
+        self.generations += 1;
+        let g = self.generations;
+        // Generation 0 (draws, not breeding: another cost) is shared and not compared.
+        if g <= 1 + 2 * Self::TRIAL {
+            return !g.is_multiple_of(2);
+        }
+        let (alone, shared) = (Self::cost(&self.times[0]), Self::cost(&self.times[1]));
+        let best = shared <= alone;
+        let gap_is_wide = alone.max(shared) >= 2 * alone.min(shared);
+        let every = if gap_is_wide { Self::WIDE } else { Self::PROBE };
+        self.since_other += 1;
+        if self.since_other >= every {
+            self.since_other = 0;
+            !best
+        } else {
+            best
+        }
+    }
+
+    fn record(&mut self, shared: bool, ns: u64) {
+        if self.generations > 1 {
+            let t = &mut self.times[shared as usize];
+            if t.len() == Self::KEPT {
+                t.remove(0);
+            }
+            t.push(ns);
+        }
+    }
+}
+
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod tests {
+    use super::Sharing;
+
+    /// Which way each of `n` generations took, with generation g's timing `ns(g, shared)`.
+    fn ways(n: usize, ns: impl Fn(usize, bool) -> u64) -> Vec<bool> {
+        let mut s = Sharing::default();
+        (0..n)
+            .map(|g| {
+                let share = s.choose();
+                s.record(share, ns(g, share));
+                share
+            })
+            .collect()
+    }
+
+    fn shared_share(w: &[bool]) -> f64 {
+        w.iter().filter(|&&s| s).count() as f64 / w.len() as f64
+    }
+
+    #[test]
+    fn the_faster_way_is_used_and_the_other_still_probed() {
+        for faster_shared in [true, false] {
+            let w = ways(400, |_, s| if s == faster_shared { 200_000 } else { 300_000 });
+            let late = &w[7..];
+            let share = shared_share(late);
+            let (lo, hi) = if faster_shared { (0.9, 0.99) } else { (0.01, 0.1) };
+            assert!(share > lo && share < hi, "faster shared {faster_shared}: {share}");
+        }
+        // A wide gap probes the other way less often, but still.
+        let w = ways(400, |_, s| if s { 100_000 } else { 400_000 });
+        let alone = w[7..].iter().filter(|&&s| !s).count();
+        assert!((3..=8).contains(&alone), "{alone} generations alone of 393");
+    }
+
+    #[test]
+    fn one_wait_does_not_decide_the_rest_of_a_run() {
+        // Sharing is faster, but its first generation after the trials waits 8 ms for a
+        // preempted worker.
+        let w = ways(100, |g, s| match (s, g) {
+            (true, 7) => 8_000_000,
+            (true, _) => 200_000,
+            (false, _) => 400_000,
+        });
+        assert!(w[7], "generation 7 is shared");
+        let share = shared_share(&w[8..]);
+        assert!(share > 0.9, "shared in {share} of the generations after the wait");
+    }
+
+    #[test]
+    fn waits_that_recur_count_against_sharing() {
+        // Every third shared generation waits 8 ms: sharing is slower on the whole.
+        let w = ways(300, |g, s| match (s, g % 3) {
+            (true, 0) => 8_000_000,
+            (true, _) => 200_000,
+            (false, _) => 400_000,
+        });
+        let share = shared_share(&w[7..]);
+        assert!(share < 0.2, "shared in {share} of the generations");
+    }
+}
