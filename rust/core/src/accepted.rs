@@ -177,6 +177,9 @@ impl Accepted {
     /// Appends a batch staged since the set last changed (every row new, probed by `vacancy`)
     /// and records its keys.
     pub(crate) fn commit(&mut self, batch: &Staged) {
+        // The batch's slots were probed in this table: a set changed or rebuilt since would
+        // have them point anywhere.
+        debug_assert_eq!(self.basis(), batch.basis, "the set changed while a batch was staged");
         let first = self.len();
         self.scores.extend_from_slice(&batch.rows);
         self.y.extend_from_slice(&batch.y);
@@ -184,6 +187,11 @@ impl Accepted {
         for (i, &(k, slot)) in batch.places.iter().enumerate() {
             self.seen.fill_from(slot, k, (first + i) as u32);
         }
+    }
+
+    /// The set's length and its key table's size, which a staged batch's slots depend on.
+    fn basis(&self) -> (usize, usize) {
+        (self.len(), self.seen.slots())
     }
 
     /// Brings the key table's slots for `keys` into the cache (see `Table::warm`).

@@ -249,8 +249,10 @@ impl Ga {
         // at a high threshold): there are no parents yet.
         let initial = self.pop_sample.is_empty();
         let pairs = if initial { vec![] } else { self.pairs(n) };
-        // The set stays as it is while the chunks probe it; the generation joins it at the end.
-        self.accepted.reserve(n);
+        // The set stays as it is while the chunks probe it; the generation joins it at the end,
+        // and no more than `remaining` of its children can join.
+        let remaining = self.p.target - self.accepted.len();
+        self.accepted.reserve(n.min(remaining));
         let brood = breed::Brood {
             rules: &self.rules,
             p: &self.p,
@@ -270,9 +272,8 @@ impl Ga {
         let (spare, mut next_sample) = std::mem::take(&mut self.spare);
         let staged = &mut self.staged;
         staged.rows = spare;
-        staged.clear(n);
+        staged.clear(n.min(remaining), &self.accepted);
         next_sample.clear();
-        let remaining = self.p.target - self.accepted.len();
         let evaluations = &mut self.evaluations;
         // Each chunk is merged in order as soon as it is in, while later chunks still run.
         let each = |k| brood.chunk(k, initial);

@@ -21,6 +21,9 @@ pub(crate) struct Staged {
     pub(super) places: Vec<(u64, usize)>,
     /// This batch's rows by key (row numbers into `rows`), for repeats within the batch.
     seen: Table,
+    /// The set's length and key-table size when the batch was started: `places` are slots of
+    /// that table, valid only while the set has not changed.
+    pub(super) basis: (usize, usize),
 }
 
 impl Staged {
@@ -34,11 +37,14 @@ impl Staged {
             sample: Vec::with_capacity(n),
             places: Vec::with_capacity(n),
             seen: Table::with_capacity(n),
+            basis: (0, 0),
         }
     }
 
-    /// Empties the batch (keeping its buffers), for up to `n` rows.
-    pub fn clear(&mut self, n: usize) {
+    /// Empties the batch (keeping its buffers), for up to `n` rows to be committed to `set`,
+    /// which must already have room for them (`Accepted::reserve`).
+    pub fn clear(&mut self, n: usize, set: &super::Accepted) {
+        self.basis = set.basis();
         self.rows.clear();
         self.y.clear();
         self.sample.clear();
@@ -102,7 +108,7 @@ mod tests {
         // later ones of earlier batches too.
         for (salt, n) in [(0, 12), (1, 20), (2, 30)] {
             set.reserve(n);
-            staged.clear(n);
+            staged.clear(n, &set);
             for i in 0..n {
                 let (x, e) = candidate(i, salt);
                 let k = last_slot(&x);

@@ -36,6 +36,11 @@ impl Table {
         }
     }
 
+    /// The number of slots (a power of two).
+    pub fn slots(&self) -> usize {
+        self.tags.len()
+    }
+
     /// Whether one more entry would pass half full (then rebuild with twice the capacity).
     pub fn full(&self) -> bool {
         !self.has_room(1)
@@ -96,9 +101,12 @@ impl Table {
         }
     }
 
-    /// Puts `row` with `key` in the first empty slot from `slot` on: the slot a probe of `key`
-    /// returned before other rows were added (those can only have filled slots on its path,
-    /// and `row`'s vector is known to be none of theirs).
+    /// Puts `row` with `key` in the first empty slot from `slot` on, where `slot` is the empty
+    /// slot a probe of `key` ended at before other rows were added (and `row`'s vector is known
+    /// to be none of theirs). Every slot from the key's home to `slot` was full at probe time
+    /// and nothing is ever removed, so they are full still: the first empty slot from `slot` on
+    /// is the first from the home, the one a probe of `key` now ends at, and the key's cluster
+    /// stays contiguous.
     #[inline]
     pub fn fill_from(&mut self, mut slot: usize, key: u64, row: u32) {
         let mask = self.tags.len() - 1;
