@@ -2,8 +2,10 @@
 //! runs one sampler to its target `runs` times, printing each run's wall and CPU milliseconds, so that a
 //! sampling profiler sees generation alone (no model load, no report, no set file).
 //! Usage: `cargo run --release -p eigengait-core --example generate_loop -- MODEL METHOD TARGET RUNS`.
-//! `THREADS=N` runs the chunks on N worker threads (default 1); a third column then gives the
-//! CPU milliseconds of the whole process (every thread, spinning included).
+//! Columns (named on stderr): wall ms, then CPU ms of the calling thread. `THREADS=N` runs the
+//! chunks on N worker threads (default 1); the generations then run on a worker, not on the
+//! calling thread (`Workers::install`), so the second column is instead the CPU milliseconds of
+//! the whole process (every thread, spinning included).
 
 use eigengait_core::model::Model;
 use eigengait_core::sampler::{Generator, Method, Params};
@@ -64,6 +66,11 @@ fn main() {
     let runs: usize = a[4].parse().expect("RUNS is a count");
     let threads: usize =
         std::env::var("THREADS").map_or(1, |t| t.parse().expect("THREADS is a count"));
+    if threads > 1 {
+        eprintln!("wall_ms process_cpu_ms");
+    } else {
+        eprintln!("wall_ms cpu_ms");
+    }
     for seed in 1..=runs as u64 {
         let params = Params { method, target, seed, ..Params::default() };
         let (start, cpu, all) = (Instant::now(), cpu_ns(), process_cpu_ns());
@@ -72,13 +79,13 @@ fn main() {
         g.set_threads(threads).expect("a thread count in 1..=1024");
         g.run().expect("the run reaches its target");
         let ms = start.elapsed().as_secs_f64() * 1e3;
-        let cpu_ms = cpu_ns().saturating_sub(cpu) as f64 / 1e6;
         std::hint::black_box(g.set().len());
-        if threads > 1 {
-            let all_ms = process_cpu_ns().saturating_sub(all) as f64 / 1e6;
-            println!("{ms:.3} {cpu_ms:.3} {all_ms:.3}");
+        let cpu_ms = if threads > 1 {
+            process_cpu_ns().saturating_sub(all)
         } else {
-            println!("{ms:.3} {cpu_ms:.3}");
-        }
+            cpu_ns().saturating_sub(cpu)
+        } as f64
+            / 1e6;
+        println!("{ms:.3} {cpu_ms:.3}");
     }
 }
