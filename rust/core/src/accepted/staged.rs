@@ -1,10 +1,10 @@
-//! A batch of new individuals for the accepted set (a GA generation, or a few chunks of the
-//! direct sampler), so that the set's duplicate check can run on the chunks' threads: while a
-//! batch is merged the set does not change, each chunk probes the set's key table for its own
-//! candidates (`Accepted::vacancy`, read-only, in parallel), and the merge, in candidate order,
-//! only checks each candidate against the batch's earlier ones (a small table that stays in
-//! cache) before `Accepted::commit` appends the batch at once. The first of two equal
-//! candidates in order wins, as when they were inserted one by one: the same set, any threads.
+//! A batch of new individuals for the accepted set (a GA generation), so that the set's
+//! duplicate check can run on the chunks' threads: while a batch is merged the set does not
+//! change, each chunk probes the set's key table for its own candidates (`Accepted::vacancy`,
+//! read-only, in parallel), and the merge, in candidate order, only checks each candidate
+//! against the batch's earlier ones (a small table that stays in cache) before
+//! `Accepted::commit` appends the batch at once. The first of two equal candidates in order
+//! wins, as when they were inserted one by one: the same set, any threads.
 
 use super::table::{Probe, Table};
 use crate::fuzzy::Evaluation;
@@ -131,5 +131,20 @@ mod tests {
         }
         // 9 grid points less the 2 banned: the grid is used up, and the table wrapped.
         assert_eq!(set.len(), 7);
+    }
+
+    #[test]
+    #[cfg(debug_assertions)]
+    #[should_panic(expected = "the set changed while a batch was staged")]
+    fn a_batch_is_not_committed_to_a_set_changed_since_it_was_started() {
+        let mut set = Accepted::with_capacity(2, 0);
+        let mut staged = Staged::new(2, 4);
+        set.reserve(1);
+        staged.clear(1, &set);
+        let (x, e) = candidate(0, 0);
+        let slot = set.vacancy(&x, key(&x)).unwrap();
+        staged.offer(&x, key(&x), slot, e);
+        set.insert(&[5.0, 5.0], e);
+        set.commit(&staged);
     }
 }
