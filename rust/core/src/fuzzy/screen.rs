@@ -18,8 +18,9 @@
 //! Hence a sample with Q_j > S limit + E lies beyond the limit, and a sample with
 //! Q_j > min_k Q_k + 2E lies farther than the sample reaching min_k Q_k. The 8-bit grid's
 //! coarse steps (1/34 of a membership width here) leave several samples within 2E of the
-//! smallest, so there the first sample k reaching min Q is measured exactly first, and a sample
-//! with Q_j > S min(d_k, limit) + E lies farther than k or beyond the limit. Every sample
+//! smallest, so there the evaluation measures the first sample k reaching min Q exactly first,
+//! and a sample with Q_j > S min(d_k, limit) + E lies farther than k or beyond the limit (the
+//! box count keeps min Q + 2E: a direct proposal has fewer samples near it). Every sample
 //! passing is re-measured exactly and offered, so the answer is the exact one (ties to the
 //! lowest j). For the box count, every d_j <= limit has Q_j <= S limit + E, so none is missed,
 //! and a sample with Q_j <= S limit - E - 1 has d_j < limit, so it is counted without being
@@ -27,12 +28,15 @@
 //! support) takes the tiled kernel, as do rule bases over 128 samples or 64 dimensions.
 
 use super::kernel::{Found, Goal};
-use super::wide::{Cell, Dist, Wide, EXACT_FIRST, GRID, WIDE};
+use super::wide::{quantise, Cell, Dist, Wide, EXACT_FIRST, GRID, WIDE};
 use super::{Rules, LANES};
 
 /// Blocks held in registers (128 samples) and dimensions; larger rule bases take the tiled kernel.
 const MAX_BLOCKS: usize = 128 / WIDE;
 const MAX_DIMS: usize = 64;
+// The block dispatch in `search_screened` has arms for 1 to 4 blocks, and the masks hold a
+// bit per lane of every block in a u128.
+const _: () = assert!(MAX_BLOCKS <= 4 && MAX_BLOCKS * WIDE <= 128);
 /// The bound E on |Q_j - S d_j| (grid units): 1 and a margin for the products' rounding.
 const E: f64 = 1.01;
 /// The start of a padding lane's distance: above every real grid distance and every bound
@@ -123,15 +127,6 @@ impl Narrow {
     }
 }
 
-/// x on the grid of scale `s` (|x s| <= GRID): x s rounded to the nearest integer, ties to
-/// even, by adding 1.5 2^52 (which leaves the integer in the low mantissa bits); plain
-/// arithmetic, unlike a saturating cast, so the compiler keeps it in vectors.
-#[inline(always)]
-fn quantise(x: f64, s: f64) -> Cell {
-    const SHIFT: f64 = 6_755_399_441_055_744.0;
-    (x * s + SHIFT).to_bits() as Cell
-}
-
 impl Rules {
     /// # Safety
     /// The CPU must have the instructions `W` uses.
@@ -150,13 +145,7 @@ impl Rules {
             return self.search_tiled::<super::lanes::Portable>(u, hints, limit, goal);
         }
         let mut uq = [0 as Cell; MAX_DIMS];
-        // No branch per value, so that this stays in vectors.
-        let mut outside = false;
-        for (&x, q) in u.iter().zip(uq.iter_mut()) {
-            *q = quantise(x, nw.scale);
-            outside |= (x.abs() > nw.reach) | x.is_nan();
-        }
-        if outside {
+        if W::grid_point(u, nw.scale, nw.reach, &mut uq[..dims]) {
             return self.search_tiled::<super::lanes::Portable>(u, hints, limit, goal);
         }
         // The hints are not needed: the whole screen finds the nearest's neighbourhood itself.
@@ -204,7 +193,10 @@ impl Screen<'_> {
         // the limit); `taken`: the row already measured, if any. Masks hold bit b WIDE + l for
         // row b WIDE + l, taken without a branch per block (which block holds the nearest
         // varies from point to point).
-        let (near, taken) = if EXACT_FIRST {
+        // The box count takes min Q + 2 even where the evaluation measures first: a direct
+        // proposal leaves about 1.2 samples within it, and measuring k first only lengthens
+        // the chain (about 1 ms less per 100,000 proposals in WebAssembly without it).
+        let (near, taken) = if EXACT_FIRST && self.goal == Goal::Nearest {
             // The first row reaching the smallest grid distance (never a padding lane: those
             // start at PAD, above every real distance), measured exactly: its distance d_k
             // bounds the nearest's, and f.d is then min(d_k, limit).

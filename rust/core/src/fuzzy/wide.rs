@@ -40,14 +40,45 @@ mod width {
     pub const WIDE: usize = 32;
     pub const GRID: f64 = 127.0;
     /// The coarse 8-bit steps leave about 2.5 samples a GA evaluation within min Q + 2, but
-    /// only 1.5 within S d_k + E of the grid-nearest sample k's exact distance d_k.
+    /// only 1.5 within S d_k + E of the grid-nearest sample k's exact distance d_k (the
+    /// direct sampler's box count, with 1.2 within min Q + 2, does not measure first).
     pub const EXACT_FIRST: bool = true;
 }
 
 pub(super) use width::{Cell, Dist, EXACT_FIRST, GRID, WIDE};
 
+/// x on the grid of scale `s` (|x s| <= GRID): x s rounded to the nearest integer, ties to
+/// even, by adding 1.5 2^52 (which leaves the integer in the low mantissa bits); plain
+/// arithmetic, unlike a saturating cast, so the compiler keeps it in vectors.
+#[inline(always)]
+pub(super) fn quantise(x: f64, s: f64) -> Cell {
+    (x * s + SHIFT).to_bits() as Cell
+}
+
+/// 1.5 2^52: added to a value of magnitude below 2^51, it leaves the value rounded to an
+/// integer in the low mantissa bits.
+const SHIFT: f64 = 6_755_399_441_055_744.0;
+
+/// `Wide::grid_point` value by value (which compilers vectorise natively).
+#[inline(always)]
+fn grid_each(u: &[f64], s: f64, reach: f64, uq: &mut [Cell]) -> bool {
+    let mut outside = false;
+    for (&x, q) in u.iter().zip(uq.iter_mut()) {
+        *q = quantise(x, s);
+        outside |= (x.abs() > reach) | x.is_nan();
+    }
+    outside
+}
+
 /// WIDE lanes of running distances.
 pub(super) trait Wide: Copy {
+    /// Puts the point `u` on the grid of scale `s` (`quantise`, value by value, into `uq`, as
+    /// long as `u`) and says whether a value lies beyond `reach` or is NaN (then the point is
+    /// outside every support and the grid is not used). No branch per value.
+    #[inline(always)]
+    unsafe fn grid_point(u: &[f64], s: f64, reach: f64, uq: &mut [Cell]) -> bool {
+        grid_each(u, s, reach, uq)
+    }
     /// The lanes at `p` (WIDE distances): the start (0, or the largest `Dist` for padding).
     unsafe fn load(p: *const Dist) -> Self;
     /// max(self, |u - c|) lane by lane, `c` pointing at WIDE cells.
@@ -187,6 +218,25 @@ mod wasm {
     pub struct Wide128([v128; 2]);
 
     impl Wide for Wide128 {
+        /// Two values a vector, each grid value stored straight from its lane's low byte (the
+        /// shuffle gathering them that the compiler wrote costs V8 a constant rebuilt every
+        /// pass).
+        #[inline(always)]
+        unsafe fn grid_point(u: &[f64], s: f64, reach: f64, uq: &mut [i8]) -> bool {
+            let uq = &mut uq[..u.len()];
+            let (sv, shift, rv) = (f64x2_splat(s), f64x2_splat(super::SHIFT), f64x2_splat(reach));
+            let (p, q) = (u.as_ptr() as *const v128, uq.as_mut_ptr() as *mut u8);
+            let mut out = f64x2_splat(0.0);
+            for k in 0..u.len() / 2 {
+                let v = v128_load(p.add(k));
+                let g = f64x2_add(f64x2_mul(v, sv), shift);
+                v128_store8_lane::<0>(g, q.add(2 * k));
+                v128_store8_lane::<8>(g, q.add(2 * k + 1));
+                out = v128_or(out, v128_or(f64x2_ne(v, v), f64x2_gt(f64x2_abs(v), rv)));
+            }
+            let odd = u.len() - u.len() % 2;
+            v128_any_true(out) | super::grid_each(&u[odd..], s, reach, &mut uq[odd..])
+        }
         #[inline(always)]
         unsafe fn load(p: *const u8) -> Self {
             let p = p as *const v128;
