@@ -13,7 +13,7 @@
 //! provably lie farther than the best found so far. Tests compare the kernels on many points.
 
 use super::lanes::{self, Lanes};
-#[cfg(any(target_arch = "x86_64", all(target_arch = "wasm32", target_feature = "simd128")))]
+#[cfg(target_arch = "x86_64")]
 use super::wide;
 use super::{Rules, LANES};
 
@@ -116,10 +116,7 @@ impl Rules {
             #[cfg(target_arch = "x86_64")]
             Kernel::Avx512 => unsafe { self.search_avx512(u, hints, limit, goal) },
             #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-            // SAFETY: this build was compiled with simd128, so the module only loads where it exists.
-            Kernel::Simd128 => unsafe {
-                self.search_screened::<wide::Wide128>(u, hints, limit, goal)
-            },
+            Kernel::Simd128 => self.search_simd128(u, hints, limit, goal),
             #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
             // SAFETY: as above.
             _ => unsafe { self.search_tiled::<lanes::Simd128>(u, hints, limit, goal) },
