@@ -1,7 +1,7 @@
 //! Animator-ready export: a gait's cycle turned into the motion a file holds, with the options
 //! an animator picks (`options`). One transform for every writer (BVH here, GLB, the app's
 //! export dialog, a set's zip): the loop resampled to a whole number of frames per cycle at the
-//! chosen frame rate, the path straightened, feet locked, the root held in place, cycles
+//! chosen frame rate (keeping the stride or the speed), the path straightened, feet locked, the root held in place, cycles
 //! repeated, a rest-pose frame put first, lengths in the chosen unit. Writers only serialise.
 
 mod file;
@@ -13,7 +13,7 @@ mod tpose;
 pub use crate::cycles::Looped;
 pub use file::encode;
 pub use options::{
-    ExportOptions, Format, Units, CYCLES_RANGE, DEFAULT_CYCLES, DEFAULT_FPS, FPS_RANGE,
+    ExportOptions, Format, Keep, Units, CYCLES_RANGE, DEFAULT_CYCLES, DEFAULT_FPS, FPS_RANGE,
 };
 pub use resample::frames_per_cycle;
 
@@ -81,7 +81,8 @@ pub fn prepare(
         )));
     }
     let mut warnings = Vec::new();
-    let mut looped = resample::resample(&Looped::from_cycle(cycle), options.fps);
+    let source = Looped::from_cycle(cycle);
+    let mut looped = resample::resample_keeping(&source, options.fps, options.keep);
     if options.straight {
         looped = path::straighten(&looped);
     }

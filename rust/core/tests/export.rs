@@ -4,7 +4,7 @@
 use eigengait_core::cycles::Cycle;
 use eigengait_core::cycles::Looped;
 use eigengait_core::export::resample::resample;
-use eigengait_core::export::{self, frames_per_cycle, ExportOptions, Prepared, Units};
+use eigengait_core::export::{self, frames_per_cycle, ExportOptions, Keep, Prepared, Units};
 use eigengait_core::features;
 use eigengait_core::model::Model;
 use eigengait_core::reconstruct::{self, Base};
@@ -79,6 +79,54 @@ fn resampling_keeps_the_stride_and_the_speed_within_half_a_frame_and_1_percent_f
     eprintln!("worst speed change at 24/30/60/120 fps: {:.2?} %", worst.map(|e| 100.0 * e));
 }
 
+#[test]
+fn keeping_the_speed_makes_it_the_gaits_to_rounding_and_moves_the_stride_instead() {
+    let (_, model) = committed();
+    let (mut worst, mut worst_cm) = ([0.0f64; 4], [0.0f64; 4]);
+    for j in 0..model.sample_count() {
+        let cycle = sample_cycle(&model, j);
+        let speed = cycle.forward_displacement / cycle.duration;
+        for (i, fps) in [24, 30, 60, 120].into_iter().enumerate() {
+            let options = ExportOptions { fps, cycles: 2, keep: Keep::Speed, ..Default::default() };
+            let p = prepare(&model, &cycle, options);
+            let w = world(&p);
+            // Measured on the file's own frames: the root one cycle and two cycles on.
+            let stride = horizontal(w[p.frames_per_cycle][0] - w[0][0]);
+            let err = (stride / p.cycle_duration / speed - 1.0).abs();
+            assert!(err < 1e-9, "sample {j} at {fps} fps: speed off by {err:e}");
+            assert!((p.speed / speed - 1.0).abs() < 1e-9, "the manifest's speed: {}", p.speed);
+            let expected = cycle.forward_displacement * p.cycle_duration / cycle.duration;
+            assert!((stride - expected).abs() < 1e-9, "sample {j} at {fps} fps: stride {stride}");
+            let second = horizontal(w[2 * p.frames_per_cycle][0] - w[p.frames_per_cycle][0]);
+            assert!((second - stride).abs() < 1e-9, "the next cycle's stride: {second}");
+            worst[i] = worst[i].max((stride / cycle.forward_displacement - 1.0).abs());
+            worst_cm[i] = worst_cm[i].max(100.0 * (stride - cycle.forward_displacement).abs());
+        }
+    }
+    eprintln!(
+        "worst stride change keeping the speed at 24/30/60/120 fps: {:.2?} %, {:.1?} cm",
+        worst.map(|e| 100.0 * e),
+        worst_cm
+    );
+}
+
+#[test]
+fn keeping_the_stride_is_the_default_and_keeping_the_speed_changes_only_the_root_travel() {
+    let (_, model) = committed();
+    let cycle = sample_cycle(&model, 0);
+    let stride = prepare(&model, &cycle, ExportOptions { fps: 24, ..Default::default() });
+    let explicit = ExportOptions { fps: 24, keep: Keep::Stride, ..Default::default() };
+    assert_eq!(prepare(&model, &cycle, explicit), stride);
+    let speed = ExportOptions { fps: 24, keep: Keep::Speed, ..Default::default() };
+    let p = prepare(&model, &cycle, speed);
+    assert_eq!(p.frames, stride.frames);
+    for (a, b) in p.motion.frames.iter().zip(&stride.motion.frames) {
+        assert_eq!(a.rotations, b.rotations);
+        assert_eq!(a.root_position.y, b.root_position.y);
+    }
+    assert_ne!(p.closing.root_position, stride.closing.root_position);
+}
+
 /// Per joint of a played clip (`w`: world positions, `q`: local rotations, frame f to f + 1
 /// for f < n, frame n the next cycle's first): the seam step (n - 1 to n) over the largest
 /// ordinary step inside the cycle, in position and in rotation.
@@ -112,8 +160,11 @@ fn the_loop_seam_is_no_larger_than_an_ordinary_frame_step() {
         let played = features::playback(&cycle, model.skeleton(), 2);
         let sw: Vec<_> = played.frames.iter().map(|p| model.skeleton().world(p).0).collect();
         let source = seam_ratios(&sw, &|f, j| played.frames[f].rotations[j], features::FRAMES);
-        for fps in [24, 30, 120] {
-            let p = prepare(&model, &cycle, ExportOptions { fps, cycles: 2, ..Default::default() });
+        for (fps, keep) in
+            [24, 30, 60, 120].into_iter().flat_map(|f| [(f, Keep::Stride), (f, Keep::Speed)])
+        {
+            let options = ExportOptions { fps, cycles: 2, keep, ..Default::default() };
+            let p = prepare(&model, &cycle, options);
             let q = |f: usize, j: usize| {
                 if f < p.frames {
                     p.motion.frames[f].rotations[j]
@@ -125,7 +176,7 @@ fn the_loop_seam_is_no_larger_than_an_ordinary_frame_step() {
             for (joint, (o, s)) in out.iter().zip(&source).enumerate() {
                 assert!(
                     o.0 <= s.0.max(1.0) * 1.25,
-                    "sample {j} joint {joint} at {fps} fps: {o:?} (source {s:?})"
+                    "sample {j} joint {joint} at {fps} fps keeping {keep:?}: {o:?} (source {s:?})"
                 );
                 worst = worst.max(o.0);
             }

@@ -1,6 +1,6 @@
 //! Export options: defaults, both JSON spellings, and a clear error naming each bad option.
 
-use eigengait_core::export::{ExportOptions, Format, Units};
+use eigengait_core::export::{ExportOptions, Format, Keep, Units};
 use eigengait_core::Error;
 
 fn param_error(json: &str) -> String {
@@ -16,20 +16,24 @@ fn an_empty_object_gives_the_defaults() {
     assert_eq!(o, ExportOptions::default());
     assert_eq!((o.fps, o.cycles, o.units, o.format), (30, 1, Units::M, Format::Bvh));
     assert!(!o.in_place && !o.straight && !o.foot_lock && !o.tpose);
+    assert_eq!(o.keep, Keep::Stride);
 }
 
 #[test]
 fn camel_case_and_snake_case_names_are_both_read() {
-    let camel = r#"{"fps":60,"cycles":4,"units":"cm","inPlace":true,"straight":true,"footLock":true,"tpose":true,"format":"bvh"}"#;
-    let snake = r#"{"fps":60,"cycles":4,"units":"cm","in_place":true,"straight":true,"foot_lock":true,"tpose":true,"format":"bvh"}"#;
+    let camel = r#"{"fps":60,"keep":"speed","cycles":4,"units":"cm","inPlace":true,"straight":true,"footLock":true,"tpose":true,"format":"bvh"}"#;
+    let snake = r#"{"fps":60,"keep":"speed","cycles":4,"units":"cm","in_place":true,"straight":true,"foot_lock":true,"tpose":true,"format":"bvh"}"#;
     let a = ExportOptions::from_json(camel).unwrap();
     assert_eq!(a, ExportOptions::from_json(snake).unwrap());
     assert_eq!((a.fps, a.cycles, a.units, a.format), (60, 4, Units::Cm, Format::Bvh));
     assert!(a.in_place && a.straight && a.foot_lock && a.tpose);
+    assert_eq!(a.keep, Keep::Speed);
     // The manifest writes camelCase, and that reads back.
     let written = serde_json::to_string(&a).unwrap();
     assert!(
-        written.contains("\"inPlace\":true") && written.contains("\"footLock\":true"),
+        written.contains("\"inPlace\":true")
+            && written.contains("\"footLock\":true")
+            && written.contains("\"keep\":\"speed\""),
         "{written}"
     );
     assert_eq!(ExportOptions::from_json(&written).unwrap(), a);
@@ -49,6 +53,7 @@ fn bad_options_name_the_option_and_its_range() {
         (r#"{"cycles":101}"#, "cycles: must be a whole number of cycles in 1..=100 (got 101)"),
         (r#"{"cycles":1.5}"#, "cycles: must be a whole number of cycles in 1..=100 (got 1.5)"),
         (r#"{"units":"mm"}"#, "units: must be \"m\" or \"cm\" (got \"mm\")"),
+        (r#"{"keep":"time"}"#, "keep: must be \"stride\" or \"speed\" (got \"time\")"),
         (r#"{"format":"fbx"}"#, "format: must be \"bvh\" or \"glb\" (got \"fbx\")"),
         (r#"{"speed":2}"#, "unknown field `speed`"),
         (r#"{"fps":"30"}"#, "not valid options JSON"),

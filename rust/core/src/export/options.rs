@@ -1,8 +1,9 @@
-//! What an animator picks when exporting a gait (frame rate, cycles, units, root handling,
-//! foot lock, rest-pose frame, file format), validated before anything is built.
+//! What an animator picks when exporting a gait (frame rate, what resampling keeps, cycles,
+//! units, root handling, foot lock, rest-pose frame, file format), validated before anything is
+//! built.
 //!
 //! JSON (the app's export dialog, a set's manifest): every key optional, names in camelCase
-//! (`fps`, `cycles`, `units`, `inPlace`, `straight`, `footLock`, `tpose`, `format`); the
+//! (`fps`, `keep`, `cycles`, `units`, `inPlace`, `straight`, `footLock`, `tpose`, `format`); the
 //! snake_case spellings (`in_place`, `foot_lock`) are accepted too, and an unknown key is refused.
 //! Serialised (the manifest) in camelCase.
 
@@ -54,6 +55,42 @@ impl Units {
     }
 }
 
+/// What resampling to a whole number of frames keeps when it changes the cycle's duration (by
+/// at most half a frame): speed = stride / duration, so only one of the two can stay.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum Keep {
+    /// The stride: feet land where they landed; the speed changes by at most 0.5 / frames per
+    /// cycle.
+    #[default]
+    Stride,
+    /// The gait's speed: the forward travel is scaled by the duration's change, so the planted
+    /// foot slides by the stride's change (what `foot_lock` pins).
+    Speed,
+}
+
+impl Keep {
+    pub fn name(self) -> &'static str {
+        match self {
+            Keep::Stride => "stride",
+            Keep::Speed => "speed",
+        }
+    }
+    /// "stride" or "speed".
+    ///
+    /// # Errors
+    /// `Error::Param` for anything else.
+    pub fn parse(s: &str) -> Result<Keep> {
+        match s {
+            "stride" => Ok(Keep::Stride),
+            "speed" => Ok(Keep::Speed),
+            _ => {
+                Err(Error::param("keep", format!("must be \"stride\" or \"speed\" (got \"{s}\")")))
+            }
+        }
+    }
+}
+
 /// File format. The core writes BVH (`bvh::write`); GLB is written by the glTF writer.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Default)]
 #[serde(rename_all = "lowercase")]
@@ -95,6 +132,8 @@ impl Format {
 pub struct ExportOptions {
     /// Frames per second, whole, 1..=240. Default 30.
     pub fps: u32,
+    /// What resampling keeps exactly, the stride or the speed. Default the stride.
+    pub keep: Keep,
     /// Gait cycles in the file, 1..=100. Default 1.
     pub cycles: u32,
     pub units: Units,
@@ -113,6 +152,7 @@ impl Default for ExportOptions {
     fn default() -> Self {
         ExportOptions {
             fps: DEFAULT_FPS,
+            keep: Keep::Stride,
             cycles: DEFAULT_CYCLES,
             units: Units::M,
             in_place: false,
@@ -194,6 +234,7 @@ fn cycles_error(got: &str) -> Error {
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 struct RawOptions {
     fps: Option<f64>,
+    keep: Option<String>,
     cycles: Option<f64>,
     units: Option<String>,
     #[serde(alias = "in_place")]
@@ -224,6 +265,7 @@ impl TryFrom<RawOptions> for ExportOptions {
         let d = ExportOptions::default();
         let options = ExportOptions {
             fps: raw.fps.map_or(Ok(d.fps), |v| whole(v, &FPS_RANGE, fps_error))?,
+            keep: raw.keep.as_deref().map_or(Ok(d.keep), Keep::parse)?,
             cycles: raw.cycles.map_or(Ok(d.cycles), |v| whole(v, &CYCLES_RANGE, cycles_error))?,
             units: raw.units.as_deref().map_or(Ok(d.units), Units::parse)?,
             in_place: raw.in_place.unwrap_or(d.in_place),

@@ -1,16 +1,19 @@
 //! Resampling a loop to a whole number of frames at a chosen frame rate.
 //!
 //! The cycle gets n = round(duration * fps) frames (at least 2), so its duration becomes
-//! n / fps: changed by at most half a frame. The stride is kept exactly (feet land where they
-//! landed), so the speed changes by the same factor as the duration, at most 0.5 / n.
+//! n / fps: changed by at most half a frame. `resample` keeps the stride exactly (feet land
+//! where they landed), so the speed changes by the same factor as the duration, at most 0.5 / n;
+//! `keep_speed` then scales the forward travel by that factor instead, so the speed is the
+//! gait's and the stride changes (the export option `keep`).
 //! Interpolation is periodic Catmull-Rom through the loop (the neighbours of the first and last
 //! frames come from the previous and next cycle), on root positions and on quaternions
 //! (hemisphere-aligned, renormalised), so upsampling has no velocity kinks at the source frames
 //! and the frame after the last is exactly the next cycle's first.
 
+use super::Keep;
 use crate::cycles::Looped;
 use crate::skeleton::Pose;
-use glam::DQuat;
+use glam::{DQuat, DVec3};
 use std::ops::{Add, Mul, Sub};
 
 /// Frames per cycle at `fps` for a cycle of `duration` seconds.
@@ -32,6 +35,33 @@ pub fn resample(source: &Looped, fps: u32) -> Looped {
         })
         .collect();
     Looped { frames, duration: n as f64 / fps as f64, ..source.clone() }
+}
+
+/// `source` resampled to `fps` keeping what `keep` names exactly (the export's first step).
+pub fn resample_keeping(source: &Looped, fps: u32, keep: Keep) -> Looped {
+    let looped = resample(source, fps);
+    match keep {
+        Keep::Stride => looped,
+        Keep::Speed => keep_speed(&looped, source),
+    }
+}
+
+/// `resampled` (from `resample(source, ..)`) with its forward travel scaled so that its speed is
+/// `source`'s: stride' = stride x new duration / old duration. The root's steady travel along
+/// the cycle's displacement (frame i of n at i / n of it) is scaled and its sway and surge about
+/// that are left as they were; frame 0 does not move, so the frame after the last is still the
+/// next cycle's first and the loop stays seamless.
+pub fn keep_speed(resampled: &Looped, source: &Looped) -> Looped {
+    let scale = resampled.duration / source.duration;
+    let d = resampled.displacement;
+    let extra = DVec3::new(d.x, 0.0, d.z) * (scale - 1.0);
+    let n = resampled.len() as f64;
+    let mut out = resampled.clone();
+    for (i, pose) in out.frames.iter_mut().enumerate() {
+        pose.root_position += extra * (i as f64 / n);
+    }
+    out.displacement += extra;
+    out
 }
 
 /// Catmull-Rom between p[1] (t = 0) and p[2] (t = 1).
