@@ -54,6 +54,7 @@ describe.skipIf(!ready)('CLI export and metrics', async () => {
         { fps: 60, units: 'cm', straight: true, tpose: true },
       ],
       [['--format', 'glb', '--foot-lock'], { format: 'glb', footLock: true }],
+      [['--fps', '24', '--keep', 'speed'], { fps: 24, keep: 'speed' }],
     ] as const) {
       const file = join(dir, 'z.out');
       cli(['export', '--set', join(dir, 'set.json'), '--index', '7', '--out', file, ...flags]);

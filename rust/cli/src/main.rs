@@ -8,6 +8,7 @@ mod rule_args;
 mod set_file;
 
 use clap::{Parser, Subcommand};
+use eigengait_core::export::Keep;
 use eigengait_core::fuzzy::{DEFAULT_ALPHA, DEFAULT_DIMS};
 use model_file::{model_path, DEFAULT_DATA, DEFAULT_MODEL};
 use std::io::IsTerminal;
@@ -99,6 +100,14 @@ struct GaitRun {
     seed: u64,
     #[arg(long, default_value_t = 30)]
     fps: u32,
+    /// What resampling keeps exactly, as `export --keep`: stride or speed.
+    #[arg(long, default_value = "stride", value_parser = keep_arg)]
+    keep: Keep,
+}
+
+/// `--keep`, with the core's message for a bad value.
+fn keep_arg(text: &str) -> Result<Keep, String> {
+    Keep::parse(text).map_err(|e| e.to_string())
 }
 
 #[derive(Subcommand)]
@@ -169,11 +178,11 @@ fn main() {
             commands::sliding::samples(&model_path(model), &data, json, baseline.as_deref())
         }
         Command::Sliding {
-            command: SlidingCommand::Footlock(GaitRun { model, count, seed, fps }),
-        } => commands::footlock::run(&model_path(model), count, seed, fps),
+            command: SlidingCommand::Footlock(GaitRun { model, count, seed, fps, keep }),
+        } => commands::footlock::run(&model_path(model), count, seed, fps, keep),
         Command::Sliding {
-            command: SlidingCommand::Generated(GaitRun { model, count, seed, fps }),
-        } => commands::sliding::generated(&model_path(model), count, seed, fps),
+            command: SlidingCommand::Generated(GaitRun { model, count, seed, fps, keep }),
+        } => commands::sliding::generated(&model_path(model), count, seed, fps, keep),
         Command::Metrics(args) => commands::metrics::run(args),
     };
     if let Err(e) = result {

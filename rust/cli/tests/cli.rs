@@ -135,6 +135,39 @@ fn an_export_that_cannot_be_made_names_the_set_and_the_individual() {
     assert!(!bvh.exists(), "a BVH was written");
 }
 
+#[test]
+fn export_keep_is_checked_and_recorded_in_the_manifest() {
+    let set = temp("keep-set.json");
+    let text = format!(
+        r#"{{"params": {{"alpha": 2, "threshold": 0.01, "dims": 20, "method": "ga"}}, "seed": 1,
+        "individuals": [{{"scores": [0{}], "y": 1, "sample": null}}]}}"#,
+        ", 0".repeat(19)
+    );
+    std::fs::write(&set, text).unwrap();
+    let dir = temp("keep-out");
+    let run = |keep: &str| {
+        let args = ["export", "--set", set.to_str().unwrap(), "--out", dir.to_str().unwrap()];
+        eigengait(&[])
+            .args(model_args(&args))
+            .args(["--fps", "24", "--keep", keep])
+            .output()
+            .unwrap()
+    };
+    let o = run("time");
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        stderr(&o).contains("parameter keep: must be \"stride\" or \"speed\" (got \"time\")"),
+        "{}",
+        stderr(&o)
+    );
+    let o = run("speed");
+    assert!(o.status.success(), "{}", stderr(&o));
+    let manifest: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("manifest.json")).unwrap()).unwrap();
+    assert_eq!(manifest["export"]["keep"], "speed");
+    assert_eq!(manifest["export"]["fps"], 24);
+}
+
 /// A data folder of four real trials (three BVH, one ASF/AMC), or None when the data is absent.
 fn small_data() -> Option<PathBuf> {
     let cmu = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/cmu");

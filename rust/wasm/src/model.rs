@@ -56,9 +56,9 @@ impl GaitModel {
         reconstruct::features(&self.model, scores, base).map_err(js)
     }
 
-    /// The individual as an export file: `options_json` holds the export options (fps, cycles,
-    /// units, inPlace, straight, footLock, tpose, format; every key optional, an unknown one
-    /// refused); `name` names the gait in the file and in warnings.
+    /// The individual as an export file: `options_json` holds the export options (fps, keep,
+    /// cycles, units, inPlace, straight, footLock, tpose, format; every key optional, an unknown
+    /// one refused); `name` names the gait in the file and in warnings.
     pub fn export(
         &self,
         scores: &[f64],

@@ -32,6 +32,10 @@ pub struct ExportArgs {
     /// Frames per second, a whole number in 1..=240 (each cycle gets round(duration x fps) frames).
     #[arg(long, default_value = "30")]
     pub fps: String,
+    /// What resampling keeps exactly: stride (feet land where they landed; the speed moves by
+    /// at most half a frame's share) or speed (the gait's; the stride moves instead).
+    #[arg(long, default_value = "stride")]
+    pub keep: String,
     /// Gait cycles in each file, 1..=100.
     #[arg(long, default_value = "1")]
     pub cycles: String,
@@ -66,6 +70,7 @@ impl ExportArgs {
         };
         let raw = json!({
             "fps": number("fps", &self.fps)?,
+            "keep": self.keep,
             "cycles": number("cycles", &self.cycles)?,
             "units": self.units,
             "inPlace": self.in_place,
@@ -123,14 +128,15 @@ fn report(p: &Prepared, path: &Path) {
         eprintln!("warning: {w}");
     }
     println!(
-        "wrote {}: {} frames at {} fps ({} per cycle, {:.4} s), {:.3} m/s, {}",
+        "wrote {}: {} frames at {} fps ({} per cycle, {:.4} s), {:.3} m/s, {}, {} kept",
         path.display(),
         p.frames,
         p.fps,
         p.frames_per_cycle,
         p.cycle_duration,
         p.speed,
-        p.options.units.name()
+        p.options.units.name(),
+        p.options.keep.name()
     );
 }
 

@@ -4,7 +4,7 @@
 use super::CmdResult;
 use crate::model_file::load_model;
 use eigengait_core::cycles::Looped;
-use eigengait_core::export::{self, resample::resample};
+use eigengait_core::export::{self, resample::resample_keeping, Keep};
 use eigengait_core::footlock::check::{check, Check};
 use eigengait_core::metrics::sliding::Sliding;
 use eigengait_core::model::Model;
@@ -12,17 +12,19 @@ use eigengait_core::reconstruct::{self, Base};
 use eigengait_core::sampler::{Generator, Params};
 use std::path::Path;
 
-/// The loop an export at `fps` starts from (as `export::prepare_features` builds it).
-fn export_loop(model: &Model, x: &[f32], fps: u32) -> eigengait_core::Result<Looped> {
-    Ok(resample(&Looped::from_cycle(&export::cycle_of(model, x, fps)?), fps))
+/// The loop an export at `fps` keeping `keep` starts from (as `export::prepare_features` builds
+/// it).
+fn export_loop(model: &Model, x: &[f32], fps: u32, keep: Keep) -> eigengait_core::Result<Looped> {
+    let source = Looped::from_cycle(&export::cycle_of(model, x, fps)?);
+    Ok(resample_keeping(&source, fps, keep))
 }
 
-pub fn run(model: &Path, count: usize, seed: u64, fps: u32) -> CmdResult {
+pub fn run(model: &Path, count: usize, seed: u64, fps: u32, keep: Keep) -> CmdResult {
     let model = load_model(model)?;
     let mut samples = Vec::new();
     for j in 0..model.sample_count() {
         let x = reconstruct::features(&model, &[], Base::Sample(j))?;
-        samples.push(check(&export_loop(&model, &x, fps)?, model.skeleton()));
+        samples.push(check(&export_loop(&model, &x, fps, keep)?, model.skeleton()));
     }
     let mut g = Generator::from_model(&model, Params { target: count, seed, ..Params::default() })?;
     g.run()?;
@@ -30,10 +32,11 @@ pub fn run(model: &Path, count: usize, seed: u64, fps: u32) -> CmdResult {
     let mut generated = Vec::new();
     for i in 0..set.len() {
         let x = reconstruct::features(&model, set.row(i), Base::winner(set.samples()[i]))?;
-        generated.push(check(&export_loop(&model, &x, fps)?, model.skeleton()));
+        generated.push(check(&export_loop(&model, &x, fps, keep)?, model.skeleton()));
     }
-    report(&format!("{} samples of the model", samples.len()), &samples, fps);
-    report(&format!("{} GA gaits (seed {seed})", generated.len()), &generated, fps);
+    let kept = format!("keeping the {}", keep.name());
+    report(&format!("{} samples of the model, {kept}", samples.len()), &samples, fps);
+    report(&format!("{} GA gaits (seed {seed}), {kept}", generated.len()), &generated, fps);
     Ok(())
 }
 

@@ -8,7 +8,7 @@
 use super::CmdResult;
 use crate::model_file::load_model;
 use eigengait_core::dataset;
-use eigengait_core::export::{self, ExportOptions};
+use eigengait_core::export::{self, ExportOptions, Keep};
 use eigengait_core::metrics::acceleration::Peak;
 use eigengait_core::metrics::samples::{
     no_more_than_raw, per_sample, within_raw, SampleSliding, SLOW_FPS,
@@ -169,9 +169,10 @@ fn of_export(p: &export::Prepared) -> Sliding {
     sliding::measure(&world, 1.0 / p.fps as f64, p.options.cycles as f64)
 }
 
-/// `count` gaits of a GA run (default parameters, `seed`), each exported at `fps` without and
-/// with foot lock: mean and median of both measures, and how many could not be locked.
-pub fn generated(model: &Path, count: usize, seed: u64, fps: u32) -> CmdResult {
+/// `count` gaits of a GA run (default parameters, `seed`), each exported at `fps` keeping `keep`,
+/// without and with foot lock: mean and median of both measures, and how many could not be
+/// locked.
+pub fn generated(model: &Path, count: usize, seed: u64, fps: u32, keep: Keep) -> CmdResult {
     let model = load_model(model)?;
     let params = Params { target: count, seed, ..Params::default() };
     let mut g = Generator::from_model(&model, params)?;
@@ -182,7 +183,8 @@ pub fn generated(model: &Path, count: usize, seed: u64, fps: u32) -> CmdResult {
     for i in 0..set.len() {
         let x = reconstruct::features(&model, set.row(i), Base::winner(set.samples()[i]))?;
         for (lock, out) in rows.iter_mut().enumerate() {
-            let options = ExportOptions { fps, foot_lock: lock == 1, ..ExportOptions::default() };
+            let options =
+                ExportOptions { fps, keep, foot_lock: lock == 1, ..ExportOptions::default() };
             let p = export::prepare_features(&model, &x, &format!("gait {i}"), &options)?;
             unlocked.extend(p.warnings.iter().cloned());
             out.push(of_export(&p));
@@ -194,8 +196,9 @@ pub fn generated(model: &Path, count: usize, seed: u64, fps: u32) -> CmdResult {
         (x.iter().sum::<f64>() / x.len() as f64, x[x.len() / 2])
     };
     println!(
-        "{} GA gaits (seed {seed}), exported at {fps} fps, one cycle each; mean (median) per cycle",
-        set.len()
+        "{} GA gaits (seed {seed}), exported at {fps} fps keeping the {}, one cycle each; mean (median) per cycle",
+        set.len(),
+        keep.name()
     );
     println!("| export | toe travel, cm | skate, cm | skate ratio |");
     println!("|---|---:|---:|---:|");
