@@ -78,6 +78,8 @@ test('the export dialog writes a 30 fps BVH and a GLB of a picked character', as
   await page.locator('#export-format').selectOption('glb');
   await expect(page.locator('#export-units')).toBeDisabled();
   await page.locator('#export-fps').selectOption('60');
+  await expect(page.locator('#export-keep')).toHaveValue('stride');
+  await page.locator('#export-keep').selectOption('speed');
   const glb = await downloadFromDialog(page);
   expect(glb.name).toMatch(new RegExp(`^character-${character}-.*\\.glb$`));
   const gltf = await parseGlb(glb.bytes);
@@ -98,11 +100,12 @@ test('the export dialog writes a 30 fps BVH and a GLB of a picked character', as
   await page.locator('#tabs [data-tab="set"]').click();
   await page.locator('#set-zip').click();
   await expect(page.locator('#export-format')).toHaveValue('glb');
+  await expect(page.locator('#export-keep')).toHaveValue('speed');
   const zip = await downloadFromDialog(page);
   const files = unzipSync(new Uint8Array(zip.bytes));
   const manifestName = Object.keys(files).find((f) => f.endsWith('/manifest.json')) ?? '';
   const manifest = JSON.parse(strFromU8(files[manifestName]));
-  expect(manifest.export).toMatchObject({ format: 'glb', fps: 60, cycles: 2 });
+  expect(manifest.export).toMatchObject({ format: 'glb', fps: 60, cycles: 2, keep: 'speed' });
   expect(manifest.motions[0]).toMatchObject({ fps: 60, frames: 2 * n, frames_per_cycle: n });
   const member = files[manifestName.replace('manifest.json', manifest.motions[0].file)];
   expect(manifest.motions[0].file).toMatch(/^001-.*\.glb$/);

@@ -20,7 +20,14 @@ describe('export options memory', () => {
   it('starts from the core defaults and remembers the last choice', () => {
     const s = memoryStorage();
     expect(loadExportOptions(s)).toEqual(DEFAULT_EXPORT);
-    const chosen = { ...DEFAULT_EXPORT, fps: 120, cycles: 3, format: 'glb' as const, tpose: true };
+    const chosen = {
+      ...DEFAULT_EXPORT,
+      fps: 120,
+      keep: 'speed' as const,
+      cycles: 3,
+      format: 'glb' as const,
+      tpose: true,
+    };
     saveExportOptions(s, chosen);
     expect(loadExportOptions(s)).toEqual(chosen);
   });
@@ -29,7 +36,14 @@ describe('export options memory', () => {
     const s = memoryStorage();
     s.setItem(
       EXPORT_STORAGE_KEY,
-      JSON.stringify({ fps: 29.97, cycles: 4, units: 'ft', inPlace: 'yes', straight: true }),
+      JSON.stringify({
+        fps: 29.97,
+        keep: 'time',
+        cycles: 4,
+        units: 'ft',
+        inPlace: 'yes',
+        straight: true,
+      }),
     );
     expect(loadExportOptions(s)).toEqual({ ...DEFAULT_EXPORT, cycles: 4, straight: true });
     s.setItem(EXPORT_STORAGE_KEY, '{not json');
@@ -39,6 +53,9 @@ describe('export options memory', () => {
   it('describes the options in one line', () => {
     expect(describeOptions({ ...DEFAULT_EXPORT, inPlace: true, cycles: 2 })).toBe(
       'BVH, 30 fps, 2 cycles, m, in place',
+    );
+    expect(describeOptions({ ...DEFAULT_EXPORT, keep: 'speed', fps: 24 })).toBe(
+      'BVH, 24 fps, 1 cycle, m, speed kept',
     );
   });
 });

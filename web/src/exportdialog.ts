@@ -1,4 +1,5 @@
-//! The export dialog: frame rate (24/30/60/120 or any whole number 1-240), cycles, units,
+//! The export dialog: frame rate (24/30/60/120 or any whole number 1-240), what resampling
+//! keeps (the stride or the speed), cycles, units,
 //! in-place, straight path, foot lock, T-pose frame and format, for one character or a whole set.
 //! The last choice is remembered; the core validates it, and its message shows in the dialog,
 //! which stays open until the file is written or the user cancels.
@@ -32,6 +33,16 @@ export function createExportDialog(storage: Storage = localStorage) {
     step: '1',
     title: 'frames per second, a whole number from 1 to 240',
   });
+  const keep = el(
+    'select',
+    {
+      id: 'export-keep',
+      title:
+        'a whole number of frames per cycle moves the duration by up to half a frame: keep the stride (feet land where they did, the speed moves) or the speed (the stride moves, the planted foot slides by it; foot lock pins it)',
+    },
+    new Option('stride', 'stride'),
+    new Option('speed', 'speed'),
+  );
   const cycles = el('input', {
     id: 'export-cycles',
     type: 'number',
@@ -79,7 +90,7 @@ export function createExportDialog(storage: Storage = localStorage) {
     { method: 'dialog', noValidate: true },
     heading,
     row(el('label', {}, 'format ', format)),
-    row(el('label', {}, 'frame rate ', fps), fpsCustom),
+    row(el('label', {}, 'frame rate ', fps), fpsCustom, el('label', {}, 'keep ', keep)),
     row(el('label', {}, 'cycles ', cycles), el('label', {}, 'units ', units), unitsNote),
     row(inPlace.label, straight.label),
     row(footLock.label, tpose.label),
@@ -102,6 +113,7 @@ export function createExportDialog(storage: Storage = localStorage) {
     const preset = (FPS_PRESETS as readonly number[]).includes(o.fps);
     fps.value = preset ? String(o.fps) : CUSTOM;
     fpsCustom.value = String(o.fps);
+    keep.value = o.keep;
     cycles.value = String(o.cycles);
     units.value = o.units;
     format.value = o.format;
@@ -121,6 +133,7 @@ export function createExportDialog(storage: Storage = localStorage) {
     };
     return {
       fps: fps.value === CUSTOM ? number(fpsCustom, 'frame rate', '1-240') : Number(fps.value),
+      keep: keep.value as ExportOptions['keep'],
       cycles: number(cycles, 'cycles', '1-100'),
       units: units.value as ExportOptions['units'],
       inPlace: inPlace.box.checked,

@@ -4,10 +4,14 @@
 
 export type Units = 'm' | 'cm';
 export type Format = 'bvh' | 'glb';
+/** What resampling to whole frames keeps exactly: the stride (feet land where they landed) or
+ * the gait's speed (the stride moves by the duration's change, at most half a frame). */
+export type Keep = 'stride' | 'speed';
 
 export interface ExportOptions {
   /** Frames per second, whole, 1-240. */
   fps: number;
+  keep: Keep;
   /** Gait cycles in the file, 1-100. */
   cycles: number;
   units: Units;
@@ -25,6 +29,7 @@ export interface ExportOptions {
 /** The core's defaults (`ExportOptions::default()`). */
 export const DEFAULT_EXPORT: Readonly<ExportOptions> = {
   fps: 30,
+  keep: 'stride',
   cycles: 1,
   units: 'm',
   inPlace: false,
@@ -53,6 +58,7 @@ export function loadExportOptions(storage: Pick<Storage, 'getItem'>): ExportOpti
     typeof v === 'number' && Number.isInteger(v) && v >= lo && v <= hi;
   if (whole(saved.fps, 1, 240)) out.fps = saved.fps as number;
   if (whole(saved.cycles, 1, 100)) out.cycles = saved.cycles as number;
+  if (saved.keep === 'stride' || saved.keep === 'speed') out.keep = saved.keep;
   if (saved.units === 'm' || saved.units === 'cm') out.units = saved.units;
   if (saved.format === 'bvh' || saved.format === 'glb') out.format = saved.format;
   for (const flag of ['inPlace', 'straight', 'footLock', 'tpose'] as const)
@@ -64,9 +70,11 @@ export function saveExportOptions(storage: Pick<Storage, 'setItem'>, o: ExportOp
   storage.setItem(EXPORT_STORAGE_KEY, JSON.stringify(o));
 }
 
-/** One line for a title or a manifest reader: "GLB, 30 fps, 2 cycles, m, in place". */
+/** One line for a title or a manifest reader: "GLB, 30 fps, 2 cycles, m, in place" (the
+ * default, the stride kept, goes unsaid). */
 export function describeOptions(o: ExportOptions): string {
   const extras = [
+    o.keep === 'speed' && 'speed kept',
     o.inPlace && 'in place',
     o.straight && 'straight',
     o.footLock && 'foot lock',
