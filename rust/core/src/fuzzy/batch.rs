@@ -106,7 +106,7 @@ impl Rules {
     /// The simd128 screen, kept a call in WebAssembly: inlined into the direct sampler's loop
     /// it measured slower there (46.9 against 42.9 ms for 100,000 under Node; natively the
     /// inlined loop is faster), and inlined into `search` (single evaluations) it measured
-    /// 337 against 233 ns a `GaitModel.evaluate` once the box count took its own rule.
+    /// 337 against main's 228 ns a `GaitModel.evaluate` once the box count took its own rule.
     #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
     #[inline(never)]
     pub(super) fn search_simd128(&self, u: &[f64], h: &[usize], l: f64, g: Goal) -> Found {

@@ -118,7 +118,8 @@ impl Rules {
             #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
             Kernel::Simd128 => self.search_simd128(u, hints, limit, goal),
             #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-            // SAFETY: as above.
+            // SAFETY: this arm is only compiled where the build enables simd128, so every
+            // instruction the simd128 lanes use is available.
             _ => unsafe { self.search_tiled::<lanes::Simd128>(u, hints, limit, goal) },
             #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
             // SAFETY: the portable lanes use no instruction the build's baseline lacks.

@@ -34,9 +34,9 @@ use super::{Rules, LANES};
 /// Blocks held in registers (128 samples) and dimensions; larger rule bases take the tiled kernel.
 const MAX_BLOCKS: usize = 128 / WIDE;
 const MAX_DIMS: usize = 64;
-// The block dispatch in `search_screened` has arms for 1 to 4 blocks, and the masks hold a
-// bit per lane of every block in a u128.
-const _: () = assert!(MAX_BLOCKS <= 4 && MAX_BLOCKS * WIDE <= 128);
+// The block dispatch in `search_screened` has arms for 1 to 4 blocks, the masks hold a bit per
+// lane of every block in a u128, and a block's own masks (`le_mask`, `eq_mask`) are u64.
+const _: () = assert!(MAX_BLOCKS <= 4 && MAX_BLOCKS * WIDE <= 128 && WIDE <= 64);
 /// The bound E on |Q_j - S d_j| (grid units): 1 and a margin for the products' rounding.
 const E: f64 = 1.01;
 /// The start of a padding lane's distance: above every real grid distance and every bound
@@ -195,7 +195,7 @@ impl Screen<'_> {
         // varies from point to point).
         // The box count takes min Q + 2 even where the evaluation measures first: a direct
         // proposal leaves about 1.2 samples within it, and measuring k first only lengthens
-        // the chain (about 1 ms less per 100,000 proposals in WebAssembly without it).
+        // the chain (about 1 ms less per 100,000 accepted individuals in WebAssembly without it).
         let (near, taken) = if EXACT_FIRST && self.goal == Goal::Nearest {
             // The first row reaching the smallest grid distance (never a padding lane: those
             // start at PAD, above every real distance), measured exactly: its distance d_k

@@ -234,8 +234,8 @@ mod wasm {
                 v128_store8_lane::<8>(g, q.add(2 * k + 1));
                 out = v128_or(out, v128_or(f64x2_ne(v, v), f64x2_gt(f64x2_abs(v), rv)));
             }
-            let odd = u.len() - u.len() % 2;
-            v128_any_true(out) | super::grid_each(&u[odd..], s, reach, &mut uq[odd..])
+            let pairs_end = u.len() - u.len() % 2;
+            v128_any_true(out) | super::grid_each(&u[pairs_end..], s, reach, &mut uq[pairs_end..])
         }
         #[inline(always)]
         unsafe fn load(p: *const u8) -> Self {
