@@ -68,6 +68,12 @@ pub(crate) fn key(x: &[f64]) -> u64 {
     k ^ (k >> 32)
 }
 
+/// Whether two rows are equal bit for bit, as the key reads them: with `==` on f64, 0.0 and
+/// -0.0 (different keys) would be one row and a NaN never equal to itself.
+fn same_bits(a: &[f64], b: &[f64]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(p, q)| p.to_bits() == q.to_bits())
+}
+
 /// Accepted individuals, distinct bit for bit, in the order they were accepted.
 /// Layout: `scores` is accepted x dims row-major (score units); `y` and `sample` one per individual.
 #[derive(Debug, Clone)]
@@ -219,7 +225,7 @@ impl Accepted {
                 Some(b) => (banned, b),
                 None => (scores, row as usize),
             };
-            &rows[r * dims..(r + 1) * dims] == x
+            same_bits(&rows[r * dims..(r + 1) * dims], x)
         };
         self.seen.probe(k, same)
     }

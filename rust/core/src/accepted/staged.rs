@@ -60,7 +60,7 @@ impl Staged {
     /// an earlier row of the batch equals it; returns whether it was staged.
     pub fn offer(&mut self, x: &[f64], k: u64, slot: usize, e: Evaluation) -> bool {
         let (dims, rows) = (self.dims, &self.rows);
-        let same = |r: u32| &rows[r as usize * dims..(r as usize + 1) * dims] == x;
+        let same = |r: u32| super::same_bits(&rows[r as usize * dims..(r as usize + 1) * dims], x);
         match self.seen.probe(k, same) {
             Probe::Found(_) => false,
             Probe::Vacant(s) => {
@@ -131,6 +131,24 @@ mod tests {
         }
         // 9 grid points less the 2 banned: the grid is used up, and the table wrapped.
         assert_eq!(set.len(), 7);
+    }
+
+    #[test]
+    fn rows_are_told_apart_bit_for_bit() {
+        // The same key for every row, so each is compared with the earlier ones: 0 and -0 are
+        // two rows (their keys differ, as the set's docs say), a NaN row equals itself.
+        let e = Evaluation { y: 0.5, sample: Some(0) };
+        let rows = [[0.0, 1.0], [-0.0, 1.0], [f64::NAN, 1.0], [f64::NAN, 1.0], [0.0, 1.0]];
+        let mut set = Accepted::with_capacity(2, 0);
+        let added: Vec<bool> = rows.iter().map(|x| set.insert_keyed(x, 7, e)).collect();
+        assert_eq!(added, [true, true, true, false, false]);
+        let mut fresh = Accepted::with_capacity(2, 0);
+        fresh.reserve(rows.len());
+        let mut staged = Staged::new(2, rows.len());
+        staged.clear(rows.len(), &fresh);
+        let slot = fresh.vacancy(&rows[0], 7).unwrap();
+        let offered: Vec<bool> = rows.iter().map(|x| staged.offer(x, 7, slot, e)).collect();
+        assert_eq!(offered, [true, true, true, false, false]);
     }
 
     #[test]
