@@ -48,18 +48,26 @@ pub(crate) fn index(rng: &mut impl Rng, n: usize) -> usize {
 }
 
 /// A well-mixed 64-bit key of a vector's bits: four independent lanes (dimension i feeds lane
-/// i % 4) folded at the end, so the chain of dependent multiplies is a quarter as long.
+/// i % 4) folded at the end, so the chain of dependent multiplies is a quarter as long. The
+/// dimensions are taken four at a time so that the lanes stay in registers: indexed by
+/// i % 4, they were kept in memory, each step waiting on the store of the one before (perf:
+/// about a tenth of a GA run's CPU).
 pub(crate) fn key(x: &[f64]) -> u64 {
     const MUL: u64 = 0xFF51_AFD7_ED55_8CCD;
+    let mix = |l: u64, v: f64| (l ^ v.to_bits()).wrapping_mul(MUL).rotate_left(29);
     let mut h = [
         0x9E37_79B9_7F4A_7C15u64,
         0xC2B2_AE3D_27D4_EB4F,
         0x1656_67B1_9E37_79F9,
         0x27D4_EB2F_1656_67C5,
     ];
-    for (i, v) in x.iter().enumerate() {
-        let l = &mut h[i % 4];
-        *l = (*l ^ v.to_bits()).wrapping_mul(MUL).rotate_left(29);
+    let quads = x.chunks_exact(4);
+    let rest = quads.remainder();
+    for q in quads {
+        h = [mix(h[0], q[0]), mix(h[1], q[1]), mix(h[2], q[2]), mix(h[3], q[3])];
+    }
+    for (l, &v) in h.iter_mut().zip(rest) {
+        *l = mix(*l, v);
     }
     let mut k = x.len() as u64;
     for l in h {
@@ -261,5 +269,37 @@ impl Accepted {
 pub(crate) fn shuffle(rng: &mut impl Rng, v: &mut [usize]) {
     for i in (1..v.len()).rev() {
         v.swap(i, index(rng, i + 1));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    /// The key as first written, dimension by dimension: the set's key table, and so the
+    /// order in which probes meet rows, must not move.
+    fn key_one_by_one(x: &[f64]) -> u64 {
+        const MUL: u64 = 0xFF51_AFD7_ED55_8CCD;
+        let mut h = [
+            0x9E37_79B9_7F4A_7C15u64,
+            0xC2B2_AE3D_27D4_EB4F,
+            0x1656_67B1_9E37_79F9,
+            0x27D4_EB2F_1656_67C5,
+        ];
+        for (i, v) in x.iter().enumerate() {
+            let l = &mut h[i % 4];
+            *l = (*l ^ v.to_bits()).wrapping_mul(MUL).rotate_left(29);
+        }
+        let mut k = x.len() as u64;
+        for l in h {
+            k = (k ^ l).wrapping_mul(MUL).rotate_left(29);
+        }
+        k ^ (k >> 32)
+    }
+
+    #[test]
+    fn the_key_is_the_one_by_one_key_for_every_length() {
+        let x: Vec<f64> = (0..67).map(|i| (i as f64 * 0.37).sin() * 1e3).collect();
+        for n in 0..=x.len() {
+            assert_eq!(super::key(&x[..n]), key_one_by_one(&x[..n]), "{n} dimensions");
+        }
     }
 }
