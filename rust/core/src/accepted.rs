@@ -7,9 +7,11 @@
 use crate::fuzzy::Evaluation;
 use crate::{Error, Result};
 use rand::Rng;
+pub(crate) use pages::Ranges;
 pub(crate) use staged::Staged;
 use table::{Probe, Table};
 
+mod pages;
 mod staged;
 mod table;
 
@@ -94,7 +96,13 @@ pub struct Accepted {
     seen: Table,
     /// Vectors that are never accepted (the samples' own scores).
     banned: Vec<f64>,
+    /// Rows whose pages (scores, Y, winners) were brought in ahead of their stores (`pages`).
+    populated: usize,
 }
+
+/// Rows whose pages the set brings in at once, ahead of its stores (1.3 MB of scores at 20
+/// dimensions): a dozen calls for 100,000 rows, and not far ahead of the stores.
+const PAGES_AHEAD: usize = 8192;
 
 impl Accepted {
     pub fn new(dims: usize) -> Accepted {
@@ -110,6 +118,7 @@ impl Accepted {
             sample: Vec::with_capacity(n),
             seen: Table::with_capacity(n + 128),
             banned: vec![],
+            populated: 0,
         }
     }
     pub fn len(&self) -> usize {
@@ -176,6 +185,39 @@ impl Accepted {
         if !self.seen.has_room(n) {
             self.rebuild(n);
         }
+        self.pages_ahead(n);
+    }
+
+    /// Brings in the pages the next `n` rows will be stored to, `PAGES_AHEAD` rows at a time,
+    /// and the key table's on the first call: in a process's first run they are fresh, and
+    /// one call for many pages costs about half what faulting them one by one does (`pages`).
+    /// Only a speed-up: rows past the reserved capacity fault as before.
+    pub(crate) fn pages_ahead(&mut self, n: usize) {
+        let want = self.len() + n;
+        if want <= self.populated {
+            return;
+        }
+        if self.populated == 0 {
+            self.seen.populate();
+        }
+        let (from, to, dims) = (self.populated, want.max(self.populated + PAGES_AHEAD), self.dims);
+        pages::populate(&self.scores, from * dims, to * dims);
+        pages::populate(&self.y, from, to);
+        pages::populate(&self.sample, from, to);
+        self.populated = to;
+    }
+
+    /// The pages still to be brought in for the set's reserved rows, for another thread to
+    /// populate while the set fills (with more than one thread: the second core is idle most
+    /// of a GA run). The merging thread's own `pages_ahead` then finds them present. The
+    /// addresses stay the set's while it fills: its buffers hold the target from the start.
+    pub(crate) fn pages_beside(&self) -> Ranges {
+        let (from, dims) = (self.populated.max(self.len()), self.dims);
+        let mut r = Ranges::default();
+        r.add(&self.scores, from * dims, self.scores.capacity());
+        r.add(&self.y, from, self.y.capacity());
+        r.add(&self.sample, from, self.sample.capacity());
+        r
     }
 
     /// The vacant slot of the key table where `x` (key `k`) would go, or `None` when the set

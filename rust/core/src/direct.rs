@@ -140,6 +140,7 @@ impl Direct {
                 |c| draw.propose(first + c),
                 |_, k| {
                     let before = *evaluations;
+                    accepted.pages_ahead(k.keys.len());
                     accepted.warm(&k.keys);
                     for ((x, &(p, e)), &key) in k.x.chunks_exact(dims).zip(&k.judged).zip(&k.keys) {
                         accepted.insert_keyed(x, key, e);

@@ -230,13 +230,18 @@ impl Ga {
         let workers = std::mem::take(&mut self.workers);
         let start = self.evaluations;
         let mut sharing = std::mem::take(&mut self.sharing);
-        workers.install(|| {
-            while !self.done()
-                && (self.evaluations == start || self.evaluations - start < max_evaluations)
-            {
-                sharing.run(&workers, |w| self.generation(w));
-            }
-        });
+        // An idle worker brings the set's fresh pages in meanwhile (`Accepted::pages_beside`).
+        let pages = self.accepted.pages_beside();
+        workers.install_beside(
+            || {
+                while !self.done()
+                    && (self.evaluations == start || self.evaluations - start < max_evaluations)
+                {
+                    sharing.run(&workers, |w| self.generation(w));
+                }
+            },
+            |stop| pages.run(stop),
+        );
         self.sharing = sharing;
         self.workers = workers;
         self.done()

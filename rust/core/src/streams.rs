@@ -96,12 +96,32 @@ impl Workers {
     /// Runs `f` on one of the worker threads (alone: here), so that a loop of `map_merge`
     /// calls inside it hands no work back and forth to the calling thread: each call from a
     /// worker starts on that worker, and the calling thread is woken once, at the end, instead
-    /// of twice a generation.
-    pub(crate) fn install<R: Send>(&self, f: impl FnOnce() -> R + Send) -> R {
+    /// of twice a generation. Meanwhile an idle worker runs `beside` (work that speeds `f` up
+    /// but that `f` does not wait for), told by its flag once `f` is done so that it stops
+    /// rather than hold up the result. Alone (and in WebAssembly) `beside` is not run: there is
+    /// no idle core to run it on.
+    pub(crate) fn install_beside<R: Send>(
+        &self,
+        f: impl FnOnce() -> R + Send,
+        beside: impl FnOnce(&std::sync::atomic::AtomicBool) + Send,
+    ) -> R {
         #[cfg(not(target_arch = "wasm32"))]
         if let Some(pool) = &self.pool {
-            return pool.install(f);
+            use std::sync::atomic::{AtomicBool, Ordering};
+            let done = AtomicBool::new(false);
+            return pool.install(|| {
+                let (r, ()) = rayon::join(
+                    || {
+                        let r = f();
+                        done.store(true, Ordering::Relaxed);
+                        r
+                    },
+                    || beside(&done),
+                );
+                r
+            });
         }
+        drop(beside);
         f()
     }
 

@@ -36,6 +36,12 @@ impl Table {
         }
     }
 
+    /// Brings the table's pages in at once (see `accepted::pages`).
+    pub fn populate(&self) {
+        super::pages::populate(&self.tags, 0, self.tags.len());
+        super::pages::populate(&self.rows, 0, self.rows.len());
+    }
+
     /// The number of slots (a power of two).
     pub fn slots(&self) -> usize {
         self.tags.len()
