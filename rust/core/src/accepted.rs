@@ -6,8 +6,8 @@
 
 use crate::fuzzy::Evaluation;
 use crate::{Error, Result};
-use rand::Rng;
 pub(crate) use pages::Ranges;
+use rand::Rng;
 pub(crate) use staged::Staged;
 use table::{Probe, Table};
 
