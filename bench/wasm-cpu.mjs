@@ -1,8 +1,9 @@
 // Generation in WebAssembly alone, as CPU time (steadier than wall time on a loaded machine):
 // GA and direct sampler, 100,000 accepted, seeds 1-5, ROUNDS times, from each build of web/pkg
-// given, the median and fastest per build. Run one process per build and alternate them, so
-// that each module has its own memory and a change in the load falls on both alike:
-//   for i in 1 2 3; do node bench/wasm-cpu.mjs web/pkg; node bench/wasm-cpu.mjs OLD/web/pkg; done
+// given, the median and fastest per build. Give both builds to one process (seeds alternated
+// build by build, so a change in the load falls on both alike; separate processes here ran at
+// one of two speeds about 1.3-1.5x apart), and run it in both orders:
+//   ROUNDS=3 node bench/wasm-cpu.mjs web/pkg OLD/web/pkg; ROUNDS=3 node bench/wasm-cpu.mjs OLD/web/pkg web/pkg
 // A benchmark, not a test. ROUNDS=2 by default.
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';

@@ -231,6 +231,8 @@ impl Ga {
         let start = self.evaluations;
         let mut sharing = std::mem::take(&mut self.sharing);
         // An idle worker brings the set's fresh pages in meanwhile (`Accepted::pages_beside`).
+        // Should the merging thread pick that job up itself (rayon's yield in `map_merge`), it
+        // populates them there: still cheaper than faulting them one by one.
         let pages = self.accepted.pages_beside();
         workers.install_beside(
             || {
