@@ -6,10 +6,12 @@
 
 use crate::fuzzy::Evaluation;
 use crate::{Error, Result};
+pub(crate) use pages::Ranges;
 use rand::Rng;
 pub(crate) use staged::Staged;
 use table::{Probe, Table};
 
+mod pages;
 mod staged;
 mod table;
 
@@ -48,24 +50,38 @@ pub(crate) fn index(rng: &mut impl Rng, n: usize) -> usize {
 }
 
 /// A well-mixed 64-bit key of a vector's bits: four independent lanes (dimension i feeds lane
-/// i % 4) folded at the end, so the chain of dependent multiplies is a quarter as long.
+/// i % 4) folded at the end, so the chain of dependent multiplies is a quarter as long. The
+/// dimensions are taken four at a time so that the lanes stay in registers: indexed by
+/// i % 4, they were kept in memory, each step waiting on the store of the one before (perf:
+/// about a tenth of a GA run's CPU).
 pub(crate) fn key(x: &[f64]) -> u64 {
     const MUL: u64 = 0xFF51_AFD7_ED55_8CCD;
+    let mix = |l: u64, v: f64| (l ^ v.to_bits()).wrapping_mul(MUL).rotate_left(29);
     let mut h = [
         0x9E37_79B9_7F4A_7C15u64,
         0xC2B2_AE3D_27D4_EB4F,
         0x1656_67B1_9E37_79F9,
         0x27D4_EB2F_1656_67C5,
     ];
-    for (i, v) in x.iter().enumerate() {
-        let l = &mut h[i % 4];
-        *l = (*l ^ v.to_bits()).wrapping_mul(MUL).rotate_left(29);
+    let quads = x.chunks_exact(4);
+    let rest = quads.remainder();
+    for q in quads {
+        h = [mix(h[0], q[0]), mix(h[1], q[1]), mix(h[2], q[2]), mix(h[3], q[3])];
+    }
+    for (l, &v) in h.iter_mut().zip(rest) {
+        *l = mix(*l, v);
     }
     let mut k = x.len() as u64;
     for l in h {
         k = (k ^ l).wrapping_mul(MUL).rotate_left(29);
     }
     k ^ (k >> 32)
+}
+
+/// Whether two rows are equal bit for bit, as the key reads them: with `==` on f64, 0.0 and
+/// -0.0 (different keys) would be one row and a NaN never equal to itself.
+fn same_bits(a: &[f64], b: &[f64]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(p, q)| p.to_bits() == q.to_bits())
 }
 
 /// Accepted individuals, distinct bit for bit, in the order they were accepted.
@@ -80,7 +96,13 @@ pub struct Accepted {
     seen: Table,
     /// Vectors that are never accepted (the samples' own scores).
     banned: Vec<f64>,
+    /// Rows whose pages (scores, Y, winners) were brought in ahead of their stores (`pages`).
+    populated: usize,
 }
+
+/// Rows whose pages the set brings in at once, ahead of its stores (1.3 MB of scores at 20
+/// dimensions): a dozen calls for 100,000 rows, and not far ahead of the stores.
+const PAGES_AHEAD: usize = 8192;
 
 impl Accepted {
     pub fn new(dims: usize) -> Accepted {
@@ -96,6 +118,7 @@ impl Accepted {
             sample: Vec::with_capacity(n),
             seen: Table::with_capacity(n + 128),
             banned: vec![],
+            populated: 0,
         }
     }
     pub fn len(&self) -> usize {
@@ -162,6 +185,39 @@ impl Accepted {
         if !self.seen.has_room(n) {
             self.rebuild(n);
         }
+        self.pages_ahead(n);
+    }
+
+    /// Brings in the pages the next `n` rows will be stored to, `PAGES_AHEAD` rows at a time,
+    /// and the key table's on the first call: in a process's first run they are fresh, and
+    /// one call for many pages costs about half what faulting them one by one does (`pages`).
+    /// Only a speed-up: rows past the reserved capacity fault as before.
+    pub(crate) fn pages_ahead(&mut self, n: usize) {
+        let want = self.len() + n;
+        if want <= self.populated {
+            return;
+        }
+        if self.populated == 0 {
+            self.seen.populate();
+        }
+        let (from, to, dims) = (self.populated, want.max(self.populated + PAGES_AHEAD), self.dims);
+        pages::populate(&self.scores, from * dims, to * dims);
+        pages::populate(&self.y, from, to);
+        pages::populate(&self.sample, from, to);
+        self.populated = to;
+    }
+
+    /// The pages still to be brought in for the set's reserved rows, for another thread to
+    /// populate while the set fills (with more than one thread: the second core is idle most
+    /// of a GA run). The merging thread's own `pages_ahead` then finds them present. The
+    /// addresses stay the set's while it fills: its buffers hold the target from the start.
+    pub(crate) fn pages_beside(&self) -> Ranges {
+        let (from, dims) = (self.populated.max(self.len()), self.dims);
+        let mut r = Ranges::default();
+        r.add(&self.scores, from * dims, self.scores.capacity());
+        r.add(&self.y, from, self.y.capacity());
+        r.add(&self.sample, from, self.sample.capacity());
+        r
     }
 
     /// The vacant slot of the key table where `x` (key `k`) would go, or `None` when the set
@@ -219,7 +275,7 @@ impl Accepted {
                 Some(b) => (banned, b),
                 None => (scores, row as usize),
             };
-            &rows[r * dims..(r + 1) * dims] == x
+            same_bits(&rows[r * dims..(r + 1) * dims], x)
         };
         self.seen.probe(k, same)
     }
@@ -255,5 +311,37 @@ impl Accepted {
 pub(crate) fn shuffle(rng: &mut impl Rng, v: &mut [usize]) {
     for i in (1..v.len()).rev() {
         v.swap(i, index(rng, i + 1));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    /// The key as first written, dimension by dimension: the set's key table, and so the
+    /// order in which probes meet rows, must not move.
+    fn key_one_by_one(x: &[f64]) -> u64 {
+        const MUL: u64 = 0xFF51_AFD7_ED55_8CCD;
+        let mut h = [
+            0x9E37_79B9_7F4A_7C15u64,
+            0xC2B2_AE3D_27D4_EB4F,
+            0x1656_67B1_9E37_79F9,
+            0x27D4_EB2F_1656_67C5,
+        ];
+        for (i, v) in x.iter().enumerate() {
+            let l = &mut h[i % 4];
+            *l = (*l ^ v.to_bits()).wrapping_mul(MUL).rotate_left(29);
+        }
+        let mut k = x.len() as u64;
+        for l in h {
+            k = (k ^ l).wrapping_mul(MUL).rotate_left(29);
+        }
+        k ^ (k >> 32)
+    }
+
+    #[test]
+    fn the_key_is_the_one_by_one_key_for_every_length() {
+        let x: Vec<f64> = (0..67).map(|i| (i as f64 * 0.37).sin() * 1e3).collect();
+        for n in 0..=x.len() {
+            assert_eq!(super::key(&x[..n]), key_one_by_one(&x[..n]), "{n} dimensions");
+        }
     }
 }
