@@ -53,7 +53,7 @@ pub(crate) fn index(rng: &mut impl Rng, n: usize) -> usize {
 /// i % 4) folded at the end, so the chain of dependent multiplies is a quarter as long. The
 /// dimensions are taken four at a time so that the lanes stay in registers: indexed by
 /// i % 4, they were kept in memory, each step waiting on the store of the one before (perf:
-/// about a tenth of a GA run's CPU).
+/// breeding, keys and the staged merge 7.0 -> 5.2 ms of a GA run's 28).
 pub(crate) fn key(x: &[f64]) -> u64 {
     const MUL: u64 = 0xFF51_AFD7_ED55_8CCD;
     let mix = |l: u64, v: f64| (l ^ v.to_bits()).wrapping_mul(MUL).rotate_left(29);
@@ -218,6 +218,12 @@ impl Accepted {
         r.add(&self.y, from, self.y.capacity());
         r.add(&self.sample, from, self.sample.capacity());
         r
+    }
+
+    /// Where the set's buffers lie: `pages_beside`'s ranges stay valid only while this is
+    /// unchanged (checked after each GA step in debug builds).
+    pub(crate) fn buffers(&self) -> [usize; 3] {
+        [self.scores.as_ptr() as usize, self.y.as_ptr() as usize, self.sample.as_ptr() as usize]
     }
 
     /// The vacant slot of the key table where `x` (key `k`) would go, or `None` when the set

@@ -234,6 +234,7 @@ impl Ga {
         // Should the merging thread pick that job up itself (rayon's yield in `map_merge`), it
         // populates them there: still cheaper than faulting them one by one.
         let pages = self.accepted.pages_beside();
+        let buffers = self.accepted.buffers();
         workers.install_beside(
             || {
                 while !self.done()
@@ -244,6 +245,7 @@ impl Ga {
             },
             |stop| pages.run(stop),
         );
+        debug_assert_eq!(buffers, self.accepted.buffers(), "the set moved under its populating");
         self.sharing = sharing;
         self.workers = workers;
         self.done()

@@ -64,11 +64,13 @@ pub(super) fn populate<T>(v: &Vec<T>, from: usize, to: usize) {
 fn populate_bytes(addr: usize, len: usize) {
     #[cfg(target_os = "linux")]
     {
-        const PAGE: usize = 4096;
-        let start = addr.next_multiple_of(PAGE);
-        let end = (addr + len) / PAGE * PAGE;
+        // The system's own page size: with 16 or 64 KiB pages a 4 KiB rounding would hand
+        // the kernel unaligned ranges, or populate past the end of the buffer.
+        let page = linux::page_size();
+        let start = addr.next_multiple_of(page);
+        let end = (addr + len) / page * page;
         if start < end {
-            linux::populate_absent(start, (end - start) / PAGE, PAGE);
+            linux::populate_absent(start, (end - start) / page, page);
         }
     }
     #[cfg(not(target_os = "linux"))]
@@ -81,6 +83,19 @@ mod linux {
     extern "C" {
         fn madvise(addr: *mut c_void, len: usize, advice: i32) -> i32;
         fn mincore(addr: *mut c_void, len: usize, vec: *mut u8) -> i32;
+        fn sysconf(name: i32) -> i64;
+    }
+    /// glibc's and musl's _SC_PAGESIZE.
+    const SC_PAGESIZE: i32 = 30;
+
+    /// Bytes a page, asked once (4096 where the answer is not a power of two).
+    pub fn page_size() -> usize {
+        static PAGE: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+        *PAGE.get_or_init(|| {
+            // SAFETY: sysconf only reads the system's configuration.
+            let n = unsafe { sysconf(SC_PAGESIZE) };
+            usize::try_from(n).ok().filter(|n| n.is_power_of_two()).unwrap_or(4096)
+        })
     }
     /// Linux's MADV_POPULATE_WRITE.
     const POPULATE_WRITE: i32 = 23;
@@ -109,5 +124,45 @@ mod linux {
             }
             p += run;
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::sync::atomic::AtomicBool;
+
+    #[test]
+    fn populating_changes_no_byte_and_stops_when_told() {
+        // A buffer holding data, another with only capacity (fresh pages), ranges that start
+        // and end inside pages.
+        let held: Vec<f64> = (0..300_000).map(|i| i as f64 * 0.5 - 7.0).collect();
+        let before = held.clone();
+        populate(&held, 3, 299_000);
+        assert_eq!(held, before);
+        let mut fresh: Vec<u32> = Vec::with_capacity(1 << 20);
+        populate(&fresh, 0, fresh.capacity());
+        let mut r = Ranges::default();
+        r.add(&held, 17, held.capacity());
+        r.add(&fresh, 1, fresh.capacity());
+        r.run(&AtomicBool::new(false));
+        assert_eq!(held, before);
+        fresh.extend((0..1000).map(|i| i * 3));
+        assert!(fresh.iter().enumerate().all(|(i, &v)| v == i as u32 * 3));
+        // Told to stop, it populates nothing more (and returns at once).
+        let stopped = AtomicBool::new(true);
+        r.run(&stopped);
+        // Empty, reversed and zero-sized ranges are no work.
+        populate(&held, 10, 10);
+        populate(&held, 20, 10);
+        populate(&vec![(); 8], 0, 8);
+        assert_eq!(held, before);
+    }
+
+    #[cfg(target_os = "linux")]
+    #[test]
+    fn the_page_size_is_the_systems() {
+        let page = linux::page_size();
+        assert!(page.is_power_of_two() && page >= 4096, "{page}");
     }
 }
