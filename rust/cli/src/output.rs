@@ -35,6 +35,18 @@ pub fn print(text: &str) -> CmdResult {
     out.write_all(text.as_bytes()).and_then(|()| out.flush()).map_err(stdout_error)
 }
 
+/// `println!` through `print`, for a function returning `CmdResult`: a closed pipe or a full
+/// device becomes its error (`println!` panics on them).
+macro_rules! say {
+    () => {
+        $crate::output::print("\n")?
+    };
+    ($($arg:tt)*) => {
+        $crate::output::print(&format!("{}\n", format_args!($($arg)*)))?
+    };
+}
+pub(crate) use say;
+
 /// A note on standard error; if even that cannot be written there is no one left to tell.
 pub fn warn(text: &str) {
     let _ = writeln!(std::io::stderr().lock(), "{text}");

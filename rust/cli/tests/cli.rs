@@ -52,6 +52,8 @@ fn a_closed_standard_output_stops_quietly() {
         model_args(&["model", "info", "--json"]),
         model_args(&["reconstruct", "--sample", "0", "--out", out]),
         model_args(&["generate", "--target", "20"]),
+        model_args(&["sliding", "generated", "--count", "3"]),
+        model_args(&["sliding", "footlock", "--count", "2"]),
         vec!["--help".to_string()],
     ] {
         let o = closed_pipe(&args);

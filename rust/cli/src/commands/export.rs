@@ -10,6 +10,7 @@
 
 use super::CmdResult;
 use crate::model_file::load_model;
+use crate::output::say;
 use crate::set_file::{Individual, SetFile};
 use eigengait_core::export::{self, ExportOptions, Prepared};
 use eigengait_core::model::Model;
@@ -99,7 +100,7 @@ pub fn run(args: ExportArgs, model: &Path) -> CmdResult {
     })?;
     let prepared = prepare(&model, ind, index, set, &options)?;
     write(&args.out, &export::encode(&prepared)?)?;
-    report(&prepared, &args.out);
+    report(&prepared, &args.out)?;
     Ok(())
 }
 
@@ -123,11 +124,11 @@ fn write(path: &Path, bytes: &[u8]) -> CmdResult {
     Ok(())
 }
 
-fn report(p: &Prepared, path: &Path) {
+fn report(p: &Prepared, path: &Path) -> CmdResult {
     for w in &p.warnings {
         eprintln!("warning: {w}");
     }
-    println!(
+    say!(
         "wrote {}: {} frames at {} fps ({} per cycle, {:.4} s), {:.3} m/s, {}, {} kept",
         path.display(),
         p.frames,
@@ -138,6 +139,7 @@ fn report(p: &Prepared, path: &Path) {
         p.options.units.name(),
         p.options.keep.name()
     );
+    Ok(())
 }
 
 /// Every individual into `dir` (created), numbered from 001, and `manifest.json`.
@@ -192,7 +194,7 @@ fn write_set(
     });
     let path = dir.join("manifest.json");
     write(&path, serde_json::to_string_pretty(&manifest)?.as_bytes())?;
-    println!(
+    say!(
         "wrote {} files and manifest.json into {} ({} fps, {})",
         set_file.individuals.len(),
         dir.display(),

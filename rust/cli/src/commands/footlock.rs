@@ -3,6 +3,7 @@
 
 use super::CmdResult;
 use crate::model_file::load_model;
+use crate::output::say;
 use eigengait_core::cycles::Looped;
 use eigengait_core::export::{self, resample::resample_keeping, Keep};
 use eigengait_core::footlock::check::{check, Check};
@@ -35,20 +36,20 @@ pub fn run(model: &Path, count: usize, seed: u64, fps: u32, keep: Keep) -> CmdRe
         generated.push(check(&export_loop(&model, &x, fps, keep)?, model.skeleton()));
     }
     let kept = format!("keeping the {}", keep.name());
-    report(&format!("{} samples of the model, {kept}", samples.len()), &samples, fps);
-    report(&format!("{} GA gaits (seed {seed}), {kept}", generated.len()), &generated, fps);
+    report(&format!("{} samples of the model, {kept}", samples.len()), &samples, fps)?;
+    report(&format!("{} GA gaits (seed {seed}), {kept}", generated.len()), &generated, fps)?;
     Ok(())
 }
 
-fn report(name: &str, checks: &[eigengait_core::Result<Check>], fps: u32) {
+fn report(name: &str, checks: &[eigengait_core::Result<Check>], fps: u32) -> CmdResult {
     let unlockable = checks.iter().filter(|c| c.is_err()).count();
     let ok: Vec<&Check> = checks.iter().filter_map(|c| c.as_ref().ok()).collect();
     let n = ok.len() as f64;
-    println!("{name}, one cycle each at {fps} fps; mean (worst) per cycle");
-    println!(
+    say!("{name}, one cycle each at {fps} fps; mean (worst) per cycle");
+    say!(
         "| export | toe travel, cm | skate, cm | skate ratio | largest joint acceleration, m/s^2 |"
     );
-    println!("|---|---:|---:|---:|---:|");
+    say!("|---|---:|---:|---:|---:|");
     for (lock, row) in ["unlocked", "--foot-lock"].iter().enumerate() {
         let stat = |f: fn(&Sliding) -> f64| {
             let v: Vec<f64> = ok.iter().map(|c| f(&c.sliding[lock])).collect();
@@ -59,21 +60,21 @@ fn report(name: &str, checks: &[eigengait_core::Result<Check>], fps: u32) {
         let (rm, rw) = stat(|s| s.skate_ratio);
         let acc: Vec<f64> = ok.iter().map(|c| c.acceleration[lock]).collect();
         let (am, aw) = (acc.iter().sum::<f64>() / n, acc.iter().copied().fold(0.0, f64::max));
-        println!("| {row} | {tm:.1} ({tw:.1}) | {sm:.1} ({sw:.1}) | {rm:.3} ({rw:.3}) | {am:.0} ({aw:.0}) |");
+        say!("| {row} | {tm:.1} ({tw:.1}) | {sm:.1} ({sw:.1}) | {rm:.3} ({rw:.3}) | {am:.0} ({aw:.0}) |");
     }
     let worse =
         |f: fn(&Sliding) -> f64| ok.iter().filter(|c| f(&c.sliding[1]) > f(&c.sliding[0])).count();
     let most = |f: fn(&Check) -> f64| ok.iter().map(|c| f(c)).fold(0.0, f64::max);
     let pinned: usize = ok.iter().map(|c| c.pinned_frames).sum();
     let lowest = ok.iter().map(|c| c.lowest).fold(f64::INFINITY, f64::min);
-    println!(
+    say!(
         "locked slides more than unlocked: by toe travel {}, by skate {} of {}; largest acceleration grown at most {:.2}x",
         worse(|s| s.toe_travel),
         worse(|s| s.skate),
         ok.len(),
         most(|c| c.acceleration[1] / c.acceleration[0])
     );
-    println!(
+    say!(
         "{pinned} pinned joint-frames, the farthest {:.2} mm from its pin horizontally, {:.1} mm in 3D on the frames where the gait's own joint is within 5 mm of its planted height; lowest ankle or toe {:.3} mm above the floor; root lowered at most {:.1} cm",
         1000.0 * most(|c| c.pin_miss),
         1000.0 * most(|c| c.planted_miss),
@@ -81,6 +82,7 @@ fn report(name: &str, checks: &[eigengait_core::Result<Check>], fps: u32) {
         (1000.0 * lowest * 1000.0).round() / 1000.0 + 0.0,
         100.0 * most(|c| c.locked.root_drop.iter().copied().fold(0.0, f64::max))
     );
-    println!("could not be locked (exported unlocked with a warning): {unlockable}");
-    println!();
+    say!("could not be locked (exported unlocked with a warning): {unlockable}");
+    say!();
+    Ok(())
 }

@@ -7,6 +7,7 @@
 
 use super::CmdResult;
 use crate::model_file::load_model;
+use crate::output::say;
 use eigengait_core::dataset;
 use eigengait_core::export::{self, ExportOptions, Keep};
 use eigengait_core::metrics::acceleration::Peak;
@@ -39,11 +40,11 @@ pub fn samples(model: &Path, data: &Path, json: bool, baseline: Option<&Path>) -
         }
     }
     if json {
-        println!("{}", serde_json::to_string(&rows)?);
+        say!("{}", serde_json::to_string(&rows)?);
         return Ok(());
     }
     let fps: Vec<u32> = rows.iter().map(|r| r.fps).collect();
-    println!(
+    say!(
         "centimetres per cycle, all at the capture's rate ({}-{} fps); raw as captured, levelled on its floor plane{}",
         fps.iter().min().unwrap_or(&0),
         fps.iter().max().unwrap_or(&0),
@@ -51,10 +52,10 @@ pub fn samples(model: &Path, data: &Path, json: bool, baseline: Option<&Path>) -
     );
     let cols = if before.is_some() { "before | after" } else { "rebuilt" };
     let rule = if before.is_some() { "---:|---:" } else { "---:" };
-    println!(
+    say!(
         "| sample | toe travel: raw | levelled | {cols} | skate: raw | levelled | {cols} | planted slip: raw | {cols} |"
     );
-    println!("|---|---:|---:|{rule}|---:|---:|{rule}|---:|{rule}|");
+    say!("|---|---:|---:|{rule}|---:|---:|{rule}|---:|{rule}|");
     for (i, r) in rows.iter().enumerate() {
         let cell = |f: &dyn Fn(&SampleSliding) -> f64| {
             let after = format!("{:.1}", 100.0 * f(r));
@@ -63,7 +64,7 @@ pub fn samples(model: &Path, data: &Path, json: bool, baseline: Option<&Path>) -
                 None => after,
             }
         };
-        println!(
+        say!(
             "| {} | {:.1} | {:.1} | {} | {:.1} | {:.1} | {} | {:.1} | {} |",
             r.source,
             100.0 * r.raw.toe_travel,
@@ -76,7 +77,7 @@ pub fn samples(model: &Path, data: &Path, json: bool, baseline: Option<&Path>) -
             cell(&|s| s.rebuilt_stance)
         );
     }
-    println!();
+    say!();
     let mut sets: Vec<(&str, &[SampleSliding])> = vec![("", &rows)];
     if let Some(b) = &before {
         sets = vec![("before: ", b), ("after: ", &rows)];
@@ -92,14 +93,14 @@ pub fn samples(model: &Path, data: &Path, json: bool, baseline: Option<&Path>) -
             ] {
                 let count =
                     |f: fn(&Sliding) -> f64| passing(set, |r| test(f(&r.rebuilt), f(&raw(r))));
-                println!(
+                say!(
                     "- {name}{bar}, raw {against}: toe travel {}; skate {}",
                     count(|s| s.toe_travel),
                     count(|s| s.skate)
                 );
             }
         }
-        println!(
+        say!(
             "- {name}planted slip no more than raw: {}",
             passing(set, |r| no_more_than_raw(r.rebuilt_stance, r.raw_stance))
         );
@@ -110,7 +111,7 @@ pub fn samples(model: &Path, data: &Path, json: bool, baseline: Option<&Path>) -
             "the capture's rate".to_string()
         };
         for (i, rate) in [(0, capture), (1, format!("{SLOW_FPS} fps"))] {
-            println!(
+            say!(
                 "- {name}largest joint acceleration no more than raw's, {rate}: {}; {}",
                 passing(set, |r| no_more_than_raw(r.rebuilt_peak[i].value, r.raw_peak[i].value)),
                 peaks(set, i)
@@ -118,7 +119,7 @@ pub fn samples(model: &Path, data: &Path, json: bool, baseline: Option<&Path>) -
         }
     }
     let median = |f: &dyn Fn(&SampleSliding) -> f64| 100.0 * sorted(rows.iter().map(f)).median;
-    println!(
+    say!(
         "- median per cycle: toe travel raw {:.1} cm (levelled {:.1}), rebuilt {:.1} cm; skate raw {:.1} cm (levelled {:.1}), rebuilt {:.1} cm; planted slip raw {:.1} cm, rebuilt {:.1} cm",
         median(&|r| r.raw.toe_travel),
         median(&|r| r.raw_levelled.toe_travel),
@@ -195,22 +196,22 @@ pub fn generated(model: &Path, count: usize, seed: u64, fps: u32, keep: Keep) ->
         x.sort_by(f64::total_cmp);
         (x.iter().sum::<f64>() / x.len() as f64, x[x.len() / 2])
     };
-    println!(
+    say!(
         "{} GA gaits (seed {seed}), exported at {fps} fps keeping the {}, one cycle each; mean (median) per cycle",
         set.len(),
         keep.name()
     );
-    println!("| export | toe travel, cm | skate, cm | skate ratio |");
-    println!("|---|---:|---:|---:|");
+    say!("| export | toe travel, cm | skate, cm | skate ratio |");
+    say!("|---|---:|---:|---:|");
     for (name, v) in ["unlocked", "--foot-lock"].iter().zip(&rows) {
         let (tm, td) = stats(v, |s| 100.0 * s.toe_travel);
         let (sm, sd) = stats(v, |s| 100.0 * s.skate);
         let (rm, rd) = stats(v, |s| s.skate_ratio);
-        println!("| {name} | {tm:.1} ({td:.1}) | {sm:.1} ({sd:.1}) | {rm:.3} ({rd:.3}) |");
+        say!("| {name} | {tm:.1} ({td:.1}) | {sm:.1} ({sd:.1}) | {rm:.3} ({rd:.3}) |");
     }
-    println!("could not be locked (exported unlocked with a warning): {}", unlocked.len());
+    say!("could not be locked (exported unlocked with a warning): {}", unlocked.len());
     for w in &unlocked {
-        println!("  {w}");
+        say!("  {w}");
     }
     Ok(())
 }
