@@ -120,11 +120,18 @@ fn keeping_the_stride_is_the_default_and_keeping_the_speed_changes_only_the_root
     let speed = ExportOptions { fps: 24, keep: Keep::Speed, ..Default::default() };
     let p = prepare(&model, &cycle, speed);
     assert_eq!(p.frames, stride.frames);
-    for (a, b) in p.motion.frames.iter().zip(&stride.motion.frames) {
+    // Frame i of n moves by i / n of the stride's change, along the travel: frame 0 stays, the
+    // closing frame (the next cycle's first) moves by all of it.
+    let n = p.frames_per_cycle as f64;
+    let change = p.closing.root_position - stride.closing.root_position;
+    assert!(change.y.abs() < 1e-12 && change.length() > 1e-4, "{change}");
+    let expected = cycle.forward_displacement * (p.cycle_duration / cycle.duration - 1.0);
+    assert!((change.length() - expected.abs()).abs() < 1e-9, "{change} against {expected}");
+    for (i, (a, b)) in p.motion.frames.iter().zip(&stride.motion.frames).enumerate() {
         assert_eq!(a.rotations, b.rotations);
-        assert_eq!(a.root_position.y, b.root_position.y);
+        let want = b.root_position + change * (i as f64 / n);
+        assert!((a.root_position - want).length() < 1e-12, "frame {i}: {a:?} against {want}");
     }
-    assert_ne!(p.closing.root_position, stride.closing.root_position);
 }
 
 /// Per joint of a played clip (`w`: world positions, `q`: local rotations, frame f to f + 1
