@@ -40,8 +40,8 @@ export function createExportDialog(storage: Storage = localStorage) {
       title:
         'a whole number of frames per cycle moves the duration by up to half a frame: keep the stride (feet land where they did, the speed moves) or the speed (the stride moves, the planted foot slides by it; foot lock pins it)',
     },
-    new Option('stride', 'stride'),
-    new Option('speed', 'speed'),
+    new Option('stride exact', 'stride'),
+    new Option('speed exact', 'speed'),
   );
   const cycles = el('input', {
     id: 'export-cycles',
