@@ -1,6 +1,6 @@
 //! The export dialog: frame rate (24/30/60/120 or any whole number 1-240), what resampling
-//! keeps (the stride or the speed), cycles, units,
-//! in-place, straight path, foot lock, T-pose frame and format, for one character or a whole set.
+//! keeps (the stride or the speed), cycles, units, in-place, straight path, foot lock, T-pose
+//! frame and format, for one character or a whole set.
 //! The last choice is remembered; the core validates it, and its message shows in the dialog,
 //! which stays open until the file is written or the user cancels.
 

@@ -1,8 +1,9 @@
 //! Animator-ready export: a gait's cycle turned into the motion a file holds, with the options
 //! an animator picks (`options`). One transform for every writer (BVH here, GLB, the app's
 //! export dialog, a set's zip): the loop resampled to a whole number of frames per cycle at the
-//! chosen frame rate (keeping the stride or the speed), the path straightened, feet locked, the root held in place, cycles
-//! repeated, a rest-pose frame put first, lengths in the chosen unit. Writers only serialise.
+//! chosen frame rate (keeping the stride or the speed), the path straightened, feet locked, the
+//! root held in place, cycles repeated, a rest-pose frame put first, lengths in the chosen unit.
+//! Writers only serialise.
 
 mod file;
 mod options;

@@ -108,13 +108,20 @@ impl Workers {
         #[cfg(not(target_arch = "wasm32"))]
         if let Some(pool) = &self.pool {
             use std::sync::atomic::{AtomicBool, Ordering};
+            /// Tells `beside` to stop when `f` ends, returning or panicking (a panic would
+            /// otherwise wait for all of `beside` before it came out).
+            struct Done<'a>(&'a AtomicBool);
+            impl Drop for Done<'_> {
+                fn drop(&mut self) {
+                    self.0.store(true, Ordering::Relaxed);
+                }
+            }
             let done = AtomicBool::new(false);
             return pool.install(|| {
                 let (r, ()) = rayon::join(
                     || {
-                        let r = f();
-                        done.store(true, Ordering::Relaxed);
-                        r
+                        let _done = Done(&done);
+                        f()
                     },
                     || beside(&done),
                 );

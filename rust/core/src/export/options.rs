@@ -152,7 +152,7 @@ impl Default for ExportOptions {
     fn default() -> Self {
         ExportOptions {
             fps: DEFAULT_FPS,
-            keep: Keep::Stride,
+            keep: Keep::default(),
             cycles: DEFAULT_CYCLES,
             units: Units::M,
             in_place: false,
