@@ -23,7 +23,9 @@ use crate::blend::Blend;
 use crate::fuzzy::{Evaluation, Job, Rules, Search};
 use crate::streams::{chunk_rng, Stream, Workers};
 use crate::Result;
-use rand::distributions::{Distribution, Uniform};
+use offsets::Offsets;
+
+mod offsets;
 
 /// Proposals per chunk: each chunk draws from its own stream (see `streams`).
 const CHUNK: usize = 1024;
@@ -47,9 +49,9 @@ struct Draw {
     seed: u64,
     threshold: f64,
     blend: Option<Blend>,
-    /// Uniform draws in +- the box half-widths (1 - t) alpha sigma_i, shrunk slightly (score
+    /// Uniform offsets in +- the box half-widths (1 - t) alpha sigma_i, shrunk slightly (score
     /// units), one per dimension, set up once rather than at every draw.
-    half: Vec<Uniform<f64>>,
+    offsets: Offsets,
 }
 
 /// A chunk's kept proposals: rows of `dims` with their evaluations and their proposal numbers
@@ -79,18 +81,15 @@ impl Direct {
         if let Some(b) = &blend {
             b.check(rules.sample_count())?;
         }
-        let half = rules
-            .width()
-            .iter()
-            .map(|w| (1.0 - threshold) * w * (1.0 - 1e-12))
-            .map(|h| Uniform::new_inclusive(-h, h))
-            .collect();
+        let half: Vec<f64> =
+            rules.width().iter().map(|w| (1.0 - threshold) * w * (1.0 - 1e-12)).collect();
+        let offsets = Offsets::new(&half);
         let mut accepted = Accepted::with_capacity(rules.dims(), target);
         for j in 0..rules.sample_count() {
             accepted.ban(rules.centre(j));
         }
         Ok(Direct {
-            draw: Draw { rules, seed, threshold, blend, half },
+            draw: Draw { rules, seed, threshold, blend, offsets },
             target,
             chunks: 0,
             workers: Workers::default(),
@@ -170,26 +169,39 @@ impl Draw {
         self.rules.run(Proposals { draw: self, c })
     }
 
-    /// Draws the next proposal into `x`: a box centre (a sample, or a blend of a walk and a
-    /// run), then a uniform point in the box round it.
+    /// Draws the next proposal into `scratch.x`: a box centre (a sample, or a blend of a walk
+    /// and a run, made in `scratch.centre`), then a uniform point in the box round it, and
+    /// that point normalised into `scratch.u`.
     #[inline(always)]
-    fn propose_point(&self, rng: &mut Stream, x: &mut [f64]) {
+    fn propose_point(&self, rng: &mut Stream, scratch: &mut Scratch) {
+        let Scratch { words, centre, x, u } = scratch;
+        let inv_width = self.rules.inv_width();
         match &self.blend {
             None => {
                 let a = self.rules.centre(index(rng, self.rules.sample_count()));
-                for ((xi, &ai), half) in x.iter_mut().zip(a).zip(&self.half) {
-                    *xi = ai + half.sample(rng);
-                }
+                Offsets::words(rng, words);
+                self.offsets.place(words, a, inv_width, x, u);
             }
             Some(bl) => {
                 let (w, r) = bl.pick(rng);
                 let (aw, ar) = (self.rules.centre(w), self.rules.centre(r));
-                for (i, (xi, half)) in x.iter_mut().zip(&self.half).enumerate() {
-                    *xi = bl.mix(aw[i], ar[i]) + half.sample(rng);
+                for ((c, &wi), &ri) in centre.iter_mut().zip(aw).zip(ar) {
+                    *c = bl.mix(wi, ri);
                 }
+                Offsets::words(rng, words);
+                self.offsets.place(words, centre, inv_width, x, u);
             }
         }
     }
+}
+
+/// A proposal's rows, `dims` each: its random words, the blended box centre, the point (score
+/// units) and the point normalised (x_i / width_i).
+struct Scratch {
+    words: Vec<u64>,
+    centre: Vec<f64>,
+    x: Vec<f64>,
+    u: Vec<f64>,
 }
 
 /// One chunk's proposals, drawn and counted in one loop with the search inlined (see
@@ -206,7 +218,12 @@ impl Job for Proposals<'_> {
         let (run, c) = (self.draw, self.c);
         let dims = run.rules.dims();
         let mut rng = chunk_rng(run.seed, c as u64 + 1);
-        let (mut x, mut u) = (vec![0.0; dims], vec![0.0; dims]);
+        let mut scratch = Scratch {
+            words: vec![0; dims],
+            centre: vec![0.0; dims],
+            x: vec![0.0; dims],
+            u: vec![0.0; dims],
+        };
         // Room for every proposal up front: about 80% are kept, and growing copies them.
         let mut kept = Kept {
             x: Vec::with_capacity(CHUNK * dims),
@@ -214,16 +231,17 @@ impl Job for Proposals<'_> {
             keys: Vec::with_capacity(CHUNK),
         };
         for p in 0..CHUNK {
-            run.propose_point(&mut rng, &mut x);
+            run.propose_point(&mut rng, &mut scratch);
+            let (x, u) = (&scratch.x, &scratch.u);
             // The tolerance matches the shrink above: every box that could hold x counts.
-            let (count, nearest) = s.boxes_holding(&x, &mut u, 1.0 - run.threshold);
+            let (count, nearest) = s.boxes_holding_normalised(u, 1.0 - run.threshold);
             if run.blend.is_none() && count > 1 && index(&mut rng, count) != 0 {
                 continue;
             }
             if let Some((d, j)) = nearest.filter(|&(d, _)| 1.0 - d >= run.threshold) {
-                kept.x.extend_from_slice(&x);
+                kept.x.extend_from_slice(x);
                 kept.judged.push((p, Evaluation { y: 1.0 - d, sample: Some(j) }));
-                kept.keys.push(key(&x));
+                kept.keys.push(key(x));
             }
         }
         kept

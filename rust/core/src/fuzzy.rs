@@ -274,6 +274,10 @@ impl Rules {
     pub fn width(&self) -> &[f64] {
         &self.width
     }
+    /// 1 / width_i per dimension: a vector's normalised values are x_i times these.
+    pub(crate) fn inv_width(&self) -> &[f64] {
+        &self.inv_width
+    }
     /// Sample j's first `dims` scores a_ij.
     pub fn centre(&self, j: usize) -> &[f64] {
         &self.scores[j * self.dims..(j + 1) * self.dims]

@@ -27,6 +27,9 @@ pub(crate) trait Search {
     /// the nearest (lowest j on ties) with its distance. When Y >= 1 - `bound`, that nearest
     /// box is the winner of equation 9, so one pass gives both the count and the evaluation.
     fn boxes_holding(&self, x: &[f64], u: &mut [f64], bound: f64) -> (usize, Option<(f64, usize)>);
+    /// `boxes_holding` of a point already normalised (`u` = x_i / width_i, as
+    /// `Rules::inv_width` gives it), for a caller that computes u while it makes x.
+    fn boxes_holding_normalised(&self, u: &[f64], bound: f64) -> (usize, Option<(f64, usize)>);
 }
 
 /// A loop over a chunk that evaluates with a [`Search`]; `Rules::run` compiles it once per
@@ -57,6 +60,11 @@ impl<F: Fn(&[f64], &[usize], f64, Goal) -> Found> Search for With<'_, F> {
     #[inline(always)]
     fn boxes_holding(&self, x: &[f64], u: &mut [f64], bound: f64) -> (usize, Option<(f64, usize)>) {
         self.rules.boxes_with(x, u, bound, |u, l| (self.find)(u, &[], l, Goal::Count))
+    }
+    #[inline(always)]
+    fn boxes_holding_normalised(&self, u: &[f64], bound: f64) -> (usize, Option<(f64, usize)>) {
+        let f = (self.find)(u, &[], bound, Goal::Count);
+        (f.count, (f.j != usize::MAX).then_some((f.d, f.j)))
     }
 }
 
