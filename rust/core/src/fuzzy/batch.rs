@@ -115,11 +115,31 @@ impl Rules {
     /// it measured slower there (46.9 against 42.9 ms for 100,000 under Node; natively the
     /// inlined loop is faster), and inlined into `search` (single evaluations) it measured
     /// 337 against main's 228 ns a `GaitModel.evaluate` once the box count took its own rule.
+    /// One call a goal, each compiled with its goal fixed, so that neither carries the other's
+    /// branches and live values (the GA and single evaluations seek the nearest, the direct
+    /// sampler counts).
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    pub(super) fn search_simd128(&self, u: &[f64], h: &[usize], l: f64, g: Goal) -> Found {
+        match g {
+            Goal::Nearest => self.nearest_simd128(u, h, l),
+            Goal::Count => self.count_simd128(u, l),
+        }
+    }
+
+    /// `search_simd128` seeking the nearest.
     #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
     #[inline(never)]
-    pub(super) fn search_simd128(&self, u: &[f64], h: &[usize], l: f64, g: Goal) -> Found {
+    fn nearest_simd128(&self, u: &[f64], h: &[usize], l: f64) -> Found {
         // SAFETY: this build was compiled with simd128: the module only loads where it exists.
-        unsafe { self.search_screened::<wide::Wide128>(u, h, l, g) }
+        unsafe { self.search_screened::<wide::Wide128>(u, h, l, Goal::Nearest) }
+    }
+
+    /// `search_simd128` counting the boxes.
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    #[inline(never)]
+    fn count_simd128(&self, u: &[f64], l: f64) -> Found {
+        // SAFETY: as above.
+        unsafe { self.search_screened::<wide::Wide128>(u, &[], l, Goal::Count) }
     }
 
     run_for!(run_avx512, "avx512bw", wide::Wide512);
