@@ -353,20 +353,6 @@ impl Rules {
         Some(Evaluation { y, sample: Some(f.j) })
     }
 
-    /// The box count of `x` with `search` (see `Search::boxes_holding`).
-    #[inline(always)]
-    fn boxes_with(
-        &self,
-        x: &[f64],
-        u: &mut [f64],
-        bound: f64,
-        search: impl Fn(&[f64], f64) -> kernel::Found,
-    ) -> (usize, Option<(f64, usize)>) {
-        self.normalise(x, u);
-        let f = search(u, bound);
-        (f.count, (f.j != usize::MAX).then_some((f.d, f.j)))
-    }
-
     /// The rules whose boxes d_j <= `bound` hold `x` (`dims` scores, score units): how many,
     /// and the nearest (lowest j on ties) with its normalised distance d_j. The direct
     /// sampler's count, for tests and teaching.

@@ -59,7 +59,8 @@ impl<F: Fn(&[f64], &[usize], f64, Goal) -> Found> Search for With<'_, F> {
     }
     #[inline(always)]
     fn boxes_holding(&self, x: &[f64], u: &mut [f64], bound: f64) -> (usize, Option<(f64, usize)>) {
-        self.rules.boxes_with(x, u, bound, |u, l| (self.find)(u, &[], l, Goal::Count))
+        self.rules.normalise(x, u);
+        self.boxes_holding_normalised(u, bound)
     }
     #[inline(always)]
     fn boxes_holding_normalised(&self, u: &[f64], bound: f64) -> (usize, Option<(f64, usize)>) {
