@@ -8,8 +8,8 @@
 //! the generator's loop is only its own steps, and the conversion is one loop without a
 //! dependency between dimensions, which compilers vectorise (4 f64 a vector with AVX2). The
 //! arithmetic of each value is unchanged (tested against `Uniform` below). Four words drawn
-//! then turned into values at a time, in registers, measured slower natively (21.2 against
-//! 20.1 ms for the direct sampler's 100,000, docs/figures-ga.md).
+//! then turned into values at a time, in registers, measured slower natively (21.4 against
+//! 20.2 ms for the direct sampler's 100,000, medians of 5 rounds: docs/figures-ga.md).
 
 use rand::RngCore;
 
