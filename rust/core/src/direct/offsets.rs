@@ -36,6 +36,9 @@ impl Offsets {
                 let (low, high) = (-h, h);
                 let mut scale = (high - low) / max_rand;
                 // As rand does: step the scale down an ulp at a time until the top value fits.
+                // For these symmetric ranges it never steps (none of a million half-widths
+                // from 1e-300 to 1e300 did), so no test reaches it; kept so that the arithmetic
+                // is rand's in every case.
                 while scale * max_rand + low > high {
                     scale = f64::from_bits(scale.to_bits() - 1);
                 }
