@@ -1,8 +1,8 @@
 //! The screening kernels (AVX-512BW and AVX2 natively, simd128 in WebAssembly): every sample's
-//! distance on a quantised grid, 32 samples a block (i16 natively, 8-bit in WebAssembly:
+//! distance on a quantised grid, 32 samples a block (i16 in AVX-512, 8-bit in AVX2 and simd128:
 //! `fuzzy/wide.rs` says why), no branch; then the exact f64 distance of only the samples
-//! the grid cannot tell from the nearest (about 1.0 a GA evaluation natively, 1.5 in
-//! WebAssembly).
+//! the grid cannot tell from the nearest (about 1.0 a GA evaluation on the i16 grid, 1.5 on
+//! the 8-bit one).
 //!
 //! Why a grid: a distance is a maximum of absolute differences, which integers compute
 //! exactly, and narrow integers hold more lanes than f32 (one AVX-512 register holds 32 i16
@@ -12,8 +12,9 @@
 //! branches cost more than the dimensions they skip.
 //!
 //! Exactness: normalised values x within the grid's reach R are stored as q(x) = round(x S),
-//! S = GRID / R, so |q(x) - x S| <= 1/2 (plus S R 2^-53 for the product's rounding) and the
-//! grid distance Q_j = max_i |q(u_i) - q(c_ij)| has |Q_j - S d_j| <= E = 1.01 (an 8-bit
+//! S = G / R (G the grid's largest value: 16383 for i16, 127 for 8-bit), so
+//! |q(x) - x S| <= 1/2 (plus S R 2^-53 for the product's rounding) and the grid distance
+//! Q_j = max_i |q(u_i) - q(c_ij)| has |Q_j - S d_j| <= E = 1.01 (an 8-bit
 //! difference past 127 saturates, which only under-reads distances far beyond every limit).
 //! Hence a sample with Q_j > S limit + E lies beyond the limit, and a sample with
 //! Q_j > min_k Q_k + 2E lies farther than the sample reaching min_k Q_k. The 8-bit grid's
@@ -28,7 +29,7 @@
 //! support) takes the tiled kernel, as do rule bases over 128 samples or 64 dimensions.
 
 use super::kernel::{Found, Goal};
-use super::wide::{quantise, Cell, Dist, Wide, EXACT_FIRST, GRID, WIDE};
+use super::wide::{quantise, Cell, Dist, Wide, WIDE};
 use super::{Rules, LANES};
 
 /// Blocks held in registers (128 samples) and dimensions; larger rule bases take the tiled kernel.
@@ -39,29 +40,65 @@ const MAX_DIMS: usize = 64;
 const _: () = assert!(MAX_BLOCKS <= 4 && MAX_BLOCKS * WIDE <= 128 && WIDE <= 64);
 /// The bound E on |Q_j - S d_j| (grid units): 1 and a margin for the products' rounding.
 const E: f64 = 1.01;
-/// The start of a padding lane's distance: above every real grid distance and every bound
-/// (at most GRID + 1), so padding lanes are never the least and never pass.
-const PAD: Dist = Dist::MAX;
-
 /// The centres again for the screen, in the tiles' sorted order (row r is sample `order[r]`):
-/// `grid` in blocks of WIDE rows (index (b dims + i) WIDE + l for row b WIDE + l), `start` the
-/// running distances' first value per block (0 for a sample's lane, PAD for padding), and
-/// `rows` in f64 row by row, `dims` values each, for the exact recheck.
+/// on each grid the kernels use (`fine`, i16, for AVX-512; `coarse`, 8-bit, for AVX2 and
+/// simd128), and `rows` in f64 row by row, `dims` values each, for the exact recheck.
 #[derive(Debug, Clone)]
 pub(super) struct Narrow {
-    grid: Vec<Cell>,
-    start: Vec<Dist>,
+    #[cfg(target_arch = "x86_64")]
+    pub(super) fine: Grid<i16, i16>,
+    pub(super) coarse: Grid<i8, u8>,
     rows: Vec<f64>,
     dims: usize,
-    /// The grid's reach R (normalised units) and scale S = GRID / R.
+    /// The grids' reach R (normalised units).
     reach: f64,
+}
+
+/// One grid of the centres: `cells` in blocks of WIDE rows (index (b dims + i) WIDE + l for row
+/// b WIDE + l), `start` the running distances' first value per block (0 for a sample's lane,
+/// the largest `Dist` for padding: above every real grid distance and every bound, at most
+/// G + 1, so padding lanes are never the least and never pass), `scale` S = G / R.
+#[derive(Debug, Clone)]
+pub(super) struct Grid<C, D> {
+    cells: Vec<C>,
+    start: Vec<D>,
     scale: f64,
+}
+
+impl<C: Cell, D: Dist> Grid<C, D> {
+    /// The grid of largest value `g` of the centres `rows` (m rows of `dims`) within `reach`.
+    fn new(rows: &[f64], m: usize, dims: usize, reach: f64, g: f64) -> Grid<C, D> {
+        let blocks = m.div_ceil(WIDE);
+        let scale = g / reach;
+        let mut cells = vec![C::default(); blocks * dims * WIDE];
+        let start = (0..blocks * WIDE).map(|r| if r < m { D::default() } else { D::MAX }).collect();
+        for r in 0..m {
+            for i in 0..dims {
+                cells[((r / WIDE) * dims + i) * WIDE + r % WIDE] =
+                    quantise(rows[r * dims + i], scale);
+            }
+        }
+        Grid { cells, start, scale }
+    }
+
+    /// The grid bound of an exact distance `d` (at most the limit, about 1): floor(S d + E).
+    #[inline(always)]
+    fn bound(&self, d: f64) -> D {
+        D::of((self.scale * d + E).floor())
+    }
+
+    /// The largest grid distance that proves d_j <= `d`: floor(S d - E) less one step for the
+    /// rounding of S d itself (`None` when none does).
+    #[inline(always)]
+    fn sure(&self, d: f64) -> Option<D> {
+        let s = (self.scale * d - E).floor() - 1.0;
+        (s >= 0.0).then_some(D::of(s))
+    }
 }
 
 impl Narrow {
     /// From `centre(r, i)`, the normalised centre of sorted row r in dimension i.
     pub fn new(centre: impl Fn(usize, usize) -> f64, m: usize, dims: usize) -> Narrow {
-        let blocks = m.div_ceil(WIDE);
         let mut rows = vec![0.0; m * dims];
         let mut max_abs = 0.0f64;
         for r in 0..m {
@@ -73,16 +110,14 @@ impl Narrow {
         // Every support (centre +- 1) lies inside the reach: a point beyond it is outside them
         // all. Any wider and the steps are coarser.
         let reach = max_abs + 1.0;
-        let scale = GRID / reach;
-        let mut grid = vec![0; blocks * dims * WIDE];
-        let start = (0..blocks * WIDE).map(|r| if r < m { 0 } else { PAD }).collect();
-        for r in 0..m {
-            for i in 0..dims {
-                grid[((r / WIDE) * dims + i) * WIDE + r % WIDE] =
-                    quantise(rows[r * dims + i], scale);
-            }
+        Narrow {
+            #[cfg(target_arch = "x86_64")]
+            fine: Grid::new(&rows, m, dims, reach, 16383.0),
+            coarse: Grid::new(&rows, m, dims, reach, 127.0),
+            rows,
+            dims,
+            reach,
         }
-        Narrow { grid, start, rows, dims, reach, scale }
     }
 
     /// The exact Chebyshev distance from `u` (`dims` values) to sorted row `r`: LANES running
@@ -111,20 +146,6 @@ impl Narrow {
         let h: [f64; 4] = std::array::from_fn(|l| max(m[l], m[l + 4]));
         max(max(h[0], h[2]), max(h[1], h[3]))
     }
-
-    /// The grid bound of an exact distance `d` (at most the limit, about 1): floor(S d + E).
-    #[inline(always)]
-    fn bound(&self, d: f64) -> Dist {
-        (self.scale * d + E).floor() as Dist
-    }
-
-    /// The largest grid distance that proves d_j <= `d`: floor(S d - E) less one step for the
-    /// rounding of S d itself (`None` when none does).
-    #[inline(always)]
-    fn sure(&self, d: f64) -> Option<Dist> {
-        let s = (self.scale * d - E).floor() - 1.0;
-        (s >= 0.0).then_some(s as Dist)
-    }
 }
 
 impl Rules {
@@ -144,19 +165,19 @@ impl Rules {
         if blocks > MAX_BLOCKS || dims > MAX_DIMS {
             return self.search_tiled::<super::lanes::Portable>(u, hints, limit, goal);
         }
-        let mut uq = [0 as Cell; MAX_DIMS];
-        if W::grid_point(u, nw.scale, nw.reach, &mut uq[..dims]) {
+        let mut uq = [W::Cell::default(); MAX_DIMS];
+        if W::grid_point(u, W::grid(nw).scale, nw.reach, &mut uq[..dims]) {
             return self.search_tiled::<super::lanes::Portable>(u, hints, limit, goal);
         }
         // The hints are not needed: the whole screen finds the nearest's neighbourhood itself.
         let mut f = Found { d: limit, j: usize::MAX, count: 0 };
         // The block count as a constant, so that the per-block accumulators live in registers.
-        let s = Screen { rules: self, u, uq: &uq, limit, goal };
+        let s = Screen::<W> { rules: self, u, uq: &uq, limit, goal };
         match blocks {
-            1 => s.run::<W, 1>(&mut f),
-            2 => s.run::<W, 2>(&mut f),
-            3 => s.run::<W, 3>(&mut f),
-            _ => s.run::<W, 4>(&mut f),
+            1 => s.run::<1>(&mut f),
+            2 => s.run::<2>(&mut f),
+            3 => s.run::<3>(&mut f),
+            _ => s.run::<4>(&mut f),
         }
         if goal == Goal::Nearest {
             f.count = 0;
@@ -166,29 +187,30 @@ impl Rules {
 }
 
 /// One screened search: the point in f64 and on the grid, and what is sought.
-struct Screen<'a> {
+struct Screen<'a, W: Wide> {
     rules: &'a Rules,
     u: &'a [f64],
-    uq: &'a [Cell; MAX_DIMS],
+    uq: &'a [W::Cell; MAX_DIMS],
     limit: f64,
     goal: Goal,
 }
 
-impl Screen<'_> {
+impl<W: Wide> Screen<'_, W> {
     #[inline(always)]
-    unsafe fn run<W: Wide, const B: usize>(&self, f: &mut Found) {
+    unsafe fn run<const B: usize>(&self, f: &mut Found) {
         let rules = self.rules;
         let nw = &rules.narrow;
+        let g = W::grid(nw);
         let dims = rules.dims;
-        let grid = nw.grid.as_ptr();
-        let mut d: [W; B] = std::array::from_fn(|b| W::load(nw.start.as_ptr().add(b * WIDE)));
+        let grid = g.cells.as_ptr();
+        let mut d: [W; B] = std::array::from_fn(|b| W::load(g.start.as_ptr().add(b * WIDE)));
         for (i, &q) in self.uq[..dims].iter().enumerate() {
             for (b, db) in d.iter_mut().enumerate() {
                 *db = db.sub_abs_max(grid.add((b * dims + i) * WIDE), q);
             }
         }
         let least = d[1..].iter().fold(d[0], |a, &b| a.min(b)).min_lane();
-        let reach = nw.bound(self.limit);
+        let reach = g.bound(self.limit);
         // `near`: samples with a larger grid distance are farther than the nearest (or beyond
         // the limit); `taken`: the row already measured, if any. Masks hold bit b WIDE + l for
         // row b WIDE + l, taken without a branch per block (which block holds the nearest
@@ -196,10 +218,10 @@ impl Screen<'_> {
         // The box count takes min Q + 2 even where the evaluation measures first: a direct
         // proposal leaves about 1.2 samples within it, and measuring k first only lengthens
         // the chain (about 1 ms less per 100,000 accepted individuals in WebAssembly without it).
-        let (near, taken) = if EXACT_FIRST && self.goal == Goal::Nearest {
+        let (near, taken) = if W::EXACT_FIRST && self.goal == Goal::Nearest {
             // The first row reaching the smallest grid distance (never a padding lane: those
-            // start at PAD, above every real distance), measured exactly: its distance d_k
-            // bounds the nearest's, and f.d is then min(d_k, limit).
+            // start at the largest distance, above every real one), measured exactly: its
+            // distance d_k bounds the nearest's, and f.d is then min(d_k, limit).
             let mut at = 0u128;
             for (b, db) in d.iter().enumerate() {
                 at |= (db.eq_mask(least) as u128) << (b * WIDE);
@@ -212,10 +234,10 @@ impl Screen<'_> {
             }
             // k's bit is the lowest of `at` (no shift by a variable, which WebAssembly would
             // call a helper for).
-            (nw.bound(f.d), at & at.wrapping_neg())
+            (g.bound(f.d), at & at.wrapping_neg())
         } else {
             // Q_j > min Q + 2E means Q_j >= min Q + 3 on the integer grid.
-            (reach.min(least.saturating_add(2)), 0)
+            (reach.min(least.plus2()), 0)
         };
         // Only the samples passing are re-measured. For the box count, every sample the grid
         // cannot place beyond the limit passes, and of those, the ones it places within the
@@ -226,7 +248,7 @@ impl Screen<'_> {
         let count = self.goal == Goal::Count;
         let bound = if count { reach } else { near };
         let mut mask = 0u128;
-        let mut q = [[0 as Dist; WIDE]; B];
+        let mut q = [[W::Dist::default(); WIDE]; B];
         for (b, db) in d.iter().enumerate() {
             mask |= (db.le_mask(bound) as u128) << (b * WIDE);
             if count {
@@ -234,7 +256,7 @@ impl Screen<'_> {
             }
         }
         mask &= !taken;
-        let sure = nw.sure(self.limit);
+        let sure = g.sure(self.limit);
         while mask != 0 {
             let r = mask.trailing_zeros() as usize;
             mask &= mask - 1;

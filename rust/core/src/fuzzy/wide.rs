@@ -1,58 +1,73 @@
 //! One block row of the quantised screen (a dimension's quantised centres for WIDE = 32
-//! samples) in each instruction set the screen runs on: natively i16 lanes in AVX-512BW (one
-//! register) and AVX2 (two); in WebAssembly 8-bit lanes in simd128 (two vectors).
-//! Implementations only run where the CPU has their instructions (the kernel dispatch checks),
-//! hence the unsafe methods.
+//! samples) in each instruction set the screen runs on, each on its grid: AVX-512BW on the fine
+//! grid (i16 lanes, one register); AVX2 and simd128 on the coarse grid (8-bit lanes, one AVX2
+//! register or two simd128 vectors). Implementations only run where the CPU has their
+//! instructions (the kernel dispatch checks), hence the unsafe methods.
 //!
-//! Why two widths: in simd128 a vector holds 8 i16 lanes, so 87 samples took 12 vectors of 3
-//! instructions a dimension, and 8-bit lanes halve that; natively 2 AVX-512 blocks of 8-bit
+//! Why two grids: a simd128 vector holds 8 i16 lanes, so 87 samples took 12 vectors of 3
+//! instructions a dimension, and 8-bit lanes halve that; AVX2 likewise takes 3 registers a
+//! dimension instead of 6 (the direct sampler about 1.1-1.4 ms less CPU natively for 100,000,
+//! the GA level: docs/figures-ga.md, issue 12's sixth round). On AVX-512, 2 blocks of 64 8-bit
 //! lanes measured no faster than the i16 grid's 3: the coarser steps leave more samples to
-//! re-measure, and measuring one exactly first lengthens the chain of dependent steps
-//! (docs/figures-ga.md, issue 12's fourth round).
+//! re-measure, and measuring one exactly first lengthens the chain of dependent steps (the
+//! fourth round).
 //!
 //! Integer arithmetic is exact, so every implementation gives the same bits. The centres and
-//! the point are signed (`Cell`, within +-GRID) and the running distances `Dist`: |u - c| is
-//! the saturating signed difference's absolute value (for i8 read as unsigned, since abs of
-//! -128 is 0x80, 128), exact up to the type's largest value and at least that beyond, so a
-//! distance is only ever under-read past every bound the screen compares with.
+//! the point are signed (`Cell`, within +- the grid's largest value) and the running distances
+//! `Dist`: |u - c| is the saturating signed difference's absolute value (for i8 read as
+//! unsigned, since abs of -128 is 0x80, 128), exact up to the type's largest value and at least
+//! that beyond, so a distance is only ever under-read past every bound the screen compares with.
 
-#[cfg(target_arch = "x86_64")]
-mod width {
-    /// A value on the grid, a running distance, lanes per block, the grid's largest value.
-    pub type Cell = i16;
-    pub type Dist = i16;
-    pub const WIDE: usize = 32;
-    pub const GRID: f64 = 16383.0;
-    /// Whether the screen measures its grid-nearest sample exactly before choosing which
-    /// others to re-measure (`fuzzy/screen.rs`): the fine i16 grid leaves about one sample
-    /// within min Q + 2 anyway, and the exact distance first only lengthens the chain of
-    /// dependent steps (about 1 ms more per 100,000 measured natively).
-    pub const EXACT_FIRST: bool = false;
+use super::screen::{Grid, Narrow};
+
+/// Lanes per block, in every instruction set and grid.
+pub(super) const WIDE: usize = 32;
+
+/// A value on a grid: a signed integer made from the low bits of `quantise`'s sum.
+pub(super) trait Cell: Copy + Default {
+    fn from_low_bits(b: u64) -> Self;
 }
 
-#[cfg(target_arch = "wasm32")]
-mod width {
-    /// A value on the grid, a running distance, lanes per block, the grid's largest value.
-    pub type Cell = i8;
-    pub type Dist = u8;
-    /// Two vectors a block: 87 samples fill 3 blocks (6 vectors a dimension), where blocks of
-    /// 64 lanes needed 8.
-    pub const WIDE: usize = 32;
-    pub const GRID: f64 = 127.0;
-    /// The coarse 8-bit steps leave about 2.5 samples a GA evaluation within min Q + 2, but
-    /// only 1.5 within S d_k + E of the grid-nearest sample k's exact distance d_k (the
-    /// direct sampler's box count, with 1.2 within min Q + 2, does not measure first).
-    pub const EXACT_FIRST: bool = true;
+/// A running grid distance: non-negative, compared, bounded by its largest value.
+pub(super) trait Dist: Copy + Default + Ord {
+    /// The largest value: the start of a padding lane (above every real distance and bound).
+    const MAX: Self;
+    /// `v` (>= 0, floored) as a distance, saturating at MAX.
+    fn of(v: f64) -> Self;
+    /// self + 2, saturating.
+    fn plus2(self) -> Self;
 }
 
-pub(super) use width::{Cell, Dist, EXACT_FIRST, GRID, WIDE};
+/// The cell and distance types of both grids: the same arithmetic on integers of two widths.
+macro_rules! integers {
+    ($($cell:ty),*; $($dist:ty),*) => {
+        $(impl Cell for $cell {
+            #[inline(always)]
+            fn from_low_bits(b: u64) -> $cell {
+                b as $cell
+            }
+        })*
+        $(impl Dist for $dist {
+            const MAX: $dist = <$dist>::MAX;
+            #[inline(always)]
+            fn of(v: f64) -> $dist {
+                v as $dist
+            }
+            #[inline(always)]
+            fn plus2(self) -> $dist {
+                self.saturating_add(2)
+            }
+        })*
+    };
+}
+integers!(i8, i16; u8, i16);
 
-/// x on the grid of scale `s` (|x s| <= GRID): x s rounded to the nearest integer, ties to
-/// even, by adding 1.5 2^52 (which leaves the integer in the low mantissa bits); plain
-/// arithmetic, unlike a saturating cast, so the compiler keeps it in vectors.
+/// x on the grid of scale `s` (|x s| <= the grid's largest value): x s rounded to the nearest
+/// integer, ties to even, by adding 1.5 2^52 (which leaves the integer in the low mantissa
+/// bits); plain arithmetic, unlike a saturating cast, so the compiler keeps it in vectors.
 #[inline(always)]
-pub(super) fn quantise(x: f64, s: f64) -> Cell {
-    (x * s + SHIFT).to_bits() as Cell
+pub(super) fn quantise<C: Cell>(x: f64, s: f64) -> C {
+    C::from_low_bits((x * s + SHIFT).to_bits())
 }
 
 /// 1.5 2^52: added to a value of magnitude below 2^51, it leaves the value rounded to an
@@ -61,7 +76,7 @@ const SHIFT: f64 = 6_755_399_441_055_744.0;
 
 /// `Wide::grid_point` value by value (which compilers vectorise natively).
 #[inline(always)]
-fn grid_each(u: &[f64], s: f64, reach: f64, uq: &mut [Cell]) -> bool {
+fn grid_each<C: Cell>(u: &[f64], s: f64, reach: f64, uq: &mut [C]) -> bool {
     let mut outside = false;
     for (&x, q) in u.iter().zip(uq.iter_mut()) {
         *q = quantise(x, s);
@@ -70,29 +85,40 @@ fn grid_each(u: &[f64], s: f64, reach: f64, uq: &mut [Cell]) -> bool {
     outside
 }
 
-/// WIDE lanes of running distances.
+/// WIDE lanes of running distances, on one of the screen's grids.
 pub(super) trait Wide: Copy {
+    /// The grid's cells and running distances.
+    type Cell: Cell;
+    type Dist: Dist;
+    /// Whether the screen measures its grid-nearest sample exactly before choosing which
+    /// others to re-measure (`fuzzy/screen.rs`): worth it on the coarse 8-bit grid, which
+    /// leaves about 2.5 samples a GA evaluation within min Q + 2 but only 1.5 within S d_k + E
+    /// of the grid-nearest sample k's exact distance d_k; on the fine i16 grid about one
+    /// sample is left anyway, and measuring first only lengthens the chain of dependent steps.
+    const EXACT_FIRST: bool;
+    /// This width's grid of the centres.
+    fn grid(narrow: &Narrow) -> &Grid<Self::Cell, Self::Dist>;
     /// Puts the point `u` on the grid of scale `s` (`quantise`, value by value, into `uq`, as
     /// long as `u`) and says whether a value lies beyond `reach` or is NaN (then the point is
     /// outside every support and the grid is not used). No branch per value.
     #[inline(always)]
-    unsafe fn grid_point(u: &[f64], s: f64, reach: f64, uq: &mut [Cell]) -> bool {
+    unsafe fn grid_point(u: &[f64], s: f64, reach: f64, uq: &mut [Self::Cell]) -> bool {
         grid_each(u, s, reach, uq)
     }
     /// The lanes at `p` (WIDE distances): the start (0, or the largest `Dist` for padding).
-    unsafe fn load(p: *const Dist) -> Self;
+    unsafe fn load(p: *const Self::Dist) -> Self;
     /// max(self, |u - c|) lane by lane, `c` pointing at WIDE cells.
-    unsafe fn sub_abs_max(self, c: *const Cell, u: Cell) -> Self;
+    unsafe fn sub_abs_max(self, c: *const Self::Cell, u: Self::Cell) -> Self;
     /// min(self, other) lane by lane.
     unsafe fn min(self, other: Self) -> Self;
     /// Bit l set when lane l <= `bound`.
-    unsafe fn le_mask(self, bound: Dist) -> u64;
+    unsafe fn le_mask(self, bound: Self::Dist) -> u64;
     /// Bit l set when lane l == `v`.
-    unsafe fn eq_mask(self, v: Dist) -> u64;
+    unsafe fn eq_mask(self, v: Self::Dist) -> u64;
     /// The smallest lane.
-    unsafe fn min_lane(self) -> Dist;
+    unsafe fn min_lane(self) -> Self::Dist;
     /// The lanes, lane l at index l.
-    unsafe fn to_array(self) -> [Dist; WIDE];
+    unsafe fn to_array(self) -> [Self::Dist; WIDE];
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -100,7 +126,7 @@ pub(super) use x86::{Wide256, Wide512};
 
 #[cfg(target_arch = "x86_64")]
 mod x86 {
-    use super::{Wide, WIDE};
+    use super::{Grid, Narrow, Wide, WIDE};
     use std::arch::x86_64::*;
 
     /// The smallest of 8 non-negative i16 (phminposuw compares them as unsigned).
@@ -109,10 +135,18 @@ mod x86 {
         _mm_cvtsi128_si32(_mm_minpos_epu16(m)) as u16 as i16
     }
 
+    /// AVX-512BW: one register of 32 i16 lanes a block, on the fine grid.
     #[derive(Clone, Copy)]
     pub struct Wide512(__m512i);
 
     impl Wide for Wide512 {
+        type Cell = i16;
+        type Dist = i16;
+        const EXACT_FIRST: bool = false;
+        #[inline(always)]
+        fn grid(narrow: &Narrow) -> &Grid<i16, i16> {
+            &narrow.fine
+        }
         #[inline(always)]
         unsafe fn load(p: *const i16) -> Self {
             Wide512(_mm512_loadu_si512(p as *const _))
@@ -150,57 +184,55 @@ mod x86 {
         }
     }
 
+    /// AVX2: one register of 32 8-bit lanes a block, on the coarse grid (as simd128's).
     #[derive(Clone, Copy)]
-    pub struct Wide256(__m256i, __m256i);
-
-    /// Bit l set where i16 lane l of `lo` then `hi` (16 lanes each) is all ones: the lanes as
-    /// bytes, packed in lane order (packs interleaves the halves).
-    #[inline(always)]
-    unsafe fn bits(lo: __m256i, hi: __m256i) -> u32 {
-        let b = _mm256_permute4x64_epi64::<0b11_01_10_00>(_mm256_packs_epi16(lo, hi));
-        _mm256_movemask_epi8(b) as u32
-    }
+    pub struct Wide256(__m256i);
 
     impl Wide for Wide256 {
+        type Cell = i8;
+        type Dist = u8;
+        const EXACT_FIRST: bool = true;
         #[inline(always)]
-        unsafe fn load(p: *const i16) -> Self {
-            let p = p as *const __m256i;
-            Wide256(_mm256_loadu_si256(p), _mm256_loadu_si256(p.add(1)))
+        fn grid(narrow: &Narrow) -> &Grid<i8, u8> {
+            &narrow.coarse
         }
         #[inline(always)]
-        unsafe fn sub_abs_max(self, c: *const i16, u: i16) -> Self {
-            let u = _mm256_set1_epi16(u);
-            let v0 = _mm256_subs_epi16(u, _mm256_loadu_si256(c as *const __m256i));
-            let v1 = _mm256_subs_epi16(u, _mm256_loadu_si256(c.add(16) as *const __m256i));
-            Wide256(
-                _mm256_max_epi16(_mm256_abs_epi16(v0), self.0),
-                _mm256_max_epi16(_mm256_abs_epi16(v1), self.1),
-            )
+        unsafe fn load(p: *const u8) -> Self {
+            Wide256(_mm256_loadu_si256(p as *const __m256i))
+        }
+        #[inline(always)]
+        unsafe fn sub_abs_max(self, c: *const i8, u: i8) -> Self {
+            let v = _mm256_subs_epi8(_mm256_set1_epi8(u), _mm256_loadu_si256(c as *const __m256i));
+            Wide256(_mm256_max_epu8(_mm256_abs_epi8(v), self.0))
         }
         #[inline(always)]
         unsafe fn min(self, other: Self) -> Self {
-            Wide256(_mm256_min_epi16(self.0, other.0), _mm256_min_epi16(self.1, other.1))
+            Wide256(_mm256_min_epu8(self.0, other.0))
         }
         #[inline(always)]
-        unsafe fn le_mask(self, bound: i16) -> u64 {
-            let b = _mm256_set1_epi16(bound);
-            !bits(_mm256_cmpgt_epi16(self.0, b), _mm256_cmpgt_epi16(self.1, b)) as u64
+        unsafe fn le_mask(self, bound: u8) -> u64 {
+            // x <= b exactly when max(x, b) == b (no unsigned 8-bit compare in AVX2).
+            let b = _mm256_set1_epi8(bound as i8);
+            _mm256_movemask_epi8(_mm256_cmpeq_epi8(_mm256_max_epu8(self.0, b), b)) as u32 as u64
         }
         #[inline(always)]
-        unsafe fn eq_mask(self, v: i16) -> u64 {
-            let v = _mm256_set1_epi16(v);
-            bits(_mm256_cmpeq_epi16(self.0, v), _mm256_cmpeq_epi16(self.1, v)) as u64
+        unsafe fn eq_mask(self, v: u8) -> u64 {
+            let v = _mm256_set1_epi8(v as i8);
+            _mm256_movemask_epi8(_mm256_cmpeq_epi8(self.0, v)) as u32 as u64
         }
         #[inline(always)]
-        unsafe fn min_lane(self) -> i16 {
-            let m = _mm256_min_epi16(self.0, self.1);
-            min8(_mm_min_epi16(_mm256_castsi256_si128(m), _mm256_extracti128_si256::<1>(m)))
+        unsafe fn min_lane(self) -> u8 {
+            let hi = _mm256_extracti128_si256::<1>(self.0);
+            let m = _mm_min_epu8(_mm256_castsi256_si128(self.0), hi);
+            // Each byte pair's smaller value in its low byte, then the smallest of 8 u16.
+            let m = _mm_min_epu8(m, _mm_srli_epi16(m, 8));
+            let m = _mm_and_si128(m, _mm_set1_epi16(0xff));
+            _mm_cvtsi128_si32(_mm_minpos_epu16(m)) as u16 as u8
         }
         #[inline(always)]
-        unsafe fn to_array(self) -> [i16; WIDE] {
+        unsafe fn to_array(self) -> [u8; WIDE] {
             let mut a = [0; WIDE];
             _mm256_storeu_si256(a.as_mut_ptr() as *mut __m256i, self.0);
-            _mm256_storeu_si256(a.as_mut_ptr().add(16) as *mut __m256i, self.1);
             a
         }
     }
@@ -211,13 +243,21 @@ pub(super) use wasm::Wide128;
 
 #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
 mod wasm {
-    use super::{Wide, WIDE};
+    use super::{Grid, Narrow, Wide, WIDE};
     use core::arch::wasm32::*;
 
+    /// simd128: two vectors of 16 8-bit lanes a block, on the coarse grid.
     #[derive(Clone, Copy)]
     pub struct Wide128([v128; 2]);
 
     impl Wide for Wide128 {
+        type Cell = i8;
+        type Dist = u8;
+        const EXACT_FIRST: bool = true;
+        #[inline(always)]
+        fn grid(narrow: &Narrow) -> &Grid<i8, u8> {
+            &narrow.coarse
+        }
         /// Two values a vector, each grid value stored straight from its lane's low byte (the
         /// shuffle gathering them that the compiler wrote costs V8 a constant rebuilt every
         /// pass).
