@@ -25,10 +25,10 @@ pub enum Kernel {
     Scalar,
     /// Tiles of 8 samples in the build's own vector width (SSE2; simd128 in a SIMD wasm build).
     Tiled,
-    /// Every sample on an i16 grid, 16 lanes a vector, then an exact f64 recheck of the few
+    /// Every sample on an 8-bit grid, 32 lanes a vector, then an exact f64 recheck of the few
     /// nearest (`fuzzy/screen.rs`; x86-64 with AVX2 only).
     Avx2,
-    /// The same with 32 lanes a vector (x86-64 with AVX-512BW only).
+    /// The same on a finer i16 grid, 32 lanes a vector (x86-64 with AVX-512BW only).
     Avx512,
     /// The same screen on an 8-bit grid in i8x16 vectors (the WebAssembly SIMD build only).
     Simd128,
