@@ -8,7 +8,8 @@ use crate::fuzzy::Evaluation;
 use crate::{Error, Result};
 pub(crate) use pages::Ranges;
 use rand::Rng;
-pub(crate) use staged::Staged;
+use std::mem::MaybeUninit;
+pub(crate) use staged::{Batch, Staged};
 use table::{Probe, Table};
 
 mod pages;
@@ -82,6 +83,32 @@ pub(crate) fn key(x: &[f64]) -> u64 {
 /// -0.0 (different keys) would be one row and a NaN never equal to itself.
 fn same_bits(a: &[f64], b: &[f64]) -> bool {
     a.len() == b.len() && a.iter().zip(b).all(|(p, q)| p.to_bits() == q.to_bits())
+}
+
+/// Copies a row of scores (`src` and `dst` of one length) in moves of 4 values, the last one
+/// overlapping where the length is not a multiple of 4, so that the copy is a few vector moves
+/// inlined, not a call: the set's rows and the GA's children are a few hundred thousand such
+/// copies of 160 bytes a run, where a call to memmove costs more than the bytes moved.
+#[inline(always)]
+pub(crate) fn copy_row(dst: &mut [MaybeUninit<f64>], src: &[f64]) {
+    assert_eq!(dst.len(), src.len(), "rows of different lengths");
+    let n = src.len();
+    if n < 4 {
+        for (d, &s) in dst.iter_mut().zip(src) {
+            d.write(s);
+        }
+        return;
+    }
+    let mut at = 0;
+    loop {
+        let from: &[f64; 4] = src[at..at + 4].try_into().unwrap();
+        let to: &mut [MaybeUninit<f64>; 4] = (&mut dst[at..at + 4]).try_into().unwrap();
+        *to = from.map(MaybeUninit::new);
+        if at + 4 == n {
+            return;
+        }
+        at = (at + 4).min(n - 4);
+    }
 }
 
 /// Accepted individuals, distinct bit for bit, in the order they were accepted.
@@ -236,19 +263,44 @@ impl Accepted {
         }
     }
 
-    /// Appends a batch staged since the set last changed (every row new, probed by `vacancy`)
-    /// and records its keys.
-    pub(crate) fn commit(&mut self, batch: &Staged) {
+    /// Stages a batch of up to `n` new rows in `staged` and takes it in: `merge` gets the set,
+    /// read-only, for the batch's candidates to be probed against (`vacancy`), and the batch,
+    /// which writes each row it stages straight into the room after the set's rows; when
+    /// `merge` returns, the set's length moves over them and their keys are recorded. The set
+    /// must have room in its key table for them (`reserve`).
+    pub(crate) fn stage<R>(
+        &mut self,
+        staged: &mut Staged,
+        n: usize,
+        merge: impl FnOnce(&Accepted, &mut Batch<'_>) -> R,
+    ) -> R {
+        let dims = self.dims;
+        // Within the capacity the set reserved for its target this moves nothing.
+        self.scores.reserve(n * dims);
+        staged.clear(n, self.basis());
+        let room: *mut [MaybeUninit<f64>] = &mut self.scores.spare_capacity_mut()[..n * dims];
+        // SAFETY: `room` is the scores' capacity past their length, which no shared borrow of
+        // the set reaches (the set reads only its rows below its length, and `pages_beside`
+        // only the capacity's addresses), and which stays where it is while `merge` runs: the
+        // set is then only borrowed shared, so it can neither grow (move its buffer) nor
+        // store rows. The borrow ends before the set is changed again below.
+        let mut batch = Batch { staged, room: unsafe { &mut *room } };
+        let out = merge(self, &mut batch);
+        let (first, rows) = (self.len(), batch.len());
         // The batch's slots were probed in this table: a set changed or rebuilt since would
         // have them point anywhere.
-        debug_assert_eq!(self.basis(), batch.basis, "the set changed while a batch was staged");
-        let first = self.len();
-        self.scores.extend_from_slice(&batch.rows);
-        self.y.extend_from_slice(&batch.y);
-        self.sample.extend_from_slice(&batch.sample);
-        for (i, &(k, slot)) in batch.places.iter().enumerate() {
+        debug_assert_eq!(self.basis(), batch.staged.basis, "the set changed while staged");
+        // SAFETY: the batch's `rows` rows were written, in order, into the room right after the
+        // scores' length (`Batch::offer` writes a row before its length counts it), and the
+        // set has not changed since: those elements are initialised.
+        unsafe { self.scores.set_len((first + rows) * dims) };
+        let staged = &*batch.staged;
+        self.y.extend_from_slice(&staged.y);
+        self.sample.extend_from_slice(&staged.sample);
+        for (i, &(k, slot)) in staged.places.iter().enumerate() {
             self.seen.fill_from(slot, k, (first + i) as u32);
         }
+        out
     }
 
     /// The set's length and its key table's size, which a staged batch's slots depend on.

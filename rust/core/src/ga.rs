@@ -130,13 +130,16 @@ pub struct Ga {
     lo: Vec<f64>,
     hi: Vec<f64>,
     rng: Stream,
-    /// The population: rows of `dims`, with each row's winning sample (the evaluation hint).
-    pop: Vec<f64>,
+    /// The population, as the rows that hold each individual (`breed::parent`: a row of the
+    /// set, or from `CENTRE` on a sample's own scores), with each one's winning sample (the
+    /// evaluation hint). Every individual is a row of the set or a sample: a copy of its
+    /// scores would be a second copy of each accepted row.
+    pop: Vec<u32>,
     pop_sample: Vec<usize>,
     /// The previous population's buffers, for the next one.
-    spare: (Vec<f64>, Vec<usize>),
-    /// The generation's new individuals, before they join the set; its rows become the next
-    /// population (see `accepted::Staged`).
+    spare: (Vec<u32>, Vec<usize>),
+    /// The generation's new individuals, staged for the set (see `accepted::Staged`); the
+    /// rows they take in it become the next population.
     staged: Staged,
     /// Walk-run blend of generation 0's rules, if any.
     blend: Option<Blend>,
@@ -261,53 +264,57 @@ impl Ga {
         // The set stays as it is while the chunks probe it; the generation joins it at the end,
         // and no more than `remaining` of its children can join.
         let remaining = self.p.target - self.accepted.len();
-        self.accepted.reserve(n.min(remaining));
-        let brood = breed::Brood {
-            rules: &self.rules,
-            p: &self.p,
-            blend: self.blend.as_ref(),
-            reach: self.reach(),
-            lo: &self.lo,
-            hi: &self.hi,
-            pop: &self.pop,
-            pop_sample: &self.pop_sample,
-            pairs: &pairs,
-            generation: self.generations,
-            n,
-            set: &self.accepted,
-        };
-        // The last generation's buffers, reused: no fresh pages every generation. The staged
-        // rows are the next population's first rows.
-        let (spare, mut next_sample) = std::mem::take(&mut self.spare);
-        let staged = &mut self.staged;
-        staged.rows = spare;
-        staged.clear(n.min(remaining), &self.accepted);
+        let room = n.min(remaining);
+        self.accepted.reserve(room);
+        let reach = self.reach();
+        // The last generation's buffers, reused: no fresh pages every generation.
+        let (mut next, mut next_sample) = std::mem::take(&mut self.spare);
+        next.clear();
         next_sample.clear();
         let evaluations = &mut self.evaluations;
-        // Each chunk is merged in order as soon as it is in, while later chunks still run.
-        let each = |k| brood.chunk(k, initial);
-        workers.map_merge(n.div_ceil(breed::CHUNK), each, |_, chunk| {
-            let children = chunk.children.chunks_exact(dims).zip(&chunk.judged);
-            for ((c, judged), (&k, &vacant)) in children.zip(chunk.keys.iter().zip(&chunk.vacant)) {
-                if staged.len() >= remaining {
-                    return false;
+        let first = self.accepted.len();
+        self.accepted.stage(&mut self.staged, room, |set, batch| {
+            let brood = breed::Brood {
+                rules: &self.rules,
+                p: &self.p,
+                blend: self.blend.as_ref(),
+                reach,
+                lo: &self.lo,
+                hi: &self.hi,
+                pop: &self.pop,
+                pop_sample: &self.pop_sample,
+                pairs: &pairs,
+                generation: self.generations,
+                n,
+                set,
+            };
+            // Each chunk is merged in order as soon as it is in, while later chunks still run.
+            let each = |k| brood.chunk(k, initial);
+            workers.map_merge(n.div_ceil(breed::CHUNK), each, |_, chunk| {
+                let children = chunk.children.chunks_exact(dims).zip(&chunk.judged);
+                let places = chunk.keys.iter().zip(&chunk.vacant);
+                for ((c, judged), (&k, &vacant)) in children.zip(places) {
+                    if batch.len() >= remaining {
+                        return false;
+                    }
+                    *evaluations += 1;
+                    let (Some(e), Some(slot)) = (*judged, vacant) else { continue };
+                    if batch.offer(c, k, slot, e) {
+                        next_sample.push(e.sample.unwrap_or(0));
+                    }
                 }
-                *evaluations += 1;
-                let (Some(e), Some(slot)) = (*judged, vacant) else { continue };
-                if staged.offer(c, k, slot, e) {
-                    next_sample.push(e.sample.unwrap_or(0));
-                }
-            }
-            true
+                true
+            });
         });
-        self.accepted.commit(&self.staged);
+        let staged = self.staged.len();
         if initial {
-            self.initial_survivors += self.staged.len();
+            self.initial_survivors += staged;
         }
-        let mut next = std::mem::take(&mut self.staged.rows);
+        // The staged rows, now the set's rows first.., are the next population's first rows.
+        next.extend((first..first + staged).map(|r| r as u32));
         if initial && self.p.init == Init::Samples {
             for j in 0..self.rules.sample_count() {
-                next.extend_from_slice(self.rules.centre(j));
+                next.push(breed::CENTRE + j as u32);
                 next_sample.push(j);
             }
         }
@@ -315,7 +322,7 @@ impl Ga {
         let parents = self.pop_sample.len();
         while next_sample.len() < n && parents > 0 {
             let r = index(&mut self.rng, parents);
-            next.extend_from_slice(&self.pop[r * dims..(r + 1) * dims]);
+            next.push(self.pop[r]);
             next_sample.push(self.pop_sample[r]);
         }
         self.spare = (

@@ -3,36 +3,40 @@
 //! change, each chunk probes the set's key table for its own candidates (`Accepted::vacancy`,
 //! read-only, in parallel), and the merge, in candidate order, only checks each candidate
 //! against the batch's earlier ones (a small table that stays in cache) before
-//! `Accepted::commit` appends the batch at once. The first of two equal candidates in order
+//! `Accepted::stage` takes the batch in at once. The first of two equal candidates in order
 //! wins, as when they were inserted one by one: the same set, any threads.
+//!
+//! A staged row is written once, straight into the room after the set's rows (`Batch`,
+//! in `Accepted::stage`): committing only moves the set's length over it. Before, the
+//! rows went to a buffer of their own and were copied into the set (16 MB in 100 copies over
+//! a GA run of 100,000), a sixth of the run's `memmove` time (docs/figures-ga.md, "Sixth
+//! round").
 
 use super::table::{Probe, Table};
 use crate::fuzzy::Evaluation;
+use std::mem::MaybeUninit;
 
-/// Rows staged for the accepted set, in the order they were offered.
+/// A batch's bookkeeping, kept from one batch to the next for its buffers: each staged row's
+/// evaluation, key and slot, in the order they were offered (the rows are in the set's room).
 #[derive(Debug)]
 pub(crate) struct Staged {
     dims: usize,
-    /// Staged rows, `dims` each (score units): the GA's next population starts as them.
-    pub rows: Vec<f64>,
     pub(super) y: Vec<f64>,
     pub(super) sample: Vec<Option<usize>>,
     /// Each row's key and the vacant slot of the set's table its probe ended at.
     pub(super) places: Vec<(u64, usize)>,
-    /// This batch's rows by key (row numbers into `rows`), for repeats within the batch.
+    /// This batch's rows by key (row numbers into the batch), for repeats within the batch.
     seen: Table,
-    /// The set's length and key-table size when the batch was started: `places` are slots of
+    /// The set's length and key-table size when the batch was opened: `places` are slots of
     /// that table, valid only while the set has not changed.
     pub(super) basis: (usize, usize),
 }
 
 impl Staged {
-    /// An empty batch of rows of `dims`, with room to check `n` of them for repeats (the rows'
-    /// buffer is not reserved: the GA hands it a spare population buffer).
+    /// An empty batch of rows of `dims`, with room to check `n` of them for repeats.
     pub fn new(dims: usize, n: usize) -> Staged {
         Staged {
             dims,
-            rows: Vec::new(),
             y: Vec::with_capacity(n),
             sample: Vec::with_capacity(n),
             places: Vec::with_capacity(n),
@@ -41,11 +45,10 @@ impl Staged {
         }
     }
 
-    /// Empties the batch (keeping its buffers), for up to `n` rows to be committed to `set`,
-    /// which must already have room for them (`Accepted::reserve`).
-    pub fn clear(&mut self, n: usize, set: &super::Accepted) {
-        self.basis = set.basis();
-        self.rows.clear();
+    /// Empties the batch (keeping its buffers), for up to `n` rows to be taken in by a set
+    /// whose basis is `basis` (see `Accepted::stage`).
+    pub(super) fn clear(&mut self, n: usize, basis: (usize, usize)) {
+        self.basis = basis;
         self.y.clear();
         self.sample.clear();
         self.places.clear();
@@ -55,22 +58,50 @@ impl Staged {
     pub fn len(&self) -> usize {
         self.y.len()
     }
+}
+
+/// A batch being staged: its bookkeeping and the room after the set's rows where its rows are
+/// written (`room[r * dims..]` holds row r for every r below the batch's length; the rest is
+/// not yet written).
+pub(crate) struct Batch<'a> {
+    pub(super) staged: &'a mut Staged,
+    pub(super) room: &'a mut [MaybeUninit<f64>],
+}
+
+impl Batch<'_> {
+    pub fn len(&self) -> usize {
+        self.staged.len()
+    }
+
+    /// Row `r` of the batch (written: `r` is below its length, which the slice checks).
+    fn row(&self, r: usize) -> &[f64] {
+        let dims = self.staged.dims;
+        let written = &self.room[..self.len() * dims];
+        let row = &written[r * dims..(r + 1) * dims];
+        // SAFETY: every element of the room below len x dims was written by `offer` (it writes
+        // a row before the length counts it), and MaybeUninit<f64> has f64's layout.
+        unsafe { &*(row as *const [MaybeUninit<f64>] as *const [f64]) }
+    }
 
     /// Stages `x` (key `k`, not in the set: its probe ended at the set's vacant `slot`) unless
     /// an earlier row of the batch equals it; returns whether it was staged.
+    ///
+    /// # Panics
+    /// When the batch is full (more rows than `Accepted::stage` was asked room for).
     pub fn offer(&mut self, x: &[f64], k: u64, slot: usize, e: Evaluation) -> bool {
-        let (dims, rows) = (self.dims, &self.rows);
-        let same = |r: u32| super::same_bits(&rows[r as usize * dims..(r as usize + 1) * dims], x);
-        match self.seen.probe(k, same) {
+        let same = |r: u32| super::same_bits(self.row(r as usize), x);
+        match self.staged.seen.probe(k, same) {
             Probe::Found(_) => false,
             Probe::Vacant(s) => {
+                let (r, dims) = (self.len(), self.staged.dims);
+                super::copy_row(&mut self.room[r * dims..(r + 1) * dims], x);
+                let staged = &mut *self.staged;
                 // The batch was sized for every candidate (`clear`): it never passes half full.
-                debug_assert!(!self.seen.full());
-                self.seen.fill(s, k, self.len() as u32);
-                self.rows.extend_from_slice(x);
-                self.y.push(e.y);
-                self.sample.push(e.sample);
-                self.places.push((k, slot));
+                debug_assert!(!staged.seen.full());
+                staged.seen.fill(s, k, r as u32);
+                staged.y.push(e.y);
+                staged.sample.push(e.sample);
+                staged.places.push((k, slot));
                 true
             }
         }
@@ -108,16 +139,16 @@ mod tests {
         // later ones of earlier batches too.
         for (salt, n) in [(0, 12), (1, 20), (2, 30)] {
             set.reserve(n);
-            staged.clear(n, &set);
-            for i in 0..n {
-                let (x, e) = candidate(i, salt);
-                let k = last_slot(&x);
-                if let Some(slot) = set.vacancy(&x, k) {
-                    staged.offer(&x, k, slot, e);
+            set.stage(&mut staged, n, |set, batch| {
+                for i in 0..n {
+                    let (x, e) = candidate(i, salt);
+                    let k = last_slot(&x);
+                    if let Some(slot) = set.vacancy(&x, k) {
+                        batch.offer(&x, k, slot, e);
+                    }
+                    one_by_one.insert_keyed(&x, k, e);
                 }
-                one_by_one.insert_keyed(&x, k, e);
-            }
-            set.commit(&staged);
+            });
             assert_eq!(set.scores(), one_by_one.scores(), "batch {salt}");
             assert_eq!(set.y(), one_by_one.y(), "batch {salt}");
             assert_eq!(set.samples(), one_by_one.samples(), "batch {salt}");
@@ -145,24 +176,47 @@ mod tests {
         let mut fresh = Accepted::with_capacity(2, 0);
         fresh.reserve(rows.len());
         let mut staged = Staged::new(2, rows.len());
-        staged.clear(rows.len(), &fresh);
-        let slot = fresh.vacancy(&rows[0], 7).unwrap();
-        let offered: Vec<bool> = rows.iter().map(|x| staged.offer(x, 7, slot, e)).collect();
+        let offered: Vec<bool> = fresh.stage(&mut staged, rows.len(), |set, batch| {
+            let slot = set.vacancy(&rows[0], 7).unwrap();
+            rows.iter().map(|x| batch.offer(x, 7, slot, e)).collect()
+        });
         assert_eq!(offered, [true, true, true, false, false]);
+        assert_eq!(fresh.len(), 3);
+        assert_eq!(fresh.row(1)[0].to_bits(), (-0.0f64).to_bits());
     }
 
     #[test]
-    #[cfg(debug_assertions)]
-    #[should_panic(expected = "the set changed while a batch was staged")]
-    fn a_batch_is_not_committed_to_a_set_changed_since_it_was_started() {
-        let mut set = Accepted::with_capacity(2, 0);
-        let mut staged = Staged::new(2, 4);
-        set.reserve(1);
-        staged.clear(1, &set);
-        let (x, e) = candidate(0, 0);
-        let slot = set.vacancy(&x, key(&x)).unwrap();
-        staged.offer(&x, key(&x), slot, e);
-        set.insert(&[5.0, 5.0], e);
-        set.commit(&staged);
+    fn the_room_is_written_in_place_and_a_full_batch_is_refused() {
+        // Rows of 1, 4 and 7 values (the copy's short, exact and overlapping cases), staged into
+        // a set whose room is past rows it already holds.
+        for dims in [1, 4, 7] {
+            let row = |i: usize| (0..dims).map(|d| (i * 10 + d) as f64 - 0.5).collect::<Vec<_>>();
+            let e = Evaluation { y: 0.5, sample: Some(1) };
+            let mut set = Accepted::with_capacity(dims, 0);
+            set.insert(&row(0), e);
+            set.reserve(3);
+            let mut staged = Staged::new(dims, 3);
+            set.stage(&mut staged, 3, |set, batch| {
+                for i in 1..4 {
+                    let slot = set.vacancy(&row(i), key(&row(i))).unwrap();
+                    assert!(batch.offer(&row(i), key(&row(i)), slot, e));
+                }
+            });
+            assert_eq!(set.len(), 4);
+            for i in 0..4 {
+                assert_eq!(set.row(i), row(i), "{dims} dims, row {i}");
+            }
+            let full = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                set.reserve(1);
+                set.stage(&mut staged, 1, |set, batch| {
+                    for i in 4..6 {
+                        let slot = set.vacancy(&row(i), key(&row(i))).unwrap();
+                        batch.offer(&row(i), key(&row(i)), slot, e);
+                    }
+                })
+            }));
+            assert!(full.is_err(), "a second row past the batch's room was staged");
+            assert_eq!(set.len(), 4, "a batch that panicked was taken in");
+        }
     }
 }

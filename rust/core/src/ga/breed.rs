@@ -3,14 +3,19 @@
 //! chunk's own random stream so that chunks can run on any thread (see `streams`).
 
 use super::{GaParams, Init, Mutation};
-use crate::accepted::{index, key, Accepted};
+use crate::accepted::{index, key, Accepted, MAX_TARGET};
 use crate::blend::Blend;
 use crate::fuzzy::{Evaluation, Rules};
 use crate::streams::{chunk_rng, Stream};
 use rand::Rng;
+use std::mem::MaybeUninit;
 
 /// Children per chunk (even, so that a pair's two children share a chunk).
 pub(super) const CHUNK: usize = 128;
+
+/// The first population row number that names a sample's own scores (`Init::Samples`): row
+/// numbers below it are rows of the set.
+pub(super) const CENTRE: u32 = MAX_TARGET as u32;
 
 /// What every chunk of one generation reads.
 pub(super) struct Brood<'a> {
@@ -22,7 +27,8 @@ pub(super) struct Brood<'a> {
     pub reach: f64,
     pub lo: &'a [f64],
     pub hi: &'a [f64],
-    pub pop: &'a [f64],
+    /// The population: the row of each individual (see `parent`), and its winning sample.
+    pub pop: &'a [u32],
     pub pop_sample: &'a [usize],
     /// Parent pairs, child 2q and 2q + 1 from pair q.
     pub pairs: &'a [(usize, usize)],
@@ -115,6 +121,14 @@ impl Brood<'_> {
         }
     }
 
+    /// The scores of the population's individual `i`: a row of the set or a sample's.
+    fn parent(&self, i: usize) -> &[f64] {
+        match self.pop[i].checked_sub(CENTRE) {
+            None => self.set.row(self.pop[i] as usize),
+            Some(j) => self.rules.centre(j as usize),
+        }
+    }
+
     /// The child with genes 0..cut of `one` and cut.. of `other`, then mutated with rate rho.
     fn cross(
         &self,
@@ -126,8 +140,10 @@ impl Brood<'_> {
     ) {
         let dims = self.rules.dims();
         let start = children.len();
-        children.extend_from_slice(&self.pop[one * dims..one * dims + cut]);
-        children.extend_from_slice(&self.pop[other * dims + cut..(other + 1) * dims]);
+        children.reserve(dims);
+        cross_into(&mut children.spare_capacity_mut()[..dims], self.parent(one), self.parent(other), cut);
+        // SAFETY: `cross_into` wrote every one of the `dims` values after the old length.
+        unsafe { children.set_len(start + dims) };
         if rng.gen::<f64>() < self.p.rho {
             let i = index(rng, dims);
             let w = self.reach * self.rules.width()[i];
@@ -135,6 +151,56 @@ impl Brood<'_> {
                 Mutation::Uniform => rng.gen_range(self.lo[i]..=self.hi[i]),
                 Mutation::Local => children[start + i] + rng.gen_range(-w..=w),
             };
+        }
+    }
+}
+
+/// Writes into `child` (every one of its values) genes 0..cut of `a` and cut.. of `b` (all
+/// three of one length), in one pass of 4 values a step, each value picked without a branch
+/// and the last step overlapping where the length is not a multiple of 4: a few vector moves
+/// and selects inlined. Two copies cost two calls to memmove a child, with branches on their
+/// lengths that the random cut defeats (docs/figures-ga.md, "Sixth round").
+#[inline(always)]
+fn cross_into(child: &mut [MaybeUninit<f64>], a: &[f64], b: &[f64], cut: usize) {
+    let n = child.len();
+    assert!(a.len() == n && b.len() == n, "parents and child of different lengths");
+    let pick = |i: usize| if i < cut { a[i] } else { b[i] };
+    if n < 4 {
+        for (i, c) in child.iter_mut().enumerate() {
+            c.write(pick(i));
+        }
+        return;
+    }
+    let mut at = 0;
+    loop {
+        let (x, y): (&[f64; 4], &[f64; 4]) =
+            (a[at..at + 4].try_into().unwrap(), b[at..at + 4].try_into().unwrap());
+        let to: &mut [MaybeUninit<f64>; 4] = (&mut child[at..at + 4]).try_into().unwrap();
+        *to = std::array::from_fn(|e| MaybeUninit::new(if at + e < cut { x[e] } else { y[e] }));
+        if at + 4 == n {
+            return;
+        }
+        at = (at + 4).min(n - 4);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::mem::MaybeUninit;
+
+    #[test]
+    fn a_crossed_child_has_the_first_parents_genes_before_the_cut_and_the_others_after() {
+        for n in 1..=11 {
+            let a: Vec<f64> = (0..n).map(|i| i as f64).collect();
+            let b: Vec<f64> = (0..n).map(|i| -1.0 - i as f64).collect();
+            for cut in 0..=n {
+                let mut child = vec![MaybeUninit::new(f64::NAN); n];
+                super::cross_into(&mut child, &a, &b, cut);
+                // SAFETY: every value was initialised above.
+                let got: Vec<f64> = child.iter().map(|c| unsafe { c.assume_init() }).collect();
+                let want: Vec<f64> = (0..n).map(|i| if i < cut { a[i] } else { b[i] }).collect();
+                assert_eq!(got, want, "{n} genes cut at {cut}");
+            }
         }
     }
 }
