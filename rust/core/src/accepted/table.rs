@@ -1,9 +1,12 @@
 //! The accepted set's key table: which score vectors it already holds. A flat open-addressed
 //! table probed linearly (in place of a general hash map, whose entry API and 16-byte buckets
 //! cost about 60 ns an insert in the profile), split in two so that the probe stays in cache:
-//! a 16-bit tag per slot (the table is at most half full: 2^18 tags, 512 KB, for 100,000
+//! an 8-bit tag per slot (the table is at most half full: 2^18 tags, 256 KB, for 100,000
 //! individuals), read on every probe, and the row number per slot, read only when a tag
-//! matches (once in 65,535 probes of another vector) and written on an insert.
+//! matches (once in 255 slots of another vector passed) and written on an insert. The tags
+//! were 16-bit (512 KB) until the sixth round: at about one slot passed a probe, the 8-bit
+//! tags' extra row comparisons cost less than the cache a table twice the size took from the
+//! rows (docs/figures-ga.md, "Sixth round").
 //!
 //! The slot comes from the key's high bits, the tag from its low bits (0: empty). A tag match
 //! is confirmed by comparing the rows themselves, so distinct vectors that share a key are
@@ -17,7 +20,7 @@ pub(super) enum Probe {
 
 #[derive(Debug, Clone)]
 pub(super) struct Table {
-    tags: Vec<u16>,
+    tags: Vec<u8>,
     rows: Vec<u32>,
     /// 64 - log2(slots): the key's high bits pick the slot.
     shift: u32,
@@ -95,7 +98,7 @@ impl Table {
             let s = (key >> self.shift) as usize;
             // The row slot too: an insert writes it, and a write to a line not in the cache
             // holds up every store behind it.
-            any |= self.tags[s] as u32 | self.rows[s];
+            any |= u32::from(self.tags[s]) | self.rows[s];
         }
         std::hint::black_box(any);
     }
@@ -131,7 +134,7 @@ impl Table {
     }
 }
 
-/// A key's tag: its low 16 bits, never 0 (the empty slot).
-fn tag(key: u64) -> u16 {
-    (key as u16).max(1)
+/// A key's tag: its low 8 bits, never 0 (the empty slot).
+fn tag(key: u64) -> u8 {
+    (key as u8).max(1)
 }
