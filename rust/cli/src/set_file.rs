@@ -47,7 +47,7 @@ pub fn set_file(g: &Generator) -> SetFile {
             .map(|i| Individual {
                 scores: set.row(i).to_vec(),
                 y: set.y()[i],
-                sample: set.samples()[i],
+                sample: set.sample(i),
             })
             .collect(),
     }

@@ -111,14 +111,33 @@ pub(crate) fn copy_row(dst: &mut [MaybeUninit<f64>], src: &[f64]) {
     }
 }
 
+/// The winners column's "no sample" (Y = 0).
+const NO_SAMPLE: u32 = u32::MAX;
+
+/// A winner as the set stores it. A model has far fewer than 2^32 - 1 samples (their scores
+/// alone would fill 32 GB), so every sample number fits.
+#[inline]
+fn winner(sample: Option<usize>) -> u32 {
+    sample.map_or(NO_SAMPLE, |j| {
+        debug_assert!(j < NO_SAMPLE as usize, "sample {j} past the winners column's range");
+        j as u32
+    })
+}
+
+#[inline]
+fn unwinner(s: u32) -> Option<usize> {
+    (s != NO_SAMPLE).then_some(s as usize)
+}
+
 /// Accepted individuals, distinct bit for bit, in the order they were accepted.
-/// Layout: `scores` is accepted x dims row-major (score units); `y` and `sample` one per individual.
+/// Layout: `scores` is accepted x dims row-major (score units); `y` and `sample` one per individual
+/// (`sample` a u32, `NO_SAMPLE` for none: a quarter of an `Option<usize>`'s 16 bytes a row).
 #[derive(Debug, Clone)]
 pub struct Accepted {
     dims: usize,
     scores: Vec<f64>,
     y: Vec<f64>,
-    sample: Vec<Option<usize>>,
+    sample: Vec<u32>,
     /// The keys of the accepted rows (numbered from 0) and the banned ones (from MAX_TARGET).
     seen: Table,
     /// Vectors that are never accepted (the samples' own scores).
@@ -169,9 +188,13 @@ impl Accepted {
     pub fn y(&self) -> &[f64] {
         &self.y
     }
-    /// The sample whose rule won each individual's Y (`None` where Y is 0).
-    pub fn samples(&self) -> &[Option<usize>] {
-        &self.sample
+    /// The sample whose rule won individual i's Y (`None` where Y is 0).
+    pub fn sample(&self, i: usize) -> Option<usize> {
+        unwinner(self.sample[i])
+    }
+    /// The winning sample of each individual in turn (see `sample`).
+    pub fn samples(&self) -> impl ExactSizeIterator<Item = Option<usize>> + '_ {
+        self.sample.iter().map(|&s| unwinner(s))
     }
     /// Marks the samples' own score vectors as not to be accepted.
     pub fn ban(&mut self, x: &[f64]) {
@@ -361,7 +384,7 @@ impl Accepted {
     fn push(&mut self, x: &[f64], e: Evaluation) {
         self.scores.extend_from_slice(x);
         self.y.push(e.y);
-        self.sample.push(e.sample);
+        self.sample.push(winner(e.sample));
     }
 }
 

@@ -35,7 +35,7 @@ fn every_point_passes_the_threshold() {
             assert!(e.y >= t, "point {i}: Y {} < {t}", e.y);
             assert_eq!(
                 (e.y, e.sample),
-                (g.set().y()[i], g.set().samples()[i]),
+                (g.set().y()[i], g.set().sample(i)),
                 "stored evaluation of {i}"
             );
         }

@@ -97,7 +97,7 @@ fn every_kernel_gives_the_same_runs() {
             let g = run(kernel);
             assert_eq!(g.set().scores(), want.set().scores(), "{method:?} {kernel:?}");
             assert_eq!(g.set().y(), want.set().y());
-            assert_eq!(g.set().samples(), want.set().samples());
+            assert!(g.set().samples().eq(want.set().samples()));
             assert_eq!(g.evaluations(), want.evaluations());
         }
     }

@@ -43,7 +43,7 @@ fn accepted_individuals_pass_selection_and_are_distinct() {
             let x = set.row(i);
             let e = g.rules().evaluate(x).unwrap();
             assert!(e.y >= threshold, "individual {i}: Y {} < {threshold}", e.y);
-            assert_eq!((e.y, e.sample), (set.y()[i], set.samples()[i]), "stored evaluation of {i}");
+            assert_eq!((e.y, e.sample), (set.y()[i], set.sample(i)), "stored evaluation of {i}");
             assert!(
                 seen.insert(x.iter().map(|v| v.to_bits()).collect::<Vec<_>>()),
                 "duplicate {i}"
@@ -70,7 +70,7 @@ fn same_seed_same_individuals_other_seed_others() {
             run_with(params(3000, 10, 0.01, v)),
         );
         assert_eq!(a.set().scores(), b.set().scores());
-        assert_eq!(a.set().samples(), b.set().samples());
+        assert!(a.set().samples().eq(b.set().samples()));
         assert_ne!(a.set().scores(), c.set().scores());
     }
     // The variants are different algorithms, not relabelled ones.
@@ -104,7 +104,7 @@ fn naive_closeness(g: &Generator, within: f64) -> (f64, f64) {
     let sigma: Vec<f64> = rules.width().iter().map(|w| w / rules.alpha()).collect();
     let (mut copied, mut dist) = (0, 0.0);
     for r in 0..set.len() {
-        let a = rules.centre(set.samples()[r].unwrap());
+        let a = rules.centre(set.sample(r).unwrap());
         let x = set.row(r);
         copied += (0..set.dims()).filter(|&i| (x[i] - a[i]).abs() <= within * sigma[i]).count();
         dist += (0..set.dims()).map(|i| ((x[i] - a[i]) / sigma[i]).powi(2)).sum::<f64>().sqrt();

@@ -43,7 +43,7 @@ fn sigma_moves_one_component_by_k_sigma() {
             assert!((own - (1.0f64 - k / 2.0).max(0.0)).abs() < 1e-9, "k {k}: mu_own {own}");
             assert!(set.y()[i] >= own - 1e-12);
             // Rebuilt on its origin's higher components, whatever Y's winner (even at Y = 0).
-            assert_eq!(set.samples()[i], Some(j), "k {k}: individual {i}");
+            assert_eq!(set.sample(i), Some(j), "k {k}: individual {i}");
         }
     }
     let mean = generate(Params { method: Method::Sigma, sigma_k: 3.0, ..Default::default() });
@@ -92,7 +92,7 @@ fn blend_keeps_only_natural_individuals_and_reports_acceptance() {
             r.acceptance_rate, r.accepted, r.evaluations
         );
         rates.push(r.acceptance_rate);
-        let runs = (0..g.set().len()).filter(|&i| s.is_run[g.set().samples()[i].unwrap()]).count();
+        let runs = (0..g.set().len()).filter(|&i| s.is_run[g.set().sample(i).unwrap()]).count();
         // At the ends the winners are of the blend's own kind.
         if b == 0.0 {
             assert!(runs * 10 < g.set().len(), "b 0: {runs} runs");
@@ -167,10 +167,10 @@ fn from_model_runs_on_the_model_scores_sigma_and_labels() {
     b.run().unwrap();
     assert_eq!(a.set().len(), 300);
     assert_eq!(
-        (&a.set().scores(), &a.set().y(), &a.set().samples()),
-        (&b.set().scores(), &b.set().y(), &b.set().samples())
+        (a.set().scores(), a.set().y(), a.set().samples().collect::<Vec<_>>()),
+        (b.set().scores(), b.set().y(), b.set().samples().collect::<Vec<_>>())
     );
-    let runs = a.set().samples().iter().filter(|s| model.is_run()[s.unwrap()]).count();
+    let runs = a.set().samples().filter(|s| model.is_run()[s.unwrap()]).count();
     assert!(runs > 0 && runs < 300, "a blend of 0.3 keeps walks and runs ({runs} runs)");
     let e = Generator::from_model(&model, Params { dims: k + 1, ..Default::default() })
         .err()
@@ -211,7 +211,7 @@ fn walk_and_run_use_the_grouped_start_of_the_plain_ga() {
             });
             let (yp, yb) = (mean_y(&plain), mean_y(&g));
             assert!((yp - yb).abs() < 0.1, "N {population} b {b}: Y mean {yb} against {yp}");
-            let own = g.set().samples().iter().filter(|j| s.is_run[j.unwrap()] == run).count();
+            let own = g.set().samples().filter(|j| s.is_run[j.unwrap()] == run).count();
             // Generation 0 is of its kind; bred children may cross into the other kind's rules.
             assert!(
                 own * 4 >= g.set().len() * 3,

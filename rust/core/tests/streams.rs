@@ -57,7 +57,7 @@ fn the_set_does_not_depend_on_the_thread_count() {
                 format!("{:?} blend {:?}, {threads} threads, step {step:?}", p.method, p.blend);
             assert_eq!(g.set().scores(), one.set().scores(), "{what}");
             assert_eq!(g.set().y(), one.set().y(), "{what}");
-            assert_eq!(g.set().samples(), one.set().samples(), "{what}");
+            assert!(g.set().samples().eq(one.set().samples()), "{what}");
             assert_eq!(g.evaluations(), one.evaluations(), "{what}");
             assert_eq!(g.generations(), one.generations(), "{what}");
         }
@@ -76,7 +76,7 @@ fn a_thread_count_of_zero_is_refused() {
 /// A bit-for-bit hash of a set's rows, Y and winners (FNV-1a over their 64-bit words).
 fn fingerprint(g: &Generator) -> u64 {
     let set = g.set();
-    let winners = set.samples().iter().map(|s| s.map_or(u64::MAX, |j| j as u64));
+    let winners = set.samples().map(|s| s.map_or(u64::MAX, |j| j as u64));
     let words = set.scores().iter().chain(set.y()).map(|v| v.to_bits()).chain(winners);
     words.fold(0xCBF2_9CE4_8422_2325, |h, w| (h ^ w).wrapping_mul(0x0100_0000_01B3))
 }

@@ -93,7 +93,7 @@ impl Generator {
     }
     /// Winning sample per individual, -1 when none.
     pub fn sample(&self) -> Vec<i32> {
-        self.inner.set().samples().iter().map(|s| s.map_or(-1, |j| j as i32)).collect()
+        self.inner.set().samples().map(|s| s.map_or(-1, |j| j as i32)).collect()
     }
 
     /// The same keys as `eigengait generate` prints.

@@ -32,7 +32,7 @@ pub fn run(model: &Path, count: usize, seed: u64, fps: u32, keep: Keep) -> CmdRe
     let set = g.set();
     let mut generated = Vec::new();
     for i in 0..set.len() {
-        let x = reconstruct::features(&model, set.row(i), Base::winner(set.samples()[i]))?;
+        let x = reconstruct::features(&model, set.row(i), Base::winner(set.sample(i)))?;
         generated.push(check(&export_loop(&model, &x, fps, keep)?, model.skeleton()));
     }
     let kept = format!("keeping the {}", keep.name());

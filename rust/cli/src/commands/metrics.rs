@@ -44,7 +44,7 @@ fn sampled(model: &Model, p: Params, count: usize) -> Result<Group, Box<dyn std:
     let n = set.len();
     Ok((0..count.min(n))
         .map(|c| c * n / count.min(n))
-        .map(|i| (set.row(i).to_vec(), set.samples()[i], set.y()[i]))
+        .map(|i| (set.row(i).to_vec(), set.sample(i), set.y()[i]))
         .collect())
 }
 

@@ -182,7 +182,7 @@ pub fn generated(model: &Path, count: usize, seed: u64, fps: u32, keep: Keep) ->
     let mut rows: [Vec<Sliding>; 2] = [Vec::new(), Vec::new()];
     let mut unlocked = Vec::new();
     for i in 0..set.len() {
-        let x = reconstruct::features(&model, set.row(i), Base::winner(set.samples()[i]))?;
+        let x = reconstruct::features(&model, set.row(i), Base::winner(set.sample(i)))?;
         for (lock, out) in rows.iter_mut().enumerate() {
             let options =
                 ExportOptions { fps, keep, foot_lock: lock == 1, ..ExportOptions::default() };

@@ -22,7 +22,7 @@ use std::mem::MaybeUninit;
 pub(crate) struct Staged {
     dims: usize,
     pub(super) y: Vec<f64>,
-    pub(super) sample: Vec<Option<usize>>,
+    pub(super) sample: Vec<u32>,
     /// Each row's key and the vacant slot of the set's table its probe ended at.
     pub(super) places: Vec<(u64, usize)>,
     /// This batch's rows by key (row numbers into the batch), for repeats within the batch.
@@ -100,7 +100,7 @@ impl Batch<'_> {
                 debug_assert!(!staged.seen.full());
                 staged.seen.fill(s, k, r as u32);
                 staged.y.push(e.y);
-                staged.sample.push(e.sample);
+                staged.sample.push(super::winner(e.sample));
                 staged.places.push((k, slot));
                 true
             }
@@ -151,7 +151,7 @@ mod tests {
             });
             assert_eq!(set.scores(), one_by_one.scores(), "batch {salt}");
             assert_eq!(set.y(), one_by_one.y(), "batch {salt}");
-            assert_eq!(set.samples(), one_by_one.samples(), "batch {salt}");
+            assert!(set.samples().eq(one_by_one.samples()), "batch {salt}");
             for i in 0..set.len() {
                 let x = set.row(i);
                 match set.probe(x, last_slot(x)) {

@@ -82,8 +82,8 @@ pub struct Closeness {
 pub fn closeness(rules: &Rules, set: &Accepted, within: f64) -> Closeness {
     let inv_sigma = inv_sigma(rules);
     let (mut copied, mut genes, mut distance, mut counted) = (0usize, 0usize, 0.0, 0usize);
-    for (r, s) in set.samples().iter().enumerate() {
-        let Some(j) = *s else { continue };
+    for (r, s) in set.samples().enumerate() {
+        let Some(j) = s else { continue };
         let mut d2 = 0.0;
         for ((x, a), is) in set.row(r).iter().zip(rules.centre(j)).zip(&inv_sigma) {
             let t = (x - a) * is;
