@@ -8,8 +8,8 @@ use crate::fuzzy::Evaluation;
 use crate::{Error, Result};
 pub(crate) use pages::Ranges;
 use rand::Rng;
-use std::mem::MaybeUninit;
 pub(crate) use staged::{Batch, Staged};
+use std::mem::MaybeUninit;
 use table::{Probe, Table};
 
 mod pages;

@@ -34,8 +34,7 @@ fn generated_loops(model: &Model, fps: u32) -> Vec<Looped> {
     let set = g.set();
     (0..set.len())
         .map(|i| {
-            let x =
-                reconstruct::features(model, set.row(i), Base::winner(set.sample(i))).unwrap();
+            let x = reconstruct::features(model, set.row(i), Base::winner(set.sample(i))).unwrap();
             resample(&Looped::from_cycle(&features::decode(&x).unwrap()), fps)
         })
         .collect()

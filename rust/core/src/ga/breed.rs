@@ -141,7 +141,12 @@ impl Brood<'_> {
         let dims = self.rules.dims();
         let start = children.len();
         children.reserve(dims);
-        cross_into(&mut children.spare_capacity_mut()[..dims], self.parent(one), self.parent(other), cut);
+        cross_into(
+            &mut children.spare_capacity_mut()[..dims],
+            self.parent(one),
+            self.parent(other),
+            cut,
+        );
         // SAFETY: `cross_into` wrote every one of the `dims` values after the old length.
         unsafe { children.set_len(start + dims) };
         if rng.gen::<f64>() < self.p.rho {
