@@ -85,10 +85,10 @@ fn same_bits(a: &[f64], b: &[f64]) -> bool {
     a.len() == b.len() && a.iter().zip(b).all(|(p, q)| p.to_bits() == q.to_bits())
 }
 
-/// Copies a row of scores (`src` and `dst` of one length) in moves of 4 values, the last one
-/// overlapping where the length is not a multiple of 4, so that the copy is a few vector moves
-/// inlined, not a call: the set's rows and the GA's children are a few hundred thousand such
-/// copies of 160 bytes a run, where a call to memmove costs more than the bytes moved.
+/// Copies a row of scores (`src` and `dst` of one length) into memory not yet written, in
+/// moves of 4 values, the last one overlapping where the length is not a multiple of 4: a few
+/// vector moves inlined. (Against memmove calls the GA measured the same: what a row's copy
+/// costs is the fresh lines it stores to, docs/figures-ga.md, "Sixth round".)
 #[inline(always)]
 pub(crate) fn copy_row(dst: &mut [MaybeUninit<f64>], src: &[f64]) {
     assert_eq!(dst.len(), src.len(), "rows of different lengths");

@@ -9,8 +9,8 @@
 //! A staged row is written once, straight into the room after the set's rows (`Batch`,
 //! in `Accepted::stage`): committing only moves the set's length over it. Before, the
 //! rows went to a buffer of their own and were copied into the set (16 MB in 100 copies over
-//! a GA run of 100,000), a sixth of the run's `memmove` time (docs/figures-ga.md, "Sixth
-//! round").
+//! a GA run of 100,000; with the top-ups, about half of the run's `memmove` time:
+//! docs/figures-ga.md, "Sixth round").
 
 use super::table::{Probe, Table};
 use crate::fuzzy::Evaluation;

@@ -162,9 +162,9 @@ impl Brood<'_> {
 
 /// Writes into `child` (every one of its values) genes 0..cut of `a` and cut.. of `b` (all
 /// three of one length), in one pass of 4 values a step, each value picked without a branch
-/// and the last step overlapping where the length is not a multiple of 4: a few vector moves
-/// and selects inlined. Two copies cost two calls to memmove a child, with branches on their
-/// lengths that the random cut defeats (docs/figures-ga.md, "Sixth round").
+/// and the last step overlapping where the length is not a multiple of 4: loads, selects and
+/// stores inlined, in place of two memmove calls a child. (What a crossover costs is mostly
+/// the parents' lines coming in, either way: docs/figures-ga.md, "Sixth round".)
 #[inline(always)]
 fn cross_into(child: &mut [MaybeUninit<f64>], a: &[f64], b: &[f64], cut: usize) {
     let n = child.len();
