@@ -298,6 +298,10 @@ impl Accepted {
         merge: impl FnOnce(&Accepted, &mut Batch<'_>) -> R,
     ) -> R {
         let dims = self.dims;
+        // The room is sized, and the length moved, in the set's dims; the batch writes rows of
+        // its own: they must agree, or `set_len` would cover elements never written.
+        assert_eq!(staged.dims(), dims, "a batch of rows of another length than the set's");
+        debug_assert!(self.seen.has_room(n), "stage: the key table was not reserved for {n}");
         // Within the capacity the set reserved for its target this moves nothing.
         self.scores.reserve(n * dims);
         staged.clear(n, self.basis());
@@ -306,7 +310,8 @@ impl Accepted {
         // the set reaches (the set reads only its rows below its length, and `pages_beside`
         // only the capacity's addresses), and which stays where it is while `merge` runs: the
         // set is then only borrowed shared, so it can neither grow (move its buffer) nor
-        // store rows. The borrow ends before the set is changed again below.
+        // store rows. `room` is not used after `merge` returns (only the batch's length and
+        // bookkeeping are read below).
         let mut batch = Batch { staged, room: unsafe { &mut *room } };
         let out = merge(self, &mut batch);
         let (first, rows) = (self.len(), batch.len());
@@ -316,8 +321,9 @@ impl Accepted {
         // SAFETY: the batch's `rows` rows were written, in order, into the room right after the
         // scores' length (`Batch::offer` writes a row before its length counts it), and the
         // set has not changed since: those elements are initialised.
+        let Batch { staged, .. } = batch;
         unsafe { self.scores.set_len((first + rows) * dims) };
-        let staged = &*batch.staged;
+        let staged = &*staged;
         self.y.extend_from_slice(&staged.y);
         self.sample.extend_from_slice(&staged.sample);
         for (i, &(k, slot)) in staged.places.iter().enumerate() {

@@ -130,7 +130,7 @@ pub struct Ga {
     lo: Vec<f64>,
     hi: Vec<f64>,
     rng: Stream,
-    /// The population, as the rows that hold each individual (`breed::parent`: a row of the
+    /// The population, as the rows that hold each individual (`Brood::parent`: a row of the
     /// set, or from `CENTRE` on a sample's own scores), with each one's winning sample (the
     /// evaluation hint). Every individual is a row of the set or a sample: a copy of its
     /// scores would be a second copy of each accepted row.
@@ -143,6 +143,8 @@ pub struct Ga {
     staged: Staged,
     /// Walk-run blend of generation 0's rules, if any.
     blend: Option<Blend>,
+    /// The accepted set. The population holds row numbers into it (`pop`): outside the GA it
+    /// is only to be read; a set replaced or changed between steps gives wrong parents.
     pub accepted: Accepted,
     /// Where the chunks of a generation are bred and judged (see `streams`).
     workers: Workers,

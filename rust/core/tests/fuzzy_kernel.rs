@@ -11,7 +11,7 @@
 mod support;
 
 use eigengait_core::fuzzy::{Kernel, Rules};
-use eigengait_core::ga::initial_range;
+use eigengait_core::ga::{initial_range, Accepted};
 use eigengait_core::sampler::{Generator, Method, Params};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -97,7 +97,8 @@ fn every_kernel_gives_the_same_runs() {
             let g = run(kernel);
             assert_eq!(g.set().scores(), want.set().scores(), "{method:?} {kernel:?}");
             assert_eq!(g.set().y(), want.set().y());
-            assert!(g.set().samples().eq(want.set().samples()));
+            let winners = |s: &Accepted| s.samples().collect::<Vec<_>>();
+            assert_eq!(winners(g.set()), winners(want.set()), "{method:?} {kernel:?}");
             assert_eq!(g.evaluations(), want.evaluations());
         }
     }

@@ -58,6 +58,11 @@ impl Staged {
     pub fn len(&self) -> usize {
         self.y.len()
     }
+
+    /// Values in each row the batch stages.
+    pub(super) fn dims(&self) -> usize {
+        self.dims
+    }
 }
 
 /// A batch being staged: its bookkeeping and the room after the set's rows where its rows are
@@ -78,8 +83,9 @@ impl Batch<'_> {
         let dims = self.staged.dims;
         let written = &self.room[..self.len() * dims];
         let row = &written[r * dims..(r + 1) * dims];
-        // SAFETY: every element of the room below len x dims was written by `offer` (it writes
-        // a row before the length counts it), and MaybeUninit<f64> has f64's layout.
+        // SAFETY: a `Batch` is only made by `Accepted::stage`, right after `clear`, so every
+        // element of the room below len x dims was written by `offer` (it writes a row before
+        // the length counts it), and MaybeUninit<f64> has f64's layout.
         unsafe { &*(row as *const [MaybeUninit<f64>] as *const [f64]) }
     }
 
