@@ -8,7 +8,8 @@ use crate::fuzzy::Evaluation;
 use crate::{Error, Result};
 pub(crate) use pages::Ranges;
 use rand::Rng;
-pub(crate) use staged::Staged;
+pub(crate) use staged::{Batch, Staged};
+use std::mem::MaybeUninit;
 use table::{Probe, Table};
 
 mod pages;
@@ -84,14 +85,59 @@ fn same_bits(a: &[f64], b: &[f64]) -> bool {
     a.len() == b.len() && a.iter().zip(b).all(|(p, q)| p.to_bits() == q.to_bits())
 }
 
+/// Copies a row of scores (`src` and `dst` of one length) into memory not yet written, in
+/// moves of 4 values, the last one overlapping where the length is not a multiple of 4: a few
+/// vector moves inlined. (Against memmove calls the GA measured the same: what a row's copy
+/// costs is the fresh lines it stores to, docs/figures-ga.md, "Sixth round".)
+#[inline(always)]
+pub(crate) fn copy_row(dst: &mut [MaybeUninit<f64>], src: &[f64]) {
+    assert_eq!(dst.len(), src.len(), "rows of different lengths");
+    let n = src.len();
+    if n < 4 {
+        for (d, &s) in dst.iter_mut().zip(src) {
+            d.write(s);
+        }
+        return;
+    }
+    let mut at = 0;
+    loop {
+        let from: &[f64; 4] = src[at..at + 4].try_into().unwrap();
+        let to: &mut [MaybeUninit<f64>; 4] = (&mut dst[at..at + 4]).try_into().unwrap();
+        *to = from.map(MaybeUninit::new);
+        if at + 4 == n {
+            return;
+        }
+        at = (at + 4).min(n - 4);
+    }
+}
+
+/// The winners column's "no sample" (Y = 0).
+const NO_SAMPLE: u32 = u32::MAX;
+
+/// A winner as the set stores it. A model has far fewer than 2^32 - 1 samples (their scores
+/// alone would fill 32 GB), so every sample number fits.
+#[inline]
+fn winner(sample: Option<usize>) -> u32 {
+    sample.map_or(NO_SAMPLE, |j| {
+        debug_assert!(j < NO_SAMPLE as usize, "sample {j} past the winners column's range");
+        j as u32
+    })
+}
+
+#[inline]
+fn unwinner(s: u32) -> Option<usize> {
+    (s != NO_SAMPLE).then_some(s as usize)
+}
+
 /// Accepted individuals, distinct bit for bit, in the order they were accepted.
-/// Layout: `scores` is accepted x dims row-major (score units); `y` and `sample` one per individual.
+/// Layout: `scores` is accepted x dims row-major (score units); `y` and `sample` one per individual
+/// (`sample` a u32, `NO_SAMPLE` for none: a quarter of an `Option<usize>`'s 16 bytes a row).
 #[derive(Debug, Clone)]
 pub struct Accepted {
     dims: usize,
     scores: Vec<f64>,
     y: Vec<f64>,
-    sample: Vec<Option<usize>>,
+    sample: Vec<u32>,
     /// The keys of the accepted rows (numbered from 0) and the banned ones (from MAX_TARGET).
     seen: Table,
     /// Vectors that are never accepted (the samples' own scores).
@@ -142,9 +188,13 @@ impl Accepted {
     pub fn y(&self) -> &[f64] {
         &self.y
     }
-    /// The sample whose rule won each individual's Y (`None` where Y is 0).
-    pub fn samples(&self) -> &[Option<usize>] {
-        &self.sample
+    /// The sample whose rule won individual i's Y (`None` where Y is 0).
+    pub fn sample(&self, i: usize) -> Option<usize> {
+        unwinner(self.sample[i])
+    }
+    /// The winning sample of each individual in turn (see `sample`).
+    pub fn samples(&self) -> impl ExactSizeIterator<Item = Option<usize>> + '_ {
+        self.sample.iter().map(|&s| unwinner(s))
     }
     /// Marks the samples' own score vectors as not to be accepted.
     pub fn ban(&mut self, x: &[f64]) {
@@ -236,19 +286,50 @@ impl Accepted {
         }
     }
 
-    /// Appends a batch staged since the set last changed (every row new, probed by `vacancy`)
-    /// and records its keys.
-    pub(crate) fn commit(&mut self, batch: &Staged) {
+    /// Stages a batch of up to `n` new rows in `staged` and takes it in: `merge` gets the set,
+    /// read-only, for the batch's candidates to be probed against (`vacancy`), and the batch,
+    /// which writes each row it stages straight into the room after the set's rows; when
+    /// `merge` returns, the set's length moves over them and their keys are recorded. The set
+    /// must have room in its key table for them (`reserve`).
+    pub(crate) fn stage<R>(
+        &mut self,
+        staged: &mut Staged,
+        n: usize,
+        merge: impl FnOnce(&Accepted, &mut Batch<'_>) -> R,
+    ) -> R {
+        let dims = self.dims;
+        // The room is sized, and the length moved, in the set's dims; the batch writes rows of
+        // its own: they must agree, or `set_len` would cover elements never written.
+        assert_eq!(staged.dims(), dims, "a batch of rows of another length than the set's");
+        debug_assert!(self.seen.has_room(n), "stage: the key table was not reserved for {n}");
+        // Within the capacity the set reserved for its target this moves nothing.
+        self.scores.reserve(n * dims);
+        staged.clear(n, self.basis());
+        let room: *mut [MaybeUninit<f64>] = &mut self.scores.spare_capacity_mut()[..n * dims];
+        // SAFETY: `room` is the scores' capacity past their length, which no shared borrow of
+        // the set reaches (the set reads only its rows below its length, and `pages_beside`
+        // only the capacity's addresses), and which stays where it is while `merge` runs: the
+        // set is then only borrowed shared, so it can neither grow (move its buffer) nor
+        // store rows. `room` is not used after `merge` returns (only the batch's length and
+        // bookkeeping are read below).
+        let mut batch = Batch { staged, room: unsafe { &mut *room } };
+        let out = merge(self, &mut batch);
+        let (first, rows) = (self.len(), batch.len());
         // The batch's slots were probed in this table: a set changed or rebuilt since would
         // have them point anywhere.
-        debug_assert_eq!(self.basis(), batch.basis, "the set changed while a batch was staged");
-        let first = self.len();
-        self.scores.extend_from_slice(&batch.rows);
-        self.y.extend_from_slice(&batch.y);
-        self.sample.extend_from_slice(&batch.sample);
-        for (i, &(k, slot)) in batch.places.iter().enumerate() {
+        debug_assert_eq!(self.basis(), batch.staged.basis, "the set changed while staged");
+        // SAFETY: the batch's `rows` rows were written, in order, into the room right after the
+        // scores' length (`Batch::offer` writes a row before its length counts it), and the
+        // set has not changed since: those elements are initialised.
+        let Batch { staged, .. } = batch;
+        unsafe { self.scores.set_len((first + rows) * dims) };
+        let staged = &*staged;
+        self.y.extend_from_slice(&staged.y);
+        self.sample.extend_from_slice(&staged.sample);
+        for (i, &(k, slot)) in staged.places.iter().enumerate() {
             self.seen.fill_from(slot, k, (first + i) as u32);
         }
+        out
     }
 
     /// The set's length and its key table's size, which a staged batch's slots depend on.
@@ -309,7 +390,7 @@ impl Accepted {
     fn push(&mut self, x: &[f64], e: Evaluation) {
         self.scores.extend_from_slice(x);
         self.y.push(e.y);
-        self.sample.push(e.sample);
+        self.sample.push(winner(e.sample));
     }
 }
 
