@@ -41,6 +41,8 @@ pub(crate) use batch::{Job, Search};
 mod lanes;
 #[cfg(any(target_arch = "x86_64", all(target_arch = "wasm32", target_feature = "simd128")))]
 mod screen;
+#[cfg(all(test, target_arch = "x86_64"))]
+mod screen_tests;
 #[cfg(any(target_arch = "x86_64", all(target_arch = "wasm32", target_feature = "simd128")))]
 mod wide;
 pub use kernel::Kernel;
