@@ -1,9 +1,11 @@
-//! The evaluation's search kernels (scalar, tiled, and natively AVX2 / AVX-512 screens on an i16
-//! grid with an exact recheck; the WebAssembly build's 8-bit screen is checked against these in
-//! tests/web) give the same bits: on many points of every kind (uniform in
-//! eq. 12's range, near samples, on samples, halfway between two samples where ties fall, a
-//! hair from halfway, far out, huge),
-//! for rule bases of 39 and 87 samples (one, several and a partial f32 block) and several dims;
+//! The evaluation's search kernels (scalar, tiled, and natively screens with an exact recheck:
+//! AVX-512 on the i16 grid, AVX2 on the 8-bit one; the WebAssembly build's 8-bit screen is
+//! checked against these in tests/web; `fuzzy/screen_tests.rs` runs both grids' screens on any
+//! CPU) give the same bits: on many points of every kind (uniform in eq. 12's range, near
+//! samples, on samples, halfway between two samples where ties fall, a hair from halfway, far
+//! out, huge), for rule bases of 39 and 87 samples (one, several and a partial block), several
+//! dims, and alpha 0.7 to 50 (at 50 the normalised centres sit near 0, so far points saturate
+//! the 8-bit grid's differences);
 //! the direct sampler's box count likewise, on both sides of box borders; and whole GA and
 //! direct runs give the same set with every kernel.
 
@@ -57,9 +59,13 @@ fn every_kernel_gives_the_scalar_bits() {
     println!("kernels on this CPU: {:?}", kernels);
     assert!(kernels.contains(&Kernel::Scalar) && kernels.contains(&Kernel::Tiled));
     let mut rng = ChaCha8Rng::seed_from_u64(3);
-    for (m, k, dims, alpha) in
-        [(39, 30, 20, 2.0), (87, 30, 20, 2.0), (87, 30, 5, 0.7), (16, 8, 7, 3.0)]
-    {
+    for (m, k, dims, alpha) in [
+        (39, 30, 20, 2.0),
+        (87, 30, 20, 2.0),
+        (87, 30, 5, 0.7),
+        (16, 8, 7, 3.0),
+        (87, 30, 20, 50.0),
+    ] {
         let s = support::synthetic(m, k, 5);
         let mut rules = Rules::new(&s.scores, s.m, s.k, &s.sigma, dims, alpha).unwrap();
         let xs = points(&rules, 12_000, &mut rng);
@@ -127,7 +133,9 @@ fn unavailable_kernels_are_refused_by_name() {
 fn every_kernel_counts_the_scalar_boxes() {
     let kernels = Kernel::all_available();
     let mut rng = ChaCha8Rng::seed_from_u64(5);
-    for (m, k, dims, alpha) in [(87, 30, 20, 2.0), (39, 30, 20, 2.0), (16, 8, 7, 3.0)] {
+    for (m, k, dims, alpha) in
+        [(87, 30, 20, 2.0), (39, 30, 20, 2.0), (16, 8, 7, 3.0), (87, 30, 20, 50.0)]
+    {
         let s = support::synthetic(m, k, 9);
         let mut rules = Rules::new(&s.scores, s.m, s.k, &s.sigma, dims, alpha).unwrap();
         let w = rules.width().to_vec();
