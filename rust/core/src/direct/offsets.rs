@@ -21,7 +21,8 @@ const ONE: u64 = 0x3FF0_0000_0000_0000;
 pub(super) struct Offsets {
     /// The low side, -h_i (score units).
     low: Vec<f64>,
-    /// The largest scale whose top value (just under 1, times it, plus low) is not past h_i.
+    /// rand's scale: (h_i - low_i) / max_rand, stepped down an ulp at a time while the top
+    /// value (max_rand, just under 1, times it, plus low) is past h_i.
     scale: Vec<f64>,
 }
 
@@ -33,6 +34,7 @@ impl Offsets {
         let scale = half
             .iter()
             .map(|&h| {
+                debug_assert!(h.is_finite() && h >= 0.0, "half-width {h}");
                 let (low, high) = (-h, h);
                 let mut scale = (high - low) / max_rand;
                 // As rand does: step the scale down an ulp at a time until the top value fits.
