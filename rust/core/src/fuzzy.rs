@@ -11,13 +11,13 @@
 //! Because 1 - t is decreasing in t, mu_j = max(0, 1 - d_j) with d_j = max_i |x_i - a_ij| / w_i,
 //! the Chebyshev distance in score space normalised by w. Y is therefore 1 minus the distance to
 //! the nearest sample, and the evaluation is a nearest-neighbour search. Where the CPU has wide
-//! vectors (AVX2, AVX-512, WebAssembly simd128) it screens every sample on an integer grid
-//! (i16 with AVX-512, 8-bit with AVX2 and in WebAssembly) and
-//! re-measures exactly only the samples the grid cannot tell from the nearest
-//! (`fuzzy/screen.rs`); elsewhere the tiled search stops early: the samplers measure the
-//! parent's winner first, a tile of 8 samples is dropped as soon as every one of its lanes
-//! exceeds the best distance so far (checked every 4 dimensions), and tiles whose dimension-0
-//! centres all lie farther than that are not touched at all (tiles are sorted on dimension 0).
+//! vectors (AVX2, AVX-512, WebAssembly simd128) it screens every sample on an integer grid (i16
+//! with AVX-512, 8-bit with AVX2 and in WebAssembly) and re-measures exactly only the samples
+//! the grid cannot tell from the nearest (`fuzzy/screen.rs`); elsewhere the tiled search stops
+//! early: the samplers measure the parent's winner first, a tile of 8 samples is dropped as
+//! soon as every one of its lanes exceeds the best distance so far (checked every 4
+//! dimensions), and tiles whose dimension-0 centres all lie farther than that are not touched
+//! at all (tiles are sorted on dimension 0).
 //! Nothing is approximated: the result equals the literal equations up to rounding, 1e-12
 //! (tests compare with a naive implementation). Ties go to the lowest j.
 //!

@@ -40,6 +40,7 @@ const MAX_DIMS: usize = 64;
 const _: () = assert!(MAX_BLOCKS <= 4 && MAX_BLOCKS * WIDE <= 128 && WIDE <= 64);
 /// The bound E on |Q_j - S d_j| (grid units): 1 and a margin for the products' rounding.
 const E: f64 = 1.01;
+
 /// The centres again for the screen, in the tiles' sorted order (row r is sample `order[r]`):
 /// on each grid the kernels use (`fine`, i16, for AVX-512; `coarse`, 8-bit, for AVX2 and
 /// simd128), and `rows` in f64 row by row, `dims` values each, for the exact recheck.
@@ -218,6 +219,7 @@ impl<W: Wide> Screen<'_, W> {
         // The box count takes min Q + 2 even where the evaluation measures first: a direct
         // proposal leaves about 1.2 samples within it, and measuring k first only lengthens
         // the chain (about 1 ms less per 100,000 accepted individuals in WebAssembly without it).
+        // The same rule now decides AVX2's box count, where it was not measured natively.
         let (near, taken) = if W::EXACT_FIRST && self.goal == Goal::Nearest {
             // The first row reaching the smallest grid distance (never a padding lane: those
             // start at the largest distance, above every real one), measured exactly: its

@@ -6,11 +6,11 @@
 //!
 //! Why two grids: a simd128 vector holds 8 i16 lanes, so 87 samples took 12 vectors of 3
 //! instructions a dimension, and 8-bit lanes halve that; AVX2 likewise takes 3 registers a
-//! dimension instead of 6 (the direct sampler about 1.1-1.4 ms less CPU natively for 100,000,
-//! the GA level: docs/figures-ga.md, issue 12's sixth round). On AVX-512, 2 blocks of 64 8-bit
-//! lanes measured no faster than the i16 grid's 3: the coarser steps leave more samples to
-//! re-measure, and measuring one exactly first lengthens the chain of dependent steps (the
-//! fourth round).
+//! dimension instead of 6 (the direct sampler's medians 1.2, 1.1 and 1.0 ms less CPU natively for
+//! 100,000 than the tree before, in three rounds; the GA level: docs/figures-ga.md, issue 12's
+//! sixth round). On AVX-512, 2 blocks of 64 8-bit lanes measured no faster than the i16 grid's 3:
+//! the coarser steps leave more samples to re-measure, and measuring one exactly first lengthens
+//! the chain of dependent steps (the fourth round).
 //!
 //! Integer arithmetic is exact, so every implementation gives the same bits. The centres and
 //! the point are signed (`Cell`, within +- the grid's largest value) and the running distances
