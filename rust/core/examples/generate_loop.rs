@@ -4,7 +4,7 @@
 //! Usage: `cargo run --release -p eigengait-core --example generate_loop -- MODEL METHOD TARGET RUNS`.
 //! Columns (named on stderr): wall ms, then CPU ms of the calling thread. `THREADS=N` runs the
 //! chunks on N worker threads (default 1); the generations then run on a worker, not on the
-//! calling thread (`Workers::install_beside`), so the second column is instead the CPU
+//! calling thread (`Workers::crew`), so the second column is instead the CPU
 //! milliseconds of the whole process (every thread, spinning included).
 
 use eigengait_core::model::Model;

@@ -50,7 +50,7 @@
 use crate::accepted::{index, shuffle, Staged};
 use crate::blend::Blend;
 use crate::fuzzy::Rules;
-use crate::streams::{chunk_rng, Sharing, Stream, Workers};
+use crate::streams::{chunk_rng, Crew, Sharing, Stream, Workers};
 use crate::{Error, Result};
 
 mod breed;
@@ -230,17 +230,16 @@ impl Ga {
         let workers = std::mem::take(&mut self.workers);
         let start = self.evaluations;
         let mut sharing = std::mem::take(&mut self.sharing);
-        // An idle worker brings the set's fresh pages in meanwhile (`Accepted::pages_beside`).
-        // Should the merging thread pick that job up itself (rayon's yield in `map_merge`), it
-        // populates them there: still cheaper than faulting them one by one.
+        // A helper brings the set's fresh pages in meanwhile (`Accepted::pages_beside`), then
+        // joins the crew.
         let pages = self.accepted.pages_beside();
         let buffers = self.accepted.buffers();
-        workers.install_beside(
-            || {
+        workers.crew(
+            |crew| {
                 while !self.done()
                     && (self.evaluations == start || self.evaluations - start < max_evaluations)
                 {
-                    sharing.run(&workers, |w| self.generation(w));
+                    sharing.run(crew, |c| self.generation(c));
                 }
             },
             |stop| pages.run(stop),
@@ -251,7 +250,7 @@ impl Ga {
         self.done()
     }
 
-    fn generation(&mut self, workers: &Workers) {
+    fn generation(&mut self, workers: &Crew) {
         let dims = self.rules.dims();
         let n = self.p.population;
         // Generation 0, or a later one when no draw of generation 0 survived (grouped draws

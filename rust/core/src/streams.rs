@@ -9,10 +9,12 @@
 //! several times cheaper, natively and even more in WebAssembly; it is plain 64-bit integer
 //! arithmetic, so 32-bit WebAssembly and 64-bit native builds draw the same numbers.
 
+pub(crate) use crew::Crew;
 use rand::{RngCore, SeedableRng};
 use rand_xoshiro::{SplitMix64, Xoshiro256PlusPlus};
 pub(crate) use sharing::Sharing;
 
+mod crew;
 mod sharing;
 
 /// The samplers' random generator.
@@ -93,43 +95,48 @@ impl Workers {
         }
     }
 
-    /// Runs `f` on one of the worker threads (alone: here), so that a loop of `map_merge`
-    /// calls inside it hands no work back and forth to the calling thread: each call from a
-    /// worker starts on that worker, and the calling thread is woken once, at the end, instead
-    /// of twice a generation. Meanwhile an idle worker runs `beside` (work that speeds `f` up
-    /// but that `f` does not wait for), told by its flag once `f` is done so that it stops
-    /// rather than hold up the result. Alone (and in WebAssembly) `beside` is not run: there is
-    /// no idle core to run it on.
-    pub(crate) fn install_beside<R: Send>(
+    /// Runs `f` with a crew (`streams::crew`) on the worker threads: `f` on one of them, the
+    /// merging thread, with the others as helpers held for the whole of `f`, so that a loop of
+    /// `Crew::map_merge` calls inside it hands no work back and forth to the calling thread
+    /// (woken once, at the end) and reaches helpers already awake. One helper first runs
+    /// `beside` (work that speeds `f` up but that `f` does not wait for), told by its flag once
+    /// `f` is done so that it stops rather than hold up the result. No more helpers are held
+    /// than the machine has cores (a spinning helper without a core of its own only takes one
+    /// from the merging thread). Alone (and in WebAssembly) `f` runs here with no helper and
+    /// `beside` is not run: there is no idle core to run it on.
+    pub(crate) fn crew<R: Send>(
         &self,
-        f: impl FnOnce() -> R + Send,
+        f: impl FnOnce(&Crew) -> R + Send,
         beside: impl FnOnce(&std::sync::atomic::AtomicBool) + Send,
     ) -> R {
         #[cfg(not(target_arch = "wasm32"))]
         if let Some(pool) = &self.pool {
-            use std::sync::atomic::{AtomicBool, Ordering};
-            /// Tells `beside` to stop when `f` ends, returning or panicking (a panic would
-            /// otherwise wait for all of `beside` before it came out).
-            struct Done<'a>(&'a AtomicBool);
-            impl Drop for Done<'_> {
-                fn drop(&mut self) {
-                    self.0.store(true, Ordering::Relaxed);
+            let helpers = pool.current_num_threads().min(available_threads()).saturating_sub(1);
+            if helpers > 0 {
+                /// Ends the step for the helpers however `f` ends, returning or panicking.
+                struct Finish<'a>(&'a crew::Deck);
+                impl Drop for Finish<'_> {
+                    fn drop(&mut self) {
+                        self.0.finish();
+                    }
                 }
+                let deck = crew::Deck::default();
+                let deck = &deck;
+                return pool.install(|| {
+                    rayon::scope(|s| {
+                        let mut beside = Some(beside);
+                        for _ in 0..helpers {
+                            let b = beside.take();
+                            s.spawn(move |_| deck.help(b));
+                        }
+                        let _finish = Finish(deck);
+                        f(&Crew::new(deck, helpers))
+                    })
+                });
             }
-            let done = AtomicBool::new(false);
-            return pool.install(|| {
-                let (r, ()) = rayon::join(
-                    || {
-                        let _done = Done(&done);
-                        f()
-                    },
-                    || beside(&done),
-                );
-                r
-            });
         }
         drop(beside);
-        f()
+        f(&Crew::ALONE)
     }
 
     /// `merge(k, f(k))` for k = 0, 1, ... in that order, until `merge` returns false. With
@@ -137,8 +144,9 @@ impl Workers {
     /// those before it are in, so that merging (which must be in order, on one thread)
     /// overlaps the chunks still running instead of waiting for all of them; the merging
     /// thread is one of the workers and runs chunks itself while nothing is ready to merge,
-    /// so N threads keep N cores busy. A result after a stop is dropped. Alone, `f(k + 1)`
-    /// starts after `merge(k, ..)` and none runs after a stop.
+    /// so N threads keep N cores busy. After a stop, a chunk not yet started is not run and a
+    /// result is dropped. Alone, `f(k + 1)` starts after `merge(k, ..)` and none runs after a
+    /// stop.
     pub(crate) fn map_merge<R: Send>(
         &self,
         n: usize,
@@ -150,11 +158,18 @@ impl Workers {
             use std::sync::mpsc::TryRecvError;
             let (tx, rx) = std::sync::mpsc::channel();
             let f = &f;
+            // Set once the merge stops: chunks not yet started are then not run at all, so a
+            // long batch costs little past its stop.
+            let stopped = &std::sync::atomic::AtomicBool::new(false);
             pool.scope_fifo(move |s| {
                 for k in 0..n {
                     let tx = tx.clone();
                     // A send only fails once the merge stopped listening: the result is unwanted.
-                    s.spawn_fifo(move |_| drop(tx.send((k, f(k)))));
+                    s.spawn_fifo(move |_| {
+                        if !stopped.load(std::sync::atomic::Ordering::Relaxed) {
+                            drop(tx.send((k, f(k))));
+                        }
+                    });
                 }
                 drop(tx);
                 let mut waiting: Vec<Option<R>> = (0..n).map(|_| None).collect();
@@ -175,6 +190,7 @@ impl Workers {
                     waiting[k] = Some(r);
                     while let Some(r) = waiting.get_mut(next).and_then(Option::take) {
                         if !merge(next, r) {
+                            stopped.store(true, std::sync::atomic::Ordering::Relaxed);
                             return;
                         }
                         next += 1;

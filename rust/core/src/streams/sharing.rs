@@ -7,8 +7,10 @@
 //! loaded machine gives the second thread no core at all; the set never depends on the choice.
 //! The first generations alternate between the two ways, then the faster is used, with one
 //! generation the other way now and then so that a change in the machine's load is seen.
+//! The crew's helpers spin only while sharing is used or about to be timed, and sleep while
+//! generations run alone, so that a way that does not pay costs no core (`streams::crew`).
 
-use super::Workers;
+use super::Crew;
 
 /// The two ways' recent timings, and which to use next (native only: WebAssembly has one way).
 #[derive(Debug, Default)]
@@ -21,25 +23,29 @@ pub(crate) struct Sharing {
     /// Generations since the way not chosen last ran.
     #[cfg(not(target_arch = "wasm32"))]
     since_other: usize,
+    /// Whether the next generation may be shared: the helpers are kept awake for it now, since
+    /// waking a sleeping one takes about as long as a generation's parallel part.
+    #[cfg(not(target_arch = "wasm32"))]
+    next_may_share: bool,
 }
 
 impl Sharing {
-    /// Runs one generation `f` on `workers` or on the calling thread alone, as decided above.
-    pub fn run<R>(&mut self, workers: &Workers, f: impl FnOnce(&Workers) -> R) -> R {
-        if workers.threads() == 1 {
-            return f(workers);
+    /// Runs one generation `f` on `crew` or on the calling thread alone, as decided above.
+    pub fn run<R>(&mut self, crew: &Crew, f: impl FnOnce(&Crew) -> R) -> R {
+        if crew.threads() == 1 {
+            return f(crew);
         }
         #[cfg(not(target_arch = "wasm32"))]
         {
             let share = self.choose();
-            let alone = Workers::default();
+            crew.keep_awake(share || self.next_may_share);
             let start = std::time::Instant::now();
-            let r = f(if share { workers } else { &alone });
+            let r = f(if share { crew } else { &Crew::ALONE });
             self.record(share, start.elapsed().as_nanos() as u64);
             r
         }
         #[cfg(target_arch = "wasm32")]
-        f(workers)
+        f(crew)
     }
 }
 
@@ -73,6 +79,7 @@ impl Sharing {
         let g = self.generations;
         // Generation 0 (draws, not breeding: another cost) is shared and not compared.
         if g <= 1 + 2 * Self::TRIAL {
+            self.next_may_share = true;
             return !g.is_multiple_of(2);
         }
         let (alone, shared) = (Self::cost(&self.times[0]), Self::cost(&self.times[1]));
@@ -80,6 +87,9 @@ impl Sharing {
         let gap_is_wide = alone.max(shared) >= 2 * alone.min(shared);
         let every = if gap_is_wide { Self::WIDE } else { Self::PROBE };
         self.since_other += 1;
+        // This generation's timing may change `best`; sharing stays likely while it is best, and
+        // is certain when the next generation probes it.
+        self.next_may_share = best || self.since_other + 1 >= every;
         if self.since_other >= every {
             self.since_other = 0;
             !best
