@@ -45,6 +45,8 @@ pub(crate) struct Deck {
     quit: AtomicBool,
     /// A chunk panicked on a helper (its result will never come).
     panicked: AtomicBool,
+    /// Chunks the helpers ran this step (`Sharing` asks whether they take any).
+    helped: Line<AtomicUsize>,
     /// The helpers, to unpark.
     helpers: Mutex<Vec<Thread>>,
 }
@@ -81,6 +83,11 @@ impl Crew<'_> {
     /// How many threads take chunks.
     pub fn threads(&self) -> usize {
         1 + self.helpers
+    }
+
+    /// Chunks the helpers have run so far this step.
+    pub fn helped(&self) -> usize {
+        self.deck.map_or(0, |d| d.helped.0.load(Ordering::Relaxed))
     }
 
     /// Whether the helpers should spin between generations (true) or sleep (false).
@@ -241,6 +248,7 @@ impl Deck {
                 if k >= job.n {
                     break;
                 }
+                self.helped.0.fetch_add(1, Ordering::Relaxed);
                 // SAFETY: as above.
                 if catch_unwind(AssertUnwindSafe(|| unsafe { (*job.run)(k) })).is_err() {
                     self.panicked.store(true, Ordering::Relaxed);

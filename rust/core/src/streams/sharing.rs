@@ -9,6 +9,17 @@
 //! generation the other way now and then so that a change in the machine's load is seen.
 //! The crew's helpers spin only while sharing is used or about to be timed, and sleep while
 //! generations run alone, so that a way that does not pay costs no core (`streams::crew`).
+//!
+//! Sharing also needs the helpers to take chunks: a spinning helper that the machine's other
+//! work leaves without a core takes none, and the generation's own timing does not show what it
+//! costs (it is runnable, so the scheduler gives it a share of the cores, which is taken from
+//! the merging thread in slices of milliseconds, across generations). Measured on the 2-core
+//! machine with two other busy processes: helpers took 5-50 of a run's 792 chunks where a free
+//! core gives them about 3 of each generation's 8, and a run on 2 threads took up to twice as
+//! long as on one. So sharing is chosen only while the helpers took, over the shared way's last
+//! three generations, at least one chunk a generation; while they do not, the shared way is
+//! probed as seldom as a way twice as slow (each probe wakes a helper, which may then hold a
+//! chunk the merging thread must wait for while the helper waits for a core).
 
 use super::Crew;
 
@@ -23,6 +34,9 @@ pub(crate) struct Sharing {
     /// Generations since the way not chosen last ran.
     #[cfg(not(target_arch = "wasm32"))]
     since_other: usize,
+    /// Chunks the helpers ran in each of the shared way's last `HELPED` generations.
+    #[cfg(not(target_arch = "wasm32"))]
+    helped: Vec<usize>,
     /// Whether the next generation may be shared: the helpers are kept awake for it now, since
     /// waking a sleeping one takes about as long as a generation's parallel part.
     #[cfg(not(target_arch = "wasm32"))]
@@ -39,9 +53,9 @@ impl Sharing {
         {
             let share = self.choose();
             crew.keep_awake(share || self.next_may_share);
-            let start = std::time::Instant::now();
+            let (start, helped) = (std::time::Instant::now(), crew.helped());
             let r = f(if share { crew } else { &Crew::ALONE });
-            self.record(share, start.elapsed().as_nanos() as u64);
+            self.record(share, start.elapsed().as_nanos() as u64, crew.helped() - helped);
             r
         }
         #[cfg(target_arch = "wasm32")]
@@ -55,6 +69,9 @@ impl Sharing {
     const TRIAL: usize = 3;
     /// Timings kept per way.
     const KEPT: usize = 5;
+    /// Shared generations whose helpers' chunk counts are kept: few, so that one probe on a
+    /// core come free (about 3 chunks of 8) is enough to share again.
+    const HELPED: usize = 3;
     /// How often the other way runs: every `PROBE` generations, or every `WIDE` while it is
     /// at least twice as slow (a probe then costs more and is less likely to change anything).
     const PROBE: usize = 16;
@@ -83,8 +100,9 @@ impl Sharing {
             return !g.is_multiple_of(2);
         }
         let (alone, shared) = (Self::cost(&self.times[0]), Self::cost(&self.times[1]));
-        let best = shared <= alone;
-        let gap_is_wide = alone.max(shared) >= 2 * alone.min(shared);
+        let helping = self.helped.iter().sum::<usize>() >= self.helped.len();
+        let best = shared <= alone && helping;
+        let gap_is_wide = !helping || alone.max(shared) >= 2 * alone.min(shared);
         let every = if gap_is_wide { Self::WIDE } else { Self::PROBE };
         self.since_other += 1;
         // This generation's timing may change `best`; sharing stays likely while it is best, and
@@ -98,28 +116,47 @@ impl Sharing {
         }
     }
 
-    fn record(&mut self, shared: bool, ns: u64) {
+    /// One generation's timing, and for a shared one how many chunks the helpers ran.
+    fn record(&mut self, shared: bool, ns: u64, helped: usize) {
         if self.generations > 1 {
-            let t = &mut self.times[shared as usize];
-            if t.len() == Self::KEPT {
-                t.remove(0);
+            keep(&mut self.times[shared as usize], ns, Self::KEPT);
+            if shared {
+                keep(&mut self.helped, helped, Self::HELPED);
             }
-            t.push(ns);
         }
     }
+}
+
+/// Appends `x`, dropping the oldest beyond `kept`.
+#[cfg(not(target_arch = "wasm32"))]
+fn keep<T>(v: &mut Vec<T>, x: T, kept: usize) {
+    if v.len() == kept {
+        v.remove(0);
+    }
+    v.push(x);
 }
 
 #[cfg(all(test, not(target_arch = "wasm32")))]
 mod tests {
     use super::Sharing;
 
-    /// Which way each of `n` generations took, with generation g's timing `ns(g, shared)`.
+    /// Which way each of `n` generations took, with generation g's timing `ns(g, shared)`, the
+    /// helpers taking 3 of a shared generation's chunks.
     fn ways(n: usize, ns: impl Fn(usize, bool) -> u64) -> Vec<bool> {
+        ways_helped(n, ns, |_| 3)
+    }
+
+    /// The same, the helpers taking `helped(g)` chunks of shared generation g.
+    fn ways_helped(
+        n: usize,
+        ns: impl Fn(usize, bool) -> u64,
+        helped: impl Fn(usize) -> usize,
+    ) -> Vec<bool> {
         let mut s = Sharing::default();
         (0..n)
             .map(|g| {
                 let share = s.choose();
-                s.record(share, ns(g, share));
+                s.record(share, ns(g, share), if share { helped(g) } else { 0 });
                 share
             })
             .collect()
@@ -168,5 +205,28 @@ mod tests {
         });
         let share = shared_share(&w[7..]);
         assert!(share < 0.2, "shared in {share} of the generations");
+    }
+
+    #[test]
+    fn helpers_that_take_no_chunk_do_not_make_sharing_pay() {
+        // Level timings, but the helpers have no core: they take a chunk now and then.
+        let idle = |g: usize| usize::from(g.is_multiple_of(40));
+        let w = ways_helped(400, |_, _| 200_000, idle);
+        let share = shared_share(&w[7..]);
+        assert!(share < 0.1, "shared in {share} of the generations");
+        // A core comes free at generation 200: sharing is taken up again within a few probes.
+        let w = ways_helped(
+            400,
+            |g, s| if s && g >= 200 { 150_000 } else { 200_000 },
+            |g| {
+                if g >= 200 {
+                    3
+                } else {
+                    idle(g)
+                }
+            },
+        );
+        assert!(shared_share(&w[7..200]) < 0.1);
+        assert!(shared_share(&w[300..]) > 0.9, "{}", shared_share(&w[300..]));
     }
 }
