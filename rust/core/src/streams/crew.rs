@@ -85,9 +85,13 @@ impl Crew<'_> {
         1 + self.helpers
     }
 
-    /// Chunks the helpers have run so far this step.
-    pub fn helped(&self) -> usize {
-        self.deck.map_or(0, |d| d.helped.0.load(Ordering::Relaxed))
+    /// Chunks the helpers have run so far this step, or `None` while one of them is still on
+    /// its work beside (the set's pages, in a process's first run): it takes no chunk then
+    /// because it is busy, not for want of a core.
+    pub fn helped(&self) -> Option<usize> {
+        let deck = self.deck?;
+        let ready = deck.helpers.lock().unwrap_or_else(|e| e.into_inner()).len();
+        (ready == self.helpers).then(|| deck.helped.0.load(Ordering::Relaxed))
     }
 
     /// Whether the helpers should spin between generations (true) or sleep (false).

@@ -53,9 +53,10 @@ impl Sharing {
         {
             let share = self.choose();
             crew.keep_awake(share || self.next_may_share);
-            let (start, helped) = (std::time::Instant::now(), crew.helped());
+            let (start, before) = (std::time::Instant::now(), crew.helped());
             let r = f(if share { crew } else { &Crew::ALONE });
-            self.record(share, start.elapsed().as_nanos() as u64, crew.helped() - helped);
+            let helped = before.zip(crew.helped()).map(|(a, b)| b - a);
+            self.record(share, start.elapsed().as_nanos() as u64, helped);
             r
         }
         #[cfg(target_arch = "wasm32")]
@@ -116,11 +117,12 @@ impl Sharing {
         }
     }
 
-    /// One generation's timing, and for a shared one how many chunks the helpers ran.
-    fn record(&mut self, shared: bool, ns: u64, helped: usize) {
+    /// One generation's timing, and for a shared one how many chunks the helpers ran (`None`
+    /// while they were busy beside: not counted).
+    fn record(&mut self, shared: bool, ns: u64, helped: Option<usize>) {
         if self.generations > 1 {
             keep(&mut self.times[shared as usize], ns, Self::KEPT);
-            if shared {
+            if let (true, Some(helped)) = (shared, helped) {
                 keep(&mut self.helped, helped, Self::HELPED);
             }
         }
@@ -143,20 +145,21 @@ mod tests {
     /// Which way each of `n` generations took, with generation g's timing `ns(g, shared)`, the
     /// helpers taking 3 of a shared generation's chunks.
     fn ways(n: usize, ns: impl Fn(usize, bool) -> u64) -> Vec<bool> {
-        ways_helped(n, ns, |_| 3)
+        ways_helped(n, ns, |_| Some(3))
     }
 
-    /// The same, the helpers taking `helped(g)` chunks of shared generation g.
+    /// The same, the helpers taking `helped(g)` chunks of shared generation g (`None`: busy
+    /// beside).
     fn ways_helped(
         n: usize,
         ns: impl Fn(usize, bool) -> u64,
-        helped: impl Fn(usize) -> usize,
+        helped: impl Fn(usize) -> Option<usize>,
     ) -> Vec<bool> {
         let mut s = Sharing::default();
         (0..n)
             .map(|g| {
                 let share = s.choose();
-                s.record(share, ns(g, share), if share { helped(g) } else { 0 });
+                s.record(share, ns(g, share), if share { helped(g) } else { Some(0) });
                 share
             })
             .collect()
@@ -210,7 +213,7 @@ mod tests {
     #[test]
     fn helpers_that_take_no_chunk_do_not_make_sharing_pay() {
         // Level timings, but the helpers have no core: they take a chunk now and then.
-        let idle = |g: usize| usize::from(g.is_multiple_of(40));
+        let idle = |g: usize| Some(usize::from(g.is_multiple_of(40)));
         let w = ways_helped(400, |_, _| 200_000, idle);
         let share = shared_share(&w[7..]);
         assert!(share < 0.1, "shared in {share} of the generations");
@@ -220,7 +223,7 @@ mod tests {
             |g, s| if s && g >= 200 { 150_000 } else { 200_000 },
             |g| {
                 if g >= 200 {
-                    3
+                    Some(3)
                 } else {
                     idle(g)
                 }
@@ -228,5 +231,13 @@ mod tests {
         );
         assert!(shared_share(&w[7..200]) < 0.1);
         assert!(shared_share(&w[300..]) > 0.9, "{}", shared_share(&w[300..]));
+        // Helpers busy populating the set's pages for the first 40 generations take no chunk
+        // then, and that does not count: sharing, faster by its timing, is used throughout.
+        let w = ways_helped(
+            200,
+            |_, s| if s { 150_000 } else { 200_000 },
+            |g| if g < 40 { None } else { Some(3) },
+        );
+        assert!(shared_share(&w[7..]) > 0.9, "{}", shared_share(&w[7..]));
     }
 }
