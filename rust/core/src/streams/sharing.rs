@@ -14,10 +14,10 @@
 //! work leaves without a core takes none, and the generation's own timing does not show what it
 //! costs (it is runnable, so the scheduler gives it a share of the cores, which is taken from
 //! the merging thread in slices of milliseconds, across generations). Measured on the 2-core
-//! machine with two other busy processes: helpers took 5-50 of a run's 792 chunks where a free
-//! core gives them about 3 of each generation's 8, and a run on 2 threads took up to twice as
-//! long as on one. So sharing is chosen only while the helpers took, over the shared way's last
-//! three generations, at least one chunk a generation; while they do not, the shared way is
+//! machine with one or two other busy processes: helpers took 5-105 of a run's 792 chunks,
+//! where with a core they take 4 of a generation's 8, and a run on 2 threads took up to twice
+//! as long as on one. So sharing is chosen only while the helpers took, over the shared way's last
+//! three generations, at least two chunks a generation; while they do not, the shared way is
 //! probed as seldom as a way twice as slow (each probe wakes a helper, which may then hold a
 //! chunk the merging thread must wait for while the helper waits for a core).
 
@@ -73,6 +73,11 @@ impl Sharing {
     /// Shared generations whose helpers' chunk counts are kept: few, so that one probe on a
     /// core come free (about 3 chunks of 8) is enough to share again.
     const HELPED: usize = 3;
+    /// Chunks a generation the helpers must take for sharing to be chosen: with a core free
+    /// a helper took 4 of a generation's 8 (a temporary count, 2 threads); under load, when it
+    /// took any, 1 now and then. Taking fewer than 2, it gives less than a tenth of a generation
+    /// and still costs the merging thread its share of the cores.
+    const HELPING: usize = 2;
     /// How often the other way runs: every `PROBE` generations, or every `WIDE` while it is
     /// at least twice as slow (a probe then costs more and is less likely to change anything).
     const PROBE: usize = 16;
@@ -101,7 +106,7 @@ impl Sharing {
             return !g.is_multiple_of(2);
         }
         let (alone, shared) = (Self::cost(&self.times[0]), Self::cost(&self.times[1]));
-        let helping = self.helped.iter().sum::<usize>() >= self.helped.len();
+        let helping = self.helped.iter().sum::<usize>() >= Self::HELPING * self.helped.len();
         let best = shared <= alone && helping;
         let gap_is_wide = !helping || alone.max(shared) >= 2 * alone.min(shared);
         let every = if gap_is_wide { Self::WIDE } else { Self::PROBE };
@@ -230,7 +235,7 @@ mod tests {
             },
         );
         assert!(shared_share(&w[7..200]) < 0.1);
-        assert!(shared_share(&w[300..]) > 0.9, "{}", shared_share(&w[300..]));
+        assert!(shared_share(&w[340..]) > 0.9, "{}", shared_share(&w[340..]));
         // Helpers busy populating the set's pages for the first 40 generations take no chunk
         // then, and that does not count: sharing, faster by its timing, is used throughout.
         let w = ways_helped(
