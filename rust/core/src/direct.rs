@@ -27,11 +27,8 @@ use rand::distributions::{Distribution, Uniform};
 
 /// Proposals per chunk: each chunk draws from its own stream (see `streams`).
 const CHUNK: usize = 1024;
-/// Chunks a thread proposes at once (with more than one thread): 32, a whole `run` step at 2
-/// threads, so that the workers are woken and the batch's last chunks waited for once a step
-/// rather than every 8 chunks (docs/figures-ga.md, "Sixth round: threads"); chunks not yet
-/// started when the target is reached are not run (`Workers::map_merge`).
-const AHEAD: usize = 32;
+/// Chunks a thread proposes at once (with more than one thread).
+const AHEAD: usize = 4;
 
 /// One run of the direct (or blend) sampler, advanced in chunks of proposals.
 pub struct Direct {
