@@ -144,9 +144,8 @@ impl Workers {
     /// those before it are in, so that merging (which must be in order, on one thread)
     /// overlaps the chunks still running instead of waiting for all of them; the merging
     /// thread is one of the workers and runs chunks itself while nothing is ready to merge,
-    /// so N threads keep N cores busy. After a stop, a chunk not yet started is not run and a
-    /// result is dropped. Alone, `f(k + 1)` starts after `merge(k, ..)` and none runs after a
-    /// stop.
+    /// so N threads keep N cores busy. A result after a stop is dropped. Alone, `f(k + 1)`
+    /// starts after `merge(k, ..)` and none runs after a stop.
     pub(crate) fn map_merge<R: Send>(
         &self,
         n: usize,
@@ -158,18 +157,11 @@ impl Workers {
             use std::sync::mpsc::TryRecvError;
             let (tx, rx) = std::sync::mpsc::channel();
             let f = &f;
-            // Set once the merge stops: chunks not yet started are then not run at all, so a
-            // long batch costs little past its stop.
-            let stopped = &std::sync::atomic::AtomicBool::new(false);
             pool.scope_fifo(move |s| {
                 for k in 0..n {
                     let tx = tx.clone();
                     // A send only fails once the merge stopped listening: the result is unwanted.
-                    s.spawn_fifo(move |_| {
-                        if !stopped.load(std::sync::atomic::Ordering::Relaxed) {
-                            drop(tx.send((k, f(k))));
-                        }
-                    });
+                    s.spawn_fifo(move |_| drop(tx.send((k, f(k)))));
                 }
                 drop(tx);
                 let mut waiting: Vec<Option<R>> = (0..n).map(|_| None).collect();
@@ -190,7 +182,6 @@ impl Workers {
                     waiting[k] = Some(r);
                     while let Some(r) = waiting.get_mut(next).and_then(Option::take) {
                         if !merge(next, r) {
-                            stopped.store(true, std::sync::atomic::Ordering::Relaxed);
                             return;
                         }
                         next += 1;
