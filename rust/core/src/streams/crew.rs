@@ -8,8 +8,9 @@
 //! publishes each generation (its chunk function and count) and takes chunks itself, by one
 //! atomic counter, while nothing is ready to merge; helpers that are awake take chunks by the
 //! same counter, and between generations spin on a word the merging thread writes once a
-//! generation. A helper costs a core while it spins, so it spins only while `Sharing` says that
-//! sharing pays (or is about to be timed), and otherwise sleeps (parked) until told.
+//! generation, giving the core away at each turn. A helper still costs a core while it spins,
+//! so it spins only while `Sharing` says that sharing pays (or is about to be timed), and
+//! otherwise sleeps (parked) until told.
 //!
 //! Which thread runs a chunk never changes its result, and the merge is in chunk order on the
 //! merging thread: the set is the same whatever the crew does.
@@ -228,10 +229,12 @@ impl Deck {
                 self.take_chunks();
             } else if self.awake.load(Ordering::Relaxed) {
                 // Spinning by giving the core away each time (a system call, well under a
-                // microsecond when nothing else wants it): where other work runs, a helper
-                // spinning on the CPU's pause instruction took its share of the cores from the
-                // merging thread and made two threads about twice as slow as one (measured,
-                // docs/figures-ga.md, "Sixth round"); one that yields costs it next to nothing.
+                // microsecond when nothing else wants it): beside one other busy process, a
+                // helper spinning on the CPU's pause instruction took its share of the cores
+                // from the merging thread and made two threads about twice as slow as one, one
+                // that yields kept them level (docs/figures-ga.md, "Sixth round"). With more
+                // load a yielding helper still gets its share, so `Sharing` also asks whether
+                // the helpers take chunks at all.
                 std::thread::yield_now();
             } else {
                 std::thread::park();
