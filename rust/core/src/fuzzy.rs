@@ -11,7 +11,8 @@
 //! Because 1 - t is decreasing in t, mu_j = max(0, 1 - d_j) with d_j = max_i |x_i - a_ij| / w_i,
 //! the Chebyshev distance in score space normalised by w. Y is therefore 1 minus the distance to
 //! the nearest sample, and the evaluation is a nearest-neighbour search. Where the CPU has wide
-//! vectors (AVX2, AVX-512, WebAssembly simd128) it screens every sample on an integer grid (i16; 8-bit in WebAssembly) and
+//! vectors (AVX2, AVX-512, WebAssembly simd128) it screens every sample on an integer grid
+//! (i16 with AVX-512, 8-bit with AVX2 and in WebAssembly) and
 //! re-measures exactly only the samples the grid cannot tell from the nearest
 //! (`fuzzy/screen.rs`); elsewhere the tiled search stops early: the samplers measure the
 //! parent's winner first, a tile of 8 samples is dropped as soon as every one of its lanes
@@ -274,6 +275,10 @@ impl Rules {
     pub fn width(&self) -> &[f64] {
         &self.width
     }
+    /// 1 / width_i per dimension: a vector's normalised values are x_i times these.
+    pub(crate) fn inv_width(&self) -> &[f64] {
+        &self.inv_width
+    }
     /// Sample j's first `dims` scores a_ij.
     pub fn centre(&self, j: usize) -> &[f64] {
         &self.scores[j * self.dims..(j + 1) * self.dims]
@@ -347,20 +352,6 @@ impl Rules {
             return None;
         }
         Some(Evaluation { y, sample: Some(f.j) })
-    }
-
-    /// The box count of `x` with `search` (see `Search::boxes_holding`).
-    #[inline(always)]
-    fn boxes_with(
-        &self,
-        x: &[f64],
-        u: &mut [f64],
-        bound: f64,
-        search: impl Fn(&[f64], f64) -> kernel::Found,
-    ) -> (usize, Option<(f64, usize)>) {
-        self.normalise(x, u);
-        let f = search(u, bound);
-        (f.count, (f.j != usize::MAX).then_some((f.d, f.j)))
     }
 
     /// The rules whose boxes d_j <= `bound` hold `x` (`dims` scores, score units): how many,

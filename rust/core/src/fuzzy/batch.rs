@@ -27,6 +27,9 @@ pub(crate) trait Search {
     /// the nearest (lowest j on ties) with its distance. When Y >= 1 - `bound`, that nearest
     /// box is the winner of equation 9, so one pass gives both the count and the evaluation.
     fn boxes_holding(&self, x: &[f64], u: &mut [f64], bound: f64) -> (usize, Option<(f64, usize)>);
+    /// `boxes_holding` of a point already normalised (`u` = x_i / width_i, as
+    /// `Rules::inv_width` gives it), for a caller that computes u while it makes x.
+    fn boxes_holding_normalised(&self, u: &[f64], bound: f64) -> (usize, Option<(f64, usize)>);
 }
 
 /// A loop over a chunk that evaluates with a [`Search`]; `Rules::run` compiles it once per
@@ -56,7 +59,13 @@ impl<F: Fn(&[f64], &[usize], f64, Goal) -> Found> Search for With<'_, F> {
     }
     #[inline(always)]
     fn boxes_holding(&self, x: &[f64], u: &mut [f64], bound: f64) -> (usize, Option<(f64, usize)>) {
-        self.rules.boxes_with(x, u, bound, |u, l| (self.find)(u, &[], l, Goal::Count))
+        self.rules.normalise(x, u);
+        self.boxes_holding_normalised(u, bound)
+    }
+    #[inline(always)]
+    fn boxes_holding_normalised(&self, u: &[f64], bound: f64) -> (usize, Option<(f64, usize)>) {
+        let f = (self.find)(u, &[], bound, Goal::Count);
+        (f.count, (f.j != usize::MAX).then_some((f.d, f.j)))
     }
 }
 
@@ -107,11 +116,31 @@ impl Rules {
     /// it measured slower there (46.9 against 42.9 ms for 100,000 under Node; natively the
     /// inlined loop is faster), and inlined into `search` (single evaluations) it measured
     /// 337 against main's 228 ns a `GaitModel.evaluate` once the box count took its own rule.
+    /// One call a goal, each compiled with its goal fixed, so that neither carries the other's
+    /// branches and live values (the GA and single evaluations seek the nearest, the direct
+    /// sampler counts).
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    pub(super) fn search_simd128(&self, u: &[f64], h: &[usize], l: f64, g: Goal) -> Found {
+        match g {
+            Goal::Nearest => self.nearest_simd128(u, h, l),
+            Goal::Count => self.count_simd128(u, l),
+        }
+    }
+
+    /// `search_simd128` seeking the nearest.
     #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
     #[inline(never)]
-    pub(super) fn search_simd128(&self, u: &[f64], h: &[usize], l: f64, g: Goal) -> Found {
+    fn nearest_simd128(&self, u: &[f64], h: &[usize], l: f64) -> Found {
         // SAFETY: this build was compiled with simd128: the module only loads where it exists.
-        unsafe { self.search_screened::<wide::Wide128>(u, h, l, g) }
+        unsafe { self.search_screened::<wide::Wide128>(u, h, l, Goal::Nearest) }
+    }
+
+    /// `search_simd128` counting the boxes.
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    #[inline(never)]
+    fn count_simd128(&self, u: &[f64], l: f64) -> Found {
+        // SAFETY: as above.
+        unsafe { self.search_screened::<wide::Wide128>(u, &[], l, Goal::Count) }
     }
 
     run_for!(run_avx512, "avx512bw", wide::Wide512);
