@@ -73,14 +73,6 @@ fn a_thread_count_of_zero_is_refused() {
     assert!(e.contains("threads") && e.contains("1..=1024"), "{e}");
 }
 
-/// A bit-for-bit hash of a set's rows, Y and winners (FNV-1a over their 64-bit words).
-fn fingerprint(g: &Generator) -> u64 {
-    let set = g.set();
-    let winners = set.samples().map(|s| s.map_or(u64::MAX, |j| j as u64));
-    let words = set.scores().iter().chain(set.y()).map(|v| v.to_bits()).chain(winners);
-    words.fold(0xCBF2_9CE4_8422_2325, |h, w| (h ^ w).wrapping_mul(0x0100_0000_01B3))
-}
-
 /// Runs `p` on 1, 2 and 3 threads, checking that no individual repeats an earlier one or a
 /// sample, bit for bit, and that the set's size, evaluations, generations and fingerprint are
 /// `expected`: what each child inserted into the set one by one, in order, gave. A merge that
@@ -98,7 +90,7 @@ fn assert_as_one_by_one(p: &Params, expected: (usize, usize, usize, u64)) {
                 assert_ne!(set.row(i), g.rules().centre(j), "{threads} threads: {i} is sample {j}");
             }
         }
-        let got = (set.len(), g.evaluations(), g.generations(), fingerprint(&g));
+        let got = (set.len(), g.evaluations(), g.generations(), support::fingerprint(&g));
         assert_eq!(got, expected, "{threads} threads");
     }
 }

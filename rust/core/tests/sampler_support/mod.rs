@@ -3,6 +3,7 @@
 //! tests run without the model file or the raw data.
 #![allow(dead_code)]
 
+use eigengait_core::sampler::Generator;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -47,4 +48,14 @@ pub fn synthetic(m: usize, k: usize, seed: u64) -> Synthetic {
 /// A CMU-sized set: 39 samples, 30 components.
 pub fn cmu_sized(seed: u64) -> Synthetic {
     synthetic(39, 30, seed)
+}
+
+/// A bit-for-bit hash of a set's rows, Y and winners: FNV-1a over their 64-bit words (every
+/// score row-major, then every Y, then every winner, u64::MAX for none), as
+/// tests/fixtures/sets/fingerprint.py computes it from a set file.
+pub fn fingerprint(g: &Generator) -> u64 {
+    let set = g.set();
+    let winners = set.samples().map(|s| s.map_or(u64::MAX, |j| j as u64));
+    let words = set.scores().iter().chain(set.y()).map(|v| v.to_bits()).chain(winners);
+    words.fold(0xCBF2_9CE4_8422_2325, |h, w| (h ^ w).wrapping_mul(0x0100_0000_01B3))
 }
