@@ -8,7 +8,8 @@
 //! The first generations alternate between the two ways, then the faster is used, with one
 //! generation the other way now and then so that a change in the machine's load is seen.
 //! The crew's helpers spin only while sharing is used or about to be timed, and sleep while
-//! generations run alone, so that a way that does not pay costs no core (`streams::crew`).
+//! generations run alone (probes of running alone included, so that spinning helpers do not
+//! slow the probe), so that a way that does not pay costs no core (`streams::crew`).
 //!
 //! Sharing also needs the helpers to take chunks: a spinning helper that the machine's other
 //! work leaves without a core takes none, and the generation's own timing does not show what it
@@ -111,13 +112,17 @@ impl Sharing {
         let gap_is_wide = !helping || alone.max(shared) >= 2 * alone.min(shared);
         let every = if gap_is_wide { Self::WIDE } else { Self::PROBE };
         self.since_other += 1;
-        // This generation's timing may change `best`; sharing stays likely while it is best, and
-        // is certain when the next generation probes it.
-        self.next_may_share = best || self.since_other + 1 >= every;
         if self.since_other >= every {
             self.since_other = 0;
+            // A probe of running alone is timed with the helpers parked: spinning, they would
+            // take cores from it under load, and alone would look as slow as shared. The next
+            // shared generation wakes them (`Crew::keep_awake`).
+            self.next_may_share = !best;
             !best
         } else {
+            // This generation's timing may change `best`; sharing stays likely while it is best,
+            // and is certain when the next generation probes it.
+            self.next_may_share = best || self.since_other + 1 >= every;
             best
         }
     }
@@ -168,6 +173,24 @@ mod tests {
                 share
             })
             .collect()
+    }
+
+    #[test]
+    fn helpers_are_parked_while_running_alone_is_probed() {
+        // Sharing is faster: every generation after the trials that runs alone is a probe, and
+        // the helpers must not spin through it (`run` keeps them awake for `share ||
+        // next_may_share`).
+        let mut s = Sharing::default();
+        let mut probes = 0;
+        for _ in 0..400 {
+            let share = s.choose();
+            if s.generations > 1 + 2 * Sharing::TRIAL && !share {
+                probes += 1;
+                assert!(!s.next_may_share, "helpers spin through an alone probe");
+            }
+            s.record(share, if share { 200_000 } else { 300_000 }, Some(3));
+        }
+        assert!(probes > 10, "{probes} alone probes");
     }
 
     fn shared_share(w: &[bool]) -> f64 {
