@@ -240,6 +240,7 @@ impl Ga {
         let pages = self.accepted.pages_beside();
         let buffers = self.accepted.buffers();
         workers.crew(
+            self.p.population.div_ceil(breed::CHUNK),
             |crew| {
                 while !self.done()
                     && (self.evaluations == start || self.evaluations - start < max_evaluations)

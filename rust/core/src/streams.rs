@@ -103,15 +103,23 @@ impl Workers {
     /// `f` is done so that it stops rather than hold up the result. No more helpers are held
     /// than the machine has cores (a spinning helper without a core of its own only takes one
     /// from the merging thread). Alone (and in WebAssembly) `f` runs here with no helper and
-    /// `beside` is not run: there is no idle core to run it on.
+    /// `beside` is not run: there is no idle core to run it on. Nor more than `most_chunks - 1`
+    /// (`most_chunks`: the most chunks one `map_merge` inside `f` has): a helper beyond that
+    /// never takes a chunk, and spinning it only takes a core from the rest.
+    ///
+    /// `f` must not make blocking rayon calls on this pool (`install`, `join`, `scope`,
+    /// `Workers::map_merge`): the helpers' jobs sit in its queue for the whole of `f`, and such a
+    /// call may wait behind them.
     pub(crate) fn crew<R: Send>(
         &self,
+        most_chunks: usize,
         f: impl FnOnce(&Crew) -> R + Send,
         beside: impl FnOnce(&std::sync::atomic::AtomicBool) + Send,
     ) -> R {
         #[cfg(not(target_arch = "wasm32"))]
         if let Some(pool) = &self.pool {
-            let helpers = pool.current_num_threads().min(available_threads()).saturating_sub(1);
+            let threads = pool.current_num_threads().min(available_threads()).min(most_chunks);
+            let helpers = threads.saturating_sub(1);
             if helpers > 0 {
                 /// Ends the step for the helpers however `f` ends, returning or panicking.
                 struct Finish<'a>(&'a crew::Deck);
@@ -135,6 +143,8 @@ impl Workers {
                 });
             }
         }
+        // (In WebAssembly there is no helper to cap.)
+        let _ = most_chunks;
         drop(beside);
         f(&Crew::ALONE)
     }
