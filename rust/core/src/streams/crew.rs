@@ -19,6 +19,8 @@
 //! but never started.
 #![cfg_attr(target_arch = "wasm32", allow(dead_code))]
 
+use std::cell::Cell;
+use std::marker::PhantomData;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::atomic::{AtomicBool, AtomicPtr, AtomicUsize, Ordering};
 use std::sync::Mutex;
@@ -58,7 +60,6 @@ struct Job {
     run: *const (dyn Fn(usize) + Sync),
     n: usize,
     next: Line<AtomicUsize>,
-    epoch: usize,
 }
 
 /// A chunk's result, handed from the thread that ran it to the merging thread.
@@ -67,18 +68,21 @@ struct Slot<R> {
     value: Mutex<Option<R>>,
 }
 
-/// The merging thread's handle: with no deck, every chunk runs on the calling thread.
+/// The merging thread's handle: with no deck, every chunk runs on the calling thread. Not
+/// `Sync`, so that a chunk function (which must be) cannot capture it and call `map_merge` from
+/// a helper: the helpers would wait for a job the merging thread never publishes.
 pub(crate) struct Crew<'a> {
     deck: Option<&'a Deck>,
     helpers: usize,
+    not_sync: PhantomData<Cell<()>>,
 }
 
 impl Crew<'_> {
     /// The calling thread alone.
-    pub const ALONE: Crew<'static> = Crew { deck: None, helpers: 0 };
+    pub const ALONE: Crew<'static> = Crew { deck: None, helpers: 0, not_sync: PhantomData };
 
     pub(super) fn new(deck: &Deck, helpers: usize) -> Crew<'_> {
-        Crew { deck: Some(deck), helpers }
+        Crew { deck: Some(deck), helpers, not_sync: PhantomData }
     }
 
     /// How many threads take chunks.
@@ -141,7 +145,6 @@ impl Crew<'_> {
             },
             n,
             next: Line(AtomicUsize::new(0)),
-            epoch,
         };
         deck.job.0.store(&job as *const Job as *mut Job, Ordering::SeqCst);
         deck.epoch.0.store(epoch, Ordering::Release);
@@ -247,16 +250,16 @@ impl Deck {
         self.inside.0.fetch_add(1, Ordering::SeqCst);
         // Seen after `inside` went up, a job stays until `inside` is back down (`Close`).
         let job = self.job.0.load(Ordering::SeqCst);
-        // SAFETY: as above; `run` is valid while the job is.
+        // SAFETY: the `Close` protocol: `inside` went up before this load, so a job seen here
+        // is not withdrawn and dropped (nor what its `run` borrows) until `inside` is back down.
         if let Some(job) = unsafe { job.as_ref() } {
-            debug_assert!(job.epoch > 0);
             loop {
                 let k = job.next.0.fetch_add(1, Ordering::Relaxed);
                 if k >= job.n {
                     break;
                 }
                 self.helped.0.fetch_add(1, Ordering::Relaxed);
-                // SAFETY: as above.
+                // SAFETY: `run` lives as long as the job (`Close` protocol, above).
                 if catch_unwind(AssertUnwindSafe(|| unsafe { (*job.run)(k) })).is_err() {
                     self.panicked.store(true, Ordering::Relaxed);
                     break;
@@ -268,113 +271,4 @@ impl Deck {
 }
 
 #[cfg(all(test, not(target_arch = "wasm32")))]
-mod tests {
-    use crate::streams::Workers;
-    use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-
-    #[test]
-    fn chunks_merge_in_order_awake_or_asleep_and_a_stop_ends_the_merge() {
-        let workers = Workers::new(3).unwrap();
-        let beside_ran = AtomicBool::new(false);
-        let merged = workers.crew(
-            |crew| {
-                let mut merged = vec![];
-                for g in 0..300 {
-                    // Helpers spin for some generations, sleep for others, are woken again.
-                    crew.keep_awake(g % 7 < 4);
-                    let mut got = vec![];
-                    crew.map_merge(
-                        1 + g % 9,
-                        |k| (g, k),
-                        |k, r| {
-                            assert_eq!(r, (g, k), "chunk {k} of generation {g}");
-                            got.push(k);
-                            true
-                        },
-                    );
-                    assert_eq!(got, (0..1 + g % 9).collect::<Vec<_>>());
-                    merged.push(got.len());
-                }
-                merged
-            },
-            |stop| {
-                beside_ran.store(true, Ordering::Relaxed);
-                while !stop.load(Ordering::Relaxed) {
-                    std::hint::spin_loop();
-                }
-            },
-        );
-        assert_eq!(merged.iter().sum::<usize>(), (0..300).map(|g| 1 + g % 9).sum::<usize>());
-        // With a helper (this machine has a second core), `beside` ran and was stopped.
-        if crate::streams::available_threads() > 1 {
-            assert!(beside_ran.load(Ordering::Relaxed));
-        }
-        // A stop: nothing after chunk 3 is merged, and no chunk runs after the call.
-        let ran = AtomicUsize::new(0);
-        workers.crew(
-            |crew| {
-                crew.keep_awake(true);
-                let mut last = None;
-                crew.map_merge(
-                    64,
-                    |k| {
-                        ran.fetch_add(1, Ordering::Relaxed);
-                        k
-                    },
-                    |k, _| {
-                        last = Some(k);
-                        k < 3
-                    },
-                );
-                assert_eq!(last, Some(3));
-                let after = ran.load(Ordering::Relaxed);
-                std::thread::sleep(std::time::Duration::from_millis(5));
-                assert_eq!(ran.load(Ordering::Relaxed), after, "a chunk ran after the merge ended");
-            },
-            |_| {},
-        );
-    }
-
-    #[test]
-    fn a_chunk_that_panics_ends_the_step_with_a_panic_not_a_hang() {
-        let workers = Workers::new(2).unwrap();
-        for bad in [0, 5] {
-            let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-                workers.crew(
-                    |crew| {
-                        crew.keep_awake(true);
-                        for _ in 0..50 {
-                            crew.map_merge(
-                                8,
-                                |k| {
-                                    assert!(k != bad, "chunk {k} fails");
-                                    k
-                                },
-                                |_, _| true,
-                            );
-                        }
-                    },
-                    |_| {},
-                )
-            }));
-            assert!(r.is_err(), "chunk {bad} panicked, the step did not");
-        }
-        // The pool still works afterwards.
-        let n = workers.crew(
-            |crew| {
-                let mut n = 0;
-                crew.map_merge(
-                    8,
-                    |k| k,
-                    |_, k| {
-                        n += k;
-                        true
-                    },
-                );
-                n
-            },
-            |_| {},
-        );
-        assert_eq!(n, 28);
-    }
-}
+mod tests;
