@@ -85,29 +85,15 @@ fn same_bits(a: &[f64], b: &[f64]) -> bool {
     a.len() == b.len() && a.iter().zip(b).all(|(p, q)| p.to_bits() == q.to_bits())
 }
 
-/// Copies a row of scores (`src` and `dst` of one length) into memory not yet written, in
-/// moves of 4 values, the last one overlapping where the length is not a multiple of 4: a few
-/// vector moves inlined. (Against memmove calls the GA measured the same: what a row's copy
-/// costs is the fresh lines it stores to, docs/figures-ga.md, "Sixth round".)
+/// Copies a row of scores into memory not yet written (`src` and `dst` of one length: every
+/// value of `dst` is written). A plain loop: a hand-rolled copy of 4 values a step measured the
+/// same as memmove, since what a row's copy costs is the fresh lines it stores to
+/// (docs/figures-ga.md, "Sixth round: the GA's copies and the set").
 #[inline(always)]
 pub(crate) fn copy_row(dst: &mut [MaybeUninit<f64>], src: &[f64]) {
     assert_eq!(dst.len(), src.len(), "rows of different lengths");
-    let n = src.len();
-    if n < 4 {
-        for (d, &s) in dst.iter_mut().zip(src) {
-            d.write(s);
-        }
-        return;
-    }
-    let mut at = 0;
-    loop {
-        let from: &[f64; 4] = src[at..at + 4].try_into().unwrap();
-        let to: &mut [MaybeUninit<f64>; 4] = (&mut dst[at..at + 4]).try_into().unwrap();
-        *to = from.map(MaybeUninit::new);
-        if at + 4 == n {
-            return;
-        }
-        at = (at + 4).min(n - 4);
+    for (d, &s) in dst.iter_mut().zip(src) {
+        d.write(s);
     }
 }
 
@@ -304,7 +290,7 @@ impl Accepted {
         debug_assert!(self.seen.has_room(n), "stage: the key table was not reserved for {n}");
         // Within the capacity the set reserved for its target this moves nothing.
         self.scores.reserve(n * dims);
-        staged.clear(n, self.basis());
+        staged.clear(n);
         let room: *mut [MaybeUninit<f64>] = &mut self.scores.spare_capacity_mut()[..n * dims];
         // SAFETY: `room` is the scores' capacity past their length, which no shared borrow of
         // the set reaches (the set reads only its rows below its length, and `pages_beside`
@@ -314,10 +300,9 @@ impl Accepted {
         // bookkeeping are read below).
         let mut batch = Batch { staged, room: unsafe { &mut *room } };
         let out = merge(self, &mut batch);
+        // The batch's slots were probed in this table, which `merge` (given the set shared)
+        // could neither change nor rebuild: they still point where they did.
         let (first, rows) = (self.len(), batch.len());
-        // The batch's slots were probed in this table: a set changed or rebuilt since would
-        // have them point anywhere.
-        debug_assert_eq!(self.basis(), batch.staged.basis, "the set changed while staged");
         // SAFETY: the batch's `rows` rows were written, in order, into the room right after the
         // scores' length (`Batch::offer` writes a row before its length counts it), and the
         // set has not changed since: those elements are initialised.
@@ -330,11 +315,6 @@ impl Accepted {
             self.seen.fill_from(slot, k, (first + i) as u32);
         }
         out
-    }
-
-    /// The set's length and its key table's size, which a staged batch's slots depend on.
-    fn basis(&self) -> (usize, usize) {
-        (self.len(), self.seen.slots())
     }
 
     /// Brings the key table's slots for `keys` into the cache (see `Table::warm`).

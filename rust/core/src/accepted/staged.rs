@@ -27,9 +27,6 @@ pub(crate) struct Staged {
     pub(super) places: Vec<(u64, usize)>,
     /// This batch's rows by key (row numbers into the batch), for repeats within the batch.
     seen: Table,
-    /// The set's length and key-table size when the batch was opened: `places` are slots of
-    /// that table, valid only while the set has not changed.
-    pub(super) basis: (usize, usize),
 }
 
 impl Staged {
@@ -41,14 +38,12 @@ impl Staged {
             sample: Vec::with_capacity(n),
             places: Vec::with_capacity(n),
             seen: Table::with_capacity(n),
-            basis: (0, 0),
         }
     }
 
     /// Empties the batch (keeping its buffers), for up to `n` rows to be taken in by a set
-    /// whose basis is `basis` (see `Accepted::stage`).
-    pub(super) fn clear(&mut self, n: usize, basis: (usize, usize)) {
-        self.basis = basis;
+    /// (see `Accepted::stage`).
+    pub(super) fn clear(&mut self, n: usize) {
         self.y.clear();
         self.sample.clear();
         self.places.clear();

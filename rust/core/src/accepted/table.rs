@@ -45,11 +45,6 @@ impl Table {
         super::pages::populate(&self.rows, 0, self.rows.len());
     }
 
-    /// The number of slots (a power of two).
-    pub fn slots(&self) -> usize {
-        self.tags.len()
-    }
-
     /// Whether one more entry would pass half full (then rebuild with twice the capacity).
     pub fn full(&self) -> bool {
         !self.has_room(1)
